@@ -1,0 +1,1 @@
+"""On-board stacks that world files name in their ``agents`` block."""

@@ -1,0 +1,52 @@
+"""The Agent interface: the on-board firmware of one robot (DESIGN §1, §7).
+
+An agent sees only its :class:`~lfbullet.types.Observation` and the static facts in its
+:class:`AgentContext` (its own geometry, control period, mission parameters). It never sees
+pybullet or ground truth.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
+from lfbullet.types import AgentOutput, Observation, Pose2D
+
+
+@dataclass(frozen=True)
+class AgentContext:
+    """Static, on-board knowledge handed to an agent when it is built.
+
+    ``start_pose`` is the pose the robot was placed at (robots are initialised with it, as a
+    real robot is told where it starts); ``formation_offset`` is this robot's slot in the
+    leader's frame, if any; ``known_map`` is only set when the world says the map is known.
+    """
+
+    name: str
+    role: str
+    control_dt: float
+    start_pose: Pose2D
+    rng: np.random.Generator
+    geometry: DiffDriveGeometry = EPUCK
+    goal: tuple[float, float] | None = None
+    goal_tolerance: float = 0.05
+    formation_offset: tuple[float, float] | None = None
+    leader_name: str | None = None
+    ticks_per_rev: int = 1000
+    extras: dict[str, Any] = field(default_factory=dict)
+
+
+class Agent(ABC):
+    """Base class of every on-board stack."""
+
+    def __init__(self, context: AgentContext, params: Any) -> None:
+        self.context = context
+        self.params = params
+
+    @abstractmethod
+    def tick(self, obs: Observation) -> AgentOutput:
+        """One control tick: read the observation, return the wheel command and telemetry."""

@@ -1,0 +1,1 @@
+"""lfbullet.sim."""

@@ -1,0 +1,184 @@
+"""WorldSpec: the validated, frozen form of a world file (DESIGN §5, contract).
+
+Each field carries its documentation in ``metadata`` (``doc`` and ``unit``), so the loader can
+report "did you mean" for unknown keys and ``docs/world_format.md`` is generated from these very
+classes (``python -m lfbullet.world.docs``) and cannot drift from them.
+Nothing downstream of the loader ever sees a dict from YAML.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from lfbullet.types import Pose2D
+
+Vec2 = tuple[float, float]
+
+
+def spec_field(default: Any = ..., *, doc: str, unit: str = "", factory: Any = None) -> Any:
+    """A dataclass field with its world-format documentation attached."""
+    meta = {"doc": doc, "unit": unit}
+    if factory is not None:
+        return field(default_factory=factory, metadata=meta)
+    if default is ...:
+        return field(metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class SimSpec:
+    physics_hz: int = spec_field(240, doc="physics steps per second", unit="Hz")
+    control_hz: int = spec_field(
+        20, doc="control ticks per second; must divide physics_hz exactly", unit="Hz"
+    )
+    duration_s: float = spec_field(60.0, doc="longest a run may last (sim time)", unit="s")
+    stop: Literal["leader_at_goal", "all_at_goal", "duration"] = spec_field(
+        "leader_at_goal",
+        doc="when a run ends before duration_s: leader_at_goal, all_at_goal or duration",
+    )
+
+
+@dataclass(frozen=True)
+class ArenaSpec:
+    size: Vec2 = spec_field(doc="arena width (x) and depth (y), centred on the origin", unit="m")
+    walls: bool = spec_field(True, doc="surround the arena with walls")
+    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m")
+    wall_height: float = spec_field(0.1, doc="height of walls", unit="m")
+
+
+@dataclass(frozen=True)
+class GoalSpec:
+    position: Vec2 = spec_field(doc="goal position in the world frame", unit="m")
+    tolerance: float = spec_field(
+        0.05, doc="a robot is at the goal when its centre is this close", unit="m"
+    )
+
+
+@dataclass(frozen=True)
+class MotionSpec:
+    waypoints: tuple[Vec2, ...] = spec_field(
+        doc="points the obstacle's centre moves through (at least two)", unit="m"
+    )
+    speed_mps: float = spec_field(doc="constant speed along the waypoints", unit="m/s")
+    mode: Literal["loop", "pingpong"] = spec_field(
+        "pingpong", doc="loop: back to the first waypoint; pingpong: reverse at the ends"
+    )
+
+
+@dataclass(frozen=True)
+class ObstacleSpec:
+    shape: Literal["box", "cylinder"] = spec_field(doc="box or cylinder")
+    center: Vec2 | None = spec_field(
+        None, doc="centre (required unless motion is given; then it starts at waypoints[0])",
+        unit="m",
+    )
+    size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m")
+    radius: float | None = spec_field(None, doc="cylinder: radius", unit="m")
+    yaw: float = spec_field(0.0, doc="box: rotation about z", unit="rad")
+    height: float = spec_field(0.1, doc="height", unit="m")
+    motion: MotionSpec | None = spec_field(None, doc="makes the obstacle move along waypoints")
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    name: str = spec_field(doc="unique robot name")
+    role: str = spec_field(doc="leader, follower, wanderer, ... (chooses the agents entry)")
+    pose: Pose2D = spec_field(doc="start pose [x, y, yaw]", unit="m, m, rad")
+
+
+@dataclass(frozen=True)
+class FormationSpec:
+    type: Literal["leader_follower"] = spec_field("leader_follower", doc="formation law family")
+    offsets: dict[str, Vec2] = spec_field(
+        factory=dict, doc="per follower: desired position in the leader's frame", unit="m"
+    )
+
+
+@dataclass(frozen=True)
+class RingSpec:
+    rays: int = spec_field(16, doc="number of rays, evenly spread over fov")
+    fov: float = spec_field(6.283185307179586, doc="angular spread of the rays", unit="rad")
+    angles: tuple[float, ...] | None = spec_field(
+        None, doc="explicit ray yaws in the robot frame (overrides rays and fov)", unit="rad"
+    )
+    range_m: float = spec_field(0.5, doc="maximum range", unit="m")
+    noise_std: float = spec_field(0.005, doc="Gaussian range noise", unit="m")
+    rate_hz: float = spec_field(20.0, doc="scan rate (at most control_hz)", unit="Hz")
+
+
+@dataclass(frozen=True)
+class IrSpec:
+    preset: Literal["epuck"] = spec_field("epuck", doc="the e-puck's 8 IR sensors ps0..ps7")
+    range_m: float = spec_field(0.07, doc="maximum range", unit="m")
+    noise_std: float = spec_field(0.002, doc="Gaussian range noise", unit="m")
+
+
+@dataclass(frozen=True)
+class EncoderSpec:
+    ticks_per_rev: int = spec_field(1000, doc="encoder steps per wheel revolution")
+
+
+@dataclass(frozen=True)
+class AccelSpec:
+    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m/s^2")
+    bias: Vec2 = spec_field((0.0, 0.0), doc="constant bias (forward, lateral)", unit="m/s^2")
+
+
+@dataclass(frozen=True)
+class GpsSpec:
+    rate_hz: float = spec_field(1.0, doc="fix rate", unit="Hz")
+    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m")
+
+
+@dataclass(frozen=True)
+class SensorSuiteSpec:
+    ring: RingSpec | None = spec_field(
+        factory=RingSpec, doc="ranging ring for planners (null: none fitted)"
+    )
+    ir: IrSpec | None = spec_field(factory=IrSpec, doc="e-puck IR ring (null: none fitted)")
+    encoders: EncoderSpec = spec_field(factory=EncoderSpec, doc="wheel encoders")
+    accelerometer: AccelSpec | None = spec_field(factory=AccelSpec, doc="accelerometer")
+    gps: GpsSpec | None = spec_field(factory=GpsSpec, doc="GPS (null: none fitted)")
+
+
+@dataclass(frozen=True)
+class RadioSpec:
+    range_m: float = spec_field(10.0, doc="messages reach robots within this distance", unit="m")
+    drop_prob: float = spec_field(0.0, doc="probability a message is lost")
+    latency_s: float = spec_field(0.0, doc="delivery delay (rounded up to control ticks)", unit="s")
+
+
+@dataclass(frozen=True)
+class AgentSpec:
+    """Which on-board stack a role runs; ``params`` is the stack's own frozen params dataclass."""
+
+    stack: str
+    params: Any
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    name: str = spec_field(doc="world name (used in run directory names)")
+    arena: ArenaSpec = spec_field(doc="the arena")
+    robots: tuple[RobotSpec, ...] = spec_field(doc="the robots (at least one)")
+    description: str = spec_field("", doc="one line saying what the world shows")
+    seed: int = spec_field(0, doc="root seed for every random draw; --seed overrides")
+    sim: SimSpec = spec_field(factory=SimSpec, doc="rates, duration and stop condition")
+    goal: GoalSpec | None = spec_field(None, doc="mission goal (null: none)")
+    obstacles: tuple[ObstacleSpec, ...] = spec_field((), doc="static and moving obstacles")
+    formation: FormationSpec | None = spec_field(None, doc="formation offsets")
+    agents: dict[str, AgentSpec] = spec_field(
+        factory=dict, doc="per role: {stack: NAME, ...stack parameters}; omitted roles get defaults"
+    )
+    sensors: dict[str, SensorSuiteSpec] = spec_field(
+        factory=dict, doc="per role: sensor suite; omitted roles get the default suite"
+    )
+    radio: RadioSpec = spec_field(factory=RadioSpec, doc="radio channel shared by all robots")
+    source: str = field(default="<memory>", compare=False, metadata={"internal": True})
+
+    def sensors_for(self, role: str) -> SensorSuiteSpec:
+        return self.sensors.get(role, SensorSuiteSpec())
+
+    def robot(self, name: str) -> RobotSpec:
+        return next(r for r in self.robots if r.name == name)
