@@ -63,12 +63,15 @@ class RangeScan:
 
     ``angles`` are the ray yaws (rad, robot frame), ``ranges`` the measured distances (m, noisy,
     equal to ``max_range_m`` where nothing was hit) and ``hits`` whether each ray hit anything.
+    Rays start on the body rim, ``origin_radius_m`` from the robot centre (where the e-puck's
+    sensors sit), so an obstacle point lies at ``origin_radius_m + range`` along each ray.
     """
 
     angles: np.ndarray
     ranges: np.ndarray
     hits: np.ndarray
     max_range_m: float
+    origin_radius_m: float = 0.0
 
 
 @dataclass(frozen=True, slots=True)
