@@ -1,0 +1,310 @@
+"""Semantic checks of a converted world: the things field types alone cannot say.
+
+Each check raises :class:`WorldError` with the field path of the offending value and a message
+saying what is wrong and what would be right. Geometry checks are vectorised over robots.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from lfbullet.world.convert import did_you_mean
+from lfbullet.world.errors import WorldError
+from lfbullet.world.spec import (
+    ArenaSpec,
+    ObstacleSpec,
+    RadioSpec,
+    SensorSuiteSpec,
+    SimSpec,
+    WorldSpec,
+)
+
+ROBOT_RADIUS_M = 0.037  # e-puck body diameter 0.074 m (DESIGN §4)
+MAX_DURATION_S = 1e5
+MAX_ROBOTS = 1000
+MAX_PHYSICS_HZ = 10_000
+MAX_ARENA_SIDE_M = 1000.0
+_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
+_EPS = 1e-9
+
+
+def check_world(world: WorldSpec) -> None:
+    """Raise :class:`WorldError` for the first semantic problem found in ``world``."""
+    _name(world.name, "name")
+    if world.seed < 0:
+        raise WorldError("seed", f"must be a non-negative integer, got {world.seed}")
+    _check_sim(world.sim)
+    _check_arena(world.arena)
+    for i, obstacle in enumerate(world.obstacles):
+        _check_obstacle(obstacle, world.arena, f"obstacles[{i}]")
+    _check_robots(world)
+    _check_goal(world)
+    _check_formation(world)
+    roles = {r.role for r in world.robots}
+    for block, keys in (("agents", world.agents), ("sensors", world.sensors)):
+        for role in keys:
+            if role not in roles:
+                raise WorldError(
+                    f"{block}.{role}", f"no robot has role '{role}'{did_you_mean(role, roles)}"
+                )
+    for role, suite in world.sensors.items():
+        _check_sensors(suite, world.sim.control_hz, f"sensors.{role}")
+    _check_radio(world.radio)
+
+
+def _positive(value: float, path: str) -> None:
+    if not value > 0:
+        raise WorldError(path, f"must be positive, got {value:g}")
+
+
+def _non_negative(value: float, path: str) -> None:
+    if value < 0:
+        raise WorldError(path, f"must not be negative, got {value:g}")
+
+
+def _at_most(value: float, limit: float, path: str, why: str) -> None:
+    if value > limit:
+        raise WorldError(path, f"{value:g} is absurd: at most {limit:g} ({why})")
+
+
+def _name(value: str, path: str) -> None:
+    if not _NAME.match(value):
+        raise WorldError(
+            path, f"'{value}' is not a valid name: use letters, digits, '_', '.' and '-'"
+        )
+
+
+def _check_sim(sim: SimSpec) -> None:
+    _positive(sim.physics_hz, "sim.physics_hz")
+    _positive(sim.control_hz, "sim.control_hz")
+    _positive(sim.duration_s, "sim.duration_s")
+    _at_most(sim.physics_hz, MAX_PHYSICS_HZ, "sim.physics_hz", "physics steps per second")
+    _at_most(sim.duration_s, MAX_DURATION_S, "sim.duration_s", "seconds of sim time")
+    if sim.physics_hz % sim.control_hz:
+        raise WorldError(
+            "sim.physics_hz",
+            f"{sim.physics_hz} Hz is not a multiple of control_hz {sim.control_hz} Hz "
+            "(each control tick must be a whole number of physics steps)",
+        )
+
+
+def _check_arena(arena: ArenaSpec) -> None:
+    for i, side in enumerate(arena.size):
+        _positive(side, f"arena.size[{i}]")
+        _at_most(side, MAX_ARENA_SIDE_M, f"arena.size[{i}]", "metres per side")
+    _positive(arena.wall_thickness, "arena.wall_thickness")
+    _positive(arena.wall_height, "arena.wall_height")
+
+
+def _half_extent(obstacle: ObstacleSpec) -> tuple[float, float]:
+    """Half the obstacle's axis-aligned bounding box in the world frame."""
+    if obstacle.shape == "cylinder":
+        assert obstacle.radius is not None
+        return obstacle.radius, obstacle.radius
+    assert obstacle.size is not None
+    c, s = abs(math.cos(obstacle.yaw)), abs(math.sin(obstacle.yaw))
+    sx, sy = 0.5 * obstacle.size[0], 0.5 * obstacle.size[1]
+    return c * sx + s * sy, s * sx + c * sy
+
+
+def start_center(obstacle: ObstacleSpec) -> tuple[float, float]:
+    """Where the obstacle is at t = 0: its centre, or its first waypoint when it moves."""
+    if obstacle.center is not None:
+        return obstacle.center
+    assert obstacle.motion is not None
+    return obstacle.motion.waypoints[0]
+
+
+def _check_obstacle(obstacle: ObstacleSpec, arena: ArenaSpec, path: str) -> None:
+    if obstacle.shape == "box":
+        if obstacle.size is None:
+            raise WorldError(f"{path}.size", "a box needs size: [x, y]")
+        if obstacle.radius is not None:
+            raise WorldError(f"{path}.radius", "a box has no radius (give size: [x, y])")
+        for i, side in enumerate(obstacle.size):
+            _positive(side, f"{path}.size[{i}]")
+    else:
+        if obstacle.radius is None:
+            raise WorldError(f"{path}.radius", "a cylinder needs radius")
+        if obstacle.size is not None:
+            raise WorldError(f"{path}.size", "a cylinder has no size (give radius)")
+        _positive(obstacle.radius, f"{path}.radius")
+    _positive(obstacle.height, f"{path}.height")
+    places = [(f"{path}.center", obstacle.center)] if obstacle.center is not None else []
+    motion = obstacle.motion
+    if motion is None and obstacle.center is None:
+        raise WorldError(f"{path}.center", "required key is missing (or give motion)")
+    if motion is not None:
+        wp = motion.waypoints
+        if len(wp) < 2:
+            raise WorldError(f"{path}.motion.waypoints", f"needs at least two, got {len(wp)}")
+        _positive(motion.speed_mps, f"{path}.motion.speed_mps")
+        for i in range(1, len(wp)):
+            if math.dist(wp[i - 1], wp[i]) < _EPS:
+                raise WorldError(f"{path}.motion.waypoints[{i}]", f"repeats waypoints[{i - 1}]")
+        if obstacle.center is not None and math.dist(obstacle.center, wp[0]) > _EPS:
+            raise WorldError(
+                f"{path}.center",
+                f"{_xy(obstacle.center)} differs from motion.waypoints[0] {_xy(wp[0])} "
+                "(a moving obstacle starts at its first waypoint; omit center)",
+            )
+        places += [(f"{path}.motion.waypoints[{i}]", p) for i, p in enumerate(wp)]
+    hx, hy = _half_extent(obstacle)
+    ax, ay = 0.5 * arena.size[0], 0.5 * arena.size[1]
+    for where, (x, y) in places:
+        if abs(x) + hx > ax + _EPS or abs(y) + hy > ay + _EPS:
+            raise WorldError(
+                where,
+                f"the {obstacle.shape} at {_xy((x, y))} reaches outside the arena "
+                f"(x within ±{ax:g} m, y within ±{ay:g} m)",
+            )
+
+
+def _xy(p: tuple[float, float]) -> str:
+    return f"({p[0]:g}, {p[1]:g})"
+
+
+def clearance(points: np.ndarray, obstacle: ObstacleSpec) -> np.ndarray:
+    """Signed distance (m) from each point (N, 2) to the obstacle's footprint at t = 0."""
+    d = points - np.asarray(start_center(obstacle))
+    if obstacle.shape == "cylinder":
+        assert obstacle.radius is not None
+        return np.hypot(d[:, 0], d[:, 1]) - obstacle.radius
+    assert obstacle.size is not None
+    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
+    local = np.abs(np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1))
+    q = local - 0.5 * np.asarray(obstacle.size)
+    outside = np.linalg.norm(np.maximum(q, 0.0), axis=1)
+    return outside + np.minimum(q.max(axis=1), 0.0)
+
+
+def _check_robots(world: WorldSpec) -> None:
+    robots = world.robots
+    if not robots:
+        raise WorldError("robots", "needs at least one robot")
+    if len(robots) > MAX_ROBOTS:
+        raise WorldError("robots", f"{len(robots)} robots is absurd: at most {MAX_ROBOTS}")
+    seen: dict[str, int] = {}
+    for i, robot in enumerate(robots):
+        _name(robot.name, f"robots[{i}].name")
+        _name(robot.role, f"robots[{i}].role")
+        if robot.name in seen:
+            raise WorldError(
+                f"robots[{i}].name", f"'{robot.name}' is already used by robots[{seen[robot.name]}]"
+            )
+        seen[robot.name] = i
+    xy = np.array([[r.pose.x, r.pose.y] for r in robots])
+    half = 0.5 * np.asarray(world.arena.size)
+    out = np.flatnonzero((np.abs(xy) > half - ROBOT_RADIUS_M + _EPS).any(axis=1))
+    if out.size:
+        i = int(out[0])
+        what = "overlaps the arena wall" if world.arena.walls else "is not fully inside the arena"
+        raise WorldError(
+            f"robots[{i}].pose",
+            f"{_xy(tuple(xy[i]))} {what}: the robot's centre must be at least "
+            f"{ROBOT_RADIUS_M} m inside x = ±{half[0]:g} m, y = ±{half[1]:g} m",
+        )
+    for k, obstacle in enumerate(world.obstacles):
+        hit = np.flatnonzero(clearance(xy, obstacle) < ROBOT_RADIUS_M - _EPS)
+        if hit.size:
+            i = int(hit[0])
+            raise WorldError(
+                f"robots[{i}].pose",
+                f"{_xy(tuple(xy[i]))} overlaps obstacles[{k}] (a {obstacle.shape} at "
+                f"{_xy(start_center(obstacle))}); the robot's radius is {ROBOT_RADIUS_M} m",
+            )
+    gap = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
+    close = np.argwhere(np.triu(gap < 2 * ROBOT_RADIUS_M - _EPS, k=1))
+    if close.size:
+        i, j = (int(v) for v in close[np.lexsort((close[:, 0], close[:, 1]))[0]])
+        raise WorldError(
+            f"robots[{j}].pose",
+            f"overlaps robots[{i}] ('{robots[i].name}'): centres {gap[i, j]:.3g} m apart, "
+            f"robots need at least {2 * ROBOT_RADIUS_M:g} m",
+        )
+
+
+def _check_goal(world: WorldSpec) -> None:
+    goal = world.goal
+    if goal is None:
+        return
+    _positive(goal.tolerance, "goal.tolerance")
+    half = 0.5 * np.asarray(world.arena.size)
+    position = np.asarray(goal.position)
+    if (np.abs(position) > half).any():
+        raise WorldError(
+            "goal.position",
+            f"{_xy(goal.position)} is outside the arena (x within ±{half[0]:g} m, "
+            f"y within ±{half[1]:g} m)",
+        )
+    for k, obstacle in enumerate(world.obstacles):
+        if obstacle.motion is None and clearance(position[None, :], obstacle)[0] <= 0:
+            raise WorldError(
+                "goal.position",
+                f"{_xy(goal.position)} is inside obstacles[{k}] (a {obstacle.shape} at "
+                f"{_xy(start_center(obstacle))})",
+            )
+
+
+def _check_formation(world: WorldSpec) -> None:
+    formation = world.formation
+    if formation is None:
+        return
+    leaders = [r.name for r in world.robots if r.role == "leader"]
+    if len(leaders) != 1:
+        raise WorldError(
+            "formation", f"needs exactly one robot with role leader, found {len(leaders)}"
+        )
+    names = {r.name for r in world.robots}
+    for name, offset in formation.offsets.items():
+        path = f"formation.offsets.{name}"
+        if name == leaders[0]:
+            raise WorldError(path, f"'{name}' is the leader; offsets are for the followers")
+        if name not in names:
+            raise WorldError(path, f"no robot is named '{name}'{did_you_mean(name, names)}")
+        if math.hypot(*offset) < 2 * ROBOT_RADIUS_M:
+            raise WorldError(path, f"{_xy(offset)} is closer to the leader than one robot diameter")
+
+
+def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:
+    if suite.ring is not None:
+        ring, p = suite.ring, f"{path}.ring"
+        if ring.angles is None:
+            _positive(ring.rays, f"{p}.rays")
+            _positive(ring.fov, f"{p}.fov")
+            if ring.fov > 2 * math.pi + _EPS:
+                raise WorldError(f"{p}.fov", f"{ring.fov:g} rad is more than a full turn")
+        elif not ring.angles:
+            raise WorldError(f"{p}.angles", "needs at least one angle (or omit it)")
+        _positive(ring.range_m, f"{p}.range_m")
+        _non_negative(ring.noise_std, f"{p}.noise_std")
+        _rate(ring.rate_hz, control_hz, f"{p}.rate_hz")
+    if suite.ir is not None:
+        _positive(suite.ir.range_m, f"{path}.ir.range_m")
+        _non_negative(suite.ir.noise_std, f"{path}.ir.noise_std")
+    _positive(suite.encoders.ticks_per_rev, f"{path}.encoders.ticks_per_rev")
+    if suite.accelerometer is not None:
+        _non_negative(suite.accelerometer.noise_std, f"{path}.accelerometer.noise_std")
+    if suite.gps is not None:
+        _rate(suite.gps.rate_hz, control_hz, f"{path}.gps.rate_hz")
+        _non_negative(suite.gps.noise_std, f"{path}.gps.noise_std")
+
+
+def _rate(rate_hz: float, control_hz: int, path: str) -> None:
+    _positive(rate_hz, path)
+    if rate_hz > control_hz:
+        raise WorldError(
+            path,
+            f"{rate_hz:g} Hz is faster than control_hz {control_hz} Hz (sensors are read "
+            "once per control tick)",
+        )
+
+
+def _check_radio(radio: RadioSpec) -> None:
+    _positive(radio.range_m, "radio.range_m")
+    if not 0.0 <= radio.drop_prob <= 1.0:
+        raise WorldError("radio.drop_prob", f"{radio.drop_prob:g} is not a probability in [0, 1]")
+    _non_negative(radio.latency_s, "radio.latency_s")

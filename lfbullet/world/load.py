@@ -1,0 +1,84 @@
+"""Loading a world file: YAML -> plain data -> WorldSpec -> semantic checks (DESIGN §5).
+
+Every problem raises :class:`~lfbullet.world.errors.WorldError` with a one-line message
+``<file>: <field path>: <what is wrong>``; nothing downstream ever sees the YAML dicts.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from pathlib import Path
+
+from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.world.checks import check_world
+from lfbullet.world.convert import from_mapping, kind
+from lfbullet.world.errors import WorldError
+from lfbullet.world.safe_yaml import parse_yaml
+from lfbullet.world.spec import AgentSpec, WorldSpec
+
+__all__ = ["WorldError", "load_world", "parse_world"]
+
+
+def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -> WorldSpec:
+    """Read, convert and check the world file at ``path``; ``seed_override`` replaces its seed.
+
+    Errors name the file as the caller gave it (``worlds/x.yaml``), so the user recognises it.
+    """
+    source = os.fspath(path)
+    try:
+        text = Path(source).read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise WorldError("", f"cannot read file: not UTF-8 text ({exc.reason})", source) from None
+    except OSError as exc:
+        raise WorldError("", f"cannot read file: {exc.strerror or exc}", source) from None
+    return parse_world(text, source, seed_override)
+
+
+def parse_world(text: str, source: str = "<memory>", seed_override: int | None = None) -> WorldSpec:
+    """Convert and check world-file text; ``source`` is the name used in error messages."""
+    try:
+        return _parse(text, source, seed_override)
+    except WorldError as exc:
+        raise exc.in_source(source) from None
+
+
+def _parse(text: str, source: str, seed_override: int | None) -> WorldSpec:
+    data = parse_yaml(text)
+    if data is None:
+        raise WorldError("", "file is empty: a world needs at least name, arena and robots")
+    if not isinstance(data, dict):
+        raise WorldError(
+            "",
+            f"the top level must be a mapping (name:, arena:, robots:, ...), got {kind(data)}",
+        )
+    world = from_mapping(WorldSpec, data)
+    if seed_override is not None:
+        if (
+            isinstance(seed_override, bool)
+            or not isinstance(seed_override, int)
+            or seed_override < 0
+        ):
+            raise WorldError(
+                "seed", f"--seed must be a non-negative integer, got {seed_override!r}"
+            )
+        world = dataclasses.replace(world, seed=seed_override)
+    check_world(world)
+    return dataclasses.replace(world, agents=_with_default_agents(world), source=source)
+
+
+def _with_default_agents(world: WorldSpec) -> dict[str, AgentSpec]:
+    """The agents block with every role present, omitted roles given their default stack."""
+    agents = dict(world.agents)
+    for i, robot in enumerate(world.robots):
+        if robot.role in agents:
+            continue
+        default = DEFAULT_STACK_FOR_ROLE.get(robot.role)
+        if default is None:
+            raise WorldError(
+                f"robots[{i}].role",
+                f"role '{robot.role}' has no default stack: add agents: {{{robot.role}: "
+                f"{{stack: NAME}}}} (stacks: {', '.join(sorted(stacks()))})",
+            )
+        agents[robot.role] = AgentSpec(stack=default, params=stacks()[default].params())
+    return agents

@@ -1,0 +1,114 @@
+"""Reading a world file's YAML safely: plain data only, bounded size, no surprises.
+
+``yaml.SafeLoader`` already refuses Python object tags; on top of it this loader refuses
+duplicate keys (PyYAML silently keeps the last one), bounds the document's size *after* alias
+expansion (so a "billion laughs" file is refused before anything walks it), refuses recursive
+aliases, and reads ``1e-3`` as a number (YAML 1.1 would make it a string).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+import yaml
+
+from lfbullet.world.errors import WorldError
+
+MAX_FILE_BYTES = 5_000_000
+MAX_EXPANDED_NODES = 100_000
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+class _WorldLoader(yaml.SafeLoader):
+    """SafeLoader that refuses duplicate mapping keys."""
+
+    def construct_mapping(self, node: yaml.Node, deep: bool = False) -> dict[Any, Any]:
+        if isinstance(node, yaml.MappingNode):
+            seen: set[tuple[str, str]] = set()
+            for key_node, _ in node.value:
+                if key_node.tag == _MERGE_TAG or not isinstance(key_node, yaml.ScalarNode):
+                    continue
+                key = (key_node.tag, key_node.value)
+                if key in seen:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key '{key_node.value}'", key_node.start_mark
+                    )
+                seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+_WorldLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
+def _where(mark: Any) -> str:
+    return f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+
+
+def _short_tag(tag: str) -> str:
+    return "!!" + tag.removeprefix("tag:yaml.org,2002:") if tag.startswith("tag:yaml.org") else tag
+
+
+def _check_graph(root: yaml.Node) -> None:
+    """Refuse unknown tags, recursive aliases and documents that expand past the node limit."""
+    sizes: dict[int, int] = {}
+    open_nodes: set[int] = set()
+
+    def size(node: yaml.Node) -> int:
+        key = id(node)
+        if key in sizes:
+            return sizes[key]
+        if key in open_nodes:
+            raise WorldError(_where(node.start_mark), "recursive alias (a node contains itself)")
+        if node.tag not in _WorldLoader.yaml_constructors and node.tag != _MERGE_TAG:
+            raise WorldError(
+                _where(node.start_mark),
+                f"tag {_short_tag(node.tag)} is not allowed: world files hold plain data only",
+            )
+        open_nodes.add(key)
+        total = 1
+        if isinstance(node, yaml.SequenceNode):
+            total += sum(size(child) for child in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            total += sum(size(k) + size(v) for k, v in node.value)
+        open_nodes.discard(key)
+        if total > MAX_EXPANDED_NODES:
+            raise WorldError(
+                _where(node.start_mark),
+                f"document expands to more than {MAX_EXPANDED_NODES} nodes "
+                "(alias bomb or a file far larger than any world)",
+            )
+        sizes[key] = total
+        return total
+
+    size(root)
+
+
+def parse_yaml(text: str) -> Any:
+    """The plain data (dicts, lists, scalars) of one YAML document; ``None`` for an empty one.
+
+    Raises :class:`WorldError` (without a source; the caller adds it) for every problem.
+    """
+    if len(text) > MAX_FILE_BYTES:
+        raise WorldError("", f"file is larger than {MAX_FILE_BYTES} bytes")
+    loader = _WorldLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        _check_graph(node)
+        return loader.construct_document(node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        problem = exc.problem or exc.context or "invalid YAML"
+        raise WorldError(_where(mark), f"invalid YAML: {problem}") from None
+    except yaml.YAMLError as exc:
+        raise WorldError("", f"invalid YAML: {exc}") from None
+    except RecursionError:
+        raise WorldError("", "invalid YAML: nesting too deep") from None
+    finally:
+        loader.dispose()
