@@ -1,0 +1,17 @@
+"""``braitenberg``: wander, avoiding obstacles with the eight IR sensors (ALGORITHMS §3.2)."""
+
+from __future__ import annotations
+
+from lfbullet.agents.base import Agent
+from lfbullet.agents.registry import register_stack
+from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_wheels
+from lfbullet.types import AgentOutput, Observation, WheelCommand
+
+
+@register_stack("braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance")
+class Braitenberg(Agent):
+    def tick(self, obs: Observation) -> AgentOutput:
+        if obs.ir is None:
+            return AgentOutput(WheelCommand(0.0, 0.0), mode="no_ir")
+        command = braitenberg_wheels(obs.ir, self.params, self.context.geometry.max_wheel_speed)
+        return AgentOutput(command, mode="wander")

@@ -1,0 +1,74 @@
+"""Real-time factor of the full control loop against bare pybullet stepping (issue 2, item 9).
+
+N go-to-goal robots with a 16-ray ring each drive across an empty arena for a fixed sim time;
+the same world is then stepped with no sensing or control ("bare") in the same process.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+from lfbullet.simulation import Simulation
+from lfbullet.world import parse_world
+from lfbullet.world.spec import WorldSpec
+
+COUNTS = (2, 5, 20, 50, 100)
+
+
+def bench_world(n: int, duration_s: float) -> WorldSpec:
+    """N robots on a grid with 0.3 m spacing, all heading for a far goal."""
+    side = math.ceil(math.sqrt(n))
+    size = max(2.0, 0.3 * side + 1.0)
+    robots = []
+    for k in range(n):
+        x = -0.5 * size + 0.3 + 0.3 * (k % side)
+        y = -0.5 * size + 0.3 + 0.3 * (k // side)
+        robots.append(f"  - {{name: r{k}, role: leader{k}, pose: [{x:.3f}, {y:.3f}, 0.0]}}")
+    agents = "\n".join(f"  leader{k}: {{stack: go_to_goal}}" for k in range(n))
+    sensors = "\n".join(
+        f"  leader{k}: {{ring: {{rays: 16, range_m: 0.5}}, ir: null}}" for k in range(n)
+    )
+    text = (
+        f"name: bench_{n}\nsim: {{physics_hz: 240, control_hz: 20, duration_s: {duration_s}, "
+        f"stop: duration}}\narena: {{size: [{size}, {size}]}}\n"
+        f"goal: {{position: [{0.5 * size - 0.2}, {0.5 * size - 0.2}]}}\n"
+        f"robots:\n" + "\n".join(robots) + f"\nagents:\n{agents}\nsensors:\n{sensors}\n"
+    )
+    return parse_world(text, f"<bench {n}>")
+
+
+def measure(n: int, duration_s: float) -> tuple[float, float]:
+    """(full-loop RTF, bare-stepping RTF) for N robots over ``duration_s`` of sim time."""
+    world = bench_world(n, duration_s)
+    sim = Simulation(world)
+    start = time.perf_counter()
+    sim.run()
+    full = duration_s / (time.perf_counter() - start)
+    engine = sim.engine
+    assert engine is not None
+    ticks = round(duration_s * world.sim.control_hz)
+    start = time.perf_counter()
+    for _ in range(ticks):
+        engine.step_control_period()
+    bare = duration_s / (time.perf_counter() - start)
+    sim.close()
+    return full, bare
+
+
+def run(quick: bool) -> str:
+    duration = 5.0 if quick else 20.0
+    counts = COUNTS[:3] if quick else COUNTS
+    rows = [
+        "## Full loop vs bare pybullet stepping",
+        "",
+        f"Go-to-goal robots, 16-ray ring, 240 Hz physics, 20 Hz control, {duration:g} s sim.",
+        "",
+        "| robots | full loop RTF | bare RTF | overhead full/bare | ms per robot-second |",
+        "|---:|---:|---:|---:|---:|",
+    ]
+    for n in counts:
+        full, bare = measure(n, duration)
+        per_robot_s = 1e3 / (full * n)
+        rows.append(f"| {n} | {full:.1f} | {bare:.1f} | {bare / full:.2f} | {per_robot_s:.2f} |")
+    return "\n".join(rows) + "\n"

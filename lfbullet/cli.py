@@ -1,0 +1,146 @@
+"""Command-line entry points; ``scripts/run_world.py`` and the ``lfbullet`` script call :func:`main`.
+
+Exit codes (DESIGN §5): 0 the run completed (whatever the mission's outcome), 2 bad input with a
+one-line message naming the file and field, 1 an internal error (one line; the traceback goes to
+``error.log`` in the run directory).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+import traceback
+from pathlib import Path
+
+from lfbullet.world import WorldError, load_world
+from lfbullet.world.spec import WorldSpec
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_WORLD = REPO_ROOT / "worlds" / "default.yaml"
+MAX_DURATION_S = 1e5
+
+
+class UsageError(Exception):
+    """Bad command-line input; reported as one line with exit code 2."""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="lfbullet", description="Run an lfbullet world file.")
+    p.add_argument("world", nargs="?", default=str(DEFAULT_WORLD), help="world YAML file")
+    p.add_argument("--seed", type=int, help="root seed (overrides the world's)")
+    p.add_argument("--planner", choices=("opso", "gpso", "dpso"), help="leader's swarm variant")
+    p.add_argument("--duration", type=float, help="longest run, sim seconds")
+    p.add_argument("--out", type=Path, help="run directory (default runs/<world>-<seed>/)")
+    p.add_argument("--gui", action="store_true", help="open the pybullet GUI")
+    p.add_argument(
+        "--profile-memory",
+        action="store_true",
+        help="measure each agent's peak memory per tick (tracemalloc; slower)",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    return p
+
+
+def apply_overrides(world: WorldSpec, args: argparse.Namespace) -> WorldSpec:
+    """The world with the command line's --duration and --planner applied."""
+    if args.duration is not None:
+        if not (0.0 < args.duration <= MAX_DURATION_S):
+            raise UsageError(
+                f"--duration: must be in (0, {MAX_DURATION_S:g}] s, got {args.duration}"
+            )
+        world = dataclasses.replace(
+            world, sim=dataclasses.replace(world.sim, duration_s=args.duration)
+        )
+    if args.planner is not None:
+        agents = dict(world.agents)
+        changed = False
+        for role, spec in agents.items():
+            if hasattr(spec.params, "planner"):
+                params = dataclasses.replace(spec.params, planner=args.planner)
+                agents[role] = dataclasses.replace(spec, params=params)
+                changed = True
+        if not changed:
+            raise UsageError(f"--planner: {world.source}: no agent in this world runs a planner")
+        world = dataclasses.replace(world, agents=agents)
+    return world
+
+
+class _Progress:
+    """A single self-overwriting status line on a terminal, at most twice a second."""
+
+    def __init__(self, duration_s: float, enabled: bool) -> None:
+        self.duration_s = duration_s
+        self.enabled = enabled
+        self._last = 0.0
+
+    def __call__(self, sim_t: float, wall_s: float) -> None:
+        if not self.enabled or wall_s - self._last < 0.5 or wall_s < 2.0:
+            return
+        self._last = wall_s
+        rtf = sim_t / wall_s if wall_s > 0 else 0.0
+        sys.stderr.write(f"\r  t = {sim_t:7.1f} / {self.duration_s:.0f} s   {rtf:6.1f}x real time ")
+        sys.stderr.flush()
+
+    def done(self) -> None:
+        if self.enabled and self._last:
+            sys.stderr.write("\n")
+
+
+def run_world(args: argparse.Namespace) -> int:
+    from lfbullet.results import write_run
+    from lfbullet.simulation import RunOptions, Simulation
+
+    world = load_world(args.world, seed_override=args.seed)
+    world = apply_overrides(world, args)
+    out_dir = args.out or Path("runs") / f"{world.name}-{world.seed}"
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"--out: cannot create {out_dir}: {error.strerror}") from error
+    sim = Simulation(world, RunOptions(gui=args.gui, trace_memory=args.profile_memory))
+    progress = _Progress(world.sim.duration_s, sys.stderr.isatty() and not args.quiet)
+    started = time.perf_counter()
+    try:
+        result = sim.run(progress)
+    finally:
+        sim.close()
+        progress.done()
+    parameters = {
+        "world_file": str(args.world),
+        "planner": args.planner,
+        "duration_s": world.sim.duration_s,
+    }
+    document = write_run(out_dir, result, parameters)
+    team = document["team"]
+    outcome = {True: "goal reached", False: "goal not reached"}.get(team.get("success"), "done")
+    print(
+        f"{world.name} seed {world.seed}: {outcome} ({result.stop_reason}) after "
+        f"{result.sim_time_s:.1f} s sim in {time.perf_counter() - started:.1f} s; "
+        f"collisions {sum(team['collisions'].values())}; results in {out_dir}/"
+    )
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return run_world(args)
+    except (WorldError, UsageError) as error:
+        print(f"lfbullet: {error}", file=sys.stderr)
+        return 2
+    except Exception as error:  # noqa: BLE001 - the one place internal errors become exit 1
+        log = Path(args.out or "runs") / "error.log"
+        try:
+            log.parent.mkdir(parents=True, exist_ok=True)
+            log.write_text(traceback.format_exc())
+            where = f" (traceback in {log})"
+        except OSError:
+            where = ""
+        print(f"lfbullet: internal error: {type(error).__name__}: {error}{where}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

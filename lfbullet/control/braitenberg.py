@@ -1,0 +1,55 @@
+"""Braitenberg obstacle avoidance with the EPFL DIS course weights (ALGORITHMS §3.2).
+
+The course code works on raw e-puck IR intensities (0..4095, large when close) and wheel speeds
+in its own units; :func:`ir_intensity` turns our ranges into intensities with an exponential
+fall-off fitted to the e-puck's response, and ``unit_rad_s`` converts the speed units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.types import RangeScan, WheelCommand
+from lfbullet.world.spec import spec_field
+
+COURSE_WEIGHTS = (17, 29, 34, 10, 8, -38, -56, -76, -72, -58, -36, 8, 10, 36, 28, 18)
+
+
+@dataclass(frozen=True)
+class BraitenbergParams:
+    weights: tuple[float, ...] = spec_field(
+        COURSE_WEIGHTS, doc="16 weights: right wheel from ps0..7, then left wheel from ps0..7"
+    )
+    bias: tuple[float, float] = spec_field(
+        (66.0, 72.0), doc="(left, right) wheel speed with nothing sensed, course units"
+    )
+    divisor: float = spec_field(350.0, doc="weighted sensor sum is divided by this")
+    unit_rad_s: float = spec_field(
+        0.045, doc="rad/s per course speed unit (bias then cruises near half speed)", unit="rad/s"
+    )
+    max_intensity: float = spec_field(4095.0, doc="IR reading at contact")
+    falloff_m: float = spec_field(0.012, doc="IR intensity e-folding distance", unit="m")
+
+
+def ir_intensity(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
+    """e-puck-like IR readings from ranges: max at contact, ~0 beyond the sensor's range."""
+    intensity = params.max_intensity * np.exp(-scan.ranges / params.falloff_m)
+    return np.where(scan.hits, intensity, 0.0)
+
+
+def braitenberg_wheels(
+    scan: RangeScan, params: BraitenbergParams, max_wheel_speed: float
+) -> WheelCommand:
+    """Wheel speeds (rad/s) directly from the eight IR sensors, clipped to the motor limit."""
+    s = ir_intensity(scan, params)
+    w = np.asarray(params.weights, dtype=float)
+    right = params.bias[1] + float(w[:8] @ s) / params.divisor
+    left = params.bias[0] + float(w[8:] @ s) / params.divisor
+    scale = params.unit_rad_s
+    clip = max_wheel_speed
+    return WheelCommand(
+        left=float(np.clip(left * scale, -clip, clip)),
+        right=float(np.clip(right * scale, -clip, clip)),
+    )

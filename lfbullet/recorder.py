@@ -1,0 +1,79 @@
+"""Per-tick log of a run: ground truth, estimates, commands, modes, contacts (DESIGN §1 step 6).
+
+Rows are appended as small arrays and stacked once at the end, so recording costs a few list
+appends per tick whatever the run's length.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.sim.engine import ContactEvent, TruthState
+from lfbullet.types import AgentOutput
+
+
+@dataclass(frozen=True)
+class Contact:
+    t: float
+    robot: int
+    kind: str
+    other: int
+    xy: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Stacked log of a run: T ticks, N robots, M moving obstacles."""
+
+    t: np.ndarray  # (T,)
+    pose: np.ndarray  # (T, N, 3) true x, y, yaw
+    estimate: np.ndarray  # (T, N, 3) agent's belief (NaN where the agent keeps none)
+    wheels: np.ndarray  # (T, N, 2) commanded wheel speeds, rad/s
+    modes: list[list[str]]  # T lists of N mode names
+    moving: np.ndarray  # (T, M, 2) moving obstacle centres
+    contacts: tuple[Contact, ...]
+
+
+class Recorder:
+    def __init__(self, n_robots: int) -> None:
+        self.n = n_robots
+        self._t: list[float] = []
+        self._pose: list[np.ndarray] = []
+        self._est: list[np.ndarray] = []
+        self._wheels: list[np.ndarray] = []
+        self._modes: list[list[str]] = []
+        self._moving: list[np.ndarray] = []
+        self._contacts: list[Contact] = []
+
+    def record(
+        self, t: float, truth: TruthState, outputs: list[AgentOutput], moving: np.ndarray
+    ) -> None:
+        self._t.append(t)
+        self._pose.append(np.column_stack([truth.xy, truth.yaw]))
+        est = np.full((self.n, 3), np.nan)
+        for i, out in enumerate(outputs):
+            if out.estimate is not None:
+                est[i] = out.estimate.x, out.estimate.y, out.estimate.yaw
+        self._est.append(est)
+        self._wheels.append(np.array([[o.command.left, o.command.right] for o in outputs]))
+        self._modes.append([o.mode for o in outputs])
+        self._moving.append(moving)
+
+    def contacts(self, t: float, events: list[ContactEvent], truth: TruthState) -> None:
+        for e in events:
+            xy = (float(truth.xy[e.robot, 0]), float(truth.xy[e.robot, 1]))
+            self._contacts.append(Contact(t=t, robot=e.robot, kind=e.kind, other=e.other, xy=xy))
+
+    def trajectory(self) -> Trajectory:
+        n, m, ticks = self.n, (self._moving[0].shape[0] if self._moving else 0), len(self._t)
+        return Trajectory(
+            t=np.array(self._t),
+            pose=np.array(self._pose).reshape(ticks, n, 3),
+            estimate=np.array(self._est).reshape(ticks, n, 3),
+            wheels=np.array(self._wheels).reshape(ticks, n, 2),
+            modes=self._modes,
+            moving=np.array(self._moving).reshape(ticks, m, 2),
+            contacts=tuple(self._contacts),
+        )

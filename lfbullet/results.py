@@ -1,0 +1,115 @@
+"""Write a run's results.json and trajectory.csv atomically (DESIGN §6, contract)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import subprocess
+import tempfile
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lfbullet import __version__, metrics
+from lfbullet.simulation import RunResult
+
+TIMING_KEYS = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick")
+
+
+def version_string() -> str:
+    """Package version with the git commit when run from a checkout, e.g. 0.1.0+g1a2b3c."""
+    try:
+        sha = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=Path(__file__).resolve().parent,
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return __version__
+    return f"{__version__}+g{sha}" if sha else __version__
+
+
+def build_results(result: RunResult, parameters: dict[str, Any]) -> dict[str, Any]:
+    """The results.json document of a run."""
+    world, traj = result.world, result.trajectory
+    robots = {r.name: metrics.robot_metrics(world, traj, i) for i, r in enumerate(world.robots)}
+    for name, entry in robots.items():
+        budget = result.budgets[name]
+        if budget.get("iterations"):
+            entry["planner"] = budget
+        if result.agent_status[name] != "ok":
+            entry["status"] = result.agent_status[name]
+    rtf = result.sim_time_s / result.wall_time_s if result.wall_time_s > 0 else None
+    return {
+        "world": world.name,
+        "seed": result.seed,
+        "version": version_string(),
+        "completed": result.completed,
+        "interrupted": result.interrupted,
+        "stop_reason": result.stop_reason,
+        "sim_time_s": round(result.sim_time_s, 6),
+        "wall_time_s": round(result.wall_time_s, 3),
+        "real_time_factor": round(rtf, 2) if rtf is not None else None,
+        "parameters": parameters,
+        "team": metrics.team_metrics(world, traj, robots),
+        "robots": robots,
+        "radio": result.radio,
+        "contacts": [asdict(c) for c in traj.contacts],
+    }
+
+
+def atomic_write(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` via a temp file in the same folder and a rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def trajectory_csv(result: RunResult) -> str:
+    """One row per control tick and robot: t, true pose, estimated pose, command, mode."""
+    traj = result.trajectory
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(
+        [
+            "t",
+            "robot",
+            "x",
+            "y",
+            "yaw",
+            "est_x",
+            "est_y",
+            "est_yaw",
+            "wheel_left",
+            "wheel_right",
+            "mode",
+        ]
+    )
+    names = [r.name for r in result.world.robots]
+    for k, t in enumerate(traj.t):
+        for i, name in enumerate(names):
+            values = np.concatenate([traj.pose[k, i], traj.estimate[k, i], traj.wheels[k, i]])
+            cells = ["" if np.isnan(v) else f"{v:.6f}" for v in values]
+            writer.writerow([f"{t:.4f}", name, *cells, traj.modes[k][i]])
+    return buffer.getvalue()
+
+
+def write_run(out_dir: Path, result: RunResult, parameters: dict[str, Any]) -> dict[str, Any]:
+    """Write trajectory.csv then results.json (last, so its presence means the run is saved)."""
+    document = build_results(result, parameters)
+    atomic_write(out_dir / "trajectory.csv", trajectory_csv(result))
+    atomic_write(out_dir / "results.json", json.dumps(document, indent=2) + "\n")
+    return document

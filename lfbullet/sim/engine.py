@@ -1,0 +1,149 @@
+"""The pybullet physics backend: client, bodies, stepping, ray casts, contacts (DESIGN §1, §9).
+
+The rest of the package talks to physics only through :class:`PhysicsEngine`'s narrow
+interface (truth, rays, wheels, stepping, contacts), so a second, kinematic engine can be a
+second class rather than a fork of the control loop.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from lfbullet.sim import bodies, robot
+from lfbullet.world.spec import WorldSpec
+
+_MAX_RAYS_PER_BATCH = 16000  # pybullet's limit is 16384 rays per rayTestBatch call
+
+
+@dataclass(frozen=True)
+class TruthState:
+    """Ground truth of every robot at one instant; for sensors and the recorder only."""
+
+    xy: np.ndarray  # (N, 2) m
+    yaw: np.ndarray  # (N,) rad
+    velocity: np.ndarray  # (N, 2) m/s, world frame
+    yaw_rate: np.ndarray  # (N,) rad/s
+    wheel_angles: np.ndarray  # (N, 2) rad, [left, right]
+
+
+@dataclass(frozen=True)
+class ContactEvent:
+    """A new contact episode between robot ``robot`` and something of ``kind``."""
+
+    robot: int
+    kind: str
+    other: int  # robot index for robot-robot contacts, obstacle index otherwise (-1 for walls)
+
+
+class PhysicsEngine:
+    """Dynamic pybullet simulation of one world: wheels, contacts and friction."""
+
+    def __init__(self, world: WorldSpec, gui: bool = False) -> None:
+        self.world = world
+        self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
+        self.physics_dt = 1.0 / world.sim.physics_hz
+        self.substeps = world.sim.physics_hz // world.sim.control_hz
+        self.time_s = 0.0
+        c = self.client
+        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=self.physics_dt, physicsClientId=c)
+        if gui:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
+        self.floor = bodies.build_floor(c, world)
+        self.walls = bodies.build_walls(c, world)
+        self.static_obstacles, self.moving = bodies.build_obstacles(c, world)
+        self.robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
+        self._kind_of: dict[int, tuple[str, int]] = {self.floor: (bodies.KIND_FLOOR, -1)}
+        for wall in self.walls:
+            self._kind_of[wall] = (bodies.KIND_WALL, -1)
+        static_indices = [i for i, o in enumerate(world.obstacles) if o.motion is None]
+        for body, index in zip(self.static_obstacles, static_indices, strict=True):
+            self._kind_of[body] = (bodies.KIND_OBSTACLE, index)
+        for m in self.moving:
+            self._kind_of[m.body_id] = (bodies.KIND_MOVING, m.index)
+        for i, handle in enumerate(self.robots):
+            self._kind_of[handle.body_id] = (bodies.KIND_ROBOT, i)
+        self._robot_ids = [h.body_id for h in self.robots]
+        self._touching: set[tuple[int, int]] = set()
+        # Settle the robots onto the floor before the run's clock starts.
+        for _ in range(max(1, int(0.1 / self.physics_dt))):
+            pb.stepSimulation(physicsClientId=c)
+
+    @property
+    def n_robots(self) -> int:
+        return len(self.robots)
+
+    def truth(self) -> TruthState:
+        """Read every robot's state once (positions, yaw, velocities, wheel angles)."""
+        n = self.n_robots
+        xy = np.empty((n, 2))
+        yaw = np.empty(n)
+        vel = np.empty((n, 2))
+        rate = np.empty(n)
+        c = self.client
+        for i, body in enumerate(self._robot_ids):
+            pos, quat = pb.getBasePositionAndOrientation(body, physicsClientId=c)
+            lin, ang = pb.getBaseVelocity(body, physicsClientId=c)
+            xy[i] = pos[0], pos[1]
+            x, y, z, w = quat
+            yaw[i] = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+            vel[i] = lin[0], lin[1]
+            rate[i] = ang[2]
+        return TruthState(xy, yaw, vel, rate, robot.wheel_angles(c, self.robots))
+
+    def cast_rays(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Hit fraction (1 where nothing was hit) and hit body id (-1) for each ray (M, 3)."""
+        fractions = np.ones(len(starts))
+        hit_ids = np.full(len(starts), -1, dtype=int)
+        for lo in range(0, len(starts), _MAX_RAYS_PER_BATCH):
+            hi = min(lo + _MAX_RAYS_PER_BATCH, len(starts))
+            results = pb.rayTestBatch(
+                starts[lo:hi].tolist(), ends[lo:hi].tolist(), physicsClientId=self.client
+            )
+            for k, hit in enumerate(results):
+                if hit[0] >= 0:
+                    hit_ids[lo + k] = hit[0]
+                    fractions[lo + k] = hit[2]
+        return fractions, hit_ids
+
+    def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
+        robot.set_wheel_speeds(self.client, self.robots, left, right)
+
+    def step_control_period(self) -> None:
+        """Advance one control period: move obstacles and step physics ``substeps`` times."""
+        c = self.client
+        for _ in range(self.substeps):
+            self.time_s += self.physics_dt
+            if self.moving:
+                bodies.move_obstacles(c, self.moving, self.time_s)
+            pb.stepSimulation(physicsClientId=c)
+
+    def new_contacts(self) -> list[ContactEvent]:
+        """Contact episodes that began since the last call; each episode is reported once."""
+        touching: set[tuple[int, int]] = set()
+        c = self.client
+        for i, body in enumerate(self._robot_ids):
+            for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
+                other = point[2]
+                if other != self.floor:
+                    touching.add((i, other))
+        events = []
+        for i, other in sorted(touching - self._touching):
+            kind, index = self._kind_of.get(other, (bodies.KIND_OBSTACLE, -1))
+            if kind == bodies.KIND_ROBOT and index < i and (index, self._robot_ids[i]) in touching:
+                continue  # the same robot-robot episode, already reported from the other side
+            events.append(ContactEvent(robot=i, kind=kind, other=index))
+        self._touching = touching
+        return events
+
+    def moving_obstacle_positions(self) -> np.ndarray:
+        """(M, 2) centres of the moving obstacles, in world-file order."""
+        return np.array([m.path.position(self.time_s) for m in self.moving]).reshape(-1, 2)
+
+    def close(self) -> None:
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)

@@ -1,0 +1,200 @@
+"""The steppable control loop: sense everything, then act everything (DESIGN §1).
+
+``Simulation(world).run()`` loops :meth:`Simulation.step` (one control tick) until the stop
+condition; tests, the GUI and gym-style wrappers can drive ``step()`` themselves.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.budget import Budget
+from lfbullet.agents.registry import stacks
+from lfbullet.comms import Radio
+from lfbullet.recorder import Recorder, Trajectory
+from lfbullet.rng import RngBank
+from lfbullet.sim.engine import PhysicsEngine
+from lfbullet.sim.sensors import Sensors
+from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.world.spec import WorldSpec
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    gui: bool = False
+    trace_memory: bool = False
+
+
+@dataclass(frozen=True)
+class RunResult:
+    world: WorldSpec
+    seed: int
+    trajectory: Trajectory
+    budgets: dict[str, dict[str, float]]
+    completed: bool
+    interrupted: bool
+    stop_reason: str
+    sim_time_s: float
+    wall_time_s: float
+    agent_status: dict[str, str]
+    radio: dict[str, int]
+
+
+def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
+    """One agent per robot, from the stack its role names in the world's agents block."""
+    registry = stacks()
+    leader = next((r.name for r in world.robots if r.role == "leader"), None)
+    offsets = world.formation.offsets if world.formation else {}
+    agents = []
+    for robot in world.robots:
+        spec = world.agents[robot.role]
+        suite = world.sensors_for(robot.role)
+        context = AgentContext(
+            name=robot.name,
+            role=robot.role,
+            control_dt=1.0 / world.sim.control_hz,
+            start_pose=robot.pose,
+            rng=rngs.get(f"agents/{robot.name}"),
+            goal=world.goal.position if world.goal else None,
+            goal_tolerance=world.goal.tolerance if world.goal else 0.05,
+            formation_offset=offsets.get(robot.name),
+            leader_name=leader,
+            ticks_per_rev=suite.encoders.ticks_per_rev,
+        )
+        agents.append(registry[spec.stack].build(context, spec.params))
+    return agents
+
+
+class Simulation:
+    """One world, one seed: physics, sensors, radio, agents and the recorder."""
+
+    def __init__(self, world: WorldSpec, options: RunOptions = RunOptions()) -> None:
+        self.world = world
+        self.options = options
+        self.control_dt = 1.0 / world.sim.control_hz
+        self.names = [r.name for r in world.robots]
+        self.engine: PhysicsEngine | None = None
+        self.reset(world.seed)
+
+    def reset(self, seed: int) -> None:
+        """Rebuild the world from scratch with root seed ``seed``."""
+        if self.engine is not None:
+            self.engine.close()
+        self.seed = seed
+        rngs = RngBank(seed)
+        self.engine = PhysicsEngine(self.world, gui=self.options.gui)
+        self.sensors = Sensors(self.world, self.engine, rngs)
+        self.radio = Radio(self.world.radio, self.names, self.control_dt, rngs.get("radio"))
+        self.agents = build_agents(self.world, rngs)
+        self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
+        self.recorder = Recorder(len(self.names))
+        self.tick = 0
+        self.t = 0.0
+        self.status = {name: "ok" for name in self.names}
+        self._leader = next(
+            (i for i, r in enumerate(self.world.robots) if r.role == "leader"), None
+        )
+        self._truth = self.engine.truth()
+
+    def step(self) -> list[AgentOutput]:
+        """One control tick: sense all robots, let all agents think, act, step physics."""
+        engine = self.engine
+        assert engine is not None
+        truth = self._truth
+        frame = self.sensors.read(truth, self.t)
+        inboxes = self.radio.deliver(self.tick)
+        goal = self.world.goal.position if self.world.goal else None
+        outputs = []
+        for i, (robot, agent) in enumerate(zip(self.world.robots, self.agents, strict=True)):
+            obs = Observation(
+                t=self.t,
+                dt=self.control_dt,
+                name=robot.name,
+                role=robot.role,
+                encoders=frame.encoders[i],
+                accel=frame.accel[i],
+                gps=frame.gps[i],
+                ir=frame.ir[i],
+                ring=frame.ring[i],
+                inbox=inboxes[i],
+                goal=goal,
+            )
+            outputs.append(self.budget.measure(robot.name, _bind(agent, obs)))
+        engine.set_wheel_speeds(
+            np.array([o.command.left for o in outputs]),
+            np.array([o.command.right for o in outputs]),
+        )
+        for i, out in enumerate(outputs):
+            self.status[self.names[i]] = out.status
+            if out.broadcast is not None:
+                self.radio.send(self.tick, self.t, i, out.broadcast, truth.xy)
+        self.recorder.record(self.t, truth, outputs, engine.moving_obstacle_positions())
+        engine.step_control_period()
+        self.tick += 1
+        self.t = self.tick * self.control_dt
+        self._truth = engine.truth()  # read once per tick: this tick's end, the next's start
+        self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
+        return outputs
+
+    def stop_reason(self) -> str | None:
+        """Why the run should end now, or None to go on."""
+        if self.t >= self.world.sim.duration_s - 1e-9:
+            return "duration"
+        if any(s == "failed" for s in self.status.values()):
+            return "agent_failed"
+        goal = self.world.goal
+        if goal is None or self.world.sim.stop == "duration":
+            return None
+        xy = self._truth.xy
+        at_goal = np.hypot(*(xy - np.asarray(goal.position)).T) <= goal.tolerance
+        if self.world.sim.stop == "leader_at_goal" and self._leader is not None:
+            return "leader_at_goal" if at_goal[self._leader] else None
+        return "all_at_goal" if bool(np.all(at_goal)) else None
+
+    def run(self, progress: Callable[[float, float], None] | None = None) -> RunResult:
+        """Step until the stop condition; Ctrl-C ends the run early but keeps its results."""
+        start = time.perf_counter()
+        interrupted = False
+        reason = None
+        try:
+            while reason is None:
+                self.step()
+                reason = self.stop_reason()
+                if progress is not None:
+                    progress(self.t, time.perf_counter() - start)
+        except KeyboardInterrupt:
+            interrupted = True
+            reason = "interrupted"
+        wall = time.perf_counter() - start
+        self.budget.close()
+        assert self.engine is not None
+        # Log the state the run ended in, so metrics see the last tick's outcome too.
+        final = [AgentOutput(WheelCommand(0.0, 0.0), mode="end") for _ in self.names]
+        self.recorder.record(self.t, self._truth, final, self.engine.moving_obstacle_positions())
+        return RunResult(
+            world=self.world,
+            seed=self.seed,
+            trajectory=self.recorder.trajectory(),
+            budgets={n: b.summary() for n, b in self.budget.per_agent.items()},
+            completed=not interrupted,
+            interrupted=interrupted,
+            stop_reason=reason,
+            sim_time_s=self.t,
+            wall_time_s=wall,
+            agent_status=dict(self.status),
+            radio={"sent": self.radio.sent, "dropped": self.radio.dropped},
+        )
+
+    def close(self) -> None:
+        if self.engine is not None:
+            self.engine.close()
+            self.engine = None
+
+
+def _bind(agent: Agent, obs: Observation) -> Callable[[], AgentOutput]:
+    return lambda: agent.tick(obs)

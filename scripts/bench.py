@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Run lfbullet's benchmarks and print markdown tables: ``scripts/bench.py [--quick] [SUITE ...]``.
+
+Each suite measures itself against its baseline in the same run; paste the output into
+BENCHMARKS.md together with the machine it ran on.
+"""
+
+import argparse
+import importlib
+import platform
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.bench import SUITES  # noqa: E402
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("suites", nargs="*", help=f"any of {', '.join(SUITES)} (default: all)")
+    parser.add_argument("--quick", action="store_true", help="fewer seeds and shorter runs")
+    args = parser.parse_args()
+    unknown = sorted(set(args.suites) - set(SUITES))
+    if unknown:
+        parser.error(f"unknown suite {', '.join(unknown)}; choose from {', '.join(SUITES)}")
+    print(
+        f"Machine: {platform.machine()}, {platform.processor() or 'cpu'}, "
+        f"Python {platform.python_version()}, {platform.system()} {platform.release()}\n"
+    )
+    for name in args.suites or SUITES:
+        module = importlib.import_module(f"lfbullet.bench.{name}")
+        print(module.run(args.quick), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
