@@ -1,4 +1,4 @@
-"""Command-line entry points; ``scripts/run_world.py`` and the ``lfbullet`` script call :func:`main`.
+"""Command-line entry points; scripts/run_world.py and the ``lfbullet`` script call main().
 
 Exit codes (DESIGN §5): 0 the run completed (whatever the mission's outcome), 2 bad input with a
 one-line message naming the file and field, 1 an internal error (one line; the traceback goes to
