@@ -89,7 +89,7 @@ class _Progress:
 
 
 def run_world(args: argparse.Namespace) -> int:
-    from lfbullet.results import write_run
+    from lfbullet.results import atomic_write, write_run
     from lfbullet.simulation import RunOptions, Simulation
 
     world = load_world(args.world, seed_override=args.seed)
@@ -113,6 +113,8 @@ def run_world(args: argparse.Namespace) -> int:
         "duration_s": world.sim.duration_s,
     }
     document = write_run(out_dir, result, parameters)
+    # Keep the world beside its results so the run can be re-rendered or re-run later.
+    atomic_write(out_dir / "world.yaml", Path(args.world).read_text(encoding="utf-8"))
     team = document["team"]
     outcome = {True: "goal reached", False: "goal not reached"}.get(team.get("success"), "done")
     print(
