@@ -18,7 +18,10 @@ from lfbullet.types import AccelReading, EncoderReading, Observation, Pose2D, wr
 
 @runtime_checkable
 class Estimator(Protocol):
-    """Pose source of one robot: reset at the start pose, then one update per control tick."""
+    """Pose source of one robot: reset at the start pose, then one update per control tick.
+
+    The two Kalman filters also expose ``covariance`` (their current Σ, a copy).
+    """
 
     def reset(self, start_pose: Pose2D) -> None:
         """Forget everything and start from the pose the robot was placed at."""
