@@ -1,0 +1,176 @@
+"""The e-puck model in pybullet: spawn it, drive its wheels, read its wheel angles (DESIGN §4).
+
+The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
+:data:`lfbullet.control.wheels.EPUCK` (a test checks it). This module adds what a URDF cannot
+say: friction per link (grippy wheels, frictionless casters and shell), no velocity damping, and
+a velocity-controlled motor with bounded torque and the e-puck's speed limit.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from lfbullet.control.wheels import EPUCK
+
+URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "epuck.urdf"
+
+BODY_RADIUS_M = 0.037
+WHEEL_RADIUS_M = EPUCK.wheel_radius_m
+AXLE_M = EPUCK.axle_m
+MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster
+IR_HEIGHT_M = 0.033  # above the floor
+CAMERA_HEIGHT_M = 0.028  # above the floor
+# e-puck IR sensor yaws, REP-103 (counter-clockwise from forward): ps0 front-right, ps7 front-left.
+IR_YAWS_DEG: tuple[float, ...] = (-17.2, -45.9, -90.0, -151.5, 151.2, 90.0, 45.8, 17.1)
+IR_YAWS_RAD: tuple[float, ...] = tuple(math.radians(d) for d in IR_YAWS_DEG)
+# The same frames as numbers, for vectorised sensor code: (8, 3) positions in the robot frame
+# with z above the floor (the URDF places links ps0..ps7 here, x pointing outwards).
+IR_POSITIONS_M: np.ndarray = np.column_stack(
+    [
+        BODY_RADIUS_M * np.cos(IR_YAWS_RAD),
+        BODY_RADIUS_M * np.sin(IR_YAWS_RAD),
+        np.full(len(IR_YAWS_RAD), IR_HEIGHT_M),
+    ]
+)
+IR_POSITIONS_M.setflags(write=False)
+
+# Peak motor torque per wheel (N m): 0 -> full speed in ~40 ms. While accelerating, the motors'
+# reaction torque presses one caster down and unloads the wheels; the tyres slip (and the robot
+# veers) above tau = mu m g / 2 / (1 / r + mu / caster_lever) ~ 0.009 N m, so this keeps a margin.
+MOTOR_TORQUE_NM = 0.005
+WHEEL_FRICTION = 1.0  # combined with the floor's by product in Bullet
+WHEEL_SPINNING_FRICTION = 0.0
+WHEEL_ROLLING_FRICTION = 0.0
+
+
+@dataclass(frozen=True)
+class RobotHandle:
+    """The pybullet ids of one spawned robot: its body, wheel joints and sensor frames."""
+
+    body_id: int
+    left_wheel_joint: int
+    right_wheel_joint: int
+    ir_links: tuple[int, ...]  # link indices of ps0..ps7
+    camera_link: int
+
+
+def spawn_robot(
+    client_id: int, x: float, y: float, yaw: float, *, floor_id: int | None = None
+) -> RobotHandle:
+    """Load one e-puck standing on the floor (z = 0) at (x, y) facing ``yaw``, wheels braked.
+
+    The wheel spheres are wider than the real tyres and stick out 10 mm past the shell at the
+    sides; given ``floor_id`` they touch only that body (see :func:`wheels_touch_only`), so walls,
+    obstacles and other robots meet the shell alone, and ray tests (default mask) miss the wheels.
+    Without it the wheels collide with, and are seen by, everything.
+    """
+    body = pb.loadURDF(
+        str(URDF_PATH),
+        basePosition=[x, y, WHEEL_RADIUS_M],
+        baseOrientation=pb.getQuaternionFromEuler([0.0, 0.0, yaw]),
+        flags=pb.URDF_USE_INERTIA_FROM_FILE | pb.URDF_USE_IMPLICIT_CYLINDER,
+        physicsClientId=client_id,
+    )
+    links = {
+        pb.getJointInfo(body, j, physicsClientId=client_id)[12].decode(): j
+        for j in range(pb.getNumJoints(body, physicsClientId=client_id))
+    }
+    handle = RobotHandle(
+        body_id=body,
+        left_wheel_joint=links["left_wheel"],
+        right_wheel_joint=links["right_wheel"],
+        ir_links=tuple(links[f"ps{i}"] for i in range(len(IR_YAWS_RAD))),
+        camera_link=links["camera"],
+    )
+    configure_dynamics(client_id, handle)
+    if floor_id is not None:
+        wheels_touch_only(client_id, handle, floor_id)
+    zeros = np.zeros(1)
+    set_wheel_speeds(client_id, [handle], zeros, zeros)
+    return handle
+
+
+def configure_dynamics(client_id: int, handle: RobotHandle) -> None:
+    """Friction and damping that make the robot drive true.
+
+    The base link carries the shell and both caster spheres; Bullet sets friction per link, so
+    the base is frictionless as a whole (casters slide, the shell glances off walls). Only the
+    wheel spheres grip. Bullet's default velocity damping on bodies is removed: the motors and
+    the contacts alone decide how the robot moves.
+    """
+    body = handle.body_id
+    pb.changeDynamics(
+        body,
+        -1,
+        lateralFriction=0.0,
+        spinningFriction=0.0,
+        rollingFriction=0.0,
+        linearDamping=0.0,
+        angularDamping=0.0,
+        physicsClientId=client_id,
+    )
+    for joint in (handle.left_wheel_joint, handle.right_wheel_joint):
+        pb.changeDynamics(
+            body,
+            joint,
+            lateralFriction=WHEEL_FRICTION,
+            spinningFriction=WHEEL_SPINNING_FRICTION,
+            rollingFriction=WHEEL_ROLLING_FRICTION,
+            jointDamping=0.0,
+            physicsClientId=client_id,
+        )
+
+
+def wheels_touch_only(client_id: int, handle: RobotHandle, floor_id: int) -> None:
+    """Make the wheel links collide with the base of ``floor_id`` and with nothing else.
+
+    Clearing a link's collision group and mask removes it from every pair; pybullet's per-pair
+    filter then re-enables the one pair, and per-pair rules take precedence over the masks.
+    """
+    for joint in (handle.left_wheel_joint, handle.right_wheel_joint):
+        pb.setCollisionFilterGroupMask(handle.body_id, joint, 0, 0, physicsClientId=client_id)
+        pb.setCollisionFilterPair(
+            handle.body_id, floor_id, joint, -1, enableCollision=1, physicsClientId=client_id
+        )
+
+
+def set_wheel_speeds(
+    client_id: int, robots: Sequence[RobotHandle], left: np.ndarray, right: np.ndarray
+) -> None:
+    """Command wheel angular velocities (rad/s, positive drives forward) for all robots.
+
+    Speeds are clipped to the motor limit; each motor reaches its target with at most
+    :data:`MOTOR_TORQUE_NM`.
+    """
+    left = np.clip(np.asarray(left, dtype=float), -MAX_WHEEL_SPEED, MAX_WHEEL_SPEED)
+    right = np.clip(np.asarray(right, dtype=float), -MAX_WHEEL_SPEED, MAX_WHEEL_SPEED)
+    forces = [MOTOR_TORQUE_NM, MOTOR_TORQUE_NM]
+    for robot, wl, wr in zip(robots, left.tolist(), right.tolist(), strict=True):
+        pb.setJointMotorControlArray(
+            robot.body_id,
+            [robot.left_wheel_joint, robot.right_wheel_joint],
+            pb.VELOCITY_CONTROL,
+            targetVelocities=[wl, wr],
+            forces=forces,
+            physicsClientId=client_id,
+        )
+
+
+def wheel_angles(client_id: int, robots: Sequence[RobotHandle]) -> np.ndarray:
+    """(N, 2) cumulative [left, right] wheel joint angles (rad); forward rolling is positive."""
+    out = np.empty((len(robots), 2))
+    for i, robot in enumerate(robots):
+        states = pb.getJointStates(
+            robot.body_id,
+            [robot.left_wheel_joint, robot.right_wheel_joint],
+            physicsClientId=client_id,
+        )
+        out[i, 0] = states[0][0]
+        out[i, 1] = states[1][0]
+    return out
