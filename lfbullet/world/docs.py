@@ -52,6 +52,8 @@ agents:                            # which on-board stack each role runs, with i
   follower: {stack: formation_follower, controller: fuzzy}
 ```
 
+The stacks a world may name, and their parameters, are listed under *Stacks* at the end.
+
 ## Errors
 
 Every problem is reported on one line, the file as you named it, then the field path (with
@@ -81,6 +83,7 @@ Beyond types, the loader checks:
   two waypoints and starts at the first (omit `center`, or give the same point);
 - robots (body radius $radius m) start inside the walls, clear of every obstacle (moving ones
   at their start) and of each other; robot names are unique;
+- world, robot and role names use only letters, digits, `_`, `.` and `-`;
 - the goal is inside the arena and not inside a static obstacle;
 - `formation.offsets` name existing robots other than the single `leader`;
 - `agents` and `sensors` keys are roles some robot has; a role with no `agents` entry runs its
@@ -183,7 +186,7 @@ def _stack_section() -> list[str]:
     lines.append("")
     for name in sorted(registry):
         info = registry[name]
-        lines += _tables(info.params, f"stack: {name}", set(), info.doc)
+        lines += _tables(info.params, name, set(), f"`stack: {name}` — {info.doc}")
     return lines
 
 

@@ -223,7 +223,7 @@ RAW = [
     ("alias_bomb", _alias_bomb(), "line ", "alias bomb"),
     ("recursive_alias", "name: &a [*a]\n", "line 1, column 7", "recursive"),
     ("duplicate_key", "name: a\nseed: 1\nname: b\n", "line 3, column 1", "duplicate key 'name'"),
-    ("too_deep", "name: " + "[" * 3000 + "]" * 3000 + "\n", "", "too deep"),
+    ("too_deep", "name: " + "[" * 1000 + "]" * 1000 + "\n", "", "too deep"),
 ]
 
 
