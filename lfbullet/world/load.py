@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
+from typing import Any
 
 from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.checks import check_world
@@ -17,7 +18,7 @@ from lfbullet.world.errors import WorldError
 from lfbullet.world.safe_yaml import parse_yaml
 from lfbullet.world.spec import AgentSpec, WorldSpec
 
-__all__ = ["WorldError", "load_world", "parse_world"]
+__all__ = ["WorldError", "load_world", "parse_world", "world_from_data"]
 
 
 def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -> WorldSpec:
@@ -38,13 +39,23 @@ def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -
 def parse_world(text: str, source: str = "<memory>", seed_override: int | None = None) -> WorldSpec:
     """Convert and check world-file text; ``source`` is the name used in error messages."""
     try:
-        return _parse(text, source, seed_override)
+        data = parse_yaml(text)
+    except WorldError as exc:
+        raise exc.in_source(source) from None
+    return world_from_data(data, source, seed_override)
+
+
+def world_from_data(
+    data: Any, source: str = "<memory>", seed_override: int | None = None
+) -> WorldSpec:
+    """Convert and check already-parsed YAML data (what :func:`parse_world` does after parsing)."""
+    try:
+        return _build(data, source, seed_override)
     except WorldError as exc:
         raise exc.in_source(source) from None
 
 
-def _parse(text: str, source: str, seed_override: int | None) -> WorldSpec:
-    data = parse_yaml(text)
+def _build(data: Any, source: str, seed_override: int | None) -> WorldSpec:
     if data is None:
         raise WorldError("", "file is empty: a world needs at least name, arena and robots")
     if not isinstance(data, dict):

@@ -11,6 +11,7 @@ import yaml
 from test_world_load import GOOD
 
 from lfbullet.world import WorldError, load_world
+from lfbullet.world.load import world_from_data
 
 FILE = "worlds/x.yaml"
 
@@ -245,3 +246,44 @@ def test_unreadable_file_is_a_one_line_error(tmp_path, monkeypatch, make) -> Non
         load_world("w.yaml")
     assert str(info.value).startswith("w.yaml: cannot read file: ")
     assert "\n" not in str(info.value)
+
+
+def _leaves(node: Any, path: tuple = ()) -> list[tuple]:
+    if isinstance(node, dict):
+        return [path] + [p for k, v in node.items() for p in _leaves(v, (*path, k))]
+    if isinstance(node, list):
+        return [path] + [p for i, v in enumerate(node) for p in _leaves(v, (*path, i))]
+    return [path]
+
+
+ODD_VALUES = [
+    None,
+    True,
+    "x",
+    -1,
+    0,
+    0.5,
+    1e9,
+    float("nan"),
+    [],
+    [1.0],
+    [1.0, 2.0, 3.0],
+    {},
+    {"a": 1},
+]
+
+
+def test_any_odd_value_anywhere_is_a_world_error_or_accepted() -> None:
+    """Replacing any node of a good world with an odd value never crashes the loader."""
+    good = yaml.safe_load(GOOD)
+    for path in _leaves(good)[1:]:
+        for value in ODD_VALUES:
+            data = copy.deepcopy(good)
+            node = data
+            for key in path[:-1]:
+                node = node[key]
+            node[path[-1]] = value
+            try:
+                world_from_data(data, FILE)
+            except WorldError as error:
+                assert "\n" not in str(error) and str(error).startswith(f"{FILE}: ")
