@@ -1,0 +1,40 @@
+"""Test-only helpers: a scripted agent stack and a world builder for closed-loop tests."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lfbullet.agents.base import Agent
+from lfbullet.agents.registry import register_stack
+from lfbullet.simulation import Simulation
+from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.world import WorldSpec, parse_world
+from lfbullet.world.spec import spec_field
+
+
+@dataclass(frozen=True)
+class ConstantWheelsParams:
+    left: float = spec_field(0.0, doc="left wheel speed", unit="rad/s")
+    right: float = spec_field(0.0, doc="right wheel speed", unit="rad/s")
+
+
+@register_stack("test_constant_wheels", ConstantWheelsParams, doc="test only: fixed wheel speeds")
+class ConstantWheels(Agent):
+    """Drives its wheels at fixed speeds and keeps every observation it was given."""
+
+    def __init__(self, context, params) -> None:
+        super().__init__(context, params)
+        self.seen: list[Observation] = []
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        self.seen.append(obs)
+        return AgentOutput(WheelCommand(self.params.left, self.params.right), mode="scripted")
+
+
+def world(text: str) -> WorldSpec:
+    return parse_world(text, "<test>")
+
+
+def run_ticks(sim: Simulation, ticks: int) -> None:
+    for _ in range(ticks):
+        sim.step()

@@ -1,0 +1,109 @@
+"""Sensors against known geometry: ring and IR ranges, encoder ticks, GPS, accelerometer."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from lfbullet.sim.sensors import _RIM_M
+from lfbullet.simulation import Simulation
+from tests.helpers import run_ticks, world
+
+
+def _wall_world(gap_m: float, left: float = 0.0, right: float = 0.0, noise: float = 0.005) -> str:
+    # Arena 1 m wide: the east wall's inner face is at x = 0.5. Robot faces east.
+    x = 0.5 - gap_m - _RIM_M
+    return f"""
+name: wall_test
+sim: {{duration_s: 10, stop: duration}}
+arena: {{size: [1.0, 1.0]}}
+robots: [{{name: r, role: probe, pose: [{x}, 0.0, 0.0]}}]
+agents: {{probe: {{stack: test_constant_wheels, left: {left}, right: {right}}}}}
+sensors:
+  probe: {{ring: {{rays: 8, range_m: 0.5, noise_std: {noise}}}, gps: {{rate_hz: 1.0, noise_std: 0.01}}}}
+"""
+
+
+def test_ring_reads_wall_at_twelve_centimetres():
+    sim = Simulation(world(_wall_world(0.12)))
+    run_ticks(sim, 20)
+    agent = sim.agents[0]
+    forward = [o.ring.ranges[4] for o in agent.seen]  # rays from -pi: index 4 is yaw 0
+    assert agent.seen[0].ring.angles[4] == pytest.approx(0.0)
+    assert np.mean(forward) == pytest.approx(0.12, abs=0.003)
+    assert np.std(forward) == pytest.approx(0.005, rel=0.5)
+    # Rays pointing away see nothing within 0.5 m... except the west wall, 0.5+0.12+... away.
+    backward = agent.seen[-1].ring
+    assert not backward.hits[0] and backward.ranges[0] == 0.5
+    sim.close()
+
+
+def test_ir_front_sensors_see_close_wall_and_back_sensors_do_not():
+    sim = Simulation(world(_wall_world(0.03, noise=0.0)))
+    run_ticks(sim, 2)
+    ir = sim.agents[0].seen[-1].ir
+    # ps0 (-17.2°) and ps7 (+17.1°) face the wall from the rim, slanted by their yaw.
+    for k in (0, 7):
+        slant = math.cos(ir.angles[k])
+        expected = (0.03 + _RIM_M * (1.0 - slant)) / slant
+        assert ir.hits[k]
+        assert ir.ranges[k] == pytest.approx(expected, abs=0.006)  # IR noise σ = 2 mm
+    for k in (2, 3, 4, 5):
+        assert not ir.hits[k]
+    sim.close()
+
+
+def test_encoder_ticks_after_one_wheel_revolution_equal_resolution():
+    sim = Simulation(world(_wall_world(0.3, left=1.0, right=1.0)))
+    start = sim._truth.wheel_angles.copy()
+    ticks = 0
+    while (sim._truth.wheel_angles[0, 0] - start[0, 0]) < 2 * math.pi:
+        sim.step()
+        ticks += 1
+        assert ticks < 200
+    sim.step()  # the observation of this tick reads the angle reached above
+    reading = sim.agents[0].seen[-1].encoders
+    turned = sim.agents[0].seen[-1]
+    assert turned is not None
+    # At 1 rad/s and 20 Hz one tick turns 0.05 rad = 8 ticks: one revolution reads 1000..1008.
+    assert 1000 <= reading.left_ticks <= 1008
+    assert 1000 <= reading.right_ticks <= 1008
+    assert reading.ticks_per_rev == 1000
+    sim.close()
+
+
+def test_gps_arrives_once_a_second_with_its_noise():
+    sim = Simulation(world(_wall_world(0.3)))
+    run_ticks(sim, 200)  # 10 s at 20 Hz
+    seen = sim.agents[0].seen
+    fixes = [o.gps for o in seen if o.gps is not None]
+    assert [round(f.t, 6) for f in fixes] == [float(k) for k in range(10)]
+    truth_x = 0.5 - 0.3 - _RIM_M
+    errors = np.array([f.x - truth_x for f in fixes])
+    assert np.all(np.abs(errors) < 0.04)
+    assert np.std(errors) > 0.002
+    sim.close()
+
+
+def test_accelerometer_reads_bias_when_standing_still():
+    text = _wall_world(0.3).replace(
+        "gps: {rate_hz: 1.0, noise_std: 0.01}",
+        "accelerometer: {noise_std: 0.001, bias: [0.02, -0.01]}",
+    )
+    sim = Simulation(world(text))
+    run_ticks(sim, 40)
+    forward = np.array([o.accel.forward for o in sim.agents[0].seen[1:]])
+    lateral = np.array([o.accel.lateral for o in sim.agents[0].seen[1:]])
+    assert np.mean(forward) == pytest.approx(0.02, abs=0.002)
+    assert np.mean(lateral) == pytest.approx(-0.01, abs=0.002)
+    sim.close()
+
+
+def test_accelerometer_sees_forward_acceleration_from_rest():
+    sim = Simulation(world(_wall_world(0.4, left=4.0, right=4.0)))
+    run_ticks(sim, 3)
+    first_moving = sim.agents[0].seen[1].accel.forward
+    assert first_moving > 0.5  # 0.08 m/s reached within one 50 ms tick
+    sim.close()
