@@ -105,7 +105,8 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
     """Build the frozen dataclass ``cls`` from a YAML mapping, checking every key and type.
 
     Raises :class:`WorldError` naming the field path (``robots[1].pose``) for unknown keys
-    (with a "did you mean" hint), missing required keys and values of the wrong type.
+    (with a "did you mean" hint), missing required keys and values of the wrong type; a
+    ``ValueError`` from the dataclass's own ``__post_init__`` becomes a WorldError too.
     """
     if not isinstance(data, dict):
         raise WorldError(path, f"expected a mapping, got {kind(data)}")
@@ -124,7 +125,12 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
             raise WorldError(
                 join(path, name), f"required key is missing: {f.metadata.get('doc', name)}"
             )
-    return cls(**values)
+    try:
+        return cls(**values)
+    except WorldError:
+        raise
+    except ValueError as exc:  # the dataclass's own __post_init__ check (e.g. a stack's params)
+        raise WorldError(path, str(exc)) from None
 
 
 def convert(tp: Any, value: Any, path: str) -> Any:

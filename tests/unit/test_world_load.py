@@ -156,3 +156,18 @@ def test_generic_converter_handles_every_supported_field_type() -> None:
         from_mapping(_Outer, {"xs": [], "named": {"p": {"k": "c"}}}, "top")
     with pytest.raises(WorldError, match=r"^top\.xs: required key is missing"):
         from_mapping(_Outer, {}, "top")
+
+
+@dataclasses.dataclass(frozen=True)
+class _SelfChecking:
+    n: int = spec_field(2, doc="an even number")
+
+    def __post_init__(self) -> None:
+        if self.n % 2:
+            raise ValueError(f"n must be even, got {self.n}")
+
+
+def test_a_dataclass_own_check_becomes_a_world_error_at_its_path() -> None:
+    assert from_mapping(_SelfChecking, {"n": 4}, "agents.x") == _SelfChecking(4)
+    with pytest.raises(WorldError, match=r"^agents\.x: n must be even, got 3$"):
+        from_mapping(_SelfChecking, {"n": 3}, "agents.x")
