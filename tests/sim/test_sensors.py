@@ -22,7 +22,9 @@ arena: {{size: [1.0, 1.0]}}
 robots: [{{name: r, role: probe, pose: [{x}, 0.0, 0.0]}}]
 agents: {{probe: {{stack: test_constant_wheels, left: {left}, right: {right}}}}}
 sensors:
-  probe: {{ring: {{rays: 8, range_m: 0.5, noise_std: {noise}}}, gps: {{rate_hz: 1.0, noise_std: 0.01}}}}
+  probe:
+    ring: {{rays: 8, range_m: 0.5, noise_std: {noise}}}
+    gps: {{rate_hz: 1.0, noise_std: 0.01}}
 """
 
 
