@@ -1,0 +1,96 @@
+"""Li & Chen polynomial path: boundary conditions, fitness terms, acceptance, world mapping."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from lfbullet.planning.polynomial import (
+    LI_CHEN_OBSTACLES,
+    PAPER_A3,
+    PAPER_A5,
+    LiChenProblem,
+    PolynomialPath,
+    path_energy,
+    plan,
+    to_path_frame,
+    waypoints,
+)
+
+coef = st.floats(-50.0, 50.0, allow_nan=False)
+
+
+@settings(max_examples=200, deadline=None)
+@given(a5=coef, a3=coef, length=st.floats(0.2, 10.0))
+def test_boundary_conditions(a5, a3, length):
+    path = PolynomialPath(a5, a3, length)
+    ends = np.array([0.0, length])
+    assert np.all(np.abs(path.y(ends)) <= 1e-12)
+    assert np.all(np.abs(path.slope(ends)) <= 1e-12)
+    # The expanded coefficients describe the same curve (and satisfy the BCs up to rounding).
+    c = path.coefficients()
+    scale = np.abs(c) @ (np.maximum(length, 1.0) ** np.arange(5, -1, -1))
+    x = np.linspace(0.0, length, 7)
+    assert np.allclose(np.polyval(c, x), path.y(x), atol=1e-12 * scale)
+    assert abs(np.polyval(c, length)) <= 1e-12 * scale
+    assert abs(np.polyval(np.polyder(c), length)) <= 1e-12 * scale
+
+
+def test_reduction_matches_seed_for_l4():
+    a4, a2 = PolynomialPath(0.0380, 1.2917, 4.0).coefficients()[[1, 3]]
+    assert a4 == pytest.approx(-6 * 0.0380 - 1.2917 / 8)
+    assert a2 == pytest.approx(32 * 0.0380 - 2 * 1.2917)
+
+
+def test_path_energy_matches_quadrature():
+    rng = np.random.default_rng(0)
+    a5, a3, length = rng.normal(size=3) + np.array([0, 0, 4])
+    x, w = np.polynomial.legendre.leggauss(8)  # exact for degree 10
+    xs = 0.5 * length * (x + 1.0)
+    quad = 0.5 * length * (w @ PolynomialPath(a5, a3, length).y(xs) ** 2)
+    assert path_energy(a5, a3, length) == pytest.approx(quad, rel=1e-12)
+
+
+def test_fitness_terms_at_paper_solution():
+    problem = LiChenProblem(LI_CHEN_OBSTACLES)
+    fp, fc, fo = problem.terms(problem.particle(PAPER_A5, PAPER_A3))
+    assert fp[0] == pytest.approx(0.2557, abs=1e-4)  # ALGORITHMS §6.3, BC-consistent curve
+    assert fc[0] < 1e-9  # cross points on the normal feet
+    assert 0.0 < fo[0] < 0.01  # obstacles 2 and 3 sit just inside rho_eff = 0.557
+
+
+def test_obstacle_term_vanishes_beyond_rho_eff():
+    problem = LiChenProblem(np.array([[2.0, 1.0]]), rho_eff=0.5)
+    X = np.array([[0.0, 0.0, 2.0], [0.0, 0.0, 2.6]])  # straight path, rho = 1 and > 1
+    assert np.all(problem.terms(X)[2] == 0.0)
+    near = LiChenProblem(np.array([[2.0, 0.25]]), rho_eff=0.5).terms(X[:1])[2]
+    assert near[0] == pytest.approx(1 / 0.25 - 1 / 0.5)
+
+
+def test_li_chen_acceptance():
+    """Seed-002 settings (N = 20, constriction ring, 1200 iterations), best of seeds 0-2."""
+    problem = LiChenProblem(LI_CHEN_OBSTACLES)
+    paper = problem(problem.particle(PAPER_A5, PAPER_A3))[0]
+    runs = [plan(problem, np.random.default_rng(seed), 1200) for seed in range(3)]
+    path, fit = min(runs, key=lambda r: r[1])
+    assert fit <= paper
+    assert path.a5 == pytest.approx(PAPER_A5, rel=0.05)
+    assert path.a3 == pytest.approx(PAPER_A3, rel=0.05)
+    assert np.all(path.clearance(LI_CHEN_OBSTACLES) > 0.5)
+
+
+def test_waypoints_in_world_frame():
+    path = PolynomialPath(PAPER_A5, PAPER_A3, 4.0)
+    start = np.array([1.0, -2.0])
+    heading = 0.7
+    goal = start + 4.0 * np.array([np.cos(heading), np.sin(heading)])
+    wp = waypoints(path, start, goal, spacing_m=0.05)
+    assert np.allclose(wp[0], start) and np.allclose(wp[-1], goal)
+    steps = np.linalg.norm(np.diff(wp, axis=0), axis=1)
+    assert np.allclose(steps, steps.mean(), rtol=0.02) and steps.mean() <= 0.05
+    local = to_path_frame(wp, start, goal)
+    assert np.allclose(local[:, 1], path.y(local[:, 0]), atol=1e-3)
+    with pytest.raises(ValueError):
+        waypoints(path, start, start + 1.0)
