@@ -1,15 +1,17 @@
 <?xml version="1.0"?>
 <!--
   e-puck-sized differential-drive robot (DESIGN section 4). Units SI; frame REP-103 (x forward,
-  y left, z up). The base_link origin is the centre of the wheel axle, 0.0205 m above the floor,
-  and is also the centre of mass: pybullet reports a base pose at the inertial frame, so keeping
-  the two together makes the reported pose the robot's pose.
+  y left, z up). The base_link origin is the centre of the wheel axle, 0.0205 m above the floor.
+  The centre of mass sits 8 mm below it (batteries low in the shell), so the robot hangs stably
+  on its wheels like a pendulum and the casters carry no weight at rest. pybullet reports and
+  resets a base pose at the centre of mass: x, y and yaw are the robot's, z is 0.0125 m.
 
-  Total mass 0.15 kg (body 0.13 + two wheels 0.01). Collision shapes are chosen to be cheap and
+  Total mass 0.15 kg (body 0.13, wheels 0.01 each). Collision shapes are chosen to be cheap and
   to drive true: the wheels touch the floor through spheres of the wheel radius (one contact point
   directly under the axle, no cylinder-edge rocking), and two small spheres at the front and back
-  of the base act as frictionless casters (lfbullet/sim/robot.py sets the friction) so the body
-  cannot pitch. The body is a cylinder of diameter 0.074 m whose bottom clears the floor by 5 mm.
+  of the base act as frictionless casters (lfbullet/sim/robot.py sets the friction), 0.3 mm
+  clear of the floor, so the body cannot pitch more than about a degree. The body is a cylinder
+  of diameter 0.074 m whose bottom clears the floor by 5 mm.
 
   ps0..ps7 are massless frames on the body rim at the e-puck IR sensor yaws (ps0 front-right,
   negative yaw; ps7 front-left), 0.033 m above the floor, each with x pointing outwards.
@@ -21,6 +23,7 @@
 
   <link name="base_link">
     <inertial>
+      <origin xyz="0 0 -0.008"/>
       <mass value="0.13"/>
       <inertia ixx="6.64e-5" ixy="0" ixz="0" iyy="6.64e-5" iyz="0" izz="8.90e-5"/>
     </inertial>
@@ -39,11 +42,11 @@
       <geometry><cylinder radius="0.037" length="0.045"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.030 0 -0.0165"/>
+      <origin xyz="0.030 0 -0.0162"/>
       <geometry><sphere radius="0.004"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.030 0 -0.0165"/>
+      <origin xyz="-0.030 0 -0.0162"/>
       <geometry><sphere radius="0.004"/></geometry>
     </collision>
   </link>

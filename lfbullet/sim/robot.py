@@ -24,6 +24,8 @@ BODY_RADIUS_M = 0.037
 WHEEL_RADIUS_M = EPUCK.wheel_radius_m
 AXLE_M = EPUCK.axle_m
 MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster
+# pybullet's base position is the centre of mass, 8 mm below the axle (see the URDF header).
+BASE_COM_HEIGHT_M = WHEEL_RADIUS_M - 0.008
 IR_HEIGHT_M = 0.033  # above the floor
 CAMERA_HEIGHT_M = 0.028  # above the floor
 # e-puck IR sensor yaws, REP-103 (counter-clockwise from forward): ps0 front-right, ps7 front-left.
@@ -94,6 +96,24 @@ def spawn_robot(
     zeros = np.zeros(1)
     set_wheel_speeds(client_id, [handle], zeros, zeros)
     return handle
+
+
+def place_robot(client_id: int, handle: RobotHandle, x: float, y: float, yaw: float) -> None:
+    """Teleport a robot upright and at rest to (x, y) facing ``yaw`` (resets, kinematic mode).
+
+    Wheel angles are kept, so encoders count on; wheel motor targets are left as they were.
+    """
+    pb.resetBasePositionAndOrientation(
+        handle.body_id,
+        [x, y, BASE_COM_HEIGHT_M],
+        pb.getQuaternionFromEuler([0.0, 0.0, yaw]),
+        physicsClientId=client_id,
+    )
+    zero = [0.0, 0.0, 0.0]
+    pb.resetBaseVelocity(handle.body_id, zero, zero, physicsClientId=client_id)
+    for joint in (handle.left_wheel_joint, handle.right_wheel_joint):  # keep the encoder count
+        angle = pb.getJointState(handle.body_id, joint, physicsClientId=client_id)[0]
+        pb.resetJointState(handle.body_id, joint, angle, 0.0, physicsClientId=client_id)
 
 
 def configure_dynamics(client_id: int, handle: RobotHandle) -> None:

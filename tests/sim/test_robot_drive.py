@@ -106,7 +106,8 @@ def test_urdf_agrees_with_firmware_geometry(bare_world: BareWorld) -> None:
         info = pb.getJointInfo(body, joint, physicsClientId=client)
         assert info[2] == pb.JOINT_REVOLUTE
         assert info[13] == pytest.approx((0.0, 1.0, 0.0))
-        assert info[14] == pytest.approx((0.0, side * HALF_AXLE, 0.0))
+        axle_centre = pb.getLinkState(body, joint, physicsClientId=client)[4]
+        assert axle_centre == pytest.approx((0.0, side * HALF_AXLE, R), abs=1e-6)
         (shape,) = pb.getCollisionShapeData(body, joint, physicsClientId=client)
         assert shape[2] == pb.GEOM_SPHERE
         assert shape[3][0] == pytest.approx(R)
@@ -126,7 +127,7 @@ def test_straight_line(bare_world: BareWorld) -> None:
     assert d @ heading == pytest.approx(0.5, rel=0.03)
     assert abs(d @ (-heading[1], heading[0])) < 0.01
     assert trace.max_tilt < math.radians(2.0)
-    assert trace.min_z > R - 1e-3
+    assert trace.min_z > robot.BASE_COM_HEIGHT_M - 1e-3
     assert trace.min_contact_distance > -1e-3
 
 
@@ -167,6 +168,23 @@ def test_wheel_angles_after_one_revolution(bare_world: BareWorld) -> None:
     assert turned[1] == pytest.approx([-2 * math.pi] * 2, rel=0.01)
     moved, _ = pb.getBasePositionAndOrientation(robots[0].body_id, physicsClientId=client)
     assert moved[0] == pytest.approx(2 * math.pi * R, rel=0.01)  # rolled without slipping
+
+
+def test_place_robot_sets_it_down_at_rest(bare_world: BareWorld) -> None:
+    client = bare_world.client
+    h = robot.spawn_robot(client, 0.0, 0.0, 0.0, floor_id=bare_world.floor)
+    robot.set_wheel_speeds(client, [h], *_wheels(0.1, 0.5))
+    bare_world.step(PHYSICS_HZ)
+    encoders = robot.wheel_angles(client, [h])
+    robot.place_robot(client, h, 0.5, 0.4, -2.0)
+    assert robot.wheel_angles(client, [h]) == pytest.approx(encoders)
+    robot.set_wheel_speeds(client, [h], np.zeros(1), np.zeros(1))
+    trace = Trace(bare_world, h)
+    trace.run(0.5)
+    assert np.asarray(trace.xy) == pytest.approx(np.tile([0.5, 0.4], (len(trace.xy), 1)), abs=1e-3)
+    assert trace.yaw[-1] == pytest.approx(-2.0, abs=1e-3)
+    assert trace.min_z == pytest.approx(robot.BASE_COM_HEIGHT_M, abs=2e-4)
+    assert trace.max_tilt < math.radians(0.5)
 
 
 def test_sensor_frames_are_on_the_rim_at_the_epuck_angles(bare_world: BareWorld) -> None:
