@@ -1,0 +1,166 @@
+"""PSO peer check: our variants beside pyswarms' GlobalBestPSO on the standard functions.
+
+Same swarm size, same number of swarm evaluations, clip-to-bounds on both sides; pyswarms runs
+with the constriction-equivalent inertia coefficients (w = 0.7298, c1 = c2 = 1.4962) and no
+velocity clamp, like our ``constriction`` variant. pyswarms draws from numpy's global generator
+internally (it takes no Generator), so only its initial positions are seeded from ours.
+Timings are per ask/tell round on Sphere (cheap, so the optimiser's own cost dominates), best
+of interleaved repeats so that load from other processes hits both sides alike.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from lfbullet.planning.pso import Swarm
+from lfbullet.planning.pso_variants import DPSO, GPSO, OPSO, Constriction
+from lfbullet.planning.testfunctions import FUNCTIONS, sphere
+
+VARIANTS = {
+    "opso": (OPSO(), "global"),
+    "gpso": (GPSO(), "global"),
+    "gpso-ring": (GPSO(), "ring"),
+    "dpso": (DPSO(), "global"),
+    "constriction": (Constriction(), "global"),
+    "constriction-ring": (Constriction(), "ring"),
+}
+PARTICLES = 40
+
+
+def _ours(name: str, fn, half: float, d: int, iters: int, seed: int) -> tuple[float, float]:
+    variant, topology = VARIANTS[name]
+    lo = np.full(d, -half)
+    swarm = Swarm(
+        variant, lo, -lo, PARTICLES, np.random.default_rng(seed), budget=iters, topology=topology
+    )
+    t0 = time.perf_counter()
+    stats = swarm.step(iters, fn)
+    return stats.best_value, (time.perf_counter() - t0) / iters
+
+
+def _pyswarms(fn, half: float, d: int, iters: int, seed: int) -> tuple[float, float]:
+    from pyswarms.single import GlobalBestPSO
+
+    logging.getLogger("pyswarms").setLevel(logging.ERROR)
+    lo = np.full(d, -half)
+    init = np.random.default_rng(seed).uniform(-half, half, (PARTICLES, d))
+    opt = GlobalBestPSO(
+        PARTICLES,
+        d,
+        options={"c1": 1.4962, "c2": 1.4962, "w": 0.7298},
+        bounds=(lo, -lo),
+        bh_strategy="nearest",
+        init_pos=init,
+    )
+    t0 = time.perf_counter()
+    best, _ = opt.optimize(fn, iters, verbose=False)
+    return float(best), (time.perf_counter() - t0) / iters
+
+
+def _onboard_cost(variant_name: str, rounds: int, repeats: int = 5) -> tuple[float, float]:
+    """µs per round for 30 particles in 2-D (best of ``repeats`` blocks): total, minus fitness."""
+    variant, topology = VARIANTS[variant_name]
+    swarm = Swarm(
+        variant,
+        -np.ones(2),
+        np.ones(2),
+        30,
+        np.random.default_rng(0),
+        budget=rounds,
+        topology=topology,
+    )
+    swarm.step(10, sphere)
+    total = fit = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(rounds):
+            swarm.tell(sphere(swarm.ask()))
+        total = min(total, (time.perf_counter() - t0) / rounds)
+        rows = swarm._eval[: swarm.n]
+        t0 = time.perf_counter()
+        for _ in range(rounds):
+            sphere(rows)
+        fit = min(fit, (time.perf_counter() - t0) / rounds)
+    return total * 1e6, (total - fit) * 1e6
+
+
+def _timing(d: int, iters: int, repeats: int, have_pyswarms: bool) -> dict[str, float]:
+    """Best-of-``repeats`` µs per iteration on Sphere, runs interleaved so load hits all alike."""
+    best: dict[str, float] = {}
+    for r in range(repeats):
+        for name in [*VARIANTS, "pyswarms"] if have_pyswarms else VARIANTS:
+            half = FUNCTIONS["sphere"][1]
+            run_one = _pyswarms if name == "pyswarms" else lambda *a, n=name: _ours(n, *a)
+            t = run_one(sphere, half, d, iters, r)[1] * 1e6
+            best[name] = min(best.get(name, np.inf), t)
+    return best
+
+
+def run(quick: bool) -> str:
+    seeds, iters = (3, 200) if quick else (10, 1000)
+    try:
+        import pyswarms  # noqa: F401
+
+        have_pyswarms = True
+    except ImportError:
+        have_pyswarms = False
+    names = [*VARIANTS, "pyswarms"] if have_pyswarms else list(VARIANTS)
+    lines = [
+        "## PSO family",
+        "",
+        f"{PARTICLES} particles, {iters} swarm evaluations, {seeds} seeds; best value "
+        "median [min, max]. pyswarms = GlobalBestPSO (w 0.7298, c 1.4962, clip)."
+        + ("" if have_pyswarms else " pyswarms is not installed: no peer column."),
+        "",
+        "| function | d | " + " | ".join(names) + " |",
+        "|---|---|" + "---|" * len(names),
+    ]
+    for fname, (fn, half) in FUNCTIONS.items():
+        for d in (10, 30):
+            cells = []
+            for name in names:
+                vals = np.array(
+                    [
+                        (
+                            _pyswarms(fn, half, d, iters, s)
+                            if name == "pyswarms"
+                            else _ours(name, fn, half, d, iters, s)
+                        )[0]
+                        for s in range(seeds)
+                    ]
+                )
+                cells.append(f"{np.median(vals):.2e} [{vals.min():.1e}, {vals.max():.1e}]")
+            lines.append(f"| {fname} | {d} | " + " | ".join(cells) + " |")
+    repeats = 2 if quick else 5
+    timing = {d: _timing(d, iters, repeats, have_pyswarms) for d in (10, 30)}
+    ratio = have_pyswarms
+    lines += [
+        "",
+        f"Per-iteration time on Sphere (µs, incl. the fitness; best of {repeats} "
+        "interleaved runs)" + (" and ratio to pyswarms:" if ratio else ":"),
+        "",
+        "| variant | 10-D | 30-D |" + (" ratio 10-D | ratio 30-D |" if ratio else ""),
+        "|---|---|---|" + ("---|---|" if ratio else ""),
+    ]
+    for name in names:
+        row = f"| {name} | {timing[10][name]:.1f} | {timing[30][name]:.1f} |"
+        if ratio:
+            row += " | ".join(f" {timing[d][name] / timing[d]['pyswarms']:.2f}" for d in (10, 30))
+            row += " |"
+        lines.append(row)
+    rounds = 2000 if quick else 20000
+    lines += [
+        "",
+        f"On-board cost, 30 particles in 2-D, Sphere, best of 5 x {rounds} rounds "
+        "(µs per iteration):",
+        "",
+        "| variant | total | excluding fitness |",
+        "|---|---|---|",
+    ]
+    for name in VARIANTS:
+        total, core = _onboard_cost(name, rounds)
+        lines.append(f"| {name} | {total:.1f} | {core:.1f} |")
+    return "\n".join(lines) + "\n"
