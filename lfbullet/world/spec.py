@@ -150,6 +150,20 @@ class RadioSpec:
 
 
 @dataclass(frozen=True)
+class RenderSpec:
+    camera: str = spec_field(
+        "overhead", doc="video camera: overhead, chase:NAME or robot:NAME; --camera overrides"
+    )
+    size: tuple[int, int] = spec_field(
+        (640, 480), doc="video frame width and height (even); --size overrides", unit="px"
+    )
+    fps: int = spec_field(30, doc="video frames per second of sim time; --fps overrides", unit="Hz")
+    renderer: Literal["auto", "tiny", "egl"] = spec_field(
+        "auto", doc="tiny (CPU TinyRenderer), egl (pybullet EGL plugin), auto (egl if a GPU)"
+    )
+
+
+@dataclass(frozen=True)
 class AgentSpec:
     """Which on-board stack a role runs; ``params`` is the stack's own frozen params dataclass."""
 
@@ -175,6 +189,7 @@ class WorldSpec:
         factory=dict, doc="per role: sensor suite; omitted roles get the default suite"
     )
     radio: RadioSpec = spec_field(factory=RadioSpec, doc="radio channel shared by all robots")
+    render: RenderSpec = spec_field(factory=RenderSpec, doc="video camera, size, fps (--video)")
     source: str = field(default="<memory>", compare=False, metadata={"internal": True})
 
     def sensors_for(self, role: str) -> SensorSuiteSpec:
