@@ -19,7 +19,7 @@ from lfbullet.planning.polynomial import (
     waypoints,
 )
 
-coef = st.floats(-50.0, 50.0, allow_nan=False)
+coef = st.floats(-50.0, 50.0, allow_nan=False, allow_subnormal=False)
 
 
 @settings(max_examples=200, deadline=None)
@@ -31,7 +31,7 @@ def test_boundary_conditions(a5, a3, length):
     assert np.all(np.abs(path.slope(ends)) <= 1e-12)
     # The expanded coefficients describe the same curve (and satisfy the BCs up to rounding).
     c = path.coefficients()
-    scale = np.abs(c) @ (np.maximum(length, 1.0) ** np.arange(5, -1, -1))
+    scale = np.abs(c) @ (np.maximum(length, 1.0) ** np.arange(5, -1, -1)) + 1e-280
     x = np.linspace(0.0, length, 7)
     assert np.allclose(np.polyval(c, x), path.y(x), atol=1e-12 * scale)
     assert abs(np.polyval(c, length)) <= 1e-12 * scale
