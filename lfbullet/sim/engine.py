@@ -56,7 +56,10 @@ class PhysicsEngine:
         self.floor = bodies.build_floor(c, world)
         self.walls = bodies.build_walls(c, world)
         self.static_obstacles, self.moving = bodies.build_obstacles(c, world)
-        self.robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
+        self.robots = [
+            robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw, floor_id=self.floor)
+            for r in world.robots
+        ]
         self._kind_of: dict[int, tuple[str, int]] = {self.floor: (bodies.KIND_FLOOR, -1)}
         for wall in self.walls:
             self._kind_of[wall] = (bodies.KIND_WALL, -1)

@@ -4,13 +4,23 @@ The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
 :data:`lfbullet.control.wheels.EPUCK` (a test checks it). This module adds what a URDF cannot
 say: friction per link (grippy wheels, frictionless casters and shell), no velocity damping, and
 a velocity-controlled motor with bounded torque and the e-puck's speed limit.
+
+The URDF's sensor and camera frames are fixed, massless links. Loaded as links they double the
+physics cost (and pybullet's own link merging drops the base's centre-of-mass offset), so the
+physics loads a copy of the URDF without them (:func:`physics_urdf`) and the frames' poses are
+read from the URDF instead (:func:`urdf_frames`); sensors place rays from the robot's pose and
+those frames.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -53,13 +63,60 @@ WHEEL_ROLLING_FRICTION = 0.0
 
 @dataclass(frozen=True)
 class RobotHandle:
-    """The pybullet ids of one spawned robot: its body, wheel joints and sensor frames."""
+    """The pybullet ids of one spawned robot: its body and wheel joints."""
 
     body_id: int
     left_wheel_joint: int
     right_wheel_joint: int
-    ir_links: tuple[int, ...]  # link indices of ps0..ps7
-    camera_link: int
+
+
+@dataclass(frozen=True)
+class Frame:
+    """A fixed frame of the robot: position (m, z above the floor) and yaw in the robot frame."""
+
+    xyz: tuple[float, float, float]
+    yaw: float
+
+
+@cache
+def urdf_frames() -> dict[str, Frame]:
+    """The fixed child frames of the base link in the URDF (ps0..ps7, camera), by link name."""
+    frames = {}
+    for joint in _frame_joints(ET.parse(URDF_PATH).getroot()):
+        origin = joint.find("origin")
+        xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()]
+        rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()]
+        # The base link's origin is at axle height; frames are reported above the floor.
+        frames[joint.find("child").get("link")] = Frame(
+            xyz=(xyz[0], xyz[1], xyz[2] + WHEEL_RADIUS_M), yaw=rpy[2]
+        )
+    return frames
+
+
+def _frame_joints(root: ET.Element) -> list[ET.Element]:
+    return [
+        j
+        for j in root.iter("joint")
+        if j.get("type") == "fixed" and j.find("parent").get("link") == "base_link"
+    ]
+
+
+@cache
+def physics_urdf() -> Path:
+    """A copy of the URDF without its fixed frame links, written once per URDF version."""
+    text = URDF_PATH.read_bytes()
+    root = ET.fromstring(text)
+    for joint in _frame_joints(root):
+        child = joint.find("child").get("link")
+        root.remove(joint)
+        root.remove(next(link for link in root.iter("link") if link.get("name") == child))
+    digest = hashlib.sha256(text).hexdigest()[:12]
+    path = Path(tempfile.gettempdir()) / f"lfbullet-epuck-{digest}.urdf"
+    if not path.exists():
+        staging = path.with_suffix(f".{digest}.tmp")
+        ET.ElementTree(root).write(staging)
+        staging.replace(path)
+    return path
 
 
 def spawn_robot(
@@ -73,7 +130,7 @@ def spawn_robot(
     Without it the wheels collide with, and are seen by, everything.
     """
     body = pb.loadURDF(
-        str(URDF_PATH),
+        str(physics_urdf()),
         basePosition=[x, y, WHEEL_RADIUS_M],
         baseOrientation=pb.getQuaternionFromEuler([0.0, 0.0, yaw]),
         flags=pb.URDF_USE_INERTIA_FROM_FILE | pb.URDF_USE_IMPLICIT_CYLINDER,
@@ -87,8 +144,6 @@ def spawn_robot(
         body_id=body,
         left_wheel_joint=links["left_wheel"],
         right_wheel_joint=links["right_wheel"],
-        ir_links=tuple(links[f"ps{i}"] for i in range(len(IR_YAWS_RAD))),
-        camera_link=links["camera"],
     )
     configure_dynamics(client_id, handle)
     if floor_id is not None:

@@ -98,7 +98,8 @@ def test_urdf_agrees_with_firmware_geometry(bare_world: BareWorld) -> None:
     client = bare_world.client
     h = robot.spawn_robot(client, 0.0, 0.0, 0.0)
     body = h.body_id
-    masses = [pb.getDynamicsInfo(body, link, physicsClientId=client)[0] for link in range(-1, 11)]
+    links = range(-1, pb.getNumJoints(body, physicsClientId=client))
+    masses = [pb.getDynamicsInfo(body, link, physicsClientId=client)[0] for link in links]
     assert sum(masses) == pytest.approx(0.15)
     for link in (-1, h.left_wheel_joint, h.right_wheel_joint):
         assert min(pb.getDynamicsInfo(body, link, physicsClientId=client)[2]) > 0.0
@@ -187,35 +188,37 @@ def test_place_robot_sets_it_down_at_rest(bare_world: BareWorld) -> None:
     assert trace.max_tilt < math.radians(0.5)
 
 
-def test_sensor_frames_are_on_the_rim_at_the_epuck_angles(bare_world: BareWorld) -> None:
-    client = bare_world.client
-    x, y, yaw = 0.4, -0.3, 2.5
-    h = robot.spawn_robot(client, x, y, yaw)
-    bare_world.step(10)
-    states = pb.getLinkStates(h.body_id, [*h.ir_links, h.camera_link], physicsClientId=client)
-    pos = np.array([s[4] for s in states])
-    frame_yaw = np.array([pb.getEulerFromQuaternion(s[5])[2] for s in states])
-    c, s = math.cos(yaw), math.sin(yaw)
-    local = (pos[:, :2] - (x, y)) @ np.array([[c, -s], [s, c]])  # world -> robot frame
-    ir, camera = local[:-1], local[-1]
-    assert np.hypot(*ir.T) == pytest.approx(robot.BODY_RADIUS_M, abs=1e-4)
-    assert pos[:-1, 2] == pytest.approx(robot.IR_HEIGHT_M, abs=1e-3)
+def test_sensor_frames_are_on_the_rim_at_the_epuck_angles() -> None:
+    frames = robot.urdf_frames()
+    ir = np.array([frames[f"ps{k}"].xyz for k in range(8)])
+    ir_yaw = np.array([frames[f"ps{k}"].yaw for k in range(8)])
+    assert np.hypot(ir[:, 0], ir[:, 1]) == pytest.approx(robot.BODY_RADIUS_M, abs=1e-4)
+    assert ir[:, 2] == pytest.approx(robot.IR_HEIGHT_M, abs=1e-3)
     assert np.abs(wrap_angles(np.arctan2(ir[:, 1], ir[:, 0]) - robot.IR_YAWS_RAD)).max() < 1e-3
-    assert np.abs(wrap_angles(frame_yaw[:-1] - yaw - robot.IR_YAWS_RAD)).max() < 1e-3
+    assert np.abs(wrap_angles(ir_yaw - np.array(robot.IR_YAWS_RAD))).max() < 1e-3
     assert ir[0, 1] < 0.0 < ir[7, 1]  # ps0 front-right, ps7 front-left
-    assert ir == pytest.approx(robot.IR_POSITIONS_M[:, :2], abs=1e-4)
-    assert camera == pytest.approx([robot.BODY_RADIUS_M, 0.0], abs=1e-4)
-    assert pos[-1, 2] == pytest.approx(robot.CAMERA_HEIGHT_M, abs=1e-3)
-    assert abs(wrap_angles(np.array([frame_yaw[-1] - yaw]))[0]) < 1e-3
+    assert ir == pytest.approx(robot.IR_POSITIONS_M, abs=1e-3)
+    camera = frames["camera"]
+    assert camera.xyz[:2] == pytest.approx((robot.BODY_RADIUS_M, 0.0), abs=1e-4)
+    assert camera.xyz[2] == pytest.approx(robot.CAMERA_HEIGHT_M, abs=1e-3)
+    assert camera.yaw == pytest.approx(0.0)
 
 
 def _ir_rays(client: int, h: robot.RobotHandle, length: float) -> list[tuple]:
-    states = pb.getLinkStates(h.body_id, list(h.ir_links), physicsClientId=client)
-    starts = [s[4] for s in states]
-    ends = [
-        np.add(s[4], length * np.reshape(pb.getMatrixFromQuaternion(s[5]), (3, 3))[:, 0])
-        for s in states
-    ]
+    """Rays from the IR frames of robot ``h``, placed from its base pose."""
+    pos, quat = pb.getBasePositionAndOrientation(h.body_id, physicsClientId=client)
+    yaw = pb.getEulerFromQuaternion(quat)[2]
+    c, s = math.cos(yaw), math.sin(yaw)
+    starts, ends = [], []
+    for k in range(8):
+        frame = robot.urdf_frames()[f"ps{k}"]
+        fx, fy, fz = frame.xyz
+        start = (pos[0] + c * fx - s * fy, pos[1] + s * fx + c * fy, fz)
+        heading = yaw + frame.yaw
+        starts.append(start)
+        ends.append(
+            (start[0] + length * math.cos(heading), start[1] + length * math.sin(heading), fz)
+        )
     return pb.rayTestBatch(starts, ends, physicsClientId=client)
 
 
