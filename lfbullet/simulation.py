@@ -65,6 +65,8 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
             formation_offset=offsets.get(robot.name),
             leader_name=leader,
             ticks_per_rev=suite.encoders.ticks_per_rev,
+            estimator=spec.estimator,
+            estimator_params=spec.estimator_params,
         )
         agents.append(registry[spec.stack].build(context, spec.params))
     return agents

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
+from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
 from lfbullet.types import AgentOutput, Observation, Pose2D
 
 
@@ -24,6 +25,8 @@ class AgentContext:
     ``start_pose`` is the pose the robot was placed at (robots are initialised with it, as a
     real robot is told where it starts); ``formation_offset`` is this robot's slot in the
     leader's frame, if any; ``known_map`` is only set when the world says the map is known.
+    ``estimator`` / ``estimator_params`` are the pose source the world names for the role;
+    stacks that need a pose get it from :meth:`new_estimator`, never from anywhere else.
     """
 
     name: str
@@ -37,7 +40,17 @@ class AgentContext:
     formation_offset: tuple[float, float] | None = None
     leader_name: str | None = None
     ticks_per_rev: int = 1000
+    estimator: str = DEFAULT_ESTIMATOR
+    estimator_params: Any = None
     extras: dict[str, Any] = field(default_factory=dict)
+
+    def new_estimator(self) -> Estimator:
+        """A fresh instance of the role's estimator, reset at the start pose."""
+        estimator = make_estimator(
+            self.estimator, self.estimator_params, self.geometry, self.control_dt
+        )
+        estimator.reset(self.start_pose)
+        return estimator
 
 
 class Agent(ABC):

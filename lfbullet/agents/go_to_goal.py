@@ -1,8 +1,9 @@
 """``go_to_goal``: steer to the goal along the potential field of the ranging ring.
 
-Pose comes from the on-board estimator the world names; the heading follows the sum of the
-goal's attraction and the sensed obstacles' repulsion (ALGORITHMS §8.1), forward speed drops
-with the heading error, and the robot stops inside the goal tolerance.
+Pose comes from the on-board estimator the world names for the role (via the context); the
+heading follows the sum of the goal's attraction and the sensed obstacles' repulsion
+(ALGORITHMS §8.1), forward speed drops with the heading error, and the robot stops inside the
+goal tolerance.
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ import numpy as np
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.estimation import make_estimator
 from lfbullet.planning.potential import PotentialParams, attraction, repulsion, with_vortex
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand, wrap_angle
 from lfbullet.world.spec import spec_field
@@ -25,7 +25,6 @@ from lfbullet.world.spec import spec_field
 class GoToGoalParams:
     speed_mps: float = spec_field(0.1, doc="cruise speed", unit="m/s")
     heading_gain: float = spec_field(2.0, doc="turn rate per radian of heading error", unit="1/s")
-    estimator: str = spec_field("odometry", doc="pose source (see estimators)")
     smoothing: float = spec_field(
         0.3, doc="share of a new scan's repulsion taken each tick (1 = no filtering)"
     )
@@ -41,10 +40,7 @@ class GoToGoalParams:
 class GoToGoal(Agent):
     def __init__(self, context: AgentContext, params: GoToGoalParams) -> None:
         super().__init__(context, params)
-        self.estimator = make_estimator(
-            params.estimator, geometry=context.geometry, control_dt=context.control_dt
-        )
-        self.estimator.reset(context.start_pose)
+        self.estimator = context.new_estimator()
         self._avoid = np.zeros(2)
 
     def tick(self, obs: Observation) -> AgentOutput:

@@ -18,6 +18,7 @@ from lfbullet.agents.base import Agent, AgentContext
 _STACK_MODULES = (
     "lfbullet.agents.go_to_goal",
     "lfbullet.agents.braitenberg",
+    "lfbullet.agents.route_driver",
 )
 
 # The stack a role runs when the world's agents block does not name one.

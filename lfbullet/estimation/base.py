@@ -8,12 +8,17 @@ estimator meets them exactly as firmware would.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
 
 from lfbullet.control.wheels import DiffDriveGeometry
 from lfbullet.estimation.models import arc_step, ticks_to_arc
 from lfbullet.types import AccelReading, EncoderReading, Observation, Pose2D, wrap_angle
+
+
+def param(default: Any, doc: str, unit: str = "") -> Any:
+    """A params field documented the way world-file fields are (docs/world_format.md)."""
+    return field(default=default, metadata={"doc": doc, "unit": unit})
 
 
 @runtime_checkable
@@ -38,8 +43,10 @@ class WheelModel:
     grid search over (b, R, k) sets them here.
     """
 
-    wheel_radius_m: float | None = None
-    axle_m: float | None = None
+    wheel_radius_m: float | None = param(
+        None, "wheel radius R assumed (null: the robot's own)", "m"
+    )
+    axle_m: float | None = param(None, "axle length b assumed (null: the robot's own)", "m")
 
     def resolve(self, geometry: DiffDriveGeometry) -> tuple[float, float]:
         """(R, b) in metres: the explicit values, else the robot's own."""

@@ -22,6 +22,7 @@ from lfbullet.estimation.base import (
     StandstillBias,
     WheelArcs,
     WheelModel,
+    param,
     require_accel,
 )
 from lfbullet.estimation.models import accel_kf_matrices, actuator_noise, arc_jacobians, arc_step
@@ -43,10 +44,10 @@ class KfAccelGpsParams(WheelModel):
     GPS; see PAPER_PRESETS). ``initial_var`` is Σ0 = initial_var·I (the paper's 0.001).
     """
 
-    k1: float = 0.05
-    k2: float = 0.05
-    gps_std_m: float = 0.01
-    initial_var: float = 0.001
+    k1: float = param(0.05, "actuator-noise rate of x, y (R = diag(k1, k1, k2, k2)·dt)", "m^2/s")
+    k2: float = param(0.05, "actuator-noise rate of vx, vy", "m^2/s^3")
+    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m")
+    initial_var: float = param(0.001, "initial covariance Σ0 = initial_var·I")
 
 
 @dataclass(frozen=True)
@@ -58,9 +59,11 @@ class EkfEncoderGpsParams(WheelModel):
     is Σ0 (the paper's diag(1, 1, 0.01)).
     """
 
-    k: float = 0.05
-    gps_std_m: float = 0.01
-    initial_var: tuple[float, float, float] = (1.0, 1.0, 0.01)
+    k: float = param(0.05, "actuator noise R_t = diag(k|Δs_r|, k|Δs_l|)", "m")
+    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m")
+    initial_var: tuple[float, float, float] = param(
+        (1.0, 1.0, 0.01), "initial covariance Σ0 = diag(x, y, θ)", "m^2, m^2, rad^2"
+    )
 
 
 def _gps_z(fix: GpsFix) -> np.ndarray:
@@ -82,6 +85,7 @@ class KfAccelGps:
     """
 
     Params = KfAccelGpsParams
+    requires: tuple[str, ...] = ("accelerometer",)  # sensors read besides the encoders
 
     def __init__(self, params: KfAccelGpsParams, geometry: DiffDriveGeometry, control_dt: float):
         self.params = params
@@ -150,6 +154,7 @@ class EkfEncoderGps:
     """
 
     Params = EkfEncoderGpsParams
+    requires: tuple[str, ...] = ()  # sensors read besides the encoders
 
     def __init__(self, params: EkfEncoderGpsParams, geometry: DiffDriveGeometry, control_dt: float):
         self.params = params

@@ -29,6 +29,7 @@ class WheelOdometry:
     """Pose from the wheel encoders alone (arc-increment model); drifts without bound."""
 
     Params = OdometryParams
+    requires: tuple[str, ...] = ()  # sensors read besides the encoders
 
     def __init__(self, params: OdometryParams, geometry: DiffDriveGeometry, control_dt: float):
         self.params = params
@@ -51,6 +52,7 @@ class AccelerometerOdometry:
     """
 
     Params = AccelOdometryParams
+    requires: tuple[str, ...] = ("accelerometer",)  # sensors read besides the encoders
 
     def __init__(self, params: AccelOdometryParams, geometry: DiffDriveGeometry, control_dt: float):
         self.params = params
@@ -89,6 +91,7 @@ class GpsOnly:
     """
 
     Params = GpsParams
+    requires: tuple[str, ...] = ()  # sensors read besides the encoders
 
     def __init__(self, params: GpsParams, geometry: DiffDriveGeometry, control_dt: float):
         self.params = params

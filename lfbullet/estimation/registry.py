@@ -22,7 +22,8 @@ from lfbullet.estimation.odometry import (
     WheelOdometry,
 )
 
-# Name -> estimator class; each class names its frozen params dataclass as ``Params``.
+# Name -> estimator class; each class names its frozen params dataclass as ``Params`` and the
+# optional sensors it reads (SensorSuiteSpec field names) as ``requires``.
 ESTIMATORS: dict[str, type] = {
     "odometry": WheelOdometry,
     "accelerometer": AccelerometerOdometry,

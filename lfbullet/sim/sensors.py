@@ -2,7 +2,12 @@
 
 Ranging rings and IR rings of all robots go through one batched ray test; encoders, the
 accelerometer and GPS are derived from the tick's ground truth with the noise, bias and rate
-their world spec gives. Noise comes from one Generator per sensor kind (DESIGN §8).
+their world spec gives. Noise comes from one Generator per sensor kind (DESIGN §8), drawn the
+same way whatever the faults, so a faulted run sees the same noise as its clean twin.
+
+Faults are applied here, to the readings, so estimators meet them as firmware would: encoder
+slip (a wheel's counted rotation scaled during a window), accelerometer bias drift (bias grows
+linearly with time) and GPS outages (no fix inside a window).
 """
 
 from __future__ import annotations
@@ -16,7 +21,7 @@ from lfbullet.rng import RngBank
 from lfbullet.sim.engine import PhysicsEngine, TruthState
 from lfbullet.sim.robot import BODY_RADIUS_M, IR_YAWS_RAD
 from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeScan
-from lfbullet.world.spec import WorldSpec
+from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
 SENSOR_HEIGHT_M = 0.033
 _RIM_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it
@@ -34,7 +39,7 @@ class SensorFrame:
 
 
 class _RayGroup:
-    """The rays of one kind (ring or IR) of all robots that carry that sensor."""
+    """The rays of one kind (ring or IR) of all robots that carry that sensor, flattened."""
 
     def __init__(
         self,
@@ -44,28 +49,21 @@ class _RayGroup:
         noise: list[float],
         every: list[int],
     ) -> None:
+        counts = [len(y) for y in yaws]
         self.robots = robots
         self.yaws = yaws
-        self.owner = np.concatenate([[r] * len(y) for r, y in zip(robots, yaws, strict=True)])
-        self.owner = self.owner.astype(int) if len(self.owner) else np.zeros(0, dtype=int)
-        self.ray_yaw = np.concatenate(yaws) if yaws else np.zeros(0)
-        self.length = (
-            np.concatenate([np.full(len(y), r) for y, r in zip(yaws, ranges, strict=True)])
-            if yaws
-            else np.zeros(0)
-        )
-        self.noise = (
-            np.concatenate([np.full(len(y), s) for y, s in zip(yaws, noise, strict=True)])
-            if yaws
-            else np.zeros(0)
-        )
         self.ranges = ranges
-        self.every = every
-        self.split = np.cumsum([len(y) for y in yaws])[:-1]
+        self.every = np.array(every, dtype=int)
+        self.counts = np.array(counts, dtype=int)
+        self.owner = np.repeat(np.array(robots, dtype=int), counts)
+        self.ray_yaw = np.concatenate(yaws) if yaws else np.zeros(0)
+        self.length = np.repeat(np.array(ranges, dtype=float), counts)
+        self.noise = np.repeat(np.array(noise, dtype=float), counts)
+        self.split = np.cumsum(counts)[:-1]
 
-    def due_mask(self, tick: int) -> np.ndarray:
-        due = np.array([tick % e == 0 for e in self.every], dtype=bool)
-        return np.repeat(due, [len(y) for y in self.yaws]) if self.yaws else due
+    def due_robots(self, tick: int) -> np.ndarray:
+        """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
+        return tick % self.every == 0
 
     def geometry(self, truth: TruthState) -> tuple[np.ndarray, np.ndarray]:
         heading = truth.yaw[self.owner] + self.ray_yaw
@@ -109,70 +107,77 @@ class Sensors:
         n = len(suites)
         self._gps_next_t = np.zeros(n)
         self._prev_velocity: np.ndarray | None = None
-        self._wheel_zero: np.ndarray | None = None
+        self._prev_wheels: np.ndarray | None = None
+        self._counted = np.zeros((n, 2))  # wheel rotation the encoders have counted (rad)
+        self._prev_t = 0.0
+        self._slip = _SlipTable(suites)
         self._tick = 0
 
     def read(self, truth: TruthState, t: float) -> SensorFrame:
         """All robots' readings for the tick at sim time ``t``."""
-        if self._wheel_zero is None:
-            self._wheel_zero = truth.wheel_angles.copy()
         ring, ir = self._scan(truth)
         frame = SensorFrame(
             encoders=self._encoders(truth),
-            accel=self._accelerometers(truth),
+            accel=self._accelerometers(truth, t),
             gps=self._gps(truth, t),
             ir=ir,
             ring=ring,
         )
         self._tick += 1
+        self._prev_t = t
         return frame
 
     def _scan(self, truth: TruthState) -> tuple[list[RangeScan | None], list[RangeScan | None]]:
+        """Ring and IR scans of every robot whose sensor is due, from one batched ray test."""
         groups = ((self.ring, self._rng_ring), (self.ir, self._rng_ir))
-        due = [g.due_mask(self._tick) for g, _ in groups]
+        due = [g.due_robots(self._tick) for g, _ in groups]
+        ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
         geometry = [g.geometry(truth) for g, _ in groups]
-        starts = np.concatenate([geo[0][m] for geo, m in zip(geometry, due, strict=True)])
-        ends = np.concatenate([geo[1][m] for geo, m in zip(geometry, due, strict=True)])
+        starts = np.concatenate([geo[0][m] for geo, m in zip(geometry, ray_due, strict=True)])
+        ends = np.concatenate([geo[1][m] for geo, m in zip(geometry, ray_due, strict=True)])
         fractions, _ = self.engine.cast_rays(starts, ends)
         out: list[list[RangeScan | None]] = []
         offset = 0
-        for (group, rng), mask in zip(groups, due, strict=True):
+        for (group, rng), robot_due, mask in zip(groups, due, ray_due, strict=True):
             scans: list[RangeScan | None] = [None] * self.engine.n_robots
+            out.append(scans)
+            if not group.robots:
+                continue
             count = int(mask.sum())
             frac = np.ones(len(mask))
             frac[mask] = fractions[offset : offset + count]
             offset += count
             hits = frac < 1.0
-            measured = frac * group.length
-            noisy = measured + rng.normal(0.0, 1.0, len(frac)) * group.noise
+            noisy = frac * group.length + rng.normal(0.0, 1.0, len(frac)) * group.noise
             ranges = np.where(hits, np.clip(noisy, 0.0, group.length), group.length)
             per_robot = zip(
                 group.robots,
+                robot_due,
                 np.split(ranges, group.split),
                 np.split(hits, group.split),
                 group.yaws,
                 group.ranges,
                 strict=True,
             )
-            robot_due = {
-                r for r, e in zip(group.robots, group.every, strict=True) if self._tick % e == 0
-            }
-            for robot_index, r, h, yaws, max_range in per_robot:
-                if robot_index in robot_due:
+            for robot_index, is_due, r, h, yaws, max_range in per_robot:
+                if is_due:
                     scans[robot_index] = RangeScan(yaws, r, h, max_range, _RIM_M)
-            out.append(scans)
         return out[0], out[1]
 
     def _encoders(self, truth: TruthState) -> list[EncoderReading]:
-        assert self._wheel_zero is not None
-        turns = (truth.wheel_angles - self._wheel_zero) / (2.0 * math.pi)
+        """Cumulative ticks of the rotation counted since the first reading (slip scales it)."""
+        if self._prev_wheels is not None:
+            turned = truth.wheel_angles - self._prev_wheels
+            self._counted += turned * self._slip.factors(self._prev_t)
+        self._prev_wheels = truth.wheel_angles.copy()
+        turns = self._counted / (2.0 * math.pi)
         ticks = np.floor(turns * self.ticks_per_rev[:, None]).astype(int)
         return [
             EncoderReading(int(left), int(right), int(tpr))
             for (left, right), tpr in zip(ticks, self.ticks_per_rev, strict=True)
         ]
 
-    def _accelerometers(self, truth: TruthState) -> list[AccelReading | None]:
+    def _accelerometers(self, truth: TruthState, t: float) -> list[AccelReading | None]:
         if self._prev_velocity is None:
             accel_world = np.zeros_like(truth.velocity)
         else:
@@ -188,10 +193,12 @@ class Sensors:
             if spec is None:
                 readings.append(None)
                 continue
+            bias_f = spec.bias[0] + spec.bias_drift[0] * t
+            bias_l = spec.bias[1] + spec.bias_drift[1] * t
             readings.append(
                 AccelReading(
-                    forward=float(forward[i] + spec.bias[0] + spec.noise_std * noise[i, 0]),
-                    lateral=float(lateral[i] + spec.bias[1] + spec.noise_std * noise[i, 1]),
+                    forward=float(forward[i] + bias_f + spec.noise_std * noise[i, 0]),
+                    lateral=float(lateral[i] + bias_l + spec.noise_std * noise[i, 1]),
                 )
             )
         return readings
@@ -205,9 +212,32 @@ class Sensors:
                 fixes.append(None)
                 continue
             self._gps_next_t[i] += 1.0 / spec.rate_hz
+            if any(start - 1e-9 <= t < end - 1e-9 for start, end in spec.outages):
+                fixes.append(None)
+                continue
             x, y = truth.xy[i] + spec.noise_std * noise[i]
             fixes.append(GpsFix(x=float(x), y=float(y), t=t))
         return fixes
+
+
+class _SlipTable:
+    """Every robot's encoder-slip windows, flattened so one tick's factors are one lookup."""
+
+    def __init__(self, suites: list[SensorSuiteSpec]) -> None:
+        slips = [(i, s) for i, suite in enumerate(suites) for s in suite.encoders.slip]
+        self.shape = (len(suites), 2)
+        self.robot = np.array([i for i, _ in slips], dtype=int)
+        self.wheel = np.array([0 if s.wheel == "left" else 1 for _, s in slips], dtype=int)
+        self.factor = np.array([s.factor for _, s in slips], dtype=float)
+        self.start = np.array([s.start_s for _, s in slips], dtype=float)
+        self.end = np.array([s.end_s for _, s in slips], dtype=float)
+
+    def factors(self, t: float) -> np.ndarray:
+        """(N, 2) scale of each wheel's counted rotation for the tick that starts at ``t``."""
+        out = np.ones(self.shape)
+        active = (self.start - 1e-9 <= t) & (t < self.end - 1e-9)
+        np.multiply.at(out, (self.robot[active], self.wheel[active]), self.factor[active])
+        return out
 
 
 def _ring_yaws(spec) -> np.ndarray:

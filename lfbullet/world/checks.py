@@ -11,9 +11,11 @@ import re
 
 import numpy as np
 
+from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import (
+    AgentSpec,
     ArenaSpec,
     ObstacleSpec,
     RadioSpec,
@@ -52,6 +54,8 @@ def check_world(world: WorldSpec) -> None:
                 )
     for role, suite in world.sensors.items():
         _check_sensors(suite, world.sim.control_hz, f"sensors.{role}")
+    for role, agent in world.agents.items():
+        _check_estimator(agent, world.sensors_for(role), f"agents.{role}")
     _check_radio(world.radio)
 
 
@@ -286,11 +290,40 @@ def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:
         _positive(suite.ir.range_m, f"{path}.ir.range_m")
         _non_negative(suite.ir.noise_std, f"{path}.ir.noise_std")
     _positive(suite.encoders.ticks_per_rev, f"{path}.encoders.ticks_per_rev")
+    for i, slip in enumerate(suite.encoders.slip):
+        p = f"{path}.encoders.slip[{i}]"
+        _non_negative(slip.factor, f"{p}.factor")
+        _window(slip.start_s, slip.end_s, f"{p}.start_s", f"{p}.end_s")
     if suite.accelerometer is not None:
         _non_negative(suite.accelerometer.noise_std, f"{path}.accelerometer.noise_std")
     if suite.gps is not None:
         _rate(suite.gps.rate_hz, control_hz, f"{path}.gps.rate_hz")
         _non_negative(suite.gps.noise_std, f"{path}.gps.noise_std")
+        for i, (start, end) in enumerate(suite.gps.outages):
+            p = f"{path}.gps.outages[{i}]"
+            _window(start, end, f"{p}[0]", f"{p}[1]")
+
+
+def _window(start: float, end: float, start_path: str, end_path: str) -> None:
+    """A fault's time window: starts at or after t = 0 and ends after it starts."""
+    _non_negative(start, start_path)
+    if not end > start:
+        raise WorldError(end_path, f"the window ends at {end:g} s, not after its start {start:g} s")
+
+
+def _check_estimator(agent: AgentSpec, suite: SensorSuiteSpec, path: str) -> None:
+    """The role's estimator can be built from its params and has the sensors it reads."""
+    cls = ESTIMATORS[agent.estimator]
+    for sensor in cls.requires:
+        if getattr(suite, sensor) is None:
+            raise WorldError(
+                f"{path}.estimator",
+                f"'{agent.estimator}' reads the {sensor}, but this role has none fitted",
+            )
+    try:
+        make_estimator(agent.estimator, agent.estimator_params)
+    except ValueError as exc:
+        raise WorldError(f"{path}.estimator_params", str(exc)) from None
 
 
 def _rate(rate_hz: float, control_hz: int, path: str) -> None:

@@ -4,7 +4,7 @@ One generic converter serves the world spec and every stack's params dataclass, 
 needs no loader code. Supported field types: ``int``, ``float``, ``bool``, ``str``, ``Literal``,
 fixed tuples (``tuple[float, float]``), ``tuple[X, ...]``, ``X | None``, ``dict[str, X]``,
 nested dataclasses, :class:`~lfbullet.types.Pose2D` (from ``[x, y, yaw]``) and
-:class:`~lfbullet.world.spec.AgentSpec` (from ``{stack: NAME, ...params}``).
+:class:`~lfbullet.world.spec.AgentSpec` (from ``{stack: NAME, estimator: NAME, ...params}``).
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ from collections.abc import Iterable
 from typing import Any, Literal, TypeVar, Union
 
 from lfbullet.agents.registry import stacks
+from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.types import Pose2D, wrap_angle
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import AgentSpec
@@ -63,7 +64,7 @@ def describe(tp: Any) -> str:
     if tp is Pose2D:
         return "[x, y, yaw]"
     if tp is AgentSpec:
-        return "{stack: NAME, ...parameters}"
+        return "{stack: NAME, estimator: NAME, ...parameters}"
     if dataclasses.is_dataclass(tp):
         return "mapping"
     if origin is Literal:
@@ -228,8 +229,34 @@ def _agent(value: Any, path: str) -> AgentSpec:
         raise WorldError(
             join(path, "stack"), f"unknown stack '{name}'{did_you_mean(name, available)}"
         )
-    params = {k: v for k, v in value.items() if k != "stack"}
-    return AgentSpec(stack=name, params=from_mapping(available[name].params, params, path))
+    params = {k: v for k, v in value.items() if k not in _AGENT_KEYS}
+    estimator, estimator_params = _estimator(value, path)
+    return AgentSpec(
+        stack=name,
+        params=from_mapping(available[name].params, params, path),
+        estimator=estimator,
+        estimator_params=estimator_params,
+    )
+
+
+# Keys of an agents entry that every stack has; the rest are the stack's own parameters.
+_AGENT_KEYS = ("stack", "estimator", "estimator_params")
+
+
+def _estimator(value: dict[str, Any], path: str) -> tuple[str, Any]:
+    """The entry's ``estimator`` name (checked) and ``estimator_params`` (None: defaults)."""
+    name = DEFAULT_ESTIMATOR
+    if "estimator" in value:
+        name = _str(value["estimator"], join(path, "estimator"))
+        if name not in ESTIMATORS:
+            raise WorldError(
+                join(path, "estimator"),
+                f"unknown estimator '{name}'{did_you_mean(name, ESTIMATORS)}",
+            )
+    if value.get("estimator_params") is None:
+        return name, None
+    params_path = join(path, "estimator_params")
+    return name, from_mapping(ESTIMATORS[name].Params, value["estimator_params"], params_path)
 
 
 _SCALARS = {float: _float, int: _int, bool: _bool, str: _str}

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.world import checks
 from lfbullet.world.convert import SPECIAL, describe, input_fields, is_required
 from lfbullet.world.safe_yaml import MAX_EXPANDED_NODES
@@ -87,7 +88,17 @@ Beyond types, the loader checks:
 - the goal is inside the arena and not inside a static obstacle;
 - `formation.offsets` name existing robots other than the single `leader`;
 - `agents` and `sensors` keys are roles some robot has; a role with no `agents` entry runs its
-  default stack (table below), and a role with neither is an error.
+  default stack (table below), and a role with neither is an error;
+- an agent's `estimator` is a known one, its `estimator_params` build it, and its role has the
+  sensors it reads (an accelerometer for `accelerometer` and `kf_accel_gps`);
+- fault windows (`gps.outages`, `encoders.slip`) start at t >= 0 and end after they start;
+  slip factors are not negative.
+
+Faults are applied by the sensor layer to the readings, never inside an estimator:
+`gps.outages` drops the fixes due inside each window, `encoders.slip` scales a wheel's counted
+rotation by `factor` for every control tick that starts inside the window, and
+`accelerometer.bias_drift` adds `bias_drift·t` to the bias. Noise is drawn identically with and
+without faults, so a faulted run and its clean twin see the same noise.
 """
 
 
@@ -190,6 +201,22 @@ def _stack_section() -> list[str]:
     return lines
 
 
+def _estimator_section() -> list[str]:
+    lines = [
+        "## Estimators (`agents.<role>.estimator`)",
+        "",
+        "Every stack that needs a pose gets it from the estimator its role names (seed 003 §II;",
+        f"default `{DEFAULT_ESTIMATOR}`), configured by `estimator_params` (a mapping of the",
+        "estimator's parameters below; omitted: its defaults). Stacks that need no pose ignore it.",
+        "",
+    ]
+    for name in sorted(ESTIMATORS):
+        cls = ESTIMATORS[name]
+        doc = (cls.__doc__ or "").strip().split("\n\n")[0]
+        lines += _tables(cls.Params, f"estimator: {name}", set(), doc)
+    return lines
+
+
 def render() -> str:
     """The full text of docs/world_format.md."""
     intro = string.Template(_INTRO).substitute(
@@ -201,7 +228,8 @@ def render() -> str:
         radius=checks.ROBOT_RADIUS_M,
     )
     keys = ["## Keys", ""] + _tables(WorldSpec, "top level", set())
-    return "\n".join([intro, *keys, *_stack_section()]).rstrip() + "\n"
+    sections = [intro, *keys, *_stack_section(), *_estimator_section()]
+    return "\n".join(sections).rstrip() + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
 from lfbullet.types import Pose2D
 
 Vec2 = tuple[float, float]
@@ -70,7 +71,8 @@ class MotionSpec:
 class ObstacleSpec:
     shape: Literal["box", "cylinder"] = spec_field(doc="box or cylinder")
     center: Vec2 | None = spec_field(
-        None, doc="centre (required unless motion is given; then it starts at waypoints[0])",
+        None,
+        doc="centre (required unless motion is given; then it starts at waypoints[0])",
         unit="m",
     )
     size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m")
@@ -115,20 +117,43 @@ class IrSpec:
 
 
 @dataclass(frozen=True)
+class EncoderSlipSpec:
+    """A fault: one wheel's encoder counts ``factor`` times the rotation it makes, for a while."""
+
+    wheel: Literal["left", "right"] = spec_field(doc="the slipping wheel: left or right")
+    factor: float = spec_field(
+        doc="ticks counted per tick of real rotation (1.1 = reads 10 % too much, 0 = stalled)"
+    )
+    start_s: float = spec_field(doc="when the slip starts (sim time)", unit="s")
+    end_s: float = spec_field(doc="when it ends (sim time, after start_s)", unit="s")
+
+
+@dataclass(frozen=True)
 class EncoderSpec:
     ticks_per_rev: int = spec_field(1000, doc="encoder steps per wheel revolution")
+    slip: tuple[EncoderSlipSpec, ...] = spec_field(
+        (), doc="encoder slip faults: a wheel's ticks scaled during a time window"
+    )
 
 
 @dataclass(frozen=True)
 class AccelSpec:
     noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m/s^2")
-    bias: Vec2 = spec_field((0.0, 0.0), doc="constant bias (forward, lateral)", unit="m/s^2")
+    bias: Vec2 = spec_field((0.0, 0.0), doc="bias at t = 0 (forward, lateral)", unit="m/s^2")
+    bias_drift: Vec2 = spec_field(
+        (0.0, 0.0),
+        doc="fault: the bias grows by this much per second (forward, lateral)",
+        unit="m/s^2 per s",
+    )
 
 
 @dataclass(frozen=True)
 class GpsSpec:
     rate_hz: float = spec_field(1.0, doc="fix rate", unit="Hz")
     noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m")
+    outages: tuple[Vec2, ...] = spec_field(
+        (), doc="fault: [start_s, end_s) windows with no fix (sim time)", unit="s"
+    )
 
 
 @dataclass(frozen=True)
@@ -165,10 +190,17 @@ class RenderSpec:
 
 @dataclass(frozen=True)
 class AgentSpec:
-    """Which on-board stack a role runs; ``params`` is the stack's own frozen params dataclass."""
+    """Which on-board stack a role runs; ``params`` is the stack's own frozen params dataclass.
+
+    ``estimator`` names the pose source (one of ``lfbullet.estimation.ESTIMATORS``) that every
+    stack gets through its context; ``estimator_params`` is that estimator's params dataclass,
+    None for its defaults.
+    """
 
     stack: str
     params: Any
+    estimator: str = DEFAULT_ESTIMATOR
+    estimator_params: Any = None
 
 
 @dataclass(frozen=True)
@@ -183,7 +215,9 @@ class WorldSpec:
     obstacles: tuple[ObstacleSpec, ...] = spec_field((), doc="static and moving obstacles")
     formation: FormationSpec | None = spec_field(None, doc="formation offsets")
     agents: dict[str, AgentSpec] = spec_field(
-        factory=dict, doc="per role: {stack: NAME, ...stack parameters}; omitted roles get defaults"
+        factory=dict,
+        doc="per role: {stack: NAME, estimator: NAME, ...stack parameters}; omitted roles get "
+        "defaults",
     )
     sensors: dict[str, SensorSuiteSpec] = spec_field(
         factory=dict, doc="per role: sensor suite; omitted roles get the default suite"
