@@ -4,8 +4,9 @@ The path lives in a frame whose x axis runs from the start (x = 0) to the goal (
 P(x) = a5 x⁵ + a4 x⁴ + a3 x³ + a2 x², and P(0) = P(L) = P'(0) = P'(L) = 0 leave a5 and a3 free
 (a4 = −(3L²a5 + a3)/(2L), a2 = L(L²a5 − a3)/2). Equivalently P(x) = x²(x − L)²(a5 x + β) with
 β = (L²a5 − a3)/(2L), the form used for evaluation so the boundary conditions hold exactly.
-A particle is [a5, a3, cross-point x per obstacle]; the fitness (§6.2) is vectorised over
-particles. :func:`waypoints` maps a path to world coordinates for a path-following stack.
+A particle is [a5, a3] with the cross points solved as perpendicular feet (default) or the
+paper's [a5, a3, cross-point x per obstacle]; the fitness (§6.2) is vectorised over particles.
+:func:`waypoints` maps a path to world coordinates for a path-following stack.
 """
 
 from __future__ import annotations
@@ -35,6 +36,12 @@ def path_slope(a5, a3, length: float, x) -> np.ndarray:
     """P'(x) for broadcastable a5, a3, x."""
     u = x * (x - length)
     return 2.0 * u * (2.0 * x - length) * (a5 * x + _beta(a5, a3, length)) + u * u * a5
+
+
+def path_curvature(a5, a3, length: float, x) -> np.ndarray:
+    """P''(x) for broadcastable a5, a3, x (used by the cross-point Newton step)."""
+    u, du = x * (x - length), 2.0 * x - length
+    return 2.0 * (du * du + 2.0 * u) * (a5 * x + _beta(a5, a3, length)) + 4.0 * u * du * a5
 
 
 def path_energy(a5, a3, length: float) -> np.ndarray:
@@ -78,11 +85,20 @@ class LiChenProblem:
     obstacle–cross-point segment is normal to the path: ``product`` (o1 − c) + (o2 − P(c))P'(c)
     (default), ``cosine`` (the same over ρ·|(1, P')|) or the seed's ``ratio``
     1 + (o2 − P(c))/(o1 − c)·P'(c) (singular where c = o1). F_crosspoint = Σ|residual|^power.
-    RECON: power 1 (default) is an exact penalty, so the cross points settle on the normal feet
-    and the minimum is the §6.3 one (a5 ≈ 0.0380, a3 ≈ 1.2912). With power 2 the residual costs
-    only second order, the optimiser trades it against F_obstacle (a cross point slid off the
-    foot looks farther from its obstacle) and lands ~20% below the paper's a5, a3.
-    Cross points are searched within ``cross_window`` of the obstacle's x.
+
+    ``crosspoints`` says where the cross points come from:
+
+    - ``foot`` (default): the particle is [a5, a3] and each cross point is the nearest point of
+      the particle's path to its obstacle (the perpendicular foot, solved per particle by a
+      grid search and safeguarded Newton steps), so the swarm searches only the two meaningful
+      dimensions; F_crosspoint is then ~0 and the RECON squared form (power 2) is the default.
+    - ``particle``: the paper's layout [a5, a3, cross-point x per obstacle], searched within
+      ``cross_window`` of each obstacle's x. Default power 1 (an exact penalty): with power 2
+      a cross point slid off its foot looks farther from its obstacle, the optimiser trades the
+      residual against F_obstacle and lands ~20% below the paper's a5, a3. Even with power 1 the
+      optimum sits where five kinks meet (three residuals, two active obstacle penalties) in a
+      curved, narrow valley, and N = 20 particles collapse onto it slowly: 1 of 10 seeds meets
+      the acceptance in 1200 iterations (see tests/unit/test_polynomial.py for ``foot``).
     """
 
     obstacles: np.ndarray
@@ -91,28 +107,67 @@ class LiChenProblem:
     mu: float = 1.0
     weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
     crosspoint_form: Literal["product", "cosine", "ratio"] = "product"
+    crosspoints: Literal["foot", "particle"] = "foot"
     a5_range: tuple[float, float] = (-1.0, 1.0)
     a3_range: tuple[float, float] = (-10.0, 10.0)
     cross_window: float = 1.0
-    crosspoint_power: float = 1.0
+    crosspoint_power: float | None = None
+    """None: 2 with ``foot`` cross points, 1 with ``particle`` ones (see the class docstring)."""
+    foot_samples: int = 65
     lower: np.ndarray = field(init=False, repr=False)
     upper: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        if self.crosspoints not in ("foot", "particle"):
+            raise ValueError(f"crosspoints must be 'foot' or 'particle', got {self.crosspoints!r}")
         obs = np.asarray(self.obstacles, dtype=float).reshape(-1, 2)
         object.__setattr__(self, "obstacles", obs)
-        cx_lo = np.clip(obs[:, 0] - self.cross_window, 0.0, self.length)
-        cx_hi = np.clip(obs[:, 0] + self.cross_window, 0.0, self.length)
-        object.__setattr__(self, "lower", np.r_[self.a5_range[0], self.a3_range[0], cx_lo])
-        object.__setattr__(self, "upper", np.r_[self.a5_range[1], self.a3_range[1], cx_hi])
+        lo, hi = [self.a5_range[0], self.a3_range[0]], [self.a5_range[1], self.a3_range[1]]
+        if self.crosspoints == "particle":
+            lo += list(np.clip(obs[:, 0] - self.cross_window, 0.0, self.length))
+            hi += list(np.clip(obs[:, 0] + self.cross_window, 0.0, self.length))
+        object.__setattr__(self, "lower", np.array(lo))
+        object.__setattr__(self, "upper", np.array(hi))
+        if self.crosspoint_power is None:
+            object.__setattr__(self, "crosspoint_power", 2.0 if self.crosspoints == "foot" else 1.0)
 
     @property
     def dims(self) -> int:
-        return 2 + len(self.obstacles)
+        return self.lower.size
+
+    def crosspoints_of(self, X: np.ndarray) -> np.ndarray:
+        """Cross-point x per particle and obstacle, (n, M), for particles X of shape (n, dims)."""
+        if self.crosspoints == "particle":
+            return X[:, 2:]
+        return self.feet(X[:, 0], X[:, 1])
+
+    def feet(self, a5: np.ndarray, a3: np.ndarray, newton_steps: int = 4) -> np.ndarray:
+        """x of the nearest path point to each obstacle, (n, M), for (n,) a5 and a3.
+
+        The best of ``foot_samples`` grid points, then Newton steps on d/dx ½ρ², each kept
+        inside the grid cell either side (so it cannot jump to another branch).
+        """
+        L = self.length
+        a5, a3 = np.asarray(a5, dtype=float)[:, None], np.asarray(a3, dtype=float)[:, None]
+        grid = np.linspace(0.0, L, self.foot_samples)
+        ox, oy = self.obstacles[:, 0], self.obstacles[:, 1]
+        y = path_y(a5[:, :, None], a3[:, :, None], L, grid)  # (n, 1, G)
+        d2 = (ox[:, None] - grid) ** 2 + (oy[:, None] - y) ** 2  # (n, M, G)
+        c = grid[d2.argmin(axis=2)]
+        h = L / (self.foot_samples - 1)
+        lo, hi = np.maximum(c - h, 0.0), np.minimum(c + h, L)
+        for _ in range(newton_steps):
+            dy = oy - path_y(a5, a3, L, c)
+            slope = path_slope(a5, a3, L, c)
+            g = (c - ox) - dy * slope
+            gp = 1.0 + slope * slope - dy * path_curvature(a5, a3, L, c)
+            step = np.divide(g, gp, out=np.zeros_like(g), where=gp > 0.0)
+            c = np.clip(c - step, lo, hi)
+        return c
 
     def terms(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(F_path, F_crosspoint, F_obstacle), each (n,), for particles X of shape (n, 2 + M)."""
-        a5, a3, c = X[:, :1], X[:, 1:2], X[:, 2:]
+        """(F_path, F_crosspoint, F_obstacle), each (n,), for particles X of shape (n, dims)."""
+        a5, a3, c = X[:, :1], X[:, 1:2], self.crosspoints_of(X)
         L = self.length
         dx = self.obstacles[:, 0] - c
         dy = self.obstacles[:, 1] - path_y(a5, a3, L, c)
@@ -135,27 +190,11 @@ class LiChenProblem:
         w1, w2, w3 = self.weights
         return w1 * fp + w2 * fc + w3 * fo
 
-    def best_crosspoints(self, a5: float, a3: float, samples: int = 40001) -> np.ndarray:
-        """Nearest points of the path to each obstacle (the normal feet a particle should find)."""
-        x = np.linspace(0.0, self.length, samples)
-        y = path_y(a5, a3, self.length, x)
-        d2 = (self.obstacles[:, :1] - x) ** 2 + (self.obstacles[:, 1:] - y) ** 2
-        return x[d2.argmin(axis=1)]
-
     def particle(self, a5: float, a3: float) -> np.ndarray:
-        """The (1, D) particle for (a5, a3) with its nearest cross points, refined by Newton."""
-        c = self.best_crosspoints(a5, a3)
-        for _ in range(20):  # root of g(c) = (o1 − c) + (o2 − P) P' (the normal condition)
-            h = 1e-7
-            g0 = self._normal_residual(a5, a3, c)
-            dg = (self._normal_residual(a5, a3, c + h) - g0) / h
-            c = c - g0 / dg
-        return np.r_[a5, a3, c][None, :]
-
-    def _normal_residual(self, a5: float, a3: float, c: np.ndarray) -> np.ndarray:
-        L = self.length
-        dy = self.obstacles[:, 1] - path_y(a5, a3, L, c)
-        return (self.obstacles[:, 0] - c) + dy * path_slope(a5, a3, L, c)
+        """The (1, dims) particle for (a5, a3); with ``particle`` cross points, on the feet."""
+        if self.crosspoints == "foot":
+            return np.array([[a5, a3]], dtype=float)
+        return np.c_[a5, a3, self.feet(np.array([a5]), np.array([a3]), newton_steps=20)]
 
 
 LI_CHEN_OBSTACLES = np.array([[1.0, 0.25], [2.0, 0.5], [3.0, -0.3]])

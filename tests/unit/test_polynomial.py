@@ -69,16 +69,37 @@ def test_obstacle_term_vanishes_beyond_rho_eff():
     assert near[0] == pytest.approx(1 / 0.25 - 1 / 0.5)
 
 
+@settings(max_examples=50, deadline=None)
+@given(a5=st.floats(-0.2, 0.2), a3=st.floats(-3.0, 3.0))
+def test_feet_are_the_nearest_path_points(a5, a3):
+    problem = LiChenProblem(LI_CHEN_OBSTACLES)
+    c = problem.feet(np.array([a5]), np.array([a3]))[0]
+    path = PolynomialPath(a5, a3, problem.length)
+    rho = np.hypot(*(LI_CHEN_OBSTACLES - np.c_[c, path.y(c)]).T)
+    assert np.all(rho <= path.clearance(LI_CHEN_OBSTACLES, samples=20001) + 1e-9)
+
+
+def test_paper_layout_agrees_on_the_feet():
+    """The paper's particle [a5, a3, c1, c2, c3] with c on the feet scores as the reduced one."""
+    rng = np.random.default_rng(1)
+    ab = np.c_[rng.uniform(-0.1, 0.1, 8), rng.uniform(-2.0, 2.0, 8)]
+    foot = LiChenProblem(LI_CHEN_OBSTACLES, crosspoint_power=1.0)
+    layout = LiChenProblem(LI_CHEN_OBSTACLES, crosspoints="particle")
+    full = np.c_[ab, foot.feet(ab[:, 0], ab[:, 1])]
+    assert layout.dims == 5 and foot.dims == 2
+    assert np.allclose(layout(full), foot(ab), rtol=1e-9, atol=1e-12)
+
+
 def test_li_chen_acceptance():
-    """Seed-002 settings (N = 20, constriction ring, 1200 iterations), best of seeds 0-2."""
+    """Seed-002 settings (N = 20, constriction ring, 1200 iterations): every one of 5 seeds."""
     problem = LiChenProblem(LI_CHEN_OBSTACLES)
     paper = problem(problem.particle(PAPER_A5, PAPER_A3))[0]
-    runs = [plan(problem, np.random.default_rng(seed), 1200) for seed in range(3)]
-    path, fit = min(runs, key=lambda r: r[1])
-    assert fit <= paper
-    assert path.a5 == pytest.approx(PAPER_A5, rel=0.05)
-    assert path.a3 == pytest.approx(PAPER_A3, rel=0.05)
-    assert np.all(path.clearance(LI_CHEN_OBSTACLES) > 0.5)
+    for seed in range(5):
+        path, fit = plan(problem, np.random.default_rng(seed), 1200)
+        assert fit <= paper, seed
+        assert path.a5 == pytest.approx(PAPER_A5, rel=0.05), seed
+        assert path.a3 == pytest.approx(PAPER_A3, rel=0.05), seed
+        assert np.all(path.clearance(LI_CHEN_OBSTACLES) > 0.5), seed
 
 
 def test_waypoints_in_world_frame():
