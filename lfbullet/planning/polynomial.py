@@ -242,21 +242,26 @@ def to_path_frame(points: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np
 
 
 def waypoints(
-    path: PolynomialPath, start: np.ndarray, goal: np.ndarray, spacing_m: float = 0.05
+    path: PolynomialPath,
+    start: np.ndarray,
+    goal: np.ndarray,
+    spacing_m: float = 0.05,
+    scale: float = 1.0,
 ) -> np.ndarray:
     """World-frame (k, 2) waypoints along the path, evenly spaced in arc length, start to goal.
 
-    ``goal − start`` must have length ``path.length``; this is what a path-following stack eats.
+    ``scale`` is world metres per path unit, and ``goal − start`` must have length
+    ``scale · path.length``; this is what a path-following stack eats.
     """
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
-    if not np.isclose(np.linalg.norm(goal - start), path.length):
-        raise ValueError("|goal - start| must equal the path length")
+    if not np.isclose(np.linalg.norm(goal - start), scale * path.length):
+        raise ValueError("|goal - start| must equal scale * path length")
     x = np.linspace(0.0, path.length, 2001)
     y = path.y(x)
     s = np.r_[0.0, np.cumsum(np.hypot(np.diff(x), np.diff(y)))]
-    count = max(2, int(np.ceil(s[-1] / spacing_m)) + 1)
+    count = max(2, int(np.ceil(scale * s[-1] / spacing_m)) + 1)
     targets = np.linspace(0.0, s[-1], count)
     xs, ys = np.interp(targets, s, x), np.interp(targets, s, y)
-    ex = (goal - start) / path.length
+    ex = (goal - start) / np.linalg.norm(goal - start)
     ey = np.array([-ex[1], ex[0]])
-    return start + xs[:, None] * ex + ys[:, None] * ey
+    return start + scale * (xs[:, None] * ex + ys[:, None] * ey)

@@ -113,5 +113,10 @@ def test_waypoints_in_world_frame():
     assert np.allclose(steps, steps.mean(), rtol=0.02) and steps.mean() <= 0.05
     local = to_path_frame(wp, start, goal)
     assert np.allclose(local[:, 1], path.y(local[:, 0]), atol=1e-3)
+    small_goal = start + 0.25 * (goal - start)  # the same path at a quarter scale
+    small = waypoints(path, start, small_goal, spacing_m=0.01, scale=0.25)
+    assert np.linalg.norm(np.diff(small, axis=0), axis=1).max() <= 0.01
+    back = to_path_frame(small, start, small_goal) / 0.25
+    assert np.allclose(back[:, 1], path.y(back[:, 0]), atol=1e-3)
     with pytest.raises(ValueError):
         waypoints(path, start, start + 1.0)
