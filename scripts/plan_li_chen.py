@@ -12,8 +12,14 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--iterations", type=int, default=1200)
     ap.add_argument("--out", default="runs/li_chen")
+    ap.add_argument(
+        "--crosspoints",
+        choices=("foot", "particle"),
+        default="foot",
+        help="cross points solved as perpendicular feet (default) or searched (paper's layout)",
+    )
     args = ap.parse_args()
-    li_chen.run(args.seed, args.iterations, args.out)
+    li_chen.run(args.seed, args.iterations, args.out, args.crosspoints)
 
 
 if __name__ == "__main__":

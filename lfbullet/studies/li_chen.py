@@ -2,7 +2,9 @@
 
 Writes ``convergence.csv`` (per iteration: best a5, a3 and fitness, and the swarm's mean, min
 and max of a5 and a3, the paper's particle traces) and ``paths.csv`` (our polynomial and the
-paper's, sampled on the start-goal axis) into the output directory for the render module.
+paper's, sampled on the start-goal axis) into the output directory, and, when the render
+module is importable, ``paths.png`` (top-down: both polynomials, the obstacles and their ρ_eff
+circles, equal axes) and ``convergence.png`` (a5 and a3 over iterations beside the paper's).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import csv
 import os
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -37,9 +40,54 @@ def _write_csv(path: Path, header: tuple[str, ...], rows: list) -> None:
     os.replace(tmp, path)
 
 
-def run(seed: int = 0, iterations: int = 1200, out_dir: str | Path = "runs/li_chen") -> dict:
-    """Plan with the seed-002 settings, write the CSVs, print ours beside the paper's."""
-    problem = LiChenProblem(LI_CHEN_OBSTACLES)
+def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarray) -> list[Path]:
+    """paths.png and convergence.png via lfbullet.render (skipped if it is not importable)."""
+    try:
+        from lfbullet.render.plots import Series, line_plot, save_plot
+        from lfbullet.render.video import save_png
+    except ImportError:
+        return []
+    ring = np.linspace(0.0, 2.0 * np.pi, 121)
+    series = [Series("ours", paths[:, 0], paths[:, 1]), Series("paper", paths[:, 0], paths[:, 2])]
+    for i, (ox, oy) in enumerate(problem.obstacles):
+        label = "obstacle, rho_eff" if i == 0 else ""
+        circle_x, circle_y = (
+            ox + problem.rho_eff * np.cos(ring),
+            oy + problem.rho_eff * np.sin(ring),
+        )
+        series.append(Series(label, circle_x, circle_y, color=(150, 150, 150), width=1))
+    series.append(
+        Series("", problem.obstacles[:, 0], problem.obstacles[:, 1], (90, 90, 90), "markers")
+    )
+    written = [
+        save_plot(out / "paths.png", series, size=(900, 500), xlim=(-0.1, 4.1), ylim=(-1.0, 1.0),
+                  title="Li & Chen 2005: PSO quintic path", xlabel="x [m]", ylabel="y [m]")
+    ]  # fmt: skip
+    it = conv[:, 0]
+    panels = []
+    for name, col, first, paper in (("a5", 1, 4, PAPER_A5), ("a3", 2, 7, PAPER_A3)):
+        swarm = conv[:, first : first + 3]  # mean, min, max of the swarm
+        panels.append(line_plot(
+            [Series(f"best {name}", it, conv[:, col]),
+             Series(f"paper {name}", it[[0, -1]], [paper, paper], color=(200, 60, 60), width=1),
+             Series("swarm mean", it, swarm[:, 0], color=(120, 170, 220), width=1),
+             Series("swarm min/max", it, swarm[:, 1], color=(200, 200, 200), width=1),
+             Series("", it, swarm[:, 2], color=(200, 200, 200), width=1)],
+            size=(900, 340), ylim=(0.5 * paper, 1.5 * paper),
+            title=f"convergence of {name} (cf. Fig. 2b)", xlabel="iteration", ylabel=name,
+        ))  # fmt: skip
+    written.append(save_png(out / "convergence.png", np.vstack(panels)))
+    return written
+
+
+def run(
+    seed: int = 0,
+    iterations: int = 1200,
+    out_dir: str | Path = "runs/li_chen",
+    crosspoints: Literal["foot", "particle"] = "foot",
+) -> dict:
+    """Plan with the seed-002 settings, write the CSVs and plots, print ours beside the paper's."""
+    problem = LiChenProblem(LI_CHEN_OBSTACLES, crosspoints=crosspoints)
     swarm = make_swarm(problem, np.random.default_rng(seed), budget=iterations)
     rows = []
     for _ in range(iterations):
@@ -56,10 +104,12 @@ def run(seed: int = 0, iterations: int = 1200, out_dir: str | Path = "runs/li_ch
     ours = PolynomialPath(*map(float, stats.best_position[:2]), problem.length)
     paper = PolynomialPath(PAPER_A5, PAPER_A3, problem.length)
     x = np.linspace(0.0, problem.length, 401)
-    _write_csv(out / "paths.csv", ("x", "y_ours", "y_paper"), np.c_[x, ours.y(x), paper.y(x)])
+    paths = np.c_[x, ours.y(x), paper.y(x)]
+    _write_csv(out / "paths.csv", ("x", "y_ours", "y_paper"), paths)
+    pngs = _plots(out, problem, np.asarray(rows, dtype=float), paths)
     paper_fit = float(problem(problem.particle(PAPER_A5, PAPER_A3))[0])
     result = {
-        "seed": seed, "iterations": iterations,
+        "seed": seed, "iterations": iterations, "crosspoints": crosspoints,
         "ours": {"a5": ours.a5, "a3": ours.a3, "fitness": stats.best_value,
                  "coefficients": ours.coefficients().tolist(),
                  "clearance_m": ours.clearance(LI_CHEN_OBSTACLES).tolist()},
@@ -67,11 +117,17 @@ def run(seed: int = 0, iterations: int = 1200, out_dir: str | Path = "runs/li_ch
                   "coefficients": paper.coefficients().tolist(),
                   "clearance_m": paper.clearance(LI_CHEN_OBSTACLES).tolist()},
     }  # fmt: skip
-    print(f"Li & Chen 2005, seed {seed}, {iterations} iterations, N = 20, constriction ring")
-    print(f"{'':8}{'a5':>10}{'a3':>10}{'fitness':>10}  clearance (m)")
+    print(
+        f"Li & Chen 2005, seed {seed}, {iterations} iterations, N = 20, constriction ring, "
+        f"cross points: {crosspoints}"
+    )
+    print(f"{'':8}{'a5':>10}{'a4':>10}{'a3':>10}{'a2':>10}{'fitness':>10}  clearance (m)")
     for name in ("ours", "paper"):
         r = result[name]
+        a5, a4, a3, a2 = r["coefficients"][:4]
         clear = " ".join(f"{c:.3f}" for c in r["clearance_m"])
-        print(f"{name:8}{r['a5']:>10.5f}{r['a3']:>10.5f}{r['fitness']:>10.5f}  {clear}")
-    print(f"wrote {out / 'convergence.csv'} and {out / 'paths.csv'}")
+        print(f"{name:8}{a5:>10.5f}{a4:>10.5f}{a3:>10.5f}{a2:>10.5f}{r['fitness']:>10.5f}  {clear}")
+    print("(paper row: a4, a2 from the boundary conditions; the paper prints -0.3892, -1.3687)")
+    files = [out / "convergence.csv", out / "paths.csv", *pngs]
+    print("wrote " + ", ".join(str(f) for f in files))
     return result
