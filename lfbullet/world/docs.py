@@ -182,7 +182,12 @@ def _tables(cls: type, title: str, done: set[type], doc: str = "") -> list[str]:
 
 
 def _stack_section() -> list[str]:
-    registry = stacks()
+    # Only the package's own stacks: tests and users may register more at run time.
+    registry = {
+        name: info
+        for name, info in stacks().items()
+        if info.build.__module__.startswith("lfbullet.agents.")
+    }
     lines = [
         "## Stacks (`agents.<role>`)",
         "",
