@@ -19,6 +19,7 @@ _STACK_MODULES = (
     "lfbullet.agents.go_to_goal",
     "lfbullet.agents.braitenberg",
     "lfbullet.agents.route_driver",
+    "lfbullet.agents.path_follower",
 )
 
 # The stack a role runs when the world's agents block does not name one.
