@@ -54,12 +54,16 @@ class KfAccelGpsParams(WheelModel):
 class EkfEncoderGpsParams(WheelModel):
     """Wheel encoders + GPS EKF (state x, y, θ).
 
-    ``k`` scales the actuator noise R_t = diag(k|Δs_r|, k|Δs_l|) (paper: 0.05); ``gps_std_m``
+    ``k`` scales the actuator noise R_t = diag(k|Δs_r|, k|Δs_l|). The paper tuned k = 0.05 for
+    Webots, whose odometry drifts; pybullet's wheels barely slip, and with k = 0.05 GPS noise
+    drags the heading by tens of degrees through the x–θ coupling, so the default is 1e-4 (the
+    grid search of ``scripts/study_localization.py`` puts the optimum at 1e-5..1e-4; the paper's
+    value stays available in PAPER_PRESETS). ``gps_std_m``
     sets Q = σ²·I for x, y (default 0.01 m, as for :class:`KfAccelGpsParams`); ``initial_var``
     is Σ0 (the paper's diag(1, 1, 0.01)).
     """
 
-    k: float = param(0.05, "actuator noise R_t = diag(k|Δs_r|, k|Δs_l|)", "m")
+    k: float = param(1e-4, "actuator noise R_t = diag(k|Δs_r|, k|Δs_l|)", "m")
     gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m")
     initial_var: tuple[float, float, float] = param(
         (1.0, 1.0, 0.01), "initial covariance Σ0 = diag(x, y, θ)", "m^2, m^2, rad^2"

@@ -42,8 +42,8 @@ PAPER_PRESETS: dict[str, Any] = {
     "odometry": OdometryParams(**_PAPER_WHEELS),
     "accelerometer": AccelOdometryParams(**_PAPER_WHEELS),
     "gps": GpsParams(**_PAPER_WHEELS),
-    "kf_accel_gps": KfAccelGpsParams(**_PAPER_WHEELS, gps_std_m=_PAPER_GPS_STD_M),
-    "ekf_encoders_gps": EkfEncoderGpsParams(**_PAPER_WHEELS, gps_std_m=_PAPER_GPS_STD_M),
+    "kf_accel_gps": KfAccelGpsParams(**_PAPER_WHEELS, k1=0.05, k2=0.05, gps_std_m=_PAPER_GPS_STD_M),
+    "ekf_encoders_gps": EkfEncoderGpsParams(**_PAPER_WHEELS, k=0.05, gps_std_m=_PAPER_GPS_STD_M),
 }
 
 
