@@ -20,11 +20,14 @@ _STACK_MODULES = (
     "lfbullet.agents.braitenberg",
     "lfbullet.agents.route_driver",
     "lfbullet.agents.path_follower",
+    "lfbullet.agents.route_planner",
+    "lfbullet.agents.formation_follower",
 )
 
 # The stack a role runs when the world's agents block does not name one.
 DEFAULT_STACK_FOR_ROLE: dict[str, str] = {
-    "leader": "go_to_goal",
+    "leader": "route_planner",
+    "follower": "formation_follower",
     "solo": "go_to_goal",
     "wanderer": "braitenberg",
 }

@@ -163,7 +163,12 @@ SEMANTIC = [
         "agents.leader.speed_mps",
         "number",
     ),
-    ("role_without_stack", drop("agents.follower"), "robots[1].role", "no default stack"),
+    (
+        "role_without_stack",
+        lambda data: (drop("agents.follower")(data), edit("robots.1.role", "scout")(data)),
+        "robots[1].role",
+        "no default stack",
+    ),
     (
         "agents_for_absent_role",
         edit("agents.folower", {"stack": "braitenberg"}),

@@ -1,0 +1,97 @@
+"""``route_planner``: the seed-000 leader — on-board swarm route planning, heading control.
+
+Pose from the role's estimator; each tick the :class:`~lfbullet.planning.route.RoutePlanner`
+runs its fixed swarm budget on the pose estimate, the goal and the ring hits it has remembered,
+and a heading controller drives to the waypoint (slowing for obstacles straight ahead, which the
+ring sees, and near the goal). The leader broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}``
+every tick for its followers; team mates' broadcast poses are ignored in the obstacle memory.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.registry import register_stack
+from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.sim.robot import BODY_RADIUS_M
+from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
+from lfbullet.world.spec import spec_field
+
+_MATE_RADIUS_M = BODY_RADIUS_M + 0.025  # ring hits this close to a team mate are the mate
+
+
+@dataclass(frozen=True)
+class RoutePlannerParams(RouteParams):
+    speed_mps: float = spec_field(0.08, doc="cruise speed", unit="m/s")
+    heading_gain: float = spec_field(3.0, doc="turn rate per radian of heading error", unit="1/s")
+    max_turn_rate: float = spec_field(2.5, doc="turn-rate limit", unit="rad/s")
+    stop_m: float = spec_field(
+        0.02, doc="ring range straight ahead at which forward motion stops", unit="m"
+    )
+    slow_m: float = spec_field(0.1, doc="ring range straight ahead where slowing starts", unit="m")
+
+
+def front_range(scan: RangeScan, half_width: float = 0.8) -> float:
+    """Shortest ring range within ±half_width (rad) of straight ahead (max range if none)."""
+    ahead = scan.hits & (np.abs(scan.angles) <= half_width)
+    return float(np.min(scan.ranges[ahead])) if np.any(ahead) else scan.max_range_m
+
+
+@register_stack(
+    "route_planner", RoutePlannerParams, doc="leader: on-board OPSO/GPSO/DPSO route planning"
+)
+class RoutePlannerAgent(Agent):
+    def __init__(self, context: AgentContext, params: RoutePlannerParams) -> None:
+        super().__init__(context, params)
+        if context.goal is None:
+            raise ValueError("route_planner needs a goal")
+        self.estimator = context.new_estimator()
+        self.planner = RoutePlanner(
+            params, context.start_pose, context.goal, context.control_dt, context.rng
+        )
+        self._mates: dict[str, tuple[float, float]] = {}
+        self._front = math.inf
+        self._failed = False
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        p, ctx = self.params, self.context
+        pose = self.estimator.update(obs)
+        for message in obs.inbox:
+            if "pose" in message.payload:
+                self._mates[message.sender] = tuple(message.payload["pose"][:2])
+        if obs.ring is not None:
+            self._front = front_range(obs.ring)
+        goal = ctx.goal
+        assert goal is not None
+        to_goal = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
+        if self._failed or to_goal <= 0.5 * ctx.goal_tolerance:
+            mode = "failed" if self._failed else "at_goal"
+            return self._output(Twist(0.0, 0.0), pose, mode, 0)
+        mates = np.array([(x, y, _MATE_RADIUS_M) for x, y in self._mates.values()])
+        step = self.planner.step(pose, obs.ring, mates if len(mates) else None)
+        if step.failed:
+            self._failed = True
+            return self._output(Twist(0.0, 0.0), pose, "failed", step.iterations)
+        wx, wy = step.waypoint
+        error = wrap_angle(math.atan2(wy - pose.y, wx - pose.x) - pose.yaw)
+        omega = max(-p.max_turn_rate, min(p.max_turn_rate, p.heading_gain * error))
+        clear = (self._front - p.stop_m) / (p.slow_m - p.stop_m)
+        speed = p.speed_mps * max(0.0, math.cos(error)) ** 2 * max(0.0, min(1.0, clear))
+        speed = min(speed, to_goal)  # arrive, do not overshoot
+        return self._output(Twist(speed, omega), pose, "plan", step.iterations)
+
+    def _output(self, twist: Twist, pose, mode: str, iterations: int) -> AgentOutput:  # noqa: ANN001
+        command = twist_to_wheels(twist, self.context.geometry)
+        return AgentOutput(
+            command if twist.v or twist.omega else WheelCommand(0.0, 0.0),
+            broadcast={"pose": [pose.x, pose.y, pose.yaw], "twist": [twist.v, twist.omega]},
+            mode=mode,
+            estimate=pose,
+            status="failed" if self._failed else "ok",
+            stats={"iterations": iterations},
+        )
