@@ -175,6 +175,7 @@ class FuzzyController:
             [memberships(p, x) for p, x in zip(self.points[2:], self.grid, strict=True)]
         )
         self._mf = np.ascontiguousarray(np.moveaxis(sampled, -1, 1))  # (2 outputs, 3 terms, n)
+        self._mf_by_term = [np.ascontiguousarray(self._mf[:, k]) for k in range(3)]
         # Per grid cell and term: the value at its left end, the step across it, the right end.
         self._cell_table = np.stack([sampled[:, :-1], np.diff(sampled, axis=1), sampled[:, 1:]], -1)
         self._n = n
@@ -224,10 +225,20 @@ class FuzzyController:
         out = self.grid[:, 0] + self._dx * self._centroid_index(cuts)  # (batch, 2)
         return out[:, 0].reshape(e_d.shape), out[:, 1].reshape(e_d.shape)
 
+    def _aggregate(self, cuts: np.ndarray) -> np.ndarray:
+        """max over terms of min(cut, term) on the grid: one fused call for a few inputs (fewest
+        numpy calls), term by term in place for a batch (no (batch, 2, 3, n) temporary)."""
+        if cuts.shape[0] <= 16:
+            return np.maximum.reduce(np.minimum(cuts[..., None], self._mf), axis=2)
+        agg = np.minimum(cuts[:, :, 0, None], self._mf_by_term[0])
+        for term in (1, 2):
+            np.maximum(agg, np.minimum(cuts[:, :, term, None], self._mf_by_term[term]), out=agg)
+        return agg
+
     def _centroid_index(self, cuts: np.ndarray) -> np.ndarray:
         """Centroid (in grid-index units) of the aggregate of each output, as scikit-fuzzy does."""
         batch, n = cuts.shape[0], self._n
-        agg = np.maximum.reduce(np.minimum(cuts[..., None], self._mf), axis=2)  # (batch, 2, n)
+        agg = self._aggregate(cuts)  # (batch, 2, n)
         sums = agg @ self._weights  # (batch, 2, [area, moment])
         # The clip crossings, sorted behind a sentinel at -1, are inserted into the grid one by
         # one: each adds the (signed) triangle between the aggregate at the crossing and the chord
