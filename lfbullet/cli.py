@@ -1,5 +1,8 @@
 """Command-line entry points; scripts/run_world.py and the ``lfbullet`` script call main().
 
+``lfbullet [WORLD] [options]`` runs a world; ``lfbullet render RUN_DIR [options]`` re-renders a
+finished run's topdown.png and video (any camera) from its trajectory.
+
 Exit codes (DESIGN §5): 0 the run completed (whatever the mission's outcome), 2 bad input with a
 one-line message naming the file and field, 1 an internal error (one line; the traceback goes to
 ``error.log`` in the run directory).
@@ -9,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import sys
 import time
 import traceback
@@ -40,7 +44,67 @@ def _parser() -> argparse.ArgumentParser:
         help="measure each agent's peak memory per tick (tracemalloc; slower)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--video", type=Path, help="render the run to this .mp4 after it ends")
+    _video_options(p)
     return p
+
+
+def _video_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--camera", help="overhead, chase:NAME or robot:NAME (default: world's)")
+    p.add_argument("--fps", type=int, help="video frames per second of sim time")
+    p.add_argument("--size", help="video frame size WxH, even, e.g. 640x480")
+    p.add_argument("--renderer", choices=("auto", "tiny", "egl"), help="pybullet renderer")
+    p.add_argument("--workers", type=int, help="render processes (default: up to 2 cores)")
+
+
+def _render_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="lfbullet render", description="Re-render a finished run's pictures and video."
+    )
+    p.add_argument("run_dir", type=Path, help="a run directory (results.json, trajectory.csv)")
+    p.add_argument("--video", type=Path, help="video path (default RUN_DIR/video.mp4)")
+    _video_options(p)
+    return p
+
+
+def video_settings(world: WorldSpec, args: argparse.Namespace):  # noqa: ANN201
+    """The video settings of the world file and the command line, or a UsageError."""
+    from lfbullet.render.replay import video_settings as settings
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers: must be at least 1, got {args.workers}")
+    try:
+        return settings(world, args.camera, args.size, args.fps, args.renderer)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+
+
+def write_pictures(
+    out_dir: Path,
+    world: WorldSpec,
+    trajectory,  # noqa: ANN001 - lfbullet.recorder.Trajectory
+    planner: str | None,
+    video: Path | None,
+    settings,  # noqa: ANN001 - lfbullet.render.replay.VideoSettings
+    real_time_factor: float | None,
+    workers: int | None,
+) -> str:
+    """topdown.png always; the video and its video.json sidecar when ``video`` is given."""
+    from lfbullet.render.replay import export_video
+    from lfbullet.render.topdown import topdown
+    from lfbullet.render.video import save_png
+    from lfbullet.results import atomic_write
+
+    save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
+    if video is None:
+        return ""
+    report = export_video(world, trajectory, video, settings, real_time_factor, workers)
+    atomic_write(out_dir / "video.json", json.dumps(dataclasses.asdict(report), indent=2) + "\n")
+    cut = ", interrupted" if report.interrupted else ""
+    return (
+        f"; video {video} ({report.frames} frames, {report.camera}, {report.renderer}, "
+        f"{report.wall_time_s:.1f} s{cut})"
+    )
 
 
 def apply_overrides(world: WorldSpec, args: argparse.Namespace) -> WorldSpec:
@@ -94,6 +158,7 @@ def run_world(args: argparse.Namespace) -> int:
 
     world = load_world(args.world, seed_override=args.seed)
     world = apply_overrides(world, args)
+    settings = video_settings(world, args)
     out_dir = args.out or Path("runs") / f"{world.name}-{world.seed}"
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -120,20 +185,46 @@ def run_world(args: argparse.Namespace) -> int:
     print(
         f"{world.name} seed {world.seed}: {outcome} ({result.stop_reason}) after "
         f"{result.sim_time_s:.1f} s sim in {time.perf_counter() - started:.1f} s; "
-        f"collisions {sum(team['collisions'].values())}; results in {out_dir}/"
+        f"collisions {sum(team['collisions'].values())}; results in {out_dir}/",
+        flush=True,
     )
+    rtf = document["real_time_factor"]
+    pictures = write_pictures(
+        out_dir, world, result.trajectory, args.planner, args.video, settings, rtf, args.workers
+    )
+    print(f"  topdown.png{pictures}")
+    return 0
+
+
+def render_run(args: argparse.Namespace) -> int:
+    """``lfbullet render RUN_DIR``: topdown.png and a video from a finished run's files."""
+    from lfbullet.render.rundir import load_run
+
+    try:
+        run = load_run(args.run_dir)
+    except (FileNotFoundError, ValueError) as error:
+        raise UsageError(str(error)) from None
+    settings = video_settings(run.world, args)
+    video = args.video or args.run_dir / "video.mp4"
+    rtf = run.results.get("real_time_factor")
+    pictures = write_pictures(
+        args.run_dir, run.world, run.trajectory, run.planner, video, settings, rtf, args.workers
+    )
+    print(f"{args.run_dir}: topdown.png{pictures}")
     return 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    rendering = bool(argv) and argv[0] == "render"
+    args = _render_parser().parse_args(argv[1:]) if rendering else _parser().parse_args(argv)
     try:
-        return run_world(args)
+        return render_run(args) if rendering else run_world(args)
     except (WorldError, UsageError) as error:
         print(f"lfbullet: {error}", file=sys.stderr)
         return 2
     except Exception as error:  # noqa: BLE001 - the one place internal errors become exit 1
-        log = Path(args.out or "runs") / "error.log"
+        log = Path(getattr(args, "out", None) or getattr(args, "run_dir", "runs")) / "error.log"
         try:
             log.parent.mkdir(parents=True, exist_ok=True)
             log.write_text(traceback.format_exc())

@@ -1,0 +1,135 @@
+"""OpenCV overlays on rendered frames: trails, names, goal, HUD and collision flashes (item 3).
+
+Overlays are drawn from a run's recorded :class:`~lfbullet.recorder.Trajectory` alone, through the
+camera's own matrices (:func:`lfbullet.render.camera.project`), so the model classes know
+nothing about pictures and any past run can be re-rendered with any camera.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from lfbullet.recorder import Trajectory
+from lfbullet.render import style
+from lfbullet.render.camera import project
+from lfbullet.world.spec import WorldSpec
+
+FLASH_S = 0.5  # how long a collision flash lasts
+TRAIL_Z_M = 0.002  # trails lie just above the floor
+LABEL_Z_M = 0.06  # names float above the robots
+
+
+@dataclass(frozen=True)
+class OverlayData:
+    """What the overlays show for a whole run; picklable, for render workers."""
+
+    names: tuple[str, ...]
+    colors: tuple[style.Color, ...]
+    t: np.ndarray  # (T,) tick times
+    xy: np.ndarray  # (T, N, 2) true positions
+    estimate_xy: np.ndarray  # (T, N, 2) estimated positions, NaN where none
+    modes: tuple[tuple[str, ...], ...]  # T ticks of N modes
+    goal: tuple[float, float, float] | None  # x, y, tolerance
+    contact_t: np.ndarray  # (C,)
+    contact_xy: np.ndarray  # (C, 2)
+    real_time_factor: float | None
+
+    @classmethod
+    def of(cls, world: WorldSpec, traj: Trajectory, real_time_factor: float | None) -> OverlayData:
+        goal = world.goal
+        return cls(
+            names=tuple(r.name for r in world.robots),
+            colors=tuple(style.robot_color(i) for i in range(len(world.robots))),
+            t=traj.t,
+            xy=traj.pose[:, :, :2],
+            estimate_xy=traj.estimate[:, :, :2],
+            modes=tuple(tuple(m) for m in traj.modes),
+            goal=(*goal.position, goal.tolerance) if goal else None,
+            contact_t=np.array([c.t for c in traj.contacts]),
+            contact_xy=np.array([c.xy for c in traj.contacts]).reshape(-1, 2),
+            real_time_factor=real_time_factor,
+        )
+
+
+def _on_floor(xy: np.ndarray, z: float) -> np.ndarray:
+    return np.column_stack([xy, np.full(len(xy), z)])
+
+
+def draw(
+    image: np.ndarray,
+    data: OverlayData,
+    t: float,
+    view: np.ndarray,
+    projection: np.ndarray,
+    camera_robot: int = -1,
+) -> None:
+    """Draw every overlay for sim time ``t`` onto ``image`` (H, W, 3) in place."""
+    size = (image.shape[1], image.shape[0])
+    k = max(1, int(np.searchsorted(data.t, t + 1e-9, side="right")))
+    n = len(data.names)
+
+    def proj(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return project(points, view, projection, size)
+
+    if data.goal is not None:
+        gx, gy, tol = data.goal
+        angles = np.linspace(0.0, 2.0 * np.pi, 33)
+        ring = np.column_stack([gx + tol * np.cos(angles), gy + tol * np.sin(angles)])
+        px, ok = proj(_on_floor(ring, TRAIL_Z_M))
+        style.polyline(image, px, ok, style.GOAL, 2)
+        (c,), (c_ok,) = proj(np.array([[gx, gy, TRAIL_Z_M]]))
+        if c_ok:
+            cv2.drawMarker(
+                image, tuple(np.round(c).astype(int)), style.GOAL, cv2.MARKER_CROSS, 12, 2
+            )
+    for i in range(n):
+        est = data.estimate_xy[:k, i]
+        est = est[~np.isnan(est[:, 0])]
+        if len(est) > 1:
+            px, ok = proj(_on_floor(est, TRAIL_Z_M))
+            style.polyline(image, px, ok, style.lighter(data.colors[i], 0.55), 1)
+        px, ok = proj(_on_floor(data.xy[:k, i], TRAIL_Z_M))
+        style.polyline(image, px, ok, data.colors[i], 2)
+    labels, ok = proj(_on_floor(data.xy[k - 1], LABEL_Z_M))
+    for i in range(n):
+        if ok[i] and i != camera_robot:
+            x, y = np.round(labels[i]).astype(int)
+            w, _ = style.text_size(data.names[i], 0.4)
+            style.text(image, data.names[i], (x - w // 2, y - 8), 0.4, data.colors[i])
+    _flash(image, data, t, proj)
+    _hud(image, data, t, k)
+
+
+def _flash(image: np.ndarray, data: OverlayData, t: float, proj) -> None:  # noqa: ANN001
+    """A red frame border and a ring at each collision of the last :data:`FLASH_S` seconds."""
+    recent = (data.contact_t <= t + 1e-9) & (data.contact_t > t - FLASH_S)
+    if not recent.any():
+        return
+    h, w = image.shape[:2]
+    cv2.rectangle(image, (0, 0), (w - 1, h - 1), style.COLLISION, max(4, h // 60))
+    px, ok = proj(_on_floor(data.contact_xy[recent], TRAIL_Z_M))
+    for p in np.round(px[ok]).astype(int):
+        cv2.circle(image, tuple(p), max(8, h // 25), style.COLLISION, 2, cv2.LINE_AA)
+
+
+def _hud(image: np.ndarray, data: OverlayData, t: float, k: int) -> None:
+    """Top-left panel: sim time, the run's real-time factor, each robot's current mode."""
+    scale = 0.4 if image.shape[0] < 400 else 0.5
+    line_h = style.text_size("Ag", scale)[1] + 6
+    rtf = f"   {data.real_time_factor:.1f}x real time" if data.real_time_factor else ""
+    lines = [(f"t = {t:6.2f} s{rtf}", style.WHITE)]
+    modes = data.modes[k - 1]
+    lines += [
+        (f"{name}: {mode}", style.lighter(c, 0.35))
+        for name, mode, c in zip(data.names, modes, data.colors, strict=True)
+    ]
+    width = max(style.text_size(s, scale)[0] for s, _ in lines) + 12
+    height = line_h * len(lines) + 6
+    h_img, w_img = image.shape[:2]
+    roi = image[: min(height, h_img), : min(width, w_img)]
+    roi[:] = (0.45 * roi).astype(np.uint8)
+    for j, (label, color) in enumerate(lines):
+        style.text(image, label, (6, line_h * (j + 1)), scale, color, halo=None)

@@ -1,0 +1,185 @@
+"""A small, general line-plot helper drawn with OpenCV: series -> RGB image or PNG.
+
+For studies that need a quick, dependency-free figure (localization error vs time, PSO
+convergence, step responses)::
+
+    from lfbullet.render.plots import Series, line_plot, save_plot
+    save_plot("error.png", [Series("EKF", t, err_ekf), Series("odometry", t, err_odo)],
+              title="Localization error", xlabel="t [s]", ylabel="error [m]")
+
+Each :class:`Series` is drawn as a line, markers, both, or a step (zero-order hold) in its own
+colour (the robot palette unless given). NaNs break a line. Axes get "nice" ticks (1, 2, 5 x
+10^k) with a light grid; ``logy=True`` uses decade ticks and drops non-positive values; limits
+default to the data's range with a small margin. The legend lists the labelled series.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import cv2
+import numpy as np
+
+from lfbullet.render import style
+from lfbullet.render.video import save_png
+
+MARGIN = {"left": 78, "right": 20, "top": 44, "bottom": 58}
+GRID: style.Color = (228, 228, 228)
+
+
+@dataclass(frozen=True)
+class Series:
+    """One curve: y against x (equal lengths), with a legend label and a drawing style."""
+
+    label: str
+    x: np.ndarray
+    y: np.ndarray
+    color: style.Color | None = None
+    kind: Literal["line", "markers", "line+markers", "step"] = "line"
+    width: int = 2
+
+
+def nice_ticks(lo: float, hi: float, max_ticks: int = 7) -> np.ndarray:
+    """Round tick values (1, 2 or 5 x 10^k apart) covering [lo, hi], at most ``max_ticks``."""
+    if not hi > lo:
+        return np.array([lo])
+    raw = (hi - lo) / max(1, max_ticks - 1)
+    k = math.floor(math.log10(raw))
+    step = next(m * 10.0**k for m in (1, 2, 5, 10) if m * 10.0**k >= raw)
+    first = math.ceil(lo / step - 1e-9) * step
+    return np.arange(first, hi + step * 1e-9, step)
+
+
+def _tick_label(v: float, ticks: np.ndarray, log: bool) -> str:
+    if log:
+        return f"{v:g}"
+    step = float(np.diff(ticks).min()) if len(ticks) > 1 else 1.0
+    decimals = max(0, -math.floor(math.log10(step) + 1e-9))
+    return f"{v:.{decimals}f}" if abs(v) < 1e5 else f"{v:.2g}"
+
+
+def _limits(
+    values: list[np.ndarray], given: tuple[float, float] | None, log: bool
+) -> tuple[float, float]:
+    if given is not None:
+        return given
+    data = np.concatenate([v[np.isfinite(v)] for v in values]) if values else np.array([])
+    if log:
+        data = data[data > 0]
+    if data.size == 0:
+        return (1.0, 10.0) if log else (0.0, 1.0)
+    lo, hi = float(data.min()), float(data.max())
+    if log:
+        return 10.0 ** math.floor(math.log10(lo)), 10.0 ** math.ceil(math.log10(hi) + 1e-12)
+    pad = 0.05 * (hi - lo) if hi > lo else max(abs(lo) * 0.1, 0.5)
+    return lo - pad, hi + pad
+
+
+def _vertical_text(image: np.ndarray, label: str, center: tuple[int, int]) -> None:
+    w, h = style.text_size(label, 0.5)
+    patch = np.full((h + 10, w + 4, 3), 255, np.uint8)
+    style.text(patch, label, (2, h + 3), 0.5, halo=None)
+    patch = cv2.rotate(patch, cv2.ROTATE_90_COUNTERCLOCKWISE)
+    ph, pw = patch.shape[:2]
+    y0, x0 = max(0, center[1] - ph // 2), max(0, center[0] - pw // 2)
+    region = image[y0 : y0 + ph, x0 : x0 + pw]
+    region[:] = np.minimum(region, patch[: region.shape[0], : region.shape[1]])
+
+
+def line_plot(
+    series: Sequence[Series],
+    *,
+    title: str = "",
+    xlabel: str = "",
+    ylabel: str = "",
+    size: tuple[int, int] = (800, 500),
+    xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None,
+    logy: bool = False,
+) -> np.ndarray:
+    """Draw ``series`` on one pair of axes; returns an RGB uint8 image of ``size`` (W, H)."""
+    width, height = size
+    img = np.full((height, width, 3), 255, np.uint8)
+    x0, x1 = MARGIN["left"], width - MARGIN["right"]
+    y0, y1 = MARGIN["top"], height - MARGIN["bottom"]
+    xs = [np.asarray(s.x, float) for s in series]
+    ys = [np.asarray(s.y, float) for s in series]
+    xlo, xhi = _limits(xs, xlim, False)
+    ylo, yhi = _limits(ys, ylim, logy)
+    fy = np.log10 if logy else (lambda v: v)  # noqa: E731
+
+    def to_px(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = x0 + (x - xlo) / (xhi - xlo) * (x1 - x0)
+            v = y1 - (fy(y) - fy(ylo)) / (fy(yhi) - fy(ylo)) * (y1 - y0)
+        return np.column_stack([u, v])
+
+    xticks = nice_ticks(xlo, xhi)
+    if logy:
+        yticks = 10.0 ** np.arange(round(math.log10(ylo)), round(math.log10(yhi)) + 1)
+    else:
+        yticks = nice_ticks(ylo, yhi)
+    for xt in xticks:
+        ((u, _),) = to_px(np.array([xt]), np.array([ylo]))
+        cv2.line(img, (int(u), y0), (int(u), y1), GRID, 1)
+        label = _tick_label(xt, xticks, False)
+        tw, th = style.text_size(label)
+        style.text(img, label, (int(u) - tw // 2, y1 + th + 8), halo=None)
+    for yt in yticks:
+        ((_, v),) = to_px(np.array([xlo]), np.array([yt]))
+        cv2.line(img, (x0, int(v)), (x1, int(v)), GRID, 1)
+        label = _tick_label(yt, yticks, logy)
+        tw, th = style.text_size(label)
+        style.text(img, label, (x0 - tw - 8, int(v) + th // 2), halo=None)
+    cv2.rectangle(img, (x0, y0), (x1, y1), style.INK, 1)
+    plot = img[y0 : y1 + 1, x0 : x1 + 1]  # a view: curves are clipped to the axes
+    for i, (s, x, y) in enumerate(zip(series, xs, ys, strict=True)):
+        color = s.color or style.robot_color(i)
+        if s.kind == "step" and len(x) > 1:
+            x, y = np.repeat(x, 2)[1:], np.repeat(y, 2)[:-1]
+        px = to_px(x, y) - (x0, y0)
+        ok = np.isfinite(px).all(axis=1)
+        if s.kind != "markers":
+            style.polyline(plot, px, ok, color, s.width)
+        if s.kind in ("markers", "line+markers"):
+            for p in np.round(px[ok]).astype(int):
+                cv2.circle(plot, tuple(p), s.width + 2, color, -1, cv2.LINE_AA)
+    if title:
+        tw, _ = style.text_size(title, 0.65, 2)
+        style.text(img, title, ((x0 + x1 - tw) // 2, y0 - 14), 0.65, thickness=2, halo=None)
+    if xlabel:
+        tw, _ = style.text_size(xlabel, 0.5)
+        style.text(img, xlabel, ((x0 + x1 - tw) // 2, height - 12), 0.5, halo=None)
+    if ylabel:
+        _vertical_text(img, ylabel, (16, (y0 + y1) // 2))
+    _legend(img, series, (x1, y0))
+    return img
+
+
+def _legend(img: np.ndarray, series: Sequence[Series], corner: tuple[int, int]) -> None:
+    labelled = [(i, s) for i, s in enumerate(series) if s.label]
+    if not labelled:
+        return
+    line_h = 20
+    w = max(style.text_size(s.label)[0] for _, s in labelled) + 46
+    x, y = corner[0] - w - 8, corner[1] + 8
+    cv2.rectangle(img, (x, y), (x + w, y + line_h * len(labelled) + 6), style.WHITE, -1)
+    cv2.rectangle(img, (x, y), (x + w, y + line_h * len(labelled) + 6), (180, 180, 180), 1)
+    for row, (i, s) in enumerate(labelled):
+        yy = y + line_h * row + 15
+        color = s.color or style.robot_color(i)
+        if s.kind == "markers":
+            cv2.circle(img, (x + 18, yy - 4), s.width + 2, color, -1, cv2.LINE_AA)
+        else:
+            cv2.line(img, (x + 6, yy - 4), (x + 30, yy - 4), color, s.width, cv2.LINE_AA)
+        style.text(img, s.label, (x + 38, yy), halo=None)
+
+
+def save_plot(path: str | os.PathLike[str], series: Sequence[Series], **kwargs: object) -> Path:
+    """:func:`line_plot` written to ``path`` as PNG (keyword arguments as for line_plot)."""
+    return save_png(path, line_plot(series, **kwargs))  # type: ignore[arg-type]

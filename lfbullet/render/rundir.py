@@ -1,0 +1,82 @@
+"""Read a finished run directory back: its world, trajectory and results (for re-rendering).
+
+A run directory (DESIGN §6) holds results.json, trajectory.csv and world.yaml. The CSV has no
+moving-obstacle columns: their centres are recomputed from the world's waypoint paths, which is
+exactly how the simulation moved them.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lfbullet.recorder import Contact, Trajectory
+from lfbullet.sim.bodies import WaypointPath
+from lfbullet.world import load_world
+from lfbullet.world.spec import WorldSpec
+
+
+@dataclass(frozen=True)
+class RecordedRun:
+    world: WorldSpec
+    trajectory: Trajectory
+    results: dict[str, Any]
+
+    @property
+    def planner(self) -> str | None:
+        return self.results.get("parameters", {}).get("planner")
+
+
+def _float(cell: str) -> float:
+    return float(cell) if cell else float("nan")
+
+
+def read_trajectory(path: Path, world: WorldSpec, contacts: list[dict[str, Any]]) -> Trajectory:
+    """A :class:`Trajectory` from a run's trajectory.csv (one row per tick and robot)."""
+    with path.open(encoding="utf-8", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    n = len(world.robots)
+    if not rows or len(rows) % n:
+        raise ValueError(f"{path}: expected a multiple of {n} rows (one per robot per tick)")
+    columns = ("x", "y", "yaw", "est_x", "est_y", "est_yaw", "wheel_left", "wheel_right")
+    values = np.array([[_float(row[c]) for c in columns] for row in rows]).reshape(-1, n, 8)
+    t = np.array([float(row["t"]) for row in rows[::n]])
+    modes = [[row["mode"] for row in rows[k : k + n]] for k in range(0, len(rows), n)]
+    paths = [WaypointPath(o.motion) for o in world.obstacles if o.motion is not None]
+    moving = np.array([[p.position(float(s)) for p in paths] for s in t]).reshape(len(t), -1, 2)
+    return Trajectory(
+        t=t,
+        pose=values[:, :, 0:3],
+        estimate=values[:, :, 3:6],
+        wheels=values[:, :, 6:8],
+        modes=modes,
+        moving=moving,
+        contacts=tuple(
+            Contact(t=c["t"], robot=c["robot"], kind=c["kind"], other=c["other"], xy=tuple(c["xy"]))
+            for c in contacts
+        ),
+    )
+
+
+def load_run(run_dir: str | Path) -> RecordedRun:
+    """The world (with the run's seed), trajectory and results.json of ``run_dir``.
+
+    Raises FileNotFoundError naming the missing file, or WorldError for a bad world.yaml.
+    """
+    run_dir = Path(run_dir)
+    for name in ("results.json", "trajectory.csv", "world.yaml"):
+        if not (run_dir / name).is_file():
+            raise FileNotFoundError(f"{run_dir}: not a run directory (no {name})")
+    results = json.loads((run_dir / "results.json").read_text(encoding="utf-8"))
+    world = load_world(run_dir / "world.yaml", seed_override=results.get("seed"))
+    duration = results.get("parameters", {}).get("duration_s")
+    if duration:
+        world = dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=duration))
+    traj = read_trajectory(run_dir / "trajectory.csv", world, results.get("contacts", []))
+    return RecordedRun(world, traj, results)

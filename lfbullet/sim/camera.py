@@ -1,0 +1,127 @@
+"""Off-screen pybullet frames of a world placed from recorded poses (issue 3, item 1).
+
+A :class:`SceneRenderer` owns its own DIRECT client with the arena, obstacles and robots of a
+world, but steps no physics: every frame it puts the bodies where a recorded trajectory says
+(``resetBasePositionAndOrientation``) and grabs an image. That lets video be rendered after a run,
+in worker processes, with any camera. The view and projection matrices come from the caller
+(lfbullet/render/camera.py computes them in numpy, so overlays project points the same way).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import pkgutil
+import sys
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from lfbullet.sim import bodies, robot
+from lfbullet.world.spec import WorldSpec
+
+RENDERERS = ("auto", "tiny", "egl")
+_LIGHT_DIRECTION = (0.4, -0.3, 1.0)
+
+
+def gpu_present() -> bool:
+    """Whether a GPU device node exists (DRI render node or NVIDIA); EGL is only worth it then."""
+    dri = Path("/dev/dri")
+    return Path("/dev/nvidia0").exists() or (dri.is_dir() and any(dri.glob("renderD*")))
+
+
+def camera_mount() -> tuple[float, float, float]:
+    """The URDF ``camera`` frame in the robot frame: (x forward, y left, z above the floor), m."""
+    return robot.urdf_frames()["camera"].xyz
+
+
+@contextlib.contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Silence C-level prints to fd 1 (the EGL plugin reports its GL context there)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
+class SceneRenderer:
+    """A world's bodies in a private DIRECT client, posed per frame and rendered off-screen.
+
+    ``renderer``: ``tiny`` (TinyRenderer, CPU, always there), ``egl`` (pybullet's EGL plugin; a
+    software GL such as llvmpipe also works) or ``auto`` (EGL when a GPU is present, else tiny).
+    :attr:`renderer` says which one is in use. ``colors`` tints each robot's shell (RGB 0..1).
+    """
+
+    def __init__(
+        self, world: WorldSpec, colors: Sequence[tuple[float, float, float]], renderer: str = "auto"
+    ) -> None:
+        if renderer not in RENDERERS:
+            raise ValueError(f"renderer must be one of {', '.join(RENDERERS)}, got {renderer!r}")
+        self.client = pb.connect(pb.DIRECT)
+        c = self.client
+        self._plugin = -1
+        if renderer == "egl" or (renderer == "auto" and gpu_present()):
+            self._plugin = self._load_egl()
+            if renderer == "egl" and self._plugin < 0:
+                self.close()
+                raise RuntimeError("the pybullet EGL renderer plugin could not be loaded")
+        self.renderer = "egl" if self._plugin >= 0 else "tiny"
+        bodies.build_floor(c, world)
+        bodies.build_walls(c, world)
+        _, self._moving = bodies.build_obstacles(c, world)
+        self._robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
+        for handle, rgb in zip(self._robots, colors, strict=False):
+            pb.changeVisualShape(handle.body_id, -1, rgbaColor=(*rgb, 1.0), physicsClientId=c)
+
+    def _load_egl(self) -> int:
+        loader = pkgutil.get_loader("eglRenderer")
+        if loader is None:
+            return -1
+        with _quiet_stdout():
+            return pb.loadPlugin(
+                loader.get_filename(),  # type: ignore[attr-defined]
+                "_eglRendererPlugin",
+                physicsClientId=self.client,
+            )
+
+    def place(self, poses: np.ndarray, moving: np.ndarray) -> None:
+        """Put robot i at ``poses[i]`` = (x, y, yaw) and moving obstacle j at ``moving[j]``."""
+        c = self.client
+        for handle, (x, y, yaw) in zip(self._robots, poses.tolist(), strict=True):
+            robot.place_robot(c, handle, x, y, yaw)
+        for body, (x, y) in zip(self._moving, moving.tolist(), strict=False):
+            pb.resetBasePositionAndOrientation(
+                body.body_id, [x, y, body.z], body.orientation, physicsClientId=c
+            )
+
+    def render(self, view: np.ndarray, projection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+        """(H, W, 3) uint8 RGB image for 4x4 view and projection matrices (OpenGL convention)."""
+        width, height = size
+        image = pb.getCameraImage(
+            width,
+            height,
+            viewMatrix=view.T.ravel().tolist(),  # pybullet takes column-major matrices
+            projectionMatrix=projection.T.ravel().tolist(),
+            renderer=pb.ER_BULLET_HARDWARE_OPENGL if self._plugin >= 0 else pb.ER_TINY_RENDERER,
+            lightDirection=_LIGHT_DIRECTION,
+            shadow=0,
+            flags=pb.ER_NO_SEGMENTATION_MASK,
+            physicsClientId=self.client,
+        )[2]
+        return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+
+    def close(self) -> None:
+        if not pb.isConnected(self.client):
+            return
+        with _quiet_stdout():
+            if self._plugin >= 0:
+                pb.unloadPlugin(self._plugin, physicsClientId=self.client)
+            pb.disconnect(self.client)
