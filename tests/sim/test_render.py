@@ -1,0 +1,154 @@
+"""Off-screen frames, the mp4 recorder and the pictures of a run (issue 3)."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from lfbullet.render import style
+from lfbullet.render.camera import parse_camera, project, track
+from lfbullet.render.panels import side_by_side
+from lfbullet.render.plots import Series, line_plot, nice_ticks
+from lfbullet.render.replay import export_video, parse_size, video_settings
+from lfbullet.render.topdown import Layout, topdown
+from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
+from lfbullet.sim.camera import SceneRenderer
+from lfbullet.simulation import Simulation
+from lfbullet.world import parse_world
+
+WORLD = """
+name: render_test
+seed: 4
+sim: {duration_s: 2.0, stop: duration}
+arena: {size: [1.0, 1.0]}
+goal: {position: [0.3, 0.25], tolerance: 0.05}
+obstacles:
+  - {shape: cylinder, center: [0.0, 0.3], radius: 0.05}
+  - shape: box
+    size: [0.06, 0.06]
+    motion: {waypoints: [[-0.3, -0.35], [0.3, -0.35]], speed_mps: 0.1}
+robots:
+  - {name: solo, role: leader, pose: [-0.3, -0.2, 0.5]}
+agents:
+  leader: {stack: go_to_goal}
+"""
+
+
+@pytest.fixture(scope="module")
+def world():
+    return parse_world(WORLD, "<render test>")
+
+
+@pytest.fixture(scope="module")
+def result(world):
+    sim = Simulation(world)
+    try:
+        return sim.run()
+    finally:
+        sim.close()
+
+
+def _frames(path) -> tuple[int, int, int]:
+    cap = cv2.VideoCapture(str(path))
+    assert cap.isOpened()
+    count = 0
+    while cap.read()[0]:
+        count += 1
+    width, height = int(cap.get(cv2.CAP_PROP_FRAME_WIDTH)), int(cap.get(cv2.CAP_PROP_FRAME_HEIGHT))
+    cap.release()
+    return count, width, height
+
+
+def test_exported_video_has_size_and_duration_times_fps_frames(world, result, tmp_path):
+    settings = video_settings(world, size="160x120", fps=12)
+    report = export_video(world, result.trajectory, tmp_path / "v.mp4", settings, workers=1)
+    count, width, height = _frames(tmp_path / "v.mp4")
+    assert (width, height) == (160, 120)
+    assert abs(count - result.sim_time_s * 12) <= 1
+    assert report.frames == count and report.renderer in ("tiny", "egl")
+
+
+@pytest.mark.parametrize("pose", [(-0.3, 0.25, 0.0), (0.3, -0.2, 2.0)])
+def test_overhead_frame_shows_the_robot_at_its_projected_pixel(world, pose):
+    color = (0.9, 0.1, 0.1)
+    scene = SceneRenderer(world, [color], renderer="tiny")
+    try:
+        poses = np.array([pose])
+        scene.place(poses, np.array([[0.0, -0.35]]))
+        cam = track(parse_camera("overhead", world), world, np.zeros(1), poses[None], (320, 240))
+        image = scene.render(cam.views[0], cam.projection, cam.size)
+    finally:
+        scene.close()
+    top = np.array([[pose[0], pose[1], 0.05], [-pose[0], -pose[1], 0.05]])
+    px, in_front = project(top, cam.views[0], cam.projection, cam.size)
+    assert in_front.all()
+    (u, v), (u_far, v_far) = np.round(px).astype(int)
+    here = image[v - 1 : v + 2, u - 1 : u + 2].reshape(-1, 3).mean(axis=0)
+    there = image[v_far, u_far].astype(float)
+    assert here[0] > 120 and here[0] > 2 * here[1] and here[0] > 2 * here[2]  # shaded red
+    assert not (there[0] > 2 * there[1] and there[0] > 120)  # no robot on the opposite side
+
+
+def test_recorder_leaves_a_playable_file_after_an_exception(tmp_path):
+    path = tmp_path / "cut.mp4"
+    frame = np.full((48, 64, 3), 90, np.uint8)
+    with pytest.raises(KeyboardInterrupt), VideoRecorder(path, 10, (64, 48)) as rec:
+        for _ in range(7):
+            rec.write(frame)
+        raise KeyboardInterrupt
+    assert _frames(path) == (7, 64, 48)
+
+
+def test_recorder_rejects_odd_sizes_and_wrong_frames(tmp_path):
+    with pytest.raises(ValueError, match="even"):
+        VideoRecorder(tmp_path / "x.mp4", 10, (63, 48))
+    with VideoRecorder(tmp_path / "y.mp4", 10, (64, 48)) as rec, pytest.raises(ValueError):
+        rec.write(np.zeros((48, 66, 3), np.uint8))
+    assert isinstance(open_recorder(None, 10, (64, 48)), NullRecorder)
+
+
+def test_bad_video_settings_name_the_option(world):
+    with pytest.raises(ValueError, match="--size"):
+        video_settings(world, size="0x5")
+    with pytest.raises(ValueError, match="no robot named 'ghost'"):
+        video_settings(world, camera="chase:ghost")
+    with pytest.raises(ValueError, match="render.fps"):
+        video_settings(parse_world(WORLD + "render: {fps: 0}\n"))
+    assert parse_size("320x240") == (320, 240)
+
+
+def _close(pixel: np.ndarray, color: style.Color, tol: int = 40) -> bool:
+    return bool(np.abs(pixel.astype(int) - np.array(color)).max() <= tol)
+
+
+def test_topdown_puts_start_and_goal_where_the_world_does(world, result):
+    image = topdown(world, result.trajectory)
+    layout = Layout.fit(world)
+    start_pose = world.robots[0].pose
+    assert image.shape[1::-1] == layout.image_size
+    start, goal, empty = np.round(
+        layout.to_px([(start_pose.x, start_pose.y), world.goal.position, (-0.35, 0.35)])
+    ).astype(int)
+    assert _close(image[start[1], start[0]], style.robot_color(0))
+    assert _close(image[goal[1] + 2, goal[0] + 2], style.GOAL)
+    assert _close(image[empty[1], empty[0]], style.FLOOR, 15)
+    # The arena's corners land on the walls' inner edge.
+    nw = np.round(layout.to_px([(-0.5, 0.5)])[0]).astype(int)
+    assert _close(image[nw[1] - 2, nw[0] - 2], style.WALL)
+
+
+def test_panels_and_plot_helpers():
+    a, b = np.zeros((30, 40, 3), np.uint8), np.zeros((50, 20, 3), np.uint8)
+    panel = side_by_side([a, b], ["OPSO", "GPSO"], gap_px=10)
+    assert panel.shape[1] == 40 + 20 + 3 * 10 and panel.shape[0] > 50
+    with pytest.raises(ValueError):
+        side_by_side([a], ["x", "y"])
+    x = np.linspace(0.0, 10.0, 50)
+    img = line_plot([Series("flat", x, np.full_like(x, 0.5), color=(200, 0, 0))], size=(400, 300))
+    assert img.shape == (300, 400, 3)
+    red = (img[:, :, 0] > 180) & (img[:, :, 1] < 40)
+    rows = np.flatnonzero(red[:, 100:300].any(axis=1))
+    assert rows.size and rows.max() - rows.min() <= 4  # one horizontal line in the plot area
+    ticks = nice_ticks(0.0, 0.93)
+    assert ticks[0] == 0.0 and ticks[-1] <= 0.93 and np.allclose(np.diff(ticks), 0.2)
