@@ -111,22 +111,30 @@ def build_floor(client: int, world: WorldSpec) -> int:
     return floor
 
 
-def build_walls(client: int, world: WorldSpec) -> list[int]:
-    """Four walls whose inner faces are the arena's edges."""
+def wall_specs(world: WorldSpec) -> list[ObstacleSpec]:
+    """The arena's four walls as box obstacles whose inner faces are the arena's edges."""
     if not world.arena.walls:
         return []
     w, h = world.arena.size
     t, height = world.arena.wall_thickness, world.arena.wall_height
+    return [
+        ObstacleSpec(shape="box", center=(cx, cy), size=(sx, sy), height=height)
+        for cx, cy, sx, sy in (
+            (0.0, 0.5 * (h + t), w + 2 * t, t),
+            (0.0, -0.5 * (h + t), w + 2 * t, t),
+            (0.5 * (w + t), 0.0, t, h),
+            (-0.5 * (w + t), 0.0, t, h),
+        )
+    ]
+
+
+def build_walls(client: int, world: WorldSpec) -> list[int]:
+    """Wall bodies for :func:`wall_specs`."""
     walls = []
-    for cx, cy, sx, sy in (
-        (0.0, 0.5 * (h + t), w + 2 * t, t),
-        (0.0, -0.5 * (h + t), w + 2 * t, t),
-        (0.5 * (w + t), 0.0, t, h),
-        (-0.5 * (w + t), 0.0, t, h),
-    ):
-        spec = ObstacleSpec(shape="box", center=(cx, cy), size=(sx, sy), height=height)
+    for spec in wall_specs(world):
+        assert spec.center is not None
         col, vis = _shape(client, spec, _WALL)
-        walls.append(_place(client, col, vis, cx, cy, 0.5 * height, 0.0))
+        walls.append(_place(client, col, vis, *spec.center, 0.5 * spec.height, 0.0))
     return walls
 
 

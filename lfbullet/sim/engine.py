@@ -13,10 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from lfbullet.sim import bodies, robot
-from lfbullet.world.spec import WorldSpec
-
-_MAX_RAYS_PER_BATCH = 16000  # pybullet's limit is 16384 rays per rayTestBatch call
+from lfbullet.sim import bodies, raycast, robot
+from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
 
 @dataclass(frozen=True)
@@ -71,10 +69,23 @@ class PhysicsEngine:
         for i, handle in enumerate(self.robots):
             self._kind_of[handle.body_id] = (bodies.KIND_ROBOT, i)
         self._robot_ids = [h.body_id for h in self.robots]
+        self._build_ray_scene(world)
         self._touching: set[tuple[int, int]] = set()
         # Settle the robots onto the floor before the run's clock starts.
         for _ in range(max(1, int(0.1 / self.physics_dt))):
             pb.stepSimulation(physicsClientId=c)
+
+    def _build_ray_scene(self, world: WorldSpec) -> None:
+        """Plan-view shapes the ray sensors see: walls and obstacles taller than the sensors."""
+        visible = [o for o in world.obstacles if o.height > robot.IR_HEIGHT_M]
+        walls = bodies.wall_specs(world)
+        static = [o for o in visible if o.motion is None]
+        moving = [o for o in world.obstacles if o.motion is not None]
+        self._circles = _circles([o for o in static if o.shape == "cylinder"])
+        self._boxes = _boxes([o for o in walls + static if o.shape == "box"])
+        self._moving_is_circle = np.array([o.shape == "cylinder" for o in moving], dtype=bool)
+        self._moving_circles = _circles([o for o in moving if o.shape == "cylinder"])
+        self._moving_boxes = _boxes([o for o in moving if o.shape == "box"])
 
     @property
     def n_robots(self) -> int:
@@ -98,20 +109,37 @@ class PhysicsEngine:
             rate[i] = ang[2]
         return TruthState(xy, yaw, vel, rate, robot.wheel_angles(c, self.robots))
 
-    def cast_rays(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Hit fraction (1 where nothing was hit) and hit body id (-1) for each ray (M, 3)."""
-        fractions = np.ones(len(starts))
-        hit_ids = np.full(len(starts), -1, dtype=int)
-        for lo in range(0, len(starts), _MAX_RAYS_PER_BATCH):
-            hi = min(lo + _MAX_RAYS_PER_BATCH, len(starts))
-            results = pb.rayTestBatch(
-                starts[lo:hi].tolist(), ends[lo:hi].tolist(), physicsClientId=self.client
-            )
-            for k, hit in enumerate(results):
-                if hit[0] >= 0:
-                    hit_ids[lo + k] = hit[0]
-                    fractions[lo + k] = hit[2]
-        return fractions, hit_ids
+    def cast_rays(
+        self,
+        origins: np.ndarray,
+        directions: np.ndarray,
+        lengths: np.ndarray,
+        owners: np.ndarray,
+        robot_xy: np.ndarray,
+    ) -> np.ndarray:
+        """Hit fraction (1: nothing within ``lengths``) of horizontal rays at sensor height.
+
+        ``origins``/``directions`` are (M, 2) plan-view starts and unit directions, ``owners``
+        the robot each ray belongs to and ``robot_xy`` every robot's centre now. Solved exactly
+        in plan (every body is a vertical prism; see :mod:`lfbullet.sim.raycast`).
+        """
+        moving_xy = self.moving_obstacle_positions()
+        circles = raycast.Circles(
+            np.vstack([self._circles.centres, robot_xy, moving_xy[self._moving_is_circle]]),
+            np.concatenate(
+                [
+                    self._circles.radii,
+                    np.full(len(robot_xy), robot.BODY_RADIUS_M),
+                    self._moving_circles.radii,
+                ]
+            ),
+        )
+        boxes = raycast.Boxes(
+            np.vstack([self._boxes.centres, moving_xy[~self._moving_is_circle]]),
+            np.vstack([self._boxes.half, self._moving_boxes.half]),
+            np.concatenate([self._boxes.yaw, self._moving_boxes.yaw]),
+        )
+        return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
 
     def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
         robot.set_wheel_speeds(self.client, self.robots, left, right)
@@ -150,3 +178,18 @@ class PhysicsEngine:
     def close(self) -> None:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
+
+
+def _circles(obstacles: list[ObstacleSpec]) -> raycast.Circles:
+    return raycast.Circles(
+        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
+        np.array([o.radius for o in obstacles], dtype=float),
+    )
+
+
+def _boxes(obstacles: list[ObstacleSpec]) -> raycast.Boxes:
+    return raycast.Boxes(
+        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
+        0.5 * np.array([o.size for o in obstacles], dtype=float).reshape(-1, 2),
+        np.array([o.yaw for o in obstacles], dtype=float),
+    )

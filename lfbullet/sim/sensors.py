@@ -66,12 +66,10 @@ class _RayGroup:
         return tick % self.every == 0
 
     def geometry(self, truth: TruthState) -> tuple[np.ndarray, np.ndarray]:
+        """Plan-view starts (on the rim) and unit directions of every ray of the group."""
         heading = truth.yaw[self.owner] + self.ray_yaw
-        direction = np.stack([np.cos(heading), np.sin(heading), np.zeros_like(heading)], axis=1)
-        centre = np.column_stack([truth.xy[self.owner], np.full(len(self.owner), SENSOR_HEIGHT_M)])
-        starts = centre + _RIM_M * direction
-        ends = starts + self.length[:, None] * direction
-        return starts, ends
+        direction = np.column_stack([np.cos(heading), np.sin(heading)])
+        return truth.xy[self.owner] + _RIM_M * direction, direction
 
 
 class Sensors:
@@ -133,9 +131,14 @@ class Sensors:
         due = [g.due_robots(self._tick) for g, _ in groups]
         ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
         geometry = [g.geometry(truth) for g, _ in groups]
-        starts = np.concatenate([geo[0][m] for geo, m in zip(geometry, ray_due, strict=True)])
-        ends = np.concatenate([geo[1][m] for geo, m in zip(geometry, ray_due, strict=True)])
-        fractions, _ = self.engine.cast_rays(starts, ends)
+        pairs = list(zip(groups, geometry, ray_due, strict=True))
+        fractions = self.engine.cast_rays(
+            np.concatenate([geo[0][m] for _, geo, m in pairs]),
+            np.concatenate([geo[1][m] for _, geo, m in pairs]),
+            np.concatenate([g.length[m] for (g, _), _, m in pairs]),
+            np.concatenate([g.owner[m] for (g, _), _, m in pairs]),
+            truth.xy,
+        )
         out: list[list[RangeScan | None]] = []
         offset = 0
         for (group, rng), robot_due, mask in zip(groups, due, ray_due, strict=True):

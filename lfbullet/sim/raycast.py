@@ -1,0 +1,123 @@
+"""Exact horizontal ray casting against the world's vertical prisms, vectorised in numpy.
+
+Every body in a world is a vertical prism — walls and box obstacles are boxes, cylinders and
+robots are circles in plan — and every ray sensor is horizontal, so a ray test is a 2-D
+problem. Solving it here costs a fraction of pybullet's ``rayTestBatch``, which spends most of
+its time on convex casts against the cylinder the ray starts next to (its own robot).
+
+Rays are only tested against shapes that can be within their reach: a robot-level distance
+check picks candidate shapes, and only those (ray, shape) pairs are solved.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+_NO_HIT = np.inf
+
+
+@dataclass
+class Circles:
+    """Circles in plan: centres (K, 2) and radii (K,)."""
+
+    centres: np.ndarray
+    radii: np.ndarray
+
+
+@dataclass
+class Boxes:
+    """Oriented boxes in plan: centres (K, 2), half extents (K, 2), yaws (K,)."""
+
+    centres: np.ndarray
+    half: np.ndarray
+    yaw: np.ndarray
+
+    @property
+    def bounding_radii(self) -> np.ndarray:
+        return np.hypot(self.half[:, 0], self.half[:, 1])
+
+
+def _ray_circles(
+    origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, radius: np.ndarray
+) -> np.ndarray:
+    """Distance along each (ray, circle) pair to the first crossing into the circle."""
+    rel = origin - centre
+    b = np.einsum("ij,ij->i", rel, direction)
+    c = np.einsum("ij,ij->i", rel, rel) - radius * radius
+    disc = b * b - c
+    root = np.sqrt(np.maximum(disc, 0.0))
+    t = -b - root
+    return np.where((disc >= 0.0) & (t >= 0.0) & (c > 0.0), t, _NO_HIT)
+
+
+def _ray_boxes(
+    origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray
+) -> np.ndarray:
+    """Distance along each (ray, box) pair to the box (slab method in the box's frame)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    rel = origin - centre
+    local_o = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
+    local_d = np.column_stack(
+        [c * direction[:, 0] + s * direction[:, 1], -s * direction[:, 0] + c * direction[:, 1]]
+    )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / local_d
+        t1 = (-half - local_o) * inv
+        t2 = (half - local_o) * inv
+    # A ray parallel to a slab is inside it for all t or for none.
+    parallel = local_d == 0.0
+    inside_slab = np.abs(local_o) <= half
+    near = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), np.minimum(t1, t2))
+    far = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), np.maximum(t1, t2))
+    t_near = near.max(axis=1)
+    t_far = far.min(axis=1)
+    return np.where((t_near <= t_far) & (t_near >= 0.0), t_near, _NO_HIT)
+
+
+def _candidates(
+    owners: np.ndarray,
+    owner_xy: np.ndarray,
+    reach: np.ndarray,
+    shape_xy: np.ndarray,
+    shape_r: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(ray, shape) index pairs whose shape is within reach of the ray's robot."""
+    if len(shape_xy) == 0 or len(owners) == 0:
+        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+    gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
+    near = gap <= reach[:, None] + shape_r[None, :]
+    return np.nonzero(near[owners])
+
+
+def cast(
+    origins: np.ndarray,
+    directions: np.ndarray,
+    lengths: np.ndarray,
+    owners: np.ndarray,
+    owner_xy: np.ndarray,
+    circles: Circles,
+    boxes: Boxes,
+) -> np.ndarray:
+    """Hit fraction of each ray (1 where it reaches its full length unobstructed).
+
+    ``origins``/``directions`` (M, 2) are ray starts and unit directions, ``lengths`` (M,) their
+    ranges; ``owners`` (M,) index the robot each ray belongs to, whose centre is ``owner_xy``.
+    Rays that start inside a shape do not see it (as with pybullet's ray test).
+    """
+    best = np.full(len(origins), _NO_HIT)
+    reach = np.zeros(len(owner_xy))
+    np.maximum.at(reach, owners, lengths)
+    reach += 0.05  # rays start a little outside the robot's centre
+    rays, k = _candidates(owners, owner_xy, reach, circles.centres, circles.radii)
+    if len(rays):
+        t = _ray_circles(origins[rays], directions[rays], circles.centres[k], circles.radii[k])
+        np.minimum.at(best, rays, t)
+    rays, k = _candidates(owners, owner_xy, reach, boxes.centres, boxes.bounding_radii)
+    if len(rays):
+        t = _ray_boxes(
+            origins[rays], directions[rays], boxes.centres[k], boxes.half[k], boxes.yaw[k]
+        )
+        np.minimum.at(best, rays, t)
+    return np.minimum(best / lengths, 1.0)
