@@ -55,20 +55,6 @@ class GridParams:
     )
 
 
-def _shift_slices(dy: int, dx: int, n: int) -> tuple[tuple[slice, slice], tuple[slice, slice]]:
-    """(dst, src) slices so that src cell = dst cell + (dy, dx) for every valid cell."""
-
-    def one(d: int) -> tuple[slice, slice]:
-        if d > 0:
-            return slice(0, n - d), slice(d, n)
-        if d < 0:
-            return slice(-d, n), slice(0, n + d)
-        return slice(0, n), slice(0, n)
-
-    (dy0, sy), (dx0, sx) = one(dy), one(dx)
-    return (dy0, dx0), (sy, sx)
-
-
 class SensedGrid:
     """Evidence grid, clearance, cost and geodesic distance to one goal; see module docstring."""
 
@@ -79,18 +65,28 @@ class SensedGrid:
         n = int(math.ceil(p.size_m / p.cell_m))
         self.n, self.cell = n, p.cell_m
         self.origin = np.array(centre, dtype=float) - 0.5 * n * p.cell_m
-        self.evidence = np.zeros((n, n), dtype=np.uint8)
-        self.occupied = np.zeros((n, n), dtype=bool)
-        self.clear = np.full((n, n), p.safe_m, dtype=np.float32)
-        self.cost = np.ones((n, n), dtype=np.float32)
-        self._cost_old = np.ones((n, n), dtype=np.float32)
-        self.dist = np.full((n, n), np.inf, dtype=np.float32)
-        self._prev = np.empty((n, n), dtype=np.float32)
-        self._tmp = np.empty((n, n), dtype=np.float32)
-        self._mask = np.empty((n, n), dtype=bool)
-        self._slices = [_shift_slices(dy, dx, n) for dy, dx in _SHIFTS]
-        self._steps = [p.cell_m * math.hypot(dy, dx) for dy, dx in _SHIFTS]
-        self._edge = [np.empty_like(self.dist[dst]) for dst, _ in self._slices]
+        # Arrays carry a one-cell border (never free, never occupied) so that the 8 neighbour
+        # shifts are contiguous 1-D slices of the flattened grid: no ufunc buffering, no copies.
+        shape = (n + 2, n + 2)
+        self.width = w = n + 2
+        self.evidence = np.zeros(shape, dtype=np.uint8)
+        self.occupied = np.zeros(shape, dtype=bool)
+        self.clear = np.full(shape, p.safe_m, dtype=np.float32)
+        self.cost = np.ones(shape, dtype=np.float32)
+        self._cost_old = np.ones(shape, dtype=np.float32)
+        self.dist = np.full(shape, np.inf, dtype=np.float32)
+        self._prev = np.empty(shape, dtype=np.float32)
+        self._tmp = np.empty(shape, dtype=np.float32)
+        self._mask = np.empty(shape, dtype=bool)
+        self._border = np.ones(shape, dtype=bool)
+        self._border[1:-1, 1:-1] = False
+        size = w * w
+        self._span = slice(w + 1, size - w - 1)
+        self._offsets = [dy * w + dx for dy, dx in _SHIFTS]
+        self._shifted = [slice(w + 1 + o, size - w - 1 + o) for o in self._offsets]
+        self._steps = [np.float32(p.cell_m * math.hypot(dy, dx)) for dy, dx in _SHIFTS]
+        self._edge = [np.empty(size - 2 * w - 2, dtype=np.float32) for _ in _SHIFTS]
+        self._scan_buffers: tuple[np.ndarray, ...] | None = None
         gi = self.cell_of(np.asarray(goal, dtype=float))
         if gi is None:
             raise ValueError("the goal lies outside the obstacle memory; enlarge size_m")
@@ -103,35 +99,33 @@ class SensedGrid:
 
     # -- geometry ----------------------------------------------------------------------------
     def cell_of(self, xy: np.ndarray) -> tuple[int, int] | None:
+        """(row, col) of the padded arrays holding point xy, None outside the memory."""
         i = np.floor((xy - self.origin) / self.cell).astype(int)
         if np.any(i < 0) or np.any(i >= self.n):
             return None
-        return int(i[1]), int(i[0])
+        return int(i[1]) + 1, int(i[0]) + 1
 
-    def _indices(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(row, col, inside) for arrays of points; outside points map to cell 0."""
-        col = np.floor((x - self.origin[0]) / self.cell).astype(np.intp)
-        row = np.floor((y - self.origin[1]) / self.cell).astype(np.intp)
-        inside = (col >= 0) & (col < self.n) & (row >= 0) & (row < self.n)
-        col[~inside] = 0
-        row[~inside] = 0
-        return row, col, inside
+    def _indices(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(row, col) of the padded arrays for points; points outside land on the border."""
+        col = np.floor((x - self.origin[0]) / self.cell).astype(np.intp) + 1
+        row = np.floor((y - self.origin[1]) / self.cell).astype(np.intp) + 1
+        np.clip(col, 0, self.n + 1, out=col)
+        np.clip(row, 0, self.n + 1, out=row)
+        return row, col
 
-    def lookup(self, field: np.ndarray, x: np.ndarray, y: np.ndarray, outside: float) -> np.ndarray:
-        """Nearest-cell values of ``field`` at points; ``outside`` beyond the memory."""
-        row, col, inside = self._indices(x, y)
-        values = field[row, col]
-        values[~inside] = outside
-        return values
+    def lookup(self, field: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Nearest-cell values of ``field`` at points (its border value beyond the memory)."""
+        row, col = self._indices(x, y)
+        return field[row, col]
 
     def distance_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Geodesic cost-to-goal, bilinear between cell centres (inf where blocked or unknown)."""
-        fx = (x - self.origin[0]) / self.cell - 0.5
-        fy = (y - self.origin[1]) / self.cell - 0.5
+        fx = (x - self.origin[0]) / self.cell + 0.5
+        fy = (y - self.origin[1]) / self.cell + 0.5
         c0, r0 = np.floor(fx), np.floor(fy)
         ax, ay = fx - c0, fy - r0
-        c0 = np.clip(c0.astype(np.intp), 0, self.n - 2)
-        r0 = np.clip(r0.astype(np.intp), 0, self.n - 2)
+        c0 = np.clip(c0.astype(np.intp), 0, self.n)
+        r0 = np.clip(r0.astype(np.intp), 0, self.n)
         d = self.dist
         top = d[r0, c0] * (1.0 - ax) + d[r0, c0 + 1] * ax
         bottom = d[r0 + 1, c0] * (1.0 - ax) + d[r0 + 1, c0 + 1] * ax
@@ -140,46 +134,69 @@ class SensedGrid:
         # Next to a blocked cell the blend is inf: fall back to the nearest cell's own value.
         bad = ~np.isfinite(value)
         if np.any(bad):
-            value[bad] = self.lookup(d, x[bad], y[bad], np.inf)
+            value[bad] = self.lookup(d, x[bad], y[bad])
         return value
 
     # -- sensing -----------------------------------------------------------------------------
+    def _buffers(self, rays: int, samples: int) -> tuple[np.ndarray, ...]:
+        """Per-scan work arrays, allocated on the first scan (a ring's size never changes)."""
+        if self._scan_buffers is None or self._scan_buffers[0].shape != (rays, samples):
+            self._scan_buffers = (
+                np.empty((rays, samples)),
+                np.empty((rays, samples)),
+                np.empty((rays, samples), dtype=np.intp),
+                np.empty((rays, samples), dtype=np.intp),
+                np.empty((rays, samples), dtype=bool),
+            )
+        return self._scan_buffers
+
     def integrate(self, pose: Pose2D, scan: RangeScan, ignore: np.ndarray | None = None) -> bool:
         """Add one ring scan taken at ``pose``; True if the occupied set changed.
 
         ``ignore`` is an optional (k, 3) array of (x, y, radius) discs (team mates) whose hits
         are not obstacles.
         """
-        p = self.params
+        p, cell, w = self.params, self.cell, self.width
         heading = scan.angles + pose.yaw
         cos, sin = np.cos(heading), np.sin(heading)
-        rim = scan.origin_radius_m
-        reach = rim + scan.ranges
-        # Free space: samples every half cell from the rim to just before the hit / max range.
-        step = 0.5 * self.cell
-        k = int(math.ceil((rim + scan.max_range_m) / step))
-        s = np.arange(k) * step
-        free = s[None, :] < (reach - 0.75 * self.cell)[:, None]
-        fx = pose.x + cos[:, None] * s[None, :]
-        fy = pose.y + sin[:, None] * s[None, :]
-        row, col, inside = self._indices(fx[free], fy[free])
-        row, col = row[inside], col[inside]
+        reach = scan.origin_radius_m + scan.ranges
+        # Free space: samples every cell from the centre to just before the hit / max range.
+        samples = int(math.ceil((scan.origin_radius_m + scan.max_range_m) / cell))
+        fx, fy, col, row, free = self._buffers(len(heading), samples)
+        s = np.arange(samples, dtype=float) * cell
+        np.less(s[None, :], (reach - 0.75 * cell)[:, None], out=free)
+        np.multiply(cos[:, None], s[None, :], out=fx)
+        np.multiply(sin[:, None], s[None, :], out=fy)
+        np.add(fx, pose.x - self.origin[0], out=fx)
+        np.add(fy, pose.y - self.origin[1], out=fy)
+        np.floor_divide(fx, cell, out=fx)
+        np.floor_divide(fy, cell, out=fy)
+        np.copyto(col, fx, casting="unsafe")
+        np.copyto(row, fy, casting="unsafe")
+        np.add(col, 1, out=col)
+        np.add(row, 1, out=row)
+        np.clip(col, 0, self.n + 1, out=col)
+        np.clip(row, 0, self.n + 1, out=row)
+        np.multiply(row, w, out=row)
+        np.add(row, col, out=row)
+        cleared = row[free]
         hx, hy = pose.x + cos * reach, pose.y + sin * reach
         keep = scan.hits.copy()
         if ignore is not None and len(ignore):
             near = np.hypot(hx[:, None] - ignore[None, :, 0], hy[:, None] - ignore[None, :, 1])
             keep &= ~np.any(near < ignore[None, :, 2], axis=1)
-        hrow, hcol, hin = self._indices(hx[keep], hy[keep])
-        hrow, hcol = hrow[hin], hcol[hin]
-        ev = self.evidence
-        ev[row, col] = np.maximum(ev[row, col], 1) - 1
-        ev[hrow, hcol] = np.minimum(ev[hrow, hcol].astype(np.int16) + p.hit_gain, p.evidence_max)
-        touched_r = np.concatenate([row, hrow])
-        touched_c = np.concatenate([col, hcol])
-        now = ev[touched_r, touched_c] >= p.occupied_at
-        if not np.any(now != self.occupied[touched_r, touched_c]):
+        hrow, hcol = self._indices(hx[keep], hy[keep])
+        hit = hrow * w + hcol
+        ev = self.evidence.reshape(-1)
+        ev[cleared] = np.maximum(ev[cleared], 1) - 1
+        ev[hit] = np.minimum(ev[hit].astype(np.int16) + p.hit_gain, p.evidence_max)
+        self.evidence[self._border] = 0
+        touched = np.concatenate([cleared, hit])
+        now = ev[touched] >= p.occupied_at
+        occupied = self.occupied.reshape(-1)
+        if not np.any(now != occupied[touched]):
             return False
-        self.occupied[touched_r, touched_c] = now
+        occupied[touched] = now
         self._on_map_change()
         return True
 
@@ -187,13 +204,14 @@ class SensedGrid:
     def _on_map_change(self) -> None:
         """Clearance, costs and the geodesic reset after the occupied set changed."""
         p = self.params
-        clear = self.clear
+        clear, tmp = self.clear.reshape(-1), self._tmp.reshape(-1)
         clear.fill(p.safe_m)
-        np.copyto(clear, 0.0, where=self.occupied)
+        np.copyto(self.clear, 0.0, where=self.occupied)
+        span = self._span
         for _ in range(int(math.ceil(p.safe_m / self.cell))):
-            for (dst, src), step in zip(self._slices, self._steps, strict=True):
-                np.add(clear[src], step, out=self._tmp[dst])
-                np.minimum(clear[dst], self._tmp[dst], out=clear[dst])
+            for shifted, step in zip(self._shifted, self._steps, strict=True):
+                np.add(clear[shifted], step, out=tmp[span])
+                np.minimum(clear[span], tmp[span], out=clear[span])
         np.copyto(self._cost_old, self.cost)
         self._edges()
         # Cells whose value may have depended on a cell that became dearer: reset them.
@@ -218,24 +236,27 @@ class SensedGrid:
         np.multiply(cost, cost, out=cost)
         np.multiply(cost, p.clearance_cost, out=cost)
         np.add(cost, 1.0, out=cost)
-        np.copyto(cost, np.inf, where=np.less(self.clear, p.block_m, out=self._mask))
+        np.less(self.clear, p.block_m, out=self._mask)
+        np.logical_or(self._mask, self._border, out=self._mask)
+        np.copyto(cost, np.inf, where=self._mask)
         cost[self.goal_cell] = 1.0
-        for (dst, src), step, edge in zip(self._slices, self._steps, self._edge, strict=True):
-            np.add(cost[dst], cost[src], out=edge)
+        flat, span = cost.reshape(-1), self._span
+        for shifted, step, edge in zip(self._shifted, self._steps, self._edge, strict=True):
+            np.add(flat[span], flat[shifted], out=edge)
             np.multiply(edge, 0.5 * step, out=edge)
 
     def relax(self, max_sweeps: int | None = None) -> int:
         """Bellman–Ford sweeps until nothing changes or ``max_sweeps``; returns sweeps done."""
         if self.converged:
             return 0
-        d, tmp = self.dist, self._tmp
+        d, tmp, span = self.dist.reshape(-1), self._tmp.reshape(-1), self._span
         limit = self.params.relax_iters if max_sweeps is None else max_sweeps
         for sweep in range(1, limit + 1):
-            np.copyto(self._prev, d)
-            for (dst, src), edge in zip(self._slices, self._edge, strict=True):
-                np.add(d[src], edge, out=tmp[dst])
-                np.minimum(d[dst], tmp[dst], out=d[dst])
-            if not np.not_equal(self._prev, d, out=self._mask).any():
+            np.copyto(self._prev, self.dist)
+            for shifted, edge in zip(self._shifted, self._edge, strict=True):
+                np.add(d[shifted], edge, out=tmp[span])
+                np.minimum(d[span], tmp[span], out=d[span])
+            if not np.not_equal(self._prev, self.dist, out=self._mask).any():
                 self.converged = True
                 return sweep
         return limit

@@ -136,7 +136,7 @@ class RoutePlanner:
         np.copyto(d, self._ref + _UNREACHABLE_M, where=~np.isfinite(d))
         sx = pose.x + dx[:, None] * self._frac
         sy = pose.y + dy[:, None] * self._frac
-        blocked = grid.lookup(grid.cost, sx.ravel(), sy.ravel(), np.inf)
+        blocked = grid.lookup(grid.cost, sx.ravel(), sy.ravel())
         n_blocked = np.isinf(blocked).reshape(sx.shape).sum(axis=1)
         bearing = np.arctan2(dy, dx)
         turn = 1.0 - np.cos(bearing - pose.yaw)

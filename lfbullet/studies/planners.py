@@ -1,0 +1,316 @@
+"""Seed 000's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
+
+Every bundled seed-000 world × {opso, gpso, dpso} × seeds runs through
+:func:`lfbullet.parallel.evaluate`; the first seed of each cell is run with tracemalloc to
+measure the planner's peak memory per tick. Output (``runs/study_planners/``): ``runs.csv``
+(one row per run and robot), ``table.md`` (aggregates in the layout of the paper's Table I
+with its figures beside ours, then one row per world and planner), ``sweep.csv`` / the sweep
+table (swarm sizes 10–50, §IV-C) and ``panels/<world>.png`` (OPSO | GPSO | DPSO top-down).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lfbullet.parallel import evaluate
+from lfbullet.planning.astar import shortest_path_length
+from lfbullet.results import build_results
+from lfbullet.simulation import RunOptions, Simulation
+from lfbullet.world import load_world
+from lfbullet.world.spec import WorldSpec
+
+REPO = Path(__file__).resolve().parents[2]
+WORLDS = (
+    "static_simple",
+    "rectangular_room",
+    "cluttered_1",
+    "cluttered_2",
+    "u_trap",
+    "moving_1",
+    "moving_2",
+    "moving_3",
+    "moving_4",
+    "static_and_moving",
+)
+STATIC = WORLDS[:5]
+PLANNERS = ("opso", "gpso", "dpso")
+SWEEP_SIZES = (10, 20, 30, 40, 50)
+SWEEP_WORLDS = ("cluttered_2", "u_trap")
+
+# Seed 000 Table I: (block, planner) -> (leader, follower) for resource kB, time s, iterations.
+PAPER_TABLE_I = {
+    ("moving", "opso"): {"kb": (28.6, 28.8), "time": (23.32, 23.32), "iters": (1032, 1032)},
+    ("moving", "gpso"): {"kb": (21.7, 21.8), "time": (16.84, 16.84), "iters": (771, 771)},
+    ("moving", "dpso"): {"kb": (16.8, 17.0), "time": (14.94, 14.94), "iters": (599, 599)},
+    ("static_and_moving", "opso"): {
+        "kb": (28.7, 28.6),
+        "time": (81.42, 81.42),
+        "iters": (1035, 1035),
+    },
+    ("static_and_moving", "gpso"): {"kb": (22.0, 21.2), "time": (74.0, 74.0), "iters": (760, 771)},
+    ("static_and_moving", "dpso"): {"kb": (20.1, 21.1), "time": (20.6, 20.6), "iters": (718, 718)},
+}
+BLOCKS = {
+    "moving": ("moving_1", "moving_2", "moving_3", "moving_4"),
+    "static_and_moving": ("static_and_moving",),
+}
+
+COLUMNS = (
+    "world",
+    "planner",
+    "particles",
+    "seed",
+    "robot",
+    "role",
+    "success",
+    "reached_goal",
+    "time_to_goal_s",
+    "planner_iterations",
+    "path_length_m",
+    "shortest_m",
+    "path_ratio",
+    "smoothness_rad_per_m",
+    "collisions_obstacle",
+    "collisions_wall",
+    "collisions_robot",
+    "collisions_moving_obstacle",
+    "peak_memory_kb",
+    "cpu_ms_per_tick",
+    "status",
+)
+
+
+def configured(world: WorldSpec, planner: str, particles: int | None = None) -> WorldSpec:
+    """The world with the leader's planner variant (and swarm size) set."""
+    agents = dict(world.agents)
+    for role, spec in agents.items():
+        if hasattr(spec.params, "planner"):
+            changes: dict[str, Any] = {"planner": planner}
+            if particles is not None:
+                changes["particles"] = particles
+            agents[role] = dataclasses.replace(
+                spec, params=dataclasses.replace(spec.params, **changes)
+            )
+    return dataclasses.replace(world, agents=agents)
+
+
+def run_one(task: tuple[str, str, int, int | None, bool]) -> list[dict[str, Any]]:
+    """One run: rows of COLUMNS, one per robot (planner columns taken from the leader)."""
+    name, planner, seed, particles, trace = task
+    world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, particles)
+    sim = Simulation(world, RunOptions(trace_memory=trace))
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    doc = build_results(result, {"planner": planner})
+    shortest = shortest_path_length(world)
+    leader_entry = next(e for e in doc["robots"].values() if e["role"] == "leader")
+    iterations = leader_entry.get("planner", {}).get("iterations", 0)
+    rows = []
+    for robot, e in doc["robots"].items():
+        budget = result.budgets[robot]
+        length = e["path_length_m"]
+        rows.append(
+            {
+                "world": name,
+                "planner": planner,
+                "particles": particles or world.agents["leader"].params.particles,
+                "seed": seed,
+                "robot": robot,
+                "role": e["role"],
+                "success": doc["team"].get("success", False),
+                "reached_goal": e.get("reached_goal", False),
+                "time_to_goal_s": e.get("time_to_goal_s", ""),
+                "planner_iterations": iterations,
+                "path_length_m": length,
+                "shortest_m": round(shortest, 4) if shortest else "",
+                "path_ratio": round(length / shortest, 4) if shortest else "",
+                "smoothness_rad_per_m": e["smoothness_rad_per_m"],
+                **{f"collisions_{k}": v for k, v in e["collisions"].items()},
+                "peak_memory_kb": budget.get("peak_memory_kb", "") if trace else "",
+                "cpu_ms_per_tick": budget.get("cpu_ms_per_tick", ""),
+                "status": e.get("status", "ok"),
+            }
+        )
+    return rows
+
+
+def _mean(rows: list[dict[str, Any]], key: str, only_success: bool = False) -> float:
+    values = [
+        float(r[key]) for r in rows if r[key] != "" and (r["reached_goal"] or not only_success)
+    ]
+    return float(np.mean(values)) if values else float("nan")
+
+
+def _cell(rows: list[dict[str, Any]]) -> dict[str, float]:
+    return {
+        "success": float(np.mean([bool(r["success"]) for r in rows])) if rows else float("nan"),
+        "time": _mean(rows, "time_to_goal_s", True),
+        "iters": _mean(rows, "planner_iterations", True),
+        "length": _mean(rows, "path_length_m", True),
+        "ratio": _mean(rows, "path_ratio", True),
+        "smooth": _mean(rows, "smoothness_rad_per_m", True),
+        "static_hits": float(
+            sum(int(r["collisions_obstacle"]) + int(r["collisions_wall"]) for r in rows)
+        ),
+        "moving_hits": float(sum(int(r["collisions_moving_obstacle"]) for r in rows)),
+        "robot_hits": float(sum(int(r["collisions_robot"]) for r in rows)),
+        "kb": _mean(rows, "peak_memory_kb"),
+        "cpu": _mean(rows, "cpu_ms_per_tick"),
+    }
+
+
+def _f(x: float, digits: int = 2) -> str:
+    return "–" if x != x else f"{x:.{digits}f}"
+
+
+def table_i(rows: list[dict[str, Any]]) -> str:
+    """Markdown in the layout of seed 000 Table I, ours beside the paper's."""
+    out = ["## Table I layout: ours (paper)", ""]
+    for block, worlds in BLOCKS.items():
+        out += [
+            f"### {block.replace('_', ' ')} obstacles ({', '.join(worlds)})",
+            "",
+            "| | "
+            + " | ".join(f"{p.upper()} leader | {p.upper()} follower" for p in PLANNERS)
+            + " |",
+            "|---|" + "---:|" * 6,
+        ]
+        cells = {
+            (p, role): _cell(
+                [
+                    r
+                    for r in rows
+                    if r["world"] in worlds and r["planner"] == p and r["role"] == role
+                ]
+            )
+            for p in PLANNERS
+            for role in ("leader", "follower")
+        }
+        for label, key, digits in (
+            ("Resource (kB)", "kb", 1),
+            ("Time (s)", "time", 2),
+            ("Data (iterations)", "iters", 0),
+            ("Success rate", "success", 2),
+        ):
+            line = f"| {label} |"
+            for p in PLANNERS:
+                for i, role in enumerate(("leader", "follower")):
+                    ours = _f(cells[(p, role)][key], digits)
+                    paper = PAPER_TABLE_I[(block, p)].get(key)
+                    line += f" {ours} ({paper[i]}) |" if paper else f" {ours} |"
+            out.append(line)
+        out.append("")
+    return "\n".join(out)
+
+
+def per_world(rows: list[dict[str, Any]]) -> str:
+    head = (
+        "| world | planner | role | success | time (s) | iterations | path (m) | path/shortest "
+        "| smoothness (rad/m) | static hits | moving hits | robot hits | peak kB/tick | ms/tick |"
+    )
+    out = ["## Per world", "", head, "|---|---|---|" + "---:|" * 11]
+    for w in WORLDS:
+        for p in PLANNERS:
+            for role in ("leader", "follower"):
+                c = _cell(
+                    [r for r in rows if r["world"] == w and r["planner"] == p and r["role"] == role]
+                )
+                values = [w, p, role, _f(c["success"]), _f(c["time"]), _f(c["iters"], 0)]
+                values += [_f(c["length"]), _f(c["ratio"], 3), _f(c["smooth"])]
+                values += [f"{c[k]:.0f}" for k in ("static_hits", "moving_hits", "robot_hits")]
+                values += [_f(c["kb"], 1), _f(c["cpu"])]
+                out.append("| " + " | ".join(values) + " |")
+    return "\n".join(out) + "\n"
+
+
+def sweep_table(rows: list[dict[str, Any]]) -> str:
+    out = [
+        "## Swarm size sweep (§IV-C), leader",
+        "",
+        "| world | planner | particles | success | time (s) | iterations | path/shortest |",
+        "|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for w in SWEEP_WORLDS:
+        for p in PLANNERS:
+            for n in SWEEP_SIZES:
+                c = _cell(
+                    [
+                        r
+                        for r in rows
+                        if r["world"] == w
+                        and r["planner"] == p
+                        and r["particles"] == n
+                        and r["role"] == "leader"
+                    ]
+                )
+                values = [w, p, str(n), _f(c["success"]), _f(c["time"]), _f(c["iters"], 0)]
+                out.append("| " + " | ".join([*values, _f(c["ratio"], 3)]) + " |")
+    return "\n".join(out) + "\n"
+
+
+def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    with path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def panels(out: Path, seed: int) -> None:
+    """OPSO | GPSO | DPSO top-down pictures of one seed per world (re-run, cheap)."""
+    from lfbullet.render.panels import side_by_side
+    from lfbullet.render.topdown import topdown
+    from lfbullet.render.video import save_png
+
+    (out / "panels").mkdir(parents=True, exist_ok=True)
+    for name in WORLDS:
+        images = []
+        for planner in PLANNERS:
+            world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner)
+            sim = Simulation(world)
+            try:
+                result = sim.run()
+            finally:
+                sim.close()
+            images.append(topdown(world, result.trajectory, planner, long_side_px=600))
+        save_png(
+            out / "panels" / f"{name}.png",
+            side_by_side(images, [p.upper() for p in PLANNERS], title=f"{name}, seed {seed}"),
+        )
+
+
+def main(out: Path, seeds: int = 10, workers: int = 2, sweep_seeds: int = 3) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = [(w, p, s, None, s == 0) for w in WORLDS for p in PLANNERS for s in range(seeds)]
+    rows = [row for result in evaluate(run_one, tasks, workers=workers) for row in result]
+    _write_csv(out / "runs.csv", rows)
+    sweep = [
+        (w, p, s, n, False)
+        for w in SWEEP_WORLDS
+        for p in PLANNERS
+        for n in SWEEP_SIZES
+        for s in range(sweep_seeds)
+    ]
+    sweep_rows = [row for result in evaluate(run_one, sweep, workers=workers) for row in result]
+    _write_csv(out / "sweep.csv", sweep_rows)
+    text = "\n".join(
+        [
+            "# OPSO / GPSO / DPSO route planning for a leader–follower pair (seed 000)",
+            "",
+            f"{seeds} seeds per world and planner; memory measured with tracemalloc on seed 0 "
+            "of each; paper figures in parentheses.",
+            "",
+            table_i(rows),
+            per_world(rows),
+            sweep_table(sweep_rows),
+        ]
+    )
+    (out / "table.md").write_text(text)
+    print(text)
+    panels(out, 0)

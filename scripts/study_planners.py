@@ -1,0 +1,23 @@
+"""Regenerate the seed-000 OPSO/GPSO/DPSO comparison under runs/study_planners/ (slow: minutes).
+
+nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.studies.planners import main  # noqa: E402
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=int, default=10)
+    p.add_argument("--sweep-seeds", type=int, default=3)
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
+    a = p.parse_args()
+    main(a.out, seeds=a.seeds, workers=a.workers, sweep_seeds=a.sweep_seeds)

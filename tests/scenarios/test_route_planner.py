@@ -1,0 +1,42 @@
+"""Closed loop: the DPSO leader leaves a U-trap and reaches the goal with its follower behind."""
+
+from __future__ import annotations
+
+import pytest
+
+from lfbullet.simulation import Simulation
+from lfbullet.world import parse_world
+
+U_TRAP = """
+name: small_u
+sim: {duration_s: 60, stop: leader_at_goal}
+arena: {size: [1.8, 1.2], walls: true}
+goal: {position: [0.6, 0.0], tolerance: 0.06}
+obstacles:
+  - {shape: box, center: [0.15, 0.0], size: [0.04, 0.5], yaw: 0.0}
+  - {shape: box, center: [-0.05, 0.23], size: [0.4, 0.04], yaw: 0.0}
+  - {shape: box, center: [-0.05, -0.23], size: [0.4, 0.04], yaw: 0.0}
+robots:
+  - {name: leader, role: leader, pose: [-0.6, 0.0, 0.0]}
+  - {name: f1, role: follower, pose: [-0.75, 0.0, 0.0]}
+formation: {offsets: {f1: [-0.15, 0.0]}}
+sensors:
+  leader: {ring: {rays: 24, range_m: 0.4}}
+  follower: {ring: {rays: 16, range_m: 0.3}}
+"""
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_default_leader_escapes_a_u_trap_without_static_collisions(seed):
+    world = parse_world(U_TRAP, "<u>")
+    assert world.agents["leader"].stack == "route_planner"
+    assert world.agents["leader"].params.planner == "dpso"
+    sim = Simulation(world)
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    assert result.stop_reason == "leader_at_goal"
+    static = [c for c in result.trajectory.contacts if c.kind in ("obstacle", "wall")]
+    assert static == []
+    assert result.budgets["leader"]["iterations"] == 5 * (len(result.trajectory.t) - 1)

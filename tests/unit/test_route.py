@@ -1,0 +1,105 @@
+"""Route planner on synthetic scans (no pybullet): fixed iterations per tick, bounded memory."""
+
+from __future__ import annotations
+
+import math
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from lfbullet.planning.grid import GridParams
+from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.types import Pose2D, RangeScan
+
+RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
+
+
+def wall_scan(pose: Pose2D, wall_x: float, rng: np.random.Generator) -> RangeScan:
+    """A 24-ray, 0.6 m ring seeing a wall x = wall_x (|y| < 0.4) from ``pose``, with noise."""
+    heading = RAYS + pose.yaw
+    c = np.cos(heading)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (wall_x - pose.x - 0.038 * c) / c
+    y = pose.y + (0.038 + t) * np.sin(heading)
+    hits = (t > 0) & (t < 0.6) & (np.abs(y) < 0.4)
+    ranges = np.where(hits, t + rng.normal(0.0, 0.005, t.shape), 0.6)
+    return RangeScan(RAYS, ranges, hits, 0.6, 0.038)
+
+
+def planner(planner: str = "dpso", **kw) -> RoutePlanner:
+    params = RouteParams(planner=planner, **kw)
+    return RoutePlanner(params, Pose2D(-0.8, 0.0, 0.0), (0.8, 0.0), 0.05, np.random.default_rng(1))
+
+
+@pytest.mark.parametrize("variant", ["opso", "gpso", "dpso"])
+@pytest.mark.parametrize("k", [1, 5, 9])
+def test_exactly_the_configured_iterations_per_tick(variant, k):
+    p = planner(variant, iterations_per_tick=k, particles=12)
+    rng = np.random.default_rng(0)
+    pose = Pose2D(-0.8, 0.0, 0.0)
+    for tick in range(20):
+        rounds = p.swarm.rounds
+        step = p.step(pose, wall_scan(pose, 0.0, rng) if tick % 2 else None)
+        assert p.swarm.rounds - rounds == k
+        assert step.iterations == k
+        pose = Pose2D(*step.waypoint, pose.yaw)
+
+
+def test_waypoint_stays_in_the_step_disc_and_leads_round_a_sensed_wall():
+    p = planner()
+    rng = np.random.default_rng(0)
+    pose = Pose2D(-0.3, 0.0, 0.0)
+    for _ in range(30):
+        step = p.step(pose, wall_scan(pose, 0.0, rng))
+        assert math.dist(step.waypoint, (pose.x, pose.y)) <= p.params.step_radius_m + 1e-9
+    # In front of a wall that blocks the straight line, the waypoint is not straight ahead.
+    assert abs(step.waypoint[1]) > 0.05 or step.waypoint[0] < pose.x
+
+
+def _moving_scans() -> tuple[list[Pose2D], list[RangeScan]]:
+    rng = np.random.default_rng(0)
+    poses = [
+        Pose2D(-0.3 + 0.1 * math.sin(0.1 * k), 0.2 * math.cos(0.13 * k), 0.0) for k in range(50)
+    ]
+    return poses, [wall_scan(q, 0.05 * math.sin(k), rng) for k, q in enumerate(poses)]
+
+
+def test_working_memory_per_tick_is_at_most_16_kb():
+    p = planner()  # the default budget: 30 particles, 5 iterations per tick
+    poses, scans = _moving_scans()
+    for k in range(100):  # warm up caches (views, numpy internals)
+        p.step(poses[k % 50], scans[k % 50])
+    tracemalloc.start()
+    peak_tick = 0
+    for k in range(200):  # a fresh scan every tick: the map keeps changing
+        tracemalloc.reset_peak()
+        before = tracemalloc.get_traced_memory()[0]
+        p.step(poses[k % 50], scans[k % 50])
+        peak_tick = max(peak_tick, tracemalloc.get_traced_memory()[1] - before)
+    tracemalloc.stop()
+    assert peak_tick <= 16 * 1024
+
+
+def test_memory_does_not_grow_over_10000_ticks():
+    p = planner(grid=GridParams(size_m=2.0), particles=6, iterations_per_tick=1)
+    poses, scans = _moving_scans()
+    for k in range(200):
+        p.step(poses[k % 50], scans[k % 50])
+    tracemalloc.start()
+    base = tracemalloc.get_traced_memory()[0]
+    for k in range(10_000):  # a ring at a quarter of the control rate
+        p.step(poses[k % 50], scans[k % 50] if k % 4 == 0 else None)
+    grown = tracemalloc.get_traced_memory()[0] - base
+    tracemalloc.stop()
+    assert grown < 4096
+
+
+def test_reports_failure_when_the_goal_is_walled_off():
+    p = planner(stall_s=2.0)
+    rng = np.random.default_rng(0)
+    pose = Pose2D(-0.3, 0.0, 0.0)
+    failed = False
+    for _ in range(200):  # the robot is held in place: no progress is possible
+        failed = p.step(pose, wall_scan(pose, -0.1, rng)).failed or failed
+    assert failed
