@@ -82,3 +82,35 @@ def step_metrics(
         frac = (e0 - band) / (e0 - e1)
         settling = float(t[i] + frac * (t[i + 1] - t[i]) - t[0])
     return StepMetrics(rise_time_s=float(rise), overshoot_pct=overshoot, settling_time_s=settling)
+
+
+Response = tuple[np.ndarray, np.ndarray, float | None]
+"""(t, y, target) of one axis; a None target means the response's final value."""
+
+
+def slot_responses(
+    t: np.ndarray, leader: np.ndarray, follower: np.ndarray, offset: tuple[float, float]
+) -> dict[str, Response]:
+    """A follower's x, y, θ errors from its slot, in the leader's frame (poses (T, 3)); target 0.
+
+    x is along the leader's heading (positive: ahead of the slot), y to its left, θ the
+    follower's heading minus the leader's (wrapped).
+    """
+    c, s = np.cos(leader[:, 2]), np.sin(leader[:, 2])
+    dx, dy = follower[:, 0] - leader[:, 0], follower[:, 1] - leader[:, 1]
+    ex = c * dx + s * dy - offset[0]
+    ey = -s * dx + c * dy - offset[1]
+    et = np.angle(np.exp(1j * (follower[:, 2] - leader[:, 2])))
+    return {"x": (t, ex, 0.0), "y": (t, ey, 0.0), "theta": (t, et, 0.0)}
+
+
+def waypoint_responses(
+    t: np.ndarray, pose: np.ndarray, waypoint: tuple[float, float]
+) -> dict[str, Response]:
+    """A robot's x and y towards a waypoint (targets: its coordinates) and its heading θ
+    (unwrapped; target: its final value, the heading it settles at)."""
+    return {
+        "x": (t, pose[:, 0], float(waypoint[0])),
+        "y": (t, pose[:, 1], float(waypoint[1])),
+        "theta": (t, np.unwrap(pose[:, 2]), None),
+    }

@@ -3,23 +3,27 @@
 The leader's pose and twist arrive over the radio each tick (``{"pose", "twist"}``); the last
 message is carried forward to now with the unicycle model (latency, dropped messages). The slot
 is this robot's ``formation_offset`` in the leader's frame and the Cartesian leader–follower law
-of ALGORITHMS §5.2 (:class:`~lfbullet.control.formation.CartesianLaw`, proportional errors)
-gives the Twist. Obstacles on the ring — team mates' broadcast positions excluded — add the
-potential-field repulsion as a turn away and slow the robot when they are straight ahead. The
-follower broadcasts its own pose so team mates can tell it from an obstacle.
+of ALGORITHMS §5.2 (:class:`~lfbullet.control.formation.CartesianLaw`) gives the Twist from a
+proportional or fuzzy error controller (``controller``, ``tuned_file``). Obstacles on the ring —
+team mates' broadcast positions excluded — add the potential-field repulsion as a turn away and
+slow the robot when they are straight ahead. The follower broadcasts its own pose so team mates
+can tell it from an obstacle.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Literal
 
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_planner import front_range
+from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller
 from lfbullet.control.formation import CartesianLaw, ProportionalController
+from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, repulsion
 from lfbullet.sim.robot import BODY_RADIUS_M
@@ -43,6 +47,11 @@ class FormationFollowerParams:
     gains: ProportionalController = spec_field(
         factory=ProportionalController, doc="gains on the along-track and heading errors"
     )
+    controller: Literal["proportional", "fuzzy"] = spec_field(
+        "proportional", doc="error controller of the law: proportional (gains) or fuzzy"
+    )
+    fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
+    tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " gains or fuzzy")
     avoid_gain: float = spec_field(
         60.0, doc="turn rate per unit of sensed repulsion (lateral part)", unit="rad/s"
     )
@@ -53,6 +62,9 @@ class FormationFollowerParams:
     stop_m: float = spec_field(0.02, doc="ring range ahead at which forward motion stops", unit="m")
     slow_m: float = spec_field(0.08, doc="ring range ahead where slowing starts", unit="m")
     max_turn_rate: float = spec_field(3.0, doc="turn-rate limit", unit="rad/s")
+
+    def __post_init__(self) -> None:
+        check_choice(self.controller, self.tuned_file)
 
 
 def _without_mates(scan: RangeScan, pose: Pose2D, mates: list[tuple[float, float]]) -> RangeScan:
@@ -77,6 +89,9 @@ class FormationFollower(Agent):
     def __init__(self, context: AgentContext, params: FormationFollowerParams) -> None:
         super().__init__(context, params)
         self.estimator = context.new_estimator()
+        self.controller = make_error_controller(
+            params.controller, params.gains, params.fuzzy, params.tuned_file
+        )
         self.offset = context.formation_offset or (-0.15, 0.0)
         self._leader: tuple[Pose2D, Twist, float] | None = None
         self._mates: dict[str, tuple[float, float]] = {}
@@ -118,7 +133,7 @@ class FormationFollower(Agent):
         if self._leader is None:
             return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
         leader, leader_twist = self._leader_now(obs.t)
-        twist = p.law.command(pose, leader, leader_twist, self.offset, p.gains)
+        twist = p.law.command(pose, leader, leader_twist, self.offset, self.controller)
         omega = twist.omega + p.avoid_gain * float(self._avoid[1])
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
         clear = (self._front - p.stop_m) / (p.slow_m - p.stop_m)

@@ -22,6 +22,7 @@ _STACK_MODULES = (
     "lfbullet.agents.path_follower",
     "lfbullet.agents.route_planner",
     "lfbullet.agents.formation_follower",
+    "lfbullet.agents.step_probe",
 )
 
 # The stack a role runs when the world's agents block does not name one.

@@ -2,7 +2,8 @@
 
 Pose from the role's estimator; each tick the :class:`~lfbullet.planning.route.RoutePlanner`
 runs its fixed swarm budget on the pose estimate, the goal and the ring hits it has remembered,
-and a heading controller drives to the waypoint (slowing for obstacles straight ahead, which the
+and a heading controller (or the fuzzy one, ``controller: fuzzy``) drives to the waypoint (slowing
+for obstacles straight ahead, which the
 ring sees, and near the goal). The leader broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}``
 every tick for its followers; team mates' broadcast poses are ignored in the obstacle memory.
 """
@@ -11,11 +12,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
+from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller, rates
+from lfbullet.control.formation import ProportionalController
+from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.route import RouteParams, RoutePlanner
 from lfbullet.sim.robot import BODY_RADIUS_M
@@ -34,6 +39,15 @@ class RoutePlannerParams(RouteParams):
         0.02, doc="ring range straight ahead at which forward motion stops", unit="m"
     )
     slow_m: float = spec_field(0.1, doc="ring range straight ahead where slowing starts", unit="m")
+    controller: Literal["proportional", "fuzzy"] = spec_field(
+        "proportional",
+        doc="waypoint driving: proportional (heading_gain, cruise speed) or fuzzy (Fuzzy-DPSO)",
+    )
+    fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
+    tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " fuzzy (fuzzy files only)")
+
+    def __post_init__(self) -> None:
+        check_choice(self.controller, self.tuned_file)
 
 
 def front_range(scan: RangeScan, half_width: float = 0.8) -> float:
@@ -57,6 +71,11 @@ class RoutePlannerAgent(Agent):
         self._mates: dict[str, tuple[float, float]] = {}
         self._front = math.inf
         self._failed = False
+        self._fuzzy = None
+        if params.controller == "fuzzy":
+            self._fuzzy = make_error_controller(
+                "fuzzy", ProportionalController(), params.fuzzy, params.tuned_file
+            )
 
     def tick(self, obs: Observation) -> AgentOutput:
         p, ctx = self.params, self.context
@@ -79,9 +98,14 @@ class RoutePlannerAgent(Agent):
             return self._output(Twist(0.0, 0.0), pose, "failed", step.iterations)
         wx, wy = step.waypoint
         error = wrap_angle(math.atan2(wy - pose.y, wx - pose.x) - pose.yaw)
-        omega = max(-p.max_turn_rate, min(p.max_turn_rate, p.heading_gain * error))
-        clear = (self._front - p.stop_m) / (p.slow_m - p.stop_m)
-        speed = p.speed_mps * max(0.0, math.cos(error)) ** 2 * max(0.0, min(1.0, clear))
+        clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
+        if self._fuzzy is None:
+            omega = p.heading_gain * error
+            speed = p.speed_mps * max(0.0, math.cos(error)) ** 2 * clear
+        else:  # the fuzzy rates on (distance, heading error), forward only, at most cruise speed
+            v, omega = rates(self._fuzzy, math.hypot(wx - pose.x, wy - pose.y), error)
+            speed = min(max(v, 0.0), p.speed_mps) * clear
+        omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
         speed = min(speed, to_goal)  # arrive, do not overshoot
         return self._output(Twist(speed, omega), pose, "plan", step.iterations)
 

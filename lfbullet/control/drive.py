@@ -1,0 +1,130 @@
+"""Choosing a stack's error controller, loading tuned controllers, and waypoint errors.
+
+Stacks that turn an (e_d, e_θ) error into rates (formation_follower, step_probe, the leader's
+waypoint driving in route_planner) share three world-file keys: ``controller`` (proportional or
+fuzzy), ``gains`` / ``fuzzy`` (the two controllers' parameters) and ``tuned_file`` — a YAML file
+written by ``scripts/tune_fuzzy.py`` (see :func:`save_tuned`) whose contents replace ``gains`` or
+``fuzzy``. A relative ``tuned_file`` is looked up from the current directory, then from the
+repository root (so ``worlds/tuned/fuzzy_follower.yaml`` works from anywhere in the checkout).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from lfbullet.control.formation import ErrorController, ProportionalController
+from lfbullet.control.fuzzy import VECTOR_SIZE, FuzzyConfig, FuzzyController
+from lfbullet.types import Pose2D, wrap_angle
+
+_ROOT = Path(__file__).resolve().parents[2]
+TUNED_FILE_DOC = (
+    "tuned controller YAML from scripts/tune_fuzzy.py ({controller: fuzzy, vector: [28 numbers],"
+    " fuzzy: {...}} or {controller: proportional, gains: {k_d, k_theta}}), e.g."
+    " worlds/tuned/fuzzy_follower.yaml; relative paths are tried from the current directory,"
+    " then the repository root; replaces"
+)
+
+
+def resolve_tuned_path(path: str) -> Path:
+    """The file ``path`` names: absolute, else from the current directory, else the repo root."""
+    p = Path(path)
+    if p.is_absolute() or p.exists():
+        return p
+    return _ROOT / p
+
+
+def load_tuned(path: str) -> ProportionalController | FuzzyConfig:
+    """The controller a tuned file describes; ValueError (one line) for a bad file."""
+    file = resolve_tuned_path(path)
+    try:
+        data = yaml.safe_load(file.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"tuned_file {path!r}: cannot read it ({exc})") from None
+    kind = data.get("controller") if isinstance(data, dict) else None
+    if kind == "proportional":
+        return ProportionalController(**{k: float(v) for k, v in data["gains"].items()})
+    if kind == "fuzzy":
+        vector = [float(x) for x in data.get("vector", [])]
+        if len(vector) != VECTOR_SIZE:
+            raise ValueError(f"tuned_file {path!r}: vector must have {VECTOR_SIZE} numbers")
+        return FuzzyConfig(**data.get("fuzzy", {}), params=tuple(vector))
+    raise ValueError(f"tuned_file {path!r}: 'controller' must be proportional or fuzzy")
+
+
+def save_tuned(
+    path: str | os.PathLike[str],
+    controller: ProportionalController | FuzzyConfig,
+    info: dict[str, Any],
+    header: str = "",
+) -> Path:
+    """Write a tuned controller (and how it was tuned, ``info``) as a file a world can load."""
+    if isinstance(controller, FuzzyConfig):
+        fields = dataclasses.asdict(controller)
+        vector = [round(float(x), 6) for x in fields.pop("params") or controller.vector()]
+        body: dict[str, Any] = {"controller": "fuzzy", "vector": vector, "fuzzy": fields}
+    else:
+        gains = {k: round(float(v), 6) for k, v in dataclasses.asdict(controller).items()}
+        body = {"controller": "proportional", "gains": gains}
+    body["tuning"] = info
+    comment = "".join(f"# {line}\n" for line in header.splitlines())
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(out.suffix + ".tmp")
+    tmp.write_text(comment + yaml.safe_dump(body, sort_keys=False, width=100), encoding="utf-8")
+    tmp.replace(out)
+    return out
+
+
+def check_choice(controller: str, tuned_file: str | None) -> None:
+    """Load-time check of a stack's controller keys (ValueError names the problem)."""
+    if controller not in ("proportional", "fuzzy"):
+        raise ValueError(f"controller must be proportional or fuzzy, got {controller!r}")
+    if tuned_file is not None:
+        tuned = load_tuned(tuned_file)
+        if isinstance(tuned, FuzzyConfig) != (controller == "fuzzy"):
+            raise ValueError(f"tuned_file {tuned_file!r} does not hold a {controller} controller")
+
+
+def make_error_controller(
+    controller: str,
+    gains: ProportionalController,
+    fuzzy: FuzzyConfig,
+    tuned_file: str | None = None,
+) -> ErrorController:
+    """The stack's error controller: ``tuned_file`` (if given) replaces ``gains`` / ``fuzzy``."""
+    check_choice(controller, tuned_file)
+    if controller == "fuzzy":
+        config = load_tuned(tuned_file) if tuned_file else fuzzy
+        assert isinstance(config, FuzzyConfig)
+        return FuzzyController(config)
+    return load_tuned(tuned_file) if tuned_file else gains  # type: ignore[return-value]
+
+
+def waypoint_errors(
+    pose: Pose2D, waypoint: tuple[float, float], reverse: bool = False
+) -> tuple[float, float]:
+    """(e_d, e_θ) to a waypoint: distance and heading error to face it (ALGORITHMS §7).
+
+    With ``reverse`` a waypoint behind the robot (|e_θ| > π/2) gives e_d = -distance and e_θ
+    folded into (-π/2, π/2]: the rule base then backs up (row N, column Z) instead of turning
+    round, so an overshoot is corrected as an overshoot.
+    """
+    dx, dy = waypoint[0] - pose.x, waypoint[1] - pose.y
+    distance = math.hypot(dx, dy)
+    error = wrap_angle(math.atan2(dy, dx) - pose.yaw)
+    if reverse and abs(error) > 0.5 * math.pi:
+        return -distance, wrap_angle(error - math.pi)
+    return distance, error
+
+
+def rates(controller: ErrorController, e_d: float, e_theta: float) -> tuple[float, float]:
+    """One (e_d, e_θ) through an array controller, as two floats."""
+    u_d, u_theta = controller(np.array([e_d]), np.array([e_theta]))
+    return float(np.ravel(u_d)[0]), float(np.ravel(u_theta)[0])

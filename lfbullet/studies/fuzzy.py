@@ -1,0 +1,202 @@
+"""Seed 000 §IV-D: Fuzzy-DPSO membership tuning (Fig. 8, Table II) and the controller
+comparison by step response (Table III, Fig. 9).
+
+Two step worlds (``worlds/step_follower.yaml``: a follower off its slot behind a straight-driving
+leader; ``worlds/step_leader.yaml``: a leader sent to a waypoint) are the tuning targets. DPSO
+tunes the 28-number fuzzy membership vector (repaired every iteration) with swarm populations
+10–50, and the two proportional gains for the "DPSO-tuned proportional" baseline, minimising
+:class:`~lfbullet.tuning.StepCost`. The tuned controllers are written to ``worlds/tuned/`` as
+files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies.fuzzy_table`)
+then measures every controller over seeds that each draw a fresh start error or waypoint.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+
+from lfbullet.control.drive import save_tuned
+from lfbullet.control.formation import ProportionalController
+from lfbullet.control.fuzzy import FuzzyConfig, repair
+from lfbullet.parallel import Backend
+from lfbullet.tuning import RoleOverride, StepCost, TuningProblem, TuningResult, tune
+from lfbullet.world import load_world
+from lfbullet.world.spec import WorldSpec
+
+ROOT = Path(__file__).resolve().parents[2]
+# target -> (world file, tuned role, robot whose response is scored)
+TARGETS = {
+    "follower": ("step_follower.yaml", "follower", "f1"),
+    "leader": ("step_leader.yaml", "leader", "leader"),
+}
+POPULATIONS = (10, 20, 30, 40, 50)
+GAIN_BOUNDS = (np.array([0.1, 0.1]), np.array([10.0, 15.0]))  # k_d (1/s), k_θ (1/s)
+UNTUNED_GAINS = ProportionalController()
+# The fuzzy search space: per variable (e_d, e_θ, v, ω) three numbers in [0, 1] — the half-width
+# z of Z (fraction of the universe's half-width h), where P starts inside Z (f = a·(z - gap)) and
+# where its core begins (g = f + b·(1 - f)). N mirrors P and Z is centred, so zero error always
+# gives zero rates (an asymmetric set would leave a steady-state offset), and every point of the
+# box is already a valid, overlapping set that :func:`~lfbullet.control.fuzzy.repair` keeps.
+_GAP = 0.04  # repair()'s minimum overlap (0.02 of the universe width) in units of h
+# An input's P starting inside Z leaves a dead band (only Z fires, so the rate is 0): a ≤ 0.25
+# for e_d and e_θ keeps it small; the outputs may use the whole range.
+SYMMETRIC_LOWER = np.tile([0.05, 0.0, 0.0], 4)
+SYMMETRIC_UPPER = np.array([1.0, 0.25, 1.0] * 2 + [1.0, 1.0, 1.0] * 2)
+
+
+def symmetric_vector(u: np.ndarray, halves: np.ndarray) -> np.ndarray:
+    """(..., 12) numbers (z, a, b per variable) -> repaired (..., 28) membership vectors
+    N(-g, -f) Z(-z, 0, z) P(f, g) with f = a (z - gap), g = f + b (1 - f), all times h."""
+    u = np.clip(np.asarray(u, dtype=float), SYMMETRIC_LOWER, SYMMETRIC_UPPER)
+    z, a, b = np.moveaxis(u.reshape(*u.shape[:-1], 4, 3), -1, 0)
+    f = a * np.maximum(z - _GAP, 0.0)
+    g = f + b * (1.0 - f)
+    h = np.asarray(halves, dtype=float)
+    z, f, g = z * h, f * h, g * h
+    points = np.stack([-g, -f, -z, np.zeros_like(z), z, f, g], axis=-1)
+    return repair(points.reshape(*u.shape[:-1], 28), h)
+
+
+def symmetric_fractions(vector: np.ndarray, halves: np.ndarray) -> np.ndarray:
+    """The (z, a, b) of a symmetric 28-vector (inverse of :func:`symmetric_vector`)."""
+    p = np.asarray(vector, dtype=float).reshape(4, 7) / np.asarray(halves)[:, None]
+    z, f, g = p[:, 4], p[:, 5], p[:, 6]
+    return np.column_stack([z, f / (z - _GAP), (g - f) / (1.0 - f)]).ravel()
+
+
+def step_world(target: str) -> WorldSpec:
+    return load_world(ROOT / "worlds" / TARGETS[target][0])
+
+
+def fuzzy_config(world: WorldSpec, target: str) -> FuzzyConfig:
+    """The fuzzy configuration (universes) of the target's tuned role."""
+    return world.agents[TARGETS[target][1]].params.fuzzy
+
+
+def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> TuningProblem:
+    """The tuning problem of the target's role with a fuzzy or a proportional controller."""
+    _, role, robot = TARGETS[target]
+    encode = RoleOverride(role, kind)
+    if kind == "fuzzy":
+        config = fuzzy_config(scenarios[0], target)
+        return TuningProblem(
+            lower=SYMMETRIC_LOWER,
+            upper=SYMMETRIC_UPPER,
+            encode=encode,
+            scenarios=scenarios,
+            cost=StepCost(robot),
+            repair=partial(symmetric_vector, halves=config.halves),
+            start=symmetric_fractions(config.vector(), config.halves),
+        )
+    return TuningProblem(
+        lower=GAIN_BOUNDS[0],
+        upper=GAIN_BOUNDS[1],
+        encode=encode,
+        scenarios=scenarios,
+        cost=StepCost(robot),
+        start=np.array([UNTUNED_GAINS.k_d, UNTUNED_GAINS.k_theta]),
+    )
+
+
+@dataclass(frozen=True)
+class SweepEntry:
+    target: str
+    kind: str
+    population: int
+    result: TuningResult
+    wall_s: float
+    file: Path
+
+
+def tuned_file(target: str, kind: str, population: int | None = None) -> Path:
+    """worlds/tuned/<fuzzy|proportional>_<target>[_p<N>].yaml; no N: the one worlds use."""
+    suffix = f"_p{population}" if population is not None else ""
+    return ROOT / "worlds" / "tuned" / f"{kind}_{target}{suffix}.yaml"
+
+
+def run_tuning(
+    target: str,
+    kind: str,
+    population: int,
+    iterations: int,
+    seed: int,
+    backend: Backend = "process",
+    workers: int | None = None,
+) -> SweepEntry:
+    """Tune one controller of one target; write its tuned file; return the record."""
+    world = step_world(target)
+    problem = make_problem(target, kind, (world,))
+    start = time.perf_counter()
+    result = tune(problem, population, iterations, seed, backend=backend, workers=workers)
+    wall = time.perf_counter() - start
+    if kind == "fuzzy":
+        controller = replace(
+            fuzzy_config(world, target), params=tuple(float(x) for x in result.best_vector)
+        )
+    else:
+        controller = ProportionalController(*map(float, result.best_vector))
+    info = {
+        "target": target,
+        "world": f"worlds/{TARGETS[target][0]}",
+        "population": population,
+        "iterations": iterations,
+        "seed": seed,
+        "start_cost": _round(result.start_cost),
+        "best_cost": _round(result.best_cost),
+        "history": [_round(h) for h in result.history],
+        "simulations": result.simulations,
+        "wall_time_s": round(wall, 1),
+    }
+    header = (
+        f"{kind} controller of the {target} step world, tuned by DPSO "
+        f"(population {population}, {iterations} iterations, seed {seed}):\n"
+        f"PYTHONPATH=. python scripts/tune_fuzzy.py --targets {target} --kinds {kind} "
+        f"--populations {population} --iterations {iterations} --seed {seed}\n"
+        "Load it in a world with  tuned_file: worlds/tuned/<this file>"
+    )
+    path = save_tuned(tuned_file(target, kind, population), controller, info, header)
+    return SweepEntry(target, kind, population, result, wall, path)
+
+
+def _round(x: float | None) -> float | None:
+    return None if x is None or not math.isfinite(x) else round(float(x), 4)
+
+
+def sweep(
+    targets: tuple[str, ...],
+    kinds: tuple[str, ...],
+    populations: tuple[int, ...],
+    iterations: int,
+    seed: int,
+    proportional_population: int = 20,
+    backend: Backend = "process",
+    report=print,  # noqa: ANN001
+) -> list[SweepEntry]:
+    """Tune every (target, kind); fuzzy over ``populations``, proportional at one population.
+
+    The best fuzzy population of each target (lowest cost) is also written as
+    ``fuzzy_<target>.yaml`` and the proportional one as ``proportional_<target>.yaml``: the
+    files the comparison and the Fig. 10 worlds load.
+    """
+    entries = []
+    for target in targets:
+        for kind in kinds:
+            pops = populations if kind == "fuzzy" else (proportional_population,)
+            mine = []
+            for n in pops:
+                entry = run_tuning(target, kind, n, iterations, seed, backend)
+                r = entry.result
+                report(
+                    f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "
+                    f"{r.best_cost:.3f} ({r.simulations} simulations, {entry.wall_s:.0f} s)"
+                )
+                mine.append(entry)
+            best = min(mine, key=lambda e: e.result.best_cost)
+            tuned_file(target, kind).write_text(best.file.read_text(encoding="utf-8"))
+            entries.extend(mine)
+    return entries

@@ -1,0 +1,188 @@
+"""PSO tuning of controller parameters by simulation (seed 000 §IV-D, Fuzzy-DPSO; DESIGN §9).
+
+A :class:`TuningProblem` says how a parameter vector becomes a world (``encode``, e.g.
+:class:`RoleOverride`: the vector replaces one role's fuzzy membership vector or proportional
+gains), which scenario worlds each candidate is simulated in, and how a run is scored
+(``cost``, e.g. :class:`StepCost`). :func:`tune` runs a swarm (DPSO by default) with ask/tell:
+each iteration the candidates are repaired (the membership vector kept ordered and
+overlapping), encoded, simulated through :func:`lfbullet.parallel.evaluate` — one task per
+candidate and scenario — and the swarm is told the summed costs. Every piece is a picklable
+module-level object, so the process pool can run it, and the result depends only on the seed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from lfbullet.control.formation import ProportionalController
+from lfbullet.parallel import Backend, evaluate
+from lfbullet.planning.pso import Swarm
+from lfbullet.planning.pso_variants import DPSO, Reinit, Variant
+from lfbullet.simulation import RunResult, Simulation
+from lfbullet.step_response import Response, slot_responses, step_metrics, waypoint_responses
+from lfbullet.world.spec import WorldSpec
+
+# DPSO as the tuner uses it: no change detection (a simulated cost is deterministic, so
+# re-evaluating the best position each iteration would only cost simulations).
+TUNING_DPSO = DPSO(reinit=Reinit(on_change=False, stagnation_iters=6))
+
+
+@dataclass(frozen=True)
+class RoleOverride:
+    """Vector -> world: one role's controller becomes ``kind`` with the vector's parameters.
+
+    The role's stack params must have ``controller``, ``gains``, ``fuzzy`` and ``tuned_file``
+    fields (formation_follower, step_probe, route_planner): ``fuzzy`` gets the vector as its
+    membership vector, or ``gains`` becomes ProportionalController(*vector).
+    """
+
+    role: str
+    kind: str  # "fuzzy" | "proportional"
+
+    def __call__(self, world: WorldSpec, vector: np.ndarray) -> WorldSpec:
+        spec = world.agents[self.role]
+        values = [float(v) for v in vector]
+        if self.kind == "fuzzy":
+            change = {"fuzzy": dataclasses.replace(spec.params.fuzzy, params=tuple(values))}
+        else:
+            change = {"gains": ProportionalController(*values)}
+        params = dataclasses.replace(spec.params, controller=self.kind, tuned_file=None, **change)
+        agents = {**world.agents, self.role: dataclasses.replace(spec, params=params)}
+        return dataclasses.replace(world, agents=agents)
+
+
+def step_responses(result: RunResult, robot: str) -> dict[str, Response]:
+    """The x, y, θ step responses of ``robot`` in a step world: slot errors for a robot with a
+    formation offset, else the way to its stack's ``waypoint``."""
+    world, traj = result.world, result.trajectory
+    names = [r.name for r in world.robots]
+    i = names.index(robot)
+    offsets = world.formation.offsets if world.formation else {}
+    if robot in offsets:
+        lead = next(k for k, r in enumerate(world.robots) if r.role == "leader")
+        return slot_responses(traj.t, traj.pose[:, lead], traj.pose[:, i], offsets[robot])
+    waypoint = world.agents[world.robots[i].role].params.waypoint
+    return waypoint_responses(traj.t, traj.pose[:, i], waypoint)
+
+
+@dataclass(frozen=True)
+class StepCost:
+    """Cost of a step-response run: Σ over x, y, θ of (rise + settling time) in seconds, plus
+    ``overshoot_s_per_pct`` per per cent of overshoot, plus ``collision_s`` per collision.
+
+    An undefined rise time costs the run's duration, an undefined settling time (still outside
+    the band at the end: oscillation or too slow) twice the duration.
+    """
+
+    robot: str
+    band: float = 0.05
+    overshoot_s_per_pct: float = 0.05
+    collision_s: float = 20.0
+
+    def __call__(self, result: RunResult) -> float:
+        duration = float(result.trajectory.t[-1])
+        total = self.collision_s * len(result.trajectory.contacts)
+        for t, y, target in step_responses(result, self.robot).values():
+            m = step_metrics(t, y, target, self.band)
+            total += duration if math.isnan(m.rise_time_s) else m.rise_time_s
+            total += 2.0 * duration if math.isnan(m.settling_time_s) else m.settling_time_s
+            total += self.overshoot_s_per_pct * m.overshoot_pct
+        return total
+
+
+@dataclass(frozen=True)
+class TuningProblem:
+    """What to tune: box, repair, vector -> world, scenarios, cost (all picklable)."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    encode: Callable[[WorldSpec, np.ndarray], WorldSpec]
+    scenarios: tuple[WorldSpec, ...]
+    cost: Callable[[RunResult], float]
+    repair: Callable[[np.ndarray], np.ndarray] | None = None
+    start: np.ndarray | None = None
+    """A vector placed in the initial swarm (e.g. the untuned controller)."""
+
+    def candidates(self, x: np.ndarray) -> np.ndarray:
+        return self.repair(x) if self.repair is not None else np.array(x)
+
+
+@dataclass(frozen=True)
+class TuningResult:
+    best_vector: np.ndarray
+    best_cost: float
+    history: np.ndarray
+    """Best cost after round 0 (the initial swarm) and after each iteration."""
+    start_cost: float | None
+    evaluations: int
+    simulations: int
+    extras: dict[str, float] = field(default_factory=dict)
+
+
+def simulate_cost(task: tuple[WorldSpec, Callable[[RunResult], float]]) -> float:
+    """One task of the pool: run the world, score the run."""
+    world, cost = task
+    sim = Simulation(world)
+    try:
+        return float(cost(sim.run()))
+    finally:
+        sim.close()
+
+
+def evaluate_vectors(
+    problem: TuningProblem,
+    vectors: np.ndarray,
+    backend: Backend = "process",
+    workers: int | None = None,
+) -> np.ndarray:
+    """Summed cost over the scenarios of each (already repaired) vector, shape (n,)."""
+    tasks = [(problem.encode(w, v), problem.cost) for v in vectors for w in problem.scenarios]
+    costs = np.array(evaluate(simulate_cost, tasks, backend=backend, workers=workers))
+    return costs.reshape(len(vectors), len(problem.scenarios)).sum(axis=1)
+
+
+def tune(
+    problem: TuningProblem,
+    n_particles: int,
+    iterations: int,
+    seed: int,
+    variant: Variant = TUNING_DPSO,
+    backend: Backend = "process",
+    workers: int | None = None,
+    progress: Callable[[int, float], None] | None = None,
+) -> TuningResult:
+    """Minimise the problem's cost with a swarm of ``n_particles`` for ``iterations`` moves."""
+    rng = np.random.default_rng(seed)
+    swarm = Swarm(variant, problem.lower, problem.upper, n_particles, rng, budget=iterations)
+    if problem.start is not None:
+        swarm.x[0] = np.clip(problem.start, problem.lower, problem.upper)
+    history, start_cost, evaluations = [], None, 0
+    for round_ in range(iterations + 1):
+        asked = swarm.ask()
+        costs = evaluate_vectors(problem, problem.candidates(asked), backend, workers)
+        evaluations += len(asked)
+        if round_ == 0 and problem.start is not None:
+            start_cost = float(costs[0])
+        swarm.tell(costs)
+        history.append(swarm.gbest_f)
+        if progress is not None:
+            progress(round_, swarm.gbest_f)
+    best = problem.candidates(swarm.gbest[None, :])[0]
+    return TuningResult(
+        best_vector=best,
+        best_cost=float(swarm.gbest_f),
+        history=np.array(history),
+        start_cost=start_cost,
+        evaluations=evaluations,
+        simulations=evaluations * len(problem.scenarios),
+    )
+
+
+def scenario_seeds(world: WorldSpec, seeds: Sequence[int]) -> tuple[WorldSpec, ...]:
+    """The same world under several root seeds (noise draws), as tuning scenarios."""
+    return tuple(dataclasses.replace(world, seed=int(s)) for s in seeds)
