@@ -127,9 +127,9 @@ class SensedGrid:
         c0 = np.clip(c0.astype(np.intp), 0, self.n)
         r0 = np.clip(r0.astype(np.intp), 0, self.n)
         d = self.dist
-        top = d[r0, c0] * (1.0 - ax) + d[r0, c0 + 1] * ax
-        bottom = d[r0 + 1, c0] * (1.0 - ax) + d[r0 + 1, c0 + 1] * ax
-        with np.errstate(invalid="ignore"):
+        with np.errstate(invalid="ignore"):  # inf · 0 next to blocked cells, handled below
+            top = d[r0, c0] * (1.0 - ax) + d[r0, c0 + 1] * ax
+            bottom = d[r0 + 1, c0] * (1.0 - ax) + d[r0 + 1, c0 + 1] * ax
             value = top * (1.0 - ay) + bottom * ay
         # Next to a blocked cell the blend is inf: fall back to the nearest cell's own value.
         bad = ~np.isfinite(value)
