@@ -60,3 +60,8 @@ def stacks() -> dict[str, StackInfo]:
     for module in _STACK_MODULES:
         importlib.import_module(module)
     return _STACKS
+
+
+def bundled_stacks() -> dict[str, StackInfo]:
+    """The package's own stacks (not ones that tests or users register at run time)."""
+    return {n: i for n, i in stacks().items() if i.build.__module__ in _STACK_MODULES}

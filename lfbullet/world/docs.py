@@ -13,7 +13,7 @@ import typing
 from pathlib import Path
 from typing import Any
 
-from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, bundled_stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.world import checks
 from lfbullet.world.convert import SPECIAL, describe, input_fields, is_required
@@ -182,12 +182,7 @@ def _tables(cls: type, title: str, done: set[type], doc: str = "") -> list[str]:
 
 
 def _stack_section() -> list[str]:
-    # Only the package's own stacks: tests and users may register more at run time.
-    registry = {
-        name: info
-        for name, info in stacks().items()
-        if info.build.__module__.startswith("lfbullet.agents.")
-    }
+    registry = bundled_stacks()
     lines = [
         "## Stacks (`agents.<role>`)",
         "",

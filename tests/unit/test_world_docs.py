@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import typing
 
-from lfbullet.agents.registry import stacks
+from lfbullet.agents.registry import bundled_stacks
 from lfbullet.world.convert import SPECIAL, input_fields
 from lfbullet.world.docs import DOC_PATH, main, render
 from lfbullet.world.spec import WorldSpec
@@ -32,7 +32,7 @@ def test_committed_world_format_doc_is_up_to_date() -> None:
 
 
 def test_every_world_key_and_stack_parameter_is_documented() -> None:
-    roots = [WorldSpec, *(info.params for info in stacks().values())]
+    roots = [WorldSpec, *(info.params for info in bundled_stacks().values())]
     classes = set().union(*(_reachable(root, set()) for root in roots))
     undocumented = [
         f"{cls.__name__}.{name}"
@@ -45,5 +45,5 @@ def test_every_world_key_and_stack_parameter_is_documented() -> None:
     for cls in classes:
         for name in input_fields(cls):
             assert f"| `{name}` |" in text
-    for name in stacks():
+    for name in bundled_stacks():
         assert f"### `{name}`\n\n`stack: {name}`" in text
