@@ -174,7 +174,7 @@ def format_table_iii(target: str, summary: dict[str, dict], n_seeds: int) -> str
 def study_main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Seed 000 Table III, Fig. 9 and Fig. 10")
     ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
-    ap.add_argument("--targets", nargs="+", default=list(TARGETS), choices=list(TARGETS))
+    ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
     ap.add_argument("--fig10-worlds", nargs="*", default=list(FIG10_WORLDS))
     ap.add_argument("--fig10-seeds", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))

@@ -55,8 +55,5 @@ def test_tuned_file_errors_are_load_errors(tmp_path):
 
 @pytest.mark.parametrize("name", ["fuzzy_follower", "fuzzy_leader", "proportional_follower"])
 def test_bundled_tuned_files_load(name):
-    path = ROOT / "worlds" / "tuned" / f"{name}.yaml"
-    if not path.exists():
-        pytest.skip("tuned files not generated (scripts/tune_fuzzy.py)")
     config = load_tuned(f"worlds/tuned/{name}.yaml")
     assert isinstance(config, FuzzyConfig) == name.startswith("fuzzy")
