@@ -173,10 +173,9 @@ def _stream(job: _Job, chunks: list[tuple[int, int]], workers: int, recorder) ->
         finally:
             worker.scene.close()
         return renderer
-    # fork: workers start in milliseconds, inherit the job and need no __main__ guard in the
-    # caller's script; the parent holds no pybullet client while rendering.
-    methods = multiprocessing.get_all_start_methods()
-    context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+    # spawn, not fork: the parent may hold native threads (OpenCV, an EGL driver) whose locks a
+    # forked child would inherit held. Callers' scripts therefore need an __main__ guard.
+    context = multiprocessing.get_context("spawn")
     with context.Pool(workers, initializer=_init_worker, initargs=(job,)) as pool:
         todo = iter(chunks)
         pending = collections.deque(
@@ -204,7 +203,8 @@ def export_video(
     """Render ``traj`` to ``path`` (None: nothing, through a null recorder) and report on it.
 
     Ctrl-C while rendering stops early; the file then holds the frames written so far, and
-    the report says ``interrupted``.
+    the report says ``interrupted``. With more than one worker, processes are spawned, so a
+    calling script needs the usual ``if __name__ == "__main__":`` guard.
     """
     started = time.perf_counter()
     frames = timeline(traj, settings.fps)
