@@ -38,17 +38,20 @@ def camera_mount() -> tuple[float, float, float]:
 
 
 @contextlib.contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Silence C-level prints to fd 1 (the EGL plugin reports its GL context there)."""
+def _quiet_c_output() -> Iterator[None]:
+    """Silence C-level prints to fds 1 and 2 (the EGL plugin reports its GL context there)."""
     sys.stdout.flush()
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
         yield
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+        for fd, copy in zip((1, 2), saved, strict=True):
+            os.dup2(copy, fd)
+            os.close(copy)
         os.close(devnull)
 
 
@@ -80,12 +83,15 @@ class SceneRenderer:
         self._robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
         for handle, rgb in zip(self._robots, colors, strict=False):
             pb.changeVisualShape(handle.body_id, -1, rgbaColor=(*rgb, 1.0), physicsClientId=c)
+        if self._plugin >= 0:
+            with _quiet_c_output():  # the plugin names the GL vendor on its first frame
+                self.render(np.eye(4), np.eye(4), (2, 2))
 
     def _load_egl(self) -> int:
         loader = pkgutil.get_loader("eglRenderer")
         if loader is None:
             return -1
-        with _quiet_stdout():
+        with _quiet_c_output():
             return pb.loadPlugin(
                 loader.get_filename(),  # type: ignore[attr-defined]
                 "_eglRendererPlugin",
@@ -121,7 +127,7 @@ class SceneRenderer:
     def close(self) -> None:
         if not pb.isConnected(self.client):
             return
-        with _quiet_stdout():
+        with _quiet_c_output():
             if self._plugin >= 0:
                 pb.unloadPlugin(self._plugin, physicsClientId=self.client)
             pb.disconnect(self.client)
