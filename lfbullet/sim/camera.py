@@ -83,9 +83,6 @@ class SceneRenderer:
         self._robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
         for handle, rgb in zip(self._robots, colors, strict=False):
             pb.changeVisualShape(handle.body_id, -1, rgbaColor=(*rgb, 1.0), physicsClientId=c)
-        if self._plugin >= 0:
-            with _quiet_c_output():  # the plugin names the GL vendor on its first frame
-                self.render(np.eye(4), np.eye(4), (2, 2))
 
     def _load_egl(self) -> int:
         loader = pkgutil.get_loader("eglRenderer")
@@ -111,17 +108,20 @@ class SceneRenderer:
     def render(self, view: np.ndarray, projection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
         """(H, W, 3) uint8 RGB image for 4x4 view and projection matrices (OpenGL convention)."""
         width, height = size
-        image = pb.getCameraImage(
-            width,
-            height,
-            viewMatrix=view.T.ravel().tolist(),  # pybullet takes column-major matrices
-            projectionMatrix=projection.T.ravel().tolist(),
-            renderer=pb.ER_BULLET_HARDWARE_OPENGL if self._plugin >= 0 else pb.ER_TINY_RENDERER,
-            lightDirection=_LIGHT_DIRECTION,
-            shadow=0,
-            flags=pb.ER_NO_SEGMENTATION_MASK,
-            physicsClientId=self.client,
-        )[2]
+        # The EGL plugin names the GL vendor whenever it sets up a frame size; keep it quiet.
+        quiet = _quiet_c_output() if self._plugin >= 0 else contextlib.nullcontext()
+        with quiet:
+            image = pb.getCameraImage(
+                width,
+                height,
+                viewMatrix=view.T.ravel().tolist(),  # pybullet takes column-major matrices
+                projectionMatrix=projection.T.ravel().tolist(),
+                renderer=pb.ER_BULLET_HARDWARE_OPENGL if self._plugin >= 0 else pb.ER_TINY_RENDERER,
+                lightDirection=_LIGHT_DIRECTION,
+                shadow=0,
+                flags=pb.ER_NO_SEGMENTATION_MASK,
+                physicsClientId=self.client,
+            )[2]
         return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
 
     def close(self) -> None:
