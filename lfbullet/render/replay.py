@@ -127,7 +127,7 @@ class _Worker:
         for k in range(lo, hi):
             self.scene.place(job.frames.poses[k], job.frames.moving[k])
             view = job.track.views[k]
-            image = self.scene.render(view, job.track.projection, job.track.size).copy()
+            image = self.scene.render(view, job.track.projection, job.track.size)
             overlays.draw(
                 image,
                 job.overlay,

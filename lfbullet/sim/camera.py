@@ -1,10 +1,14 @@
 """Off-screen pybullet frames of a world placed from recorded poses (issue 3, item 1).
 
-A :class:`SceneRenderer` owns its own DIRECT client with the arena, obstacles and robots of a
+A :class:`SceneRenderer` owns its own DIRECT client with the walls, obstacles and robots of a
 world, but steps no physics: every frame it puts the bodies where a recorded trajectory says
 (``resetBasePositionAndOrientation``) and grabs an image. That lets video be rendered after a run,
 in worker processes, with any camera. The view and projection matrices come from the caller
 (lfbullet/render/camera.py computes them in numpy, so overlays project points the same way).
+
+The floor is not a body here: shading it costs TinyRenderer about 85 % of an overhead frame.
+Pixels where nothing was drawn (depth 1) get the floor colour when their view ray points down
+at z = 0 and the sky colour otherwise, which looks the same and is about 5x faster.
 """
 
 from __future__ import annotations
@@ -24,6 +28,9 @@ from lfbullet.world.spec import WorldSpec
 
 RENDERERS = ("auto", "tiny", "egl")
 _LIGHT_DIRECTION = (0.4, -0.3, 1.0)
+FLOOR_RGB = (226, 226, 221)  # the lit floor as TinyRenderer shaded the floor body
+SKY_RGB = (250, 250, 252)
+_EMPTY_DEPTH = 1.0 - 1e-6  # the cleared depth buffer reads 0.99999994 (float32)
 
 
 def gpu_present() -> bool:
@@ -55,6 +62,17 @@ def _quiet_c_output() -> Iterator[None]:
         os.close(devnull)
 
 
+def _looks_down(view: np.ndarray, projection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """(H, W) mask of pixels whose view ray meets the floor plane z = 0 in front of the camera."""
+    width, height = size
+    x = ((np.arange(width) + 0.5) / width * 2.0 - 1.0) / projection[0, 0]
+    y = (1.0 - (np.arange(height) + 0.5) / height * 2.0) / projection[1, 1]
+    r = view[:3, :3]  # world -> camera rotation; a camera direction d has world z = r[:, 2] . d
+    dir_z = r[0, 2] * x[None, :] + r[1, 2] * y[:, None] - r[2, 2]
+    eye_z = -(r.T @ view[:3, 3])[2]
+    return (dir_z < 0.0) if eye_z > 0.0 else np.zeros((height, width), bool)
+
+
 class SceneRenderer:
     """A world's bodies in a private DIRECT client, posed per frame and rendered off-screen.
 
@@ -77,7 +95,6 @@ class SceneRenderer:
                 self.close()
                 raise RuntimeError("the pybullet EGL renderer plugin could not be loaded")
         self.renderer = "egl" if self._plugin >= 0 else "tiny"
-        bodies.build_floor(c, world)
         bodies.build_walls(c, world)
         _, self._moving = bodies.build_obstacles(c, world)
         self._robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
@@ -121,8 +138,15 @@ class SceneRenderer:
                 shadow=0,
                 flags=pb.ER_NO_SEGMENTATION_MASK,
                 physicsClientId=self.client,
-            )[2]
-        return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+            )
+        image, depth = image[2], image[3]
+        rgb = np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+        empty = np.asarray(depth).reshape(height, width) >= _EMPTY_DEPTH
+        if empty.any():
+            floor = _looks_down(view, projection, size)
+            rgb[empty & floor] = FLOOR_RGB
+            rgb[empty & ~floor] = SKY_RGB
+        return rgb
 
     def close(self) -> None:
         if not pb.isConnected(self.client):
