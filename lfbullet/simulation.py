@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.base import Agent, AgentContext, KnownMap
 from lfbullet.agents.budget import Budget
 from lfbullet.agents.registry import stacks
 from lfbullet.comms import Radio
@@ -50,6 +50,7 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
     registry = stacks()
     leader = next((r.name for r in world.robots if r.role == "leader"), None)
     offsets = world.formation.offsets if world.formation else {}
+    static = tuple(o for o in world.obstacles if o.motion is None)
     agents = []
     for robot in world.robots:
         spec = world.agents[robot.role]
@@ -67,6 +68,9 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
             ticks_per_rev=suite.encoders.ticks_per_rev,
             estimator=spec.estimator,
             estimator_params=spec.estimator_params,
+            known_map=KnownMap(world.arena, static)
+            if getattr(spec.params, "map_known", False)
+            else None,
         )
         agents.append(registry[spec.stack].build(context, spec.params))
     return agents

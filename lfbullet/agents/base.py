@@ -16,6 +16,15 @@ import numpy as np
 from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
 from lfbullet.types import AgentOutput, Observation, Pose2D
+from lfbullet.world.spec import ArenaSpec, ObstacleSpec
+
+
+@dataclass(frozen=True)
+class KnownMap:
+    """The world's static layout, for stacks whose world says the map is known."""
+
+    arena: ArenaSpec
+    obstacles: tuple[ObstacleSpec, ...]  # static ones only: moving obstacles are never known
 
 
 @dataclass(frozen=True)
@@ -43,6 +52,7 @@ class AgentContext:
     estimator: str = DEFAULT_ESTIMATOR
     estimator_params: Any = None
     extras: dict[str, Any] = field(default_factory=dict)
+    known_map: KnownMap | None = None
 
     def new_estimator(self) -> Estimator:
         """A fresh instance of the role's estimator, reset at the start pose."""

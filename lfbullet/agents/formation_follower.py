@@ -8,6 +8,13 @@ proportional or fuzzy error controller (``controller``, ``tuned_file``). Obstacl
 team mates' broadcast positions excluded — add the potential-field repulsion as a turn away and
 slow the robot when they are straight ahead. The follower broadcasts its own pose so team mates
 can tell it from an obstacle.
+
+Two guards keep it off obstacles and off the leader. A slot behind the leader (negative along-
+track offset) is taken on the leader's *trail* (``trail: true``): the law tracks the point of the
+leader's radioed path that lies the offset's distance behind it, so the follower cuts no corner
+the leader went round and waits while the leader turns on the spot, falling behind its rigid
+slot when the way bends. And with the leader closer than ``leader_gap_m`` (surface to surface)
+in front, the follower does not move towards it; closer than half that, it backs away.
 """
 
 from __future__ import annotations
@@ -35,6 +42,7 @@ from lfbullet.types import (
     Twist,
     WheelCommand,
     wrap_angle,
+    wrap_angles,
 )
 from lfbullet.world.spec import spec_field
 
@@ -62,6 +70,18 @@ class FormationFollowerParams:
     stop_m: float = spec_field(0.02, doc="ring range ahead at which forward motion stops", unit="m")
     slow_m: float = spec_field(0.08, doc="ring range ahead where slowing starts", unit="m")
     max_turn_rate: float = spec_field(3.0, doc="turn-rate limit", unit="rad/s")
+    trail: bool = spec_field(
+        True, doc="take a slot behind the leader on the leader's path, not its rigid frame"
+    )
+    trail_spacing_m: float = spec_field(
+        0.01, doc="spacing of the remembered leader positions", unit="m"
+    )
+    leader_gap_m: float = spec_field(
+        0.05, doc="surface gap to the leader within which the follower does not close in", unit="m"
+    )
+    back_off_mps: float = spec_field(
+        0.03, doc="reverse speed when the leader is closer than half leader_gap_m", unit="m/s"
+    )
 
     def __post_init__(self) -> None:
         check_choice(self.controller, self.tuned_file)
@@ -80,6 +100,38 @@ def _without_mates(scan: RangeScan, pose: Pose2D, mates: list[tuple[float, float
     return replace(scan, hits=hits, ranges=np.where(hits, scan.ranges, scan.max_range_m))
 
 
+class Trail:
+    """The leader's recent positions, one per ``spacing`` metres, in a fixed buffer."""
+
+    def __init__(self, length: int, spacing: float) -> None:
+        self.xy = np.zeros((length, 2))
+        self.count = 0
+        self.spacing = spacing
+
+    def add(self, x: float, y: float) -> None:
+        n = self.count
+        if n and math.hypot(x - self.xy[n - 1, 0], y - self.xy[n - 1, 1]) < self.spacing:
+            return
+        if n == len(self.xy):
+            self.xy[:-1] = self.xy[1:]
+            n -= 1
+        self.xy[n] = x, y
+        self.count = n + 1
+
+    def behind(self, head: Pose2D, back: float) -> Pose2D | None:
+        """The point ``back`` m behind ``head`` along the trail, heading down it; None if short."""
+        pts = np.vstack([[head.x, head.y], self.xy[: self.count][::-1]])
+        seg = np.hypot(*np.diff(pts, axis=0).T)
+        run = np.cumsum(seg)
+        k = int(np.searchsorted(run, back))
+        if k >= len(seg) or seg[k] <= 0.0:
+            return None
+        a = (run[k] - back) / seg[k]  # fraction of segment k from its far end
+        near, far = pts[k], pts[k + 1]
+        x, y = far + a * (near - far)
+        return Pose2D(float(x), float(y), math.atan2(near[1] - far[1], near[0] - far[0]))
+
+
 @register_stack(
     "formation_follower",
     FormationFollowerParams,
@@ -96,7 +148,8 @@ class FormationFollower(Agent):
         self._leader: tuple[Pose2D, Twist, float] | None = None
         self._mates: dict[str, tuple[float, float]] = {}
         self._avoid = np.zeros(2)
-        self._front = math.inf
+        self._front = self._rear = math.inf
+        self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
 
     def _read_inbox(self, obs: Observation) -> None:
         for message in obs.inbox:
@@ -107,6 +160,7 @@ class FormationFollower(Agent):
                 x, y, yaw = payload["pose"]
                 v, omega = payload["twist"]
                 self._leader = (Pose2D(x, y, yaw), Twist(v, omega), message.sent_t)
+                self._trail.add(x, y)
 
     def _leader_now(self, t: float) -> tuple[Pose2D, Twist]:
         """The last leader state carried forward to time t along its arc."""
@@ -128,16 +182,41 @@ class FormationFollower(Agent):
         broadcast = {"pose": [pose.x, pose.y, pose.yaw]}
         if obs.ring is not None:
             scan = _without_mates(obs.ring, pose, list(self._mates.values()))
-            self._avoid = repulsion(scan, p.potential)
+            # Only what lies ahead turns the robot: a turn away from an obstacle behind it
+            # would fight the law's turn towards the slot and can pin the robot in place.
+            ahead = replace(scan, hits=scan.hits & (np.abs(scan.angles) < 0.5 * math.pi))
+            self._avoid = repulsion(ahead, p.potential)
             self._front = front_range(scan)
+            behind = replace(scan, angles=wrap_angles(scan.angles + math.pi))
+            self._rear = front_range(behind)
         if self._leader is None:
             return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
         leader, leader_twist = self._leader_now(obs.t)
-        twist = p.law.command(pose, leader, leader_twist, self.offset, self.controller)
+        twist = p.law.command(pose, *self._reference(leader, leader_twist), self.controller)
         omega = twist.omega + p.avoid_gain * float(self._avoid[1])
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
-        clear = (self._front - p.stop_m) / (p.slow_m - p.stop_m)
-        v = twist.v * max(0.0, min(1.0, clear)) if twist.v > 0.0 else twist.v
+        v = self._give_way(pose, leader, twist.v)
+        room = self._front if v > 0.0 else self._rear
+        v *= max(0.0, min(1.0, (room - p.stop_m) / (p.slow_m - p.stop_m)))
         mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
         command = twist_to_wheels(Twist(v, omega), self.context.geometry)
         return AgentOutput(command, broadcast, mode, pose)
+
+    def _reference(self, leader: Pose2D, twist: Twist) -> tuple[Pose2D, Twist, tuple[float, float]]:
+        """(pose, twist, offset) the law tracks: the leader's, or its trail point behind it."""
+        back = -self.offset[0]
+        if self.params.trail and back > 0.0:
+            point = self._trail.behind(leader, back)
+            if point is not None:
+                return point, Twist(twist.v, 0.0), (0.0, self.offset[1])
+        return leader, twist, self.offset
+
+    def _give_way(self, pose: Pose2D, leader: Pose2D, v: float) -> float:
+        """Forward speed limited so as not to close in on a leader in front (backing off)."""
+        p = self.params
+        dx, dy = leader.x - pose.x, leader.y - pose.y
+        gap = math.hypot(dx, dy) - 2.0 * BODY_RADIUS_M
+        ahead = math.cos(pose.yaw) * dx + math.sin(pose.yaw) * dy > 0.0
+        if not ahead or gap >= p.leader_gap_m:
+            return v
+        return -p.back_off_mps if gap < 0.5 * p.leader_gap_m else min(v, 0.0)

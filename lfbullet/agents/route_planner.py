@@ -65,8 +65,16 @@ class RoutePlannerAgent(Agent):
         if context.goal is None:
             raise ValueError("route_planner needs a goal")
         self.estimator = context.new_estimator()
+        known = context.known_map
+        if params.map_known and known is None:
+            raise ValueError("map_known is set but the agent was given no known_map")
         self.planner = RoutePlanner(
-            params, context.start_pose, context.goal, context.control_dt, context.rng
+            params,
+            context.start_pose,
+            context.goal,
+            context.control_dt,
+            context.rng,
+            (known.arena, known.obstacles) if params.map_known and known else None,
         )
         self._mates: dict[str, tuple[float, float]] = {}
         self._front = math.inf

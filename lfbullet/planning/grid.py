@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.types import Pose2D, RangeScan
-from lfbullet.world.spec import spec_field
+from lfbullet.world.spec import ArenaSpec, ObstacleSpec, spec_field
 
 _SHIFTS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
@@ -136,6 +136,26 @@ class SensedGrid:
         if np.any(bad):
             value[bad] = self.lookup(d, x[bad], y[bad])
         return value
+
+    def preload(self, arena: ArenaSpec, obstacles: tuple[ObstacleSpec, ...]) -> None:
+        """Mark a known static layout occupied at full evidence: obstacles and arena walls.
+
+        A cell counts when its centre lies within half a cell of a shape, so one-cell-thin walls
+        are not missed; the geodesic is then relaxed to convergence.
+        """
+        centres = self.origin[:, None] + (np.arange(self.n) + 0.5) * self.cell
+        x, y = np.meshgrid(centres[0], centres[1])  # rows are y, columns x
+        margin = 0.5 * self.cell
+        known = np.zeros(x.shape, dtype=bool)
+        for obstacle in obstacles:
+            known |= _outside_distance(obstacle, x, y) <= margin
+        if arena.walls:
+            hx, hy = 0.5 * arena.size[0], 0.5 * arena.size[1]
+            known |= (np.abs(x) >= hx - margin) | (np.abs(y) >= hy - margin)
+        self.evidence[1:-1, 1:-1][known] = self.params.evidence_max
+        self.occupied[1:-1, 1:-1] |= known
+        self._on_map_change()
+        self.relax(4 * self.n)
 
     # -- sensing -----------------------------------------------------------------------------
     def _buffers(self, rays: int, samples: int) -> tuple[np.ndarray, ...]:
@@ -260,3 +280,17 @@ class SensedGrid:
                 self.converged = True
                 return sweep
         return limit
+
+
+def _outside_distance(obstacle: ObstacleSpec, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Signed distance (m) from points to a box or cylinder obstacle, negative inside."""
+    assert obstacle.center is not None
+    dx, dy = x - obstacle.center[0], y - obstacle.center[1]
+    if obstacle.shape == "cylinder":
+        assert obstacle.radius is not None
+        return np.hypot(dx, dy) - obstacle.radius
+    assert obstacle.size is not None
+    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
+    qx = np.abs(c * dx + s * dy) - 0.5 * obstacle.size[0]
+    qy = np.abs(-s * dx + c * dy) - 0.5 * obstacle.size[1]
+    return np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0)) + np.minimum(np.maximum(qx, qy), 0.0)

@@ -21,6 +21,9 @@ Each control tick the planner
    inside the inflation radius;
 4. returns the projected best position as the waypoint.
 
+The memory starts empty (unknown cells are assumed free) unless ``map_known`` is set and the agent
+was handed the world's static layout, which then pre-fills it.
+
 The memory that escapes U-traps is the geodesic field D: a greedy descent of Euclidean distance
 sits in the trap, but D inside the trap grows as soon as its walls are sensed, so the best
 waypoint turns round and leaves. The planner never circles silently: if D at the robot has not
@@ -40,7 +43,7 @@ from lfbullet.planning.grid import GridParams, SensedGrid
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import VARIANTS
 from lfbullet.types import Pose2D, RangeScan
-from lfbullet.world.spec import spec_field
+from lfbullet.world.spec import ArenaSpec, ObstacleSpec, spec_field
 
 PlannerName = Literal["opso", "gpso", "dpso"]
 _SAMPLES = 4  # points checked along the straight move to a candidate waypoint
@@ -67,6 +70,9 @@ class RouteParams:
         40.0, doc="report failure after this long without progress", unit="s"
     )
     grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory")
+    map_known: bool = spec_field(
+        False, doc="start with the world's static obstacles and walls in the obstacle memory"
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -91,12 +97,15 @@ class RoutePlanner:
         goal: tuple[float, float],
         control_dt: float,
         rng: np.random.Generator,
+        known: tuple[ArenaSpec, tuple[ObstacleSpec, ...]] | None = None,
     ) -> None:
         self.params = p = params
         self.goal = goal
         self.control_dt = control_dt
         centre = (0.5 * (start.x + goal[0]), 0.5 * (start.y + goal[1]))
         self.grid = SensedGrid(p.grid, centre, goal)
+        if known is not None:
+            self.grid.preload(*known)
         self._lo, self._hi = np.empty(2), np.empty(2)
         self._set_box(start)
         variant = VARIANTS[p.planner]()
