@@ -10,7 +10,9 @@ or size of the step:
 - maximum overshoot: 100 · max(0, max s - 1), in per cent of the step;
 - settling time: from t0 to the time after which |s - 1| stays within ``band`` (0.02 or 0.05)
   for the rest of the record, interpolated at the last exit from the band; NaN ("oscillation")
-  if the record ends outside the band.
+  if the record ends outside the band;
+- ITAE: the integral of (t - t0) · |s(t) - 1| (s²), which keeps counting an overshoot or a slow
+  tail for as long as it lasts (a smooth cost for tuning, defined even when settling is not).
 
 Pure numpy; no simulator needed.
 """
@@ -82,6 +84,13 @@ def step_metrics(
         frac = (e0 - band) / (e0 - e1)
         settling = float(t[i] + frac * (t[i + 1] - t[i]) - t[0])
     return StepMetrics(rise_time_s=float(rise), overshoot_pct=overshoot, settling_time_s=settling)
+
+
+def itae(t: np.ndarray, y: np.ndarray, target: float | None = None) -> float:
+    """∫ (t - t0) |s(t) - 1| dt of the normalised response (trapezoids), in s²."""
+    t = np.asarray(t, dtype=float)
+    w = (t - t[0]) * np.abs(normalised(y, target) - 1.0)
+    return float(np.sum(0.5 * (w[1:] + w[:-1]) * np.diff(t)))
 
 
 Response = tuple[np.ndarray, np.ndarray, float | None]

@@ -6,8 +6,10 @@ gains), which scenario worlds each candidate is simulated in, and how a run is s
 (``cost``, e.g. :class:`StepCost`). :func:`tune` runs a swarm (DPSO by default) with ask/tell:
 each iteration the candidates are repaired (the membership vector kept ordered and
 overlapping), encoded, simulated through :func:`lfbullet.parallel.evaluate` — one task per
-candidate and scenario — and the swarm is told the summed costs. Every piece is a picklable
-module-level object, so the process pool can run it, and the result depends only on the seed.
+candidate and scenario — and the swarm is told each candidate's mean cost over the scenarios
+(several start errors at once, so a controller cannot win by fitting one case). Every piece is
+a picklable module-level object, so the process pool can run it, and the result depends only on
+the seed.
 """
 
 from __future__ import annotations
@@ -24,7 +26,13 @@ from lfbullet.parallel import Backend, evaluate
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import DPSO, Reinit, Variant
 from lfbullet.simulation import RunResult, Simulation
-from lfbullet.step_response import Response, slot_responses, step_metrics, waypoint_responses
+from lfbullet.step_response import (
+    Response,
+    itae,
+    slot_responses,
+    step_metrics,
+    waypoint_responses,
+)
 from lfbullet.world.spec import WorldSpec
 
 # DPSO as the tuner uses it: no change detection (a simulated cost is deterministic, so
@@ -72,16 +80,23 @@ def step_responses(result: RunResult, robot: str) -> dict[str, Response]:
 
 @dataclass(frozen=True)
 class StepCost:
-    """Cost of a step-response run: Σ over x, y, θ of (rise + settling time) in seconds, plus
-    ``overshoot_s_per_pct`` per per cent of overshoot, plus ``collision_s`` per collision.
+    """Cost of a step-response run, in seconds: Σ over x, y, θ of
 
-    An undefined rise time costs the run's duration, an undefined settling time (still outside
-    the band at the end: oscillation or too slow) twice the duration.
+    rise + settling time + ``overshoot_s_per_pct`` · overshoot + ``excess_s_per_pct`` · the
+    overshoot above ``free_pct`` + ``itae_per_s`` · ITAE, plus ``collision_s`` per collision.
+
+    The hinge makes an overshoot beyond a few per cent (θ included) cost as much as seconds of
+    settling, so the tuner cannot buy speed with it; the ITAE term counts an overshoot or a slow
+    tail for as long as it lasts. An undefined rise time costs the run's duration, an undefined
+    settling time (still outside the band at the end) twice the duration.
     """
 
     robot: str
     band: float = 0.05
     overshoot_s_per_pct: float = 0.05
+    free_pct: float = 2.0
+    excess_s_per_pct: float = 0.0
+    itae_per_s: float = 0.0
     collision_s: float = 20.0
 
     def __call__(self, result: RunResult) -> float:
@@ -92,6 +107,9 @@ class StepCost:
             total += duration if math.isnan(m.rise_time_s) else m.rise_time_s
             total += 2.0 * duration if math.isnan(m.settling_time_s) else m.settling_time_s
             total += self.overshoot_s_per_pct * m.overshoot_pct
+            total += self.excess_s_per_pct * max(0.0, m.overshoot_pct - self.free_pct)
+            if self.itae_per_s:
+                total += self.itae_per_s * itae(t, y, target)
         return total
 
 
@@ -140,10 +158,10 @@ def evaluate_vectors(
     backend: Backend = "process",
     workers: int | None = None,
 ) -> np.ndarray:
-    """Summed cost over the scenarios of each (already repaired) vector, shape (n,)."""
+    """Mean cost over the scenarios of each (already repaired) vector, shape (n,)."""
     tasks = [(problem.encode(w, v), problem.cost) for v in vectors for w in problem.scenarios]
     costs = np.array(evaluate(simulate_cost, tasks, backend=backend, workers=workers))
-    return costs.reshape(len(vectors), len(problem.scenarios)).sum(axis=1)
+    return costs.reshape(len(vectors), len(problem.scenarios)).mean(axis=1)
 
 
 def tune(

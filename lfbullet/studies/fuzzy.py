@@ -8,6 +8,11 @@ tunes the 28-number fuzzy membership vector (repaired every iteration) with swar
 :class:`~lfbullet.tuning.StepCost`. The tuned controllers are written to ``worlds/tuned/`` as
 files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies.fuzzy_table`)
 then measures every controller over seeds that each draw a fresh start error or waypoint.
+
+Each candidate is scored on fixed tuning cases (:func:`tuning_scenarios`; none of them is a
+Table III draw): the follower on three start errors at once (behind its slot heading towards
+it, ahead heading away, behind heading away), the leader on its world's waypoint, with a cost
+(:data:`COST`) whose overshoot hinge and ITAE term make θ overshoot expensive.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig, repair
 from lfbullet.parallel import Backend
 from lfbullet.tuning import RoleOverride, StepCost, TuningProblem, TuningResult, tune
+from lfbullet.types import Pose2D
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
@@ -35,6 +41,16 @@ TARGETS = {
     "leader": ("step_leader.yaml", "leader", "leader"),
 }
 POPULATIONS = (10, 20, 30, 40, 50)
+# Default DPSO iterations per target: the follower's three cases make each of its evaluations
+# three simulations, so it gets fewer moves (the whole default sweep is ~10 min on 2 cores).
+ITERATIONS = {"follower": 5, "leader": 8}
+# Follower start errors (e_x, e_y, e_θ) from its slot in the leader's frame (m, m, rad): the
+# step world's own, then mirrored cases heading away from the slot (θ must turn past the
+# leader's heading to close e_y, so these are the ones where θ overshoot is at stake).
+FOLLOWER_STARTS = ((-0.06, -0.04, 0.3), (0.06, 0.04, 0.3), (-0.05, -0.035, -0.35))
+# Rise + settling (s) per axis, 0.05 s per % overshoot plus 0.1 s per % beyond 2 %, and
+# 0.5 × ITAE (s²): with θ overshoot near 60 % the hinge alone is worth ~6 s of settling.
+COST = {"free_pct": 2.0, "excess_s_per_pct": 0.1, "itae_per_s": 0.5}
 GAIN_BOUNDS = (np.array([0.1, 0.1]), np.array([10.0, 15.0]))  # k_d (1/s), k_θ (1/s)
 UNTUNED_GAINS = ProportionalController()
 # The fuzzy search space: per variable (e_d, e_θ, v, ω) three numbers in [0, 1] — the half-width
@@ -73,6 +89,38 @@ def step_world(target: str) -> WorldSpec:
     return load_world(ROOT / "worlds" / TARGETS[target][0])
 
 
+def with_start_error(world: WorldSpec, error: tuple[float, float, float]) -> WorldSpec:
+    """The follower step world with f1 started ``error`` (e_x, e_y, e_θ) off its slot."""
+    leader = world.robots[0].pose
+    ox, oy = world.formation.offsets["f1"]
+    ex, ey, et = error
+    c, s = math.cos(leader.yaw), math.sin(leader.yaw)
+    x, y = ox + ex, oy + ey
+    pose = Pose2D(leader.x + c * x - s * y, leader.y + s * x + c * y, leader.yaw + et)
+    robots = (world.robots[0], replace(world.robots[1], pose=pose))
+    return replace(world, robots=robots)
+
+
+def with_waypoint(world: WorldSpec, distance: float, bearing: float) -> WorldSpec:
+    """The leader step world with the waypoint ``distance`` away at ``bearing`` from the start."""
+    start = world.robots[0].pose
+    waypoint = (
+        start.x + distance * math.cos(start.yaw + bearing),
+        start.y + distance * math.sin(start.yaw + bearing),
+    )
+    spec = world.agents["leader"]
+    params = replace(spec.params, waypoint=waypoint)
+    return replace(world, agents={**world.agents, "leader": replace(spec, params=params)})
+
+
+def tuning_scenarios(target: str) -> tuple[WorldSpec, ...]:
+    """The fixed cases a candidate is simulated in (module docstring)."""
+    world = step_world(target)
+    if target == "follower":
+        return tuple(with_start_error(world, e) for e in FOLLOWER_STARTS)
+    return (world,)
+
+
 def fuzzy_config(world: WorldSpec, target: str) -> FuzzyConfig:
     """The fuzzy configuration (universes) of the target's tuned role."""
     return world.agents[TARGETS[target][1]].params.fuzzy
@@ -89,7 +137,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
             upper=SYMMETRIC_UPPER,
             encode=encode,
             scenarios=scenarios,
-            cost=StepCost(robot),
+            cost=StepCost(robot, **COST),
             repair=partial(symmetric_vector, halves=config.halves),
             start=symmetric_fractions(config.vector(), config.halves),
         )
@@ -98,7 +146,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
         upper=GAIN_BOUNDS[1],
         encode=encode,
         scenarios=scenarios,
-        cost=StepCost(robot),
+        cost=StepCost(robot, **COST),
         start=np.array([UNTUNED_GAINS.k_d, UNTUNED_GAINS.k_theta]),
     )
 
@@ -129,8 +177,9 @@ def run_tuning(
     workers: int | None = None,
 ) -> SweepEntry:
     """Tune one controller of one target; write its tuned file; return the record."""
-    world = step_world(target)
-    problem = make_problem(target, kind, (world,))
+    scenarios = tuning_scenarios(target)
+    world = scenarios[0]
+    problem = make_problem(target, kind, scenarios)
     start = time.perf_counter()
     result = tune(problem, population, iterations, seed, backend=backend, workers=workers)
     wall = time.perf_counter() - start
@@ -143,6 +192,8 @@ def run_tuning(
     info = {
         "target": target,
         "world": f"worlds/{TARGETS[target][0]}",
+        "scenarios": len(scenarios),
+        "cost": dict(COST),
         "population": population,
         "iterations": iterations,
         "seed": seed,
@@ -171,13 +222,14 @@ def sweep(
     targets: tuple[str, ...],
     kinds: tuple[str, ...],
     populations: tuple[int, ...],
-    iterations: int,
+    iterations: int | None,
     seed: int,
     proportional_population: int = 20,
     backend: Backend = "process",
     report=print,  # noqa: ANN001
 ) -> list[SweepEntry]:
-    """Tune every (target, kind); fuzzy over ``populations``, proportional at one population.
+    """Tune every (target, kind); fuzzy over ``populations``, proportional at one population;
+    ``iterations`` None: :data:`ITERATIONS` of each target.
 
     The best fuzzy population of each target (lowest cost) is also written as
     ``fuzzy_<target>.yaml`` and the proportional one as ``proportional_<target>.yaml``: the
@@ -189,7 +241,8 @@ def sweep(
             pops = populations if kind == "fuzzy" else (proportional_population,)
             mine = []
             for n in pops:
-                entry = run_tuning(target, kind, n, iterations, seed, backend)
+                moves = ITERATIONS[target] if iterations is None else iterations
+                entry = run_tuning(target, kind, n, moves, seed, backend)
                 r = entry.result
                 report(
                     f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "

@@ -116,7 +116,9 @@ def tune_main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--populations", nargs="+", type=int, default=list(POPULATIONS))
     ap.add_argument("--proportional-population", type=int, default=20)
-    ap.add_argument("--iterations", type=int, default=10)
+    ap.add_argument(
+        "--iterations", type=int, default=None, help="DPSO moves (default: per target, ITERATIONS)"
+    )
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--backend", default="process", choices=["serial", "process", "ray"])
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))

@@ -24,9 +24,15 @@ from lfbullet.render.topdown import topdown
 from lfbullet.render.video import save_png
 from lfbullet.simulation import Simulation
 from lfbullet.step_response import normalised, step_metrics
-from lfbullet.studies.fuzzy import ROOT, TARGETS, step_world, tuned_file
+from lfbullet.studies.fuzzy import (
+    ROOT,
+    TARGETS,
+    step_world,
+    tuned_file,
+    with_start_error,
+    with_waypoint,
+)
 from lfbullet.tuning import step_responses
-from lfbullet.types import Pose2D
 from lfbullet.world.spec import WorldSpec
 
 # Row name -> (controller, tuned file kind or None for the untuned parameters).
@@ -61,21 +67,9 @@ def scenario(target: str, seed: int) -> WorldSpec:
     rng = np.random.default_rng([seed, 7])
     sign = rng.choice([-1.0, 1.0], size=3)
     if target == "follower":
-        leader = world.robots[0].pose
-        ox, oy = world.formation.offsets["f1"]
-        ex, ey, et = sign * rng.uniform([0.04, 0.03, 0.2], [0.08, 0.05, 0.4])
-        pose = Pose2D(leader.x + ox + ex, leader.y + oy + ey, leader.yaw + et)
-        robots = (world.robots[0], dataclasses.replace(world.robots[1], pose=pose))
-        return dataclasses.replace(world, robots=robots)
-    start = world.robots[0].pose
-    distance, bearing = rng.uniform(0.15, 0.25), sign[0] * rng.uniform(0.3, 0.8)
-    waypoint = (
-        start.x + distance * math.cos(start.yaw + bearing),
-        start.y + distance * math.sin(start.yaw + bearing),
-    )
-    spec = world.agents["leader"]
-    params = dataclasses.replace(spec.params, waypoint=waypoint)
-    return dataclasses.replace(world, agents={"leader": dataclasses.replace(spec, params=params)})
+        error = sign * rng.uniform([0.04, 0.03, 0.2], [0.08, 0.05, 0.4])
+        return with_start_error(world, tuple(float(e) for e in error))
+    return with_waypoint(world, rng.uniform(0.15, 0.25), sign[0] * rng.uniform(0.3, 0.8))
 
 
 def _step_task(task: tuple[WorldSpec, str]) -> dict[str, Any]:

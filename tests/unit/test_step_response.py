@@ -1,4 +1,4 @@
-"""Step metrics against closed-form first- and second-order responses."""
+"""Step metrics and ITAE against closed-form first- and second-order responses."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.step_response import step_metrics
+from lfbullet.step_response import itae, step_metrics
 
 T = np.linspace(0.0, 20.0, 200_001)
 
@@ -69,3 +69,20 @@ def test_final_value_target():
     """Without a target the last sample is the final value: a response to 2 normalises by 2."""
     y = 2.0 * (1.0 - np.exp(-T))
     assert step_metrics(T, y).rise_time_s == pytest.approx(math.log(9.0), rel=1e-4)
+
+
+@pytest.mark.parametrize("tau", [0.3, 1.0])
+def test_itae_of_first_order_is_tau_squared(tau):
+    """∫ t e^(-t/τ) dt = τ²; the same step taken downwards and offset has the same ITAE."""
+    y = 1.0 - np.exp(-T / tau)
+    assert itae(T, y, target=1.0) == pytest.approx(tau**2, rel=1e-4)
+    assert itae(T, 3.0 - 2.0 * y, target=1.0) == pytest.approx(tau**2, rel=1e-4)
+
+
+def test_itae_counts_overshoot_that_settling_does_not_see():
+    """Two responses with the same rise and settling inside the record: the one that overshoots
+    (and comes back) has the larger ITAE."""
+    tau = 0.5
+    plain = 1.0 - np.exp(-T / tau)
+    bump = plain + 0.3 * np.exp(-(((T - 1.5) / 0.4) ** 2))
+    assert itae(T, bump, 1.0) > itae(T, plain, 1.0) + 0.1

@@ -8,15 +8,19 @@ import numpy as np
 import pytest
 
 from lfbullet.control.fuzzy import FuzzyConfig, FuzzyController, repair
+from lfbullet.step_response import slot_responses
 from lfbullet.studies.fuzzy import (
+    FOLLOWER_STARTS,
     SYMMETRIC_LOWER,
     SYMMETRIC_UPPER,
     make_problem,
     step_world,
     symmetric_fractions,
     symmetric_vector,
+    tuning_scenarios,
+    with_waypoint,
 )
-from lfbullet.tuning import RoleOverride, tune
+from lfbullet.tuning import RoleOverride, evaluate_vectors, tune
 
 
 def short(world, seconds=1.5):
@@ -61,3 +65,33 @@ def test_symmetric_space_is_valid_and_odd():
         assert rate_theta[1] == pytest.approx(-rate_theta[2], abs=1e-9)
     start = symmetric_fractions(config.vector(), config.halves)
     np.testing.assert_allclose(symmetric_vector(start, config.halves), config.vector())
+
+
+def test_follower_tuning_cases_start_at_their_slot_errors():
+    """Each follower tuning world puts f1 at its stated (e_x, e_y, e_θ) in the leader's frame."""
+    worlds = tuning_scenarios("follower")
+    assert len(worlds) == len(FOLLOWER_STARTS)
+    for world, error in zip(worlds, FOLLOWER_STARTS, strict=True):
+        lead, f1 = (np.array([[r.pose.x, r.pose.y, r.pose.yaw]]) for r in world.robots)
+        axes = slot_responses(np.zeros(1), lead, f1, world.formation.offsets["f1"])
+        got = [axes[a][1][0] for a in ("x", "y", "theta")]
+        np.testing.assert_allclose(got, error, atol=1e-12)
+
+
+def test_waypoint_at_distance_and_bearing():
+    world = with_waypoint(step_world("leader"), 0.2, -0.5)
+    start = world.robots[0].pose
+    wx, wy = world.agents["leader"].params.waypoint
+    assert np.hypot(wx - start.x, wy - start.y) == pytest.approx(0.2)
+    assert np.arctan2(wy - start.y, wx - start.x) - start.yaw == pytest.approx(-0.5)
+
+
+def test_cost_is_the_mean_over_scenarios():
+    """A vector scored on two copies of one world costs what it costs on one (mean, not sum)."""
+    world = short(step_world("leader"), 1.0)
+    one = make_problem("leader", "proportional", (world,))
+    two = make_problem("leader", "proportional", (world, world))
+    gains = np.array([[2.0, 3.0]])
+    np.testing.assert_allclose(
+        evaluate_vectors(two, gains, backend="serial"), evaluate_vectors(one, gains, "serial")
+    )
