@@ -9,14 +9,16 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
 from lfbullet.types import AgentOutput, Observation, Pose2D
-from lfbullet.world.spec import ArenaSpec, ObstacleSpec
+
+if TYPE_CHECKING:  # world.spec imports the agent registry, which imports this module
+    from lfbullet.world.spec import ArenaSpec, ObstacleSpec
 
 
 @dataclass(frozen=True)
