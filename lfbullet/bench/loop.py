@@ -1,7 +1,9 @@
 """Real-time factor of the full control loop against bare pybullet stepping (issue 2, item 9).
 
-N go-to-goal robots with a 16-ray ring each drive across an empty arena for a fixed sim time;
-the same world is then stepped with no sensing or control ("bare") in the same process.
+N go-to-goal robots with a 16-ray ring each drive across an empty arena for a fixed sim time.
+The baseline ("bare") rebuilds the same world and replays the full run's recorded wheel commands
+tick by tick, with no sensing, agents or recording: the same bodies in the same motion, so the
+ratio is the cost of the on-board loop alone.
 """
 
 from __future__ import annotations
@@ -9,6 +11,7 @@ from __future__ import annotations
 import math
 import time
 
+from lfbullet.sim.engine import PhysicsEngine
 from lfbullet.simulation import Simulation
 from lfbullet.world import parse_world
 from lfbullet.world.spec import WorldSpec
@@ -43,16 +46,17 @@ def measure(n: int, duration_s: float) -> tuple[float, float]:
     world = bench_world(n, duration_s)
     sim = Simulation(world)
     start = time.perf_counter()
-    sim.run()
+    result = sim.run()
     full = duration_s / (time.perf_counter() - start)
-    engine = sim.engine
-    assert engine is not None
-    ticks = round(duration_s * world.sim.control_hz)
+    sim.close()
+    wheels = result.trajectory.wheels[:-1]  # the last row is the end state, not a command
+    engine = PhysicsEngine(world)
     start = time.perf_counter()
-    for _ in range(ticks):
+    for command in wheels:
+        engine.set_wheel_speeds(command[:, 0], command[:, 1])
         engine.step_control_period()
     bare = duration_s / (time.perf_counter() - start)
-    sim.close()
+    engine.close()
     return full, bare
 
 
@@ -62,7 +66,8 @@ def run(quick: bool) -> str:
     rows = [
         "## Full loop vs bare pybullet stepping",
         "",
-        f"Go-to-goal robots, 16-ray ring, 240 Hz physics, 20 Hz control, {duration:g} s sim.",
+        f"Go-to-goal robots, 16-ray ring, 240 Hz physics, 20 Hz control, {duration:g} s sim. "
+        "Bare: the same world with the full run's wheel commands replayed, no sensing or agents.",
         "",
         "| robots | full loop RTF | bare RTF | overhead full/bare | ms per robot-second |",
         "|---:|---:|---:|---:|---:|",
