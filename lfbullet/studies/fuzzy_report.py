@@ -150,12 +150,16 @@ def _cell(value: float, undefined: int, digits: int) -> str:
     return text + (f"({undefined}!)" if undefined and not math.isnan(value) else "")
 
 
-def format_table_iii(target: str, summary: dict[str, dict], n_seeds: int) -> str:
+def format_table_iii(
+    target: str, summary: dict[str, dict], n_seeds: int, duration_s: float | None = None
+) -> str:
     """Our Table III (means over seeds; "osc": never settled; (k!): k seeds undefined)."""
     head = (
         f"{'controller':22s} {'rise x/y/θ [s]':24s} {'overshoot x/y/θ [%]':24s} settling x/y/θ [s]"
     )
-    lines = [f"Table III, {target} step world, mean over {n_seeds} seeds (5 % settling band)", head]
+    record = "" if duration_s is None else f", {duration_s:g} s records"
+    title = f"Table III, {target} step world, mean over {n_seeds} seeds (5 % settling band{record})"
+    lines = [title, head]
     for name, s in summary.items():
         cols = []
         for key, digits in (("rise_time_s", 2), ("overshoot_pct", 1), ("settling_time_s", 2)):
@@ -177,6 +181,7 @@ def study_main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Seed 000 Table III, Fig. 9 and Fig. 10")
     ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
     ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
+    ap.add_argument("--step-duration", type=float, default=None, help="Table III record length (s)")
     ap.add_argument("--fig10-worlds", nargs="*", default=list(FIG10_WORLDS))
     ap.add_argument("--fig10-seeds", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
@@ -186,9 +191,9 @@ def study_main(argv: list[str] | None = None) -> int:
     report: dict = {"seeds": seeds}
     for target in args.targets:
         start = time.perf_counter()
-        table = table_iii(target, seeds)
+        table = table_iii(target, seeds, args.step_duration)
         summary = summarise(table)
-        text = format_table_iii(target, summary, len(seeds))
+        text = format_table_iii(target, summary, len(seeds), args.step_duration)
         accept = acceptance(table)
         (args.out / f"table_iii_{target}.txt").write_text(text + "\n", encoding="utf-8")
         plot_responses(target, table, args.out)

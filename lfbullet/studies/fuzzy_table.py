@@ -86,14 +86,21 @@ def _step_task(task: tuple[WorldSpec, str]) -> dict[str, Any]:
     return out
 
 
-def table_iii(target: str, seeds: list[int]) -> dict[str, list[dict[str, Any]]]:
-    """Per controller row, the per-seed step results of the target's robot."""
+def table_iii(
+    target: str, seeds: list[int], duration_s: float | None = None
+) -> dict[str, list[dict[str, Any]]]:
+    """Per controller row, the per-seed step results of the target's robot; ``duration_s``
+    (None: the step world's) lengthens the record so slow tails can settle inside it."""
     _, role, robot = TARGETS[target]
     tasks, rows = [], []
     for name, (controller, kind) in CONTROLLERS.items():
         tuned = None if kind is None else str(tuned_file(target, kind).relative_to(ROOT))
         for seed in seeds:
-            tasks.append((with_controller(scenario(target, seed), role, controller, tuned), robot))
+            world = with_controller(scenario(target, seed), role, controller, tuned)
+            if duration_s is not None:
+                sim = dataclasses.replace(world.sim, duration_s=duration_s)
+                world = dataclasses.replace(world, sim=sim)
+            tasks.append((world, robot))
             rows.append(name)
     results = evaluate(_step_task, tasks)
     table: dict[str, list[dict[str, Any]]] = {name: [] for name in CONTROLLERS}
