@@ -9,8 +9,6 @@ circles, equal axes) and ``convergence.png`` (a5 and a3 over iterations beside t
 
 from __future__ import annotations
 
-import csv
-import os
 from pathlib import Path
 from typing import Literal
 
@@ -24,20 +22,12 @@ from lfbullet.planning.polynomial import (
     PolynomialPath,
     make_swarm,
 )
+from lfbullet.results import write_csv
 
 CONVERGENCE_COLUMNS = (
     "iteration", "best_a5", "best_a3", "best_fitness",
     "mean_a5", "min_a5", "max_a5", "mean_a3", "min_a3", "max_a3",
 )  # fmt: skip
-
-
-def _write_csv(path: Path, header: tuple[str, ...], rows: list) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with tmp.open("w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(header)
-        writer.writerows(rows)
-    os.replace(tmp, path)
 
 
 def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarray) -> list[Path]:
@@ -100,12 +90,12 @@ def run(
         ])  # fmt: skip
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    _write_csv(out / "convergence.csv", CONVERGENCE_COLUMNS, rows)
+    write_csv(out / "convergence.csv", CONVERGENCE_COLUMNS, rows)
     ours = PolynomialPath(*map(float, stats.best_position[:2]), problem.length)
     paper = PolynomialPath(PAPER_A5, PAPER_A3, problem.length)
     x = np.linspace(0.0, problem.length, 401)
     paths = np.c_[x, ours.y(x), paper.y(x)]
-    _write_csv(out / "paths.csv", ("x", "y_ours", "y_paper"), paths)
+    write_csv(out / "paths.csv", ("x", "y_ours", "y_paper"), paths)
     pngs = _plots(out, problem, np.asarray(rows, dtype=float), paths)
     paper_fit = float(problem(problem.particle(PAPER_A5, PAPER_A3))[0])
     result = {

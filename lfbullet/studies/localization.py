@@ -13,10 +13,8 @@ parameter set).
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import itertools
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,6 +29,7 @@ from lfbullet.estimation import (
     KfAccelGpsParams,
     make_estimator,
 )
+from lfbullet.results import write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.types import Observation, Pose2D
 from lfbullet.world import load_world
@@ -148,16 +147,6 @@ def grid_kf(log: ProbeLog, k1s=GRID_K12, k2s=GRID_K12) -> list[tuple[float, floa
         error = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(k1=k1, k2=k2)))
         rows.append((float(error.mean()), k1, k2))
     return sorted(rows)
-
-
-def write_csv(path: Path, header: list[str], rows: Any) -> None:
-    """Write rows atomically (temp file + rename)."""
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with tmp.open("w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(header)
-        writer.writerows(rows)
-    os.replace(tmp, path)
 
 
 def _plot(path: Path, t: np.ndarray, errors: dict[str, np.ndarray]) -> Path:
