@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from lfbullet.control.wheels import EPUCK
 from lfbullet.recorder import Trajectory
-from lfbullet.sim.robot import BODY_RADIUS_M
 from lfbullet.types import wrap_angles
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
@@ -73,8 +73,8 @@ def clearance(world: WorldSpec, traj: Trajectory, robot: int) -> np.ndarray:
         gaps.append(np.min(half - np.abs(xy), axis=1))
     for other in range(traj.pose.shape[1]):
         if other != robot:
-            gaps.append(np.hypot(*(xy - traj.pose[:, other, :2]).T) - BODY_RADIUS_M)
-    return np.min(np.vstack(gaps), axis=0) - BODY_RADIUS_M
+            gaps.append(np.hypot(*(xy - traj.pose[:, other, :2]).T) - EPUCK.body_radius_m)
+    return np.min(np.vstack(gaps), axis=0) - EPUCK.body_radius_m
 
 
 def formation_error(

@@ -21,13 +21,12 @@ from lfbullet.agents.registry import register_stack
 from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller, rates
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.control.wheels import EPUCK, twist_to_wheels
 from lfbullet.planning.route import RouteParams, RoutePlanner
-from lfbullet.sim.robot import BODY_RADIUS_M
 from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
 from lfbullet.world.spec import spec_field
 
-_MATE_RADIUS_M = BODY_RADIUS_M + 0.025  # ring hits this close to a team mate are the mate
+_MATE_RADIUS_M = EPUCK.body_radius_m + 0.025  # ring hits this close to a team mate are the mate
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ class DiffDriveGeometry:
     wheel_radius_m: float = 0.0205
     axle_m: float = 0.052
     max_wheel_speed: float = 6.28  # rad/s
+    body_radius_m: float = 0.037  # the shell (diameter 0.074 m)
 
     @property
     def max_speed_mps(self) -> float:

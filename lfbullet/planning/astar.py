@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lfbullet.control.wheels import EPUCK
 from lfbullet.metrics import _gap_to_obstacle
-from lfbullet.sim.robot import BODY_RADIUS_M
 from lfbullet.world.spec import WorldSpec
 
 _MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -55,7 +55,9 @@ class FreeMap:
         return bool(np.all(self.free[rows, cols]))
 
 
-def free_map(world: WorldSpec, cell_m: float = 0.01, inflate_m: float = BODY_RADIUS_M) -> FreeMap:
+def free_map(
+    world: WorldSpec, cell_m: float = 0.01, inflate_m: float = EPUCK.body_radius_m
+) -> FreeMap:
     """The world's static free space for the robot centre (obstacles and walls inflated)."""
     half = 0.5 * np.asarray(world.arena.size, dtype=float)
     n_c, n_r = (int(math.ceil(2.0 * h / cell_m)) for h in half)

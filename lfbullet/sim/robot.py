@@ -30,7 +30,7 @@ from lfbullet.control.wheels import EPUCK
 
 URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "epuck.urdf"
 
-BODY_RADIUS_M = 0.037
+BODY_RADIUS_M = EPUCK.body_radius_m
 WHEEL_RADIUS_M = EPUCK.wheel_radius_m
 AXLE_M = EPUCK.axle_m
 MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster

@@ -11,6 +11,7 @@ import re
 
 import numpy as np
 
+from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
@@ -24,7 +25,7 @@ from lfbullet.world.spec import (
     WorldSpec,
 )
 
-ROBOT_RADIUS_M = 0.037  # e-puck body diameter 0.074 m (DESIGN §4)
+ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (DESIGN §4)
 MAX_DURATION_S = 1e5
 MAX_ROBOTS = 1000
 MAX_PHYSICS_HZ = 10_000
