@@ -153,11 +153,13 @@ class _Progress:
 
 
 def run_world(args: argparse.Namespace) -> int:
+    world = load_world(args.world, seed_override=args.seed)
+    world = apply_overrides(world, args)
+    # Imported only once the input is known good: pybullet prints a banner when it loads, and a
+    # bad world file should get exactly one line.
     from lfbullet.results import atomic_write, write_run
     from lfbullet.simulation import RunOptions, Simulation
 
-    world = load_world(args.world, seed_override=args.seed)
-    world = apply_overrides(world, args)
     settings = video_settings(world, args)
     out_dir = args.out or Path("runs") / f"{world.name}-{world.seed}"
     try:

@@ -100,5 +100,5 @@ def test_script_runs_as_a_subprocess_without_traceback(tmp_path, script):
         timeout=60,
     )
     assert proc.returncode == 2
-    assert "Traceback" not in proc.stderr
+    assert proc.stderr.count("\n") == 1  # one line: no traceback, no library banner
     assert str(missing) in proc.stderr
