@@ -25,7 +25,7 @@ robots:
 formation: {type: leader_follower, offsets: {f1: [-0.15, 0.0]}}
 agents:
   leader: {stack: route_planner, planner: dpso, particles: 30, iterations_per_tick: 5}
-  follower: {stack: formation_follower}
+  follower: {stack: formation_follower, trail: true}
 sensors:
   leader: {ring: {rays: 24, range_m: 0.6}}
   follower: {ring: {rays: 16, range_m: 0.3}}

@@ -10,11 +10,13 @@ slow the robot when they are straight ahead. The follower broadcasts its own pos
 can tell it from an obstacle.
 
 Two guards keep it off obstacles and off the leader. A slot behind the leader (negative along-
-track offset) is taken on the leader's *trail* (``trail: true``): the law tracks the point of the
-leader's radioed path that lies the offset's distance behind it, so the follower cuts no corner
-the leader went round and waits while the leader turns on the spot, falling behind its rigid
-slot when the way bends. And with the leader closer than ``leader_gap_m`` (surface to surface)
-in front, the follower does not move towards it; closer than half that, it backs away.
+track offset) is taken on the leader's *trail* (``trail: true``, as in the route worlds): the law
+tracks the point of the leader's radioed path that lies the offset's distance behind it, so the
+follower cuts no corner the leader went round and waits while the leader turns on the spot, falling
+behind its rigid slot when the way bends; it does so while obstacles are within ``trail_m`` on the
+ring and for ``trail_hold_s`` after (in the open the rigid slot is kept). With the leader closer
+than ``leader_gap_m`` (surface to surface) in front, the follower does not move towards it; closer
+than half that, it backs away.
 """
 
 from __future__ import annotations
@@ -31,9 +33,8 @@ from lfbullet.agents.route_planner import front_range
 from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller
 from lfbullet.control.formation import CartesianLaw, ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.control.wheels import EPUCK, twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, repulsion
-from lfbullet.sim.robot import BODY_RADIUS_M
 from lfbullet.types import (
     AgentOutput,
     Observation,
@@ -46,7 +47,7 @@ from lfbullet.types import (
 )
 from lfbullet.world.spec import spec_field
 
-_MATE_RADIUS_M = BODY_RADIUS_M + 0.025
+_MATE_RADIUS_M = EPUCK.body_radius_m + 0.025
 
 
 @dataclass(frozen=True)
@@ -71,8 +72,12 @@ class FormationFollowerParams:
     slow_m: float = spec_field(0.08, doc="ring range ahead where slowing starts", unit="m")
     max_turn_rate: float = spec_field(3.0, doc="turn-rate limit", unit="rad/s")
     trail: bool = spec_field(
-        True, doc="take a slot behind the leader on the leader's path, not its rigid frame"
+        False, doc="take a slot behind the leader on the leader's path near obstacles"
     )
+    trail_m: float = spec_field(
+        0.15, doc="ring range within which obstacles switch to the trail", unit="m"
+    )
+    trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s")
     trail_spacing_m: float = spec_field(
         0.01, doc="spacing of the remembered leader positions", unit="m"
     )
@@ -149,6 +154,8 @@ class FormationFollower(Agent):
         self._mates: dict[str, tuple[float, float]] = {}
         self._avoid = np.zeros(2)
         self._front = self._rear = math.inf
+        self._near_until = -math.inf
+        self._t = 0.0
         self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
 
     def _read_inbox(self, obs: Observation) -> None:
@@ -189,6 +196,9 @@ class FormationFollower(Agent):
             self._front = front_range(scan)
             behind = replace(scan, angles=wrap_angles(scan.angles + math.pi))
             self._rear = front_range(behind)
+            if np.any(scan.hits & (scan.ranges < p.trail_m)):
+                self._near_until = obs.t + p.trail_hold_s
+        self._t = obs.t
         if self._leader is None:
             return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
         leader, leader_twist = self._leader_now(obs.t)
@@ -205,7 +215,7 @@ class FormationFollower(Agent):
     def _reference(self, leader: Pose2D, twist: Twist) -> tuple[Pose2D, Twist, tuple[float, float]]:
         """(pose, twist, offset) the law tracks: the leader's, or its trail point behind it."""
         back = -self.offset[0]
-        if self.params.trail and back > 0.0:
+        if self.params.trail and back > 0.0 and self._near_until > self._t:
             point = self._trail.behind(leader, back)
             if point is not None:
                 return point, Twist(twist.v, 0.0), (0.0, self.offset[1])
@@ -215,7 +225,7 @@ class FormationFollower(Agent):
         """Forward speed limited so as not to close in on a leader in front (backing off)."""
         p = self.params
         dx, dy = leader.x - pose.x, leader.y - pose.y
-        gap = math.hypot(dx, dy) - 2.0 * BODY_RADIUS_M
+        gap = math.hypot(dx, dy) - 2.0 * EPUCK.body_radius_m
         ahead = math.cos(pose.yaw) * dx + math.sin(pose.yaw) * dy > 0.0
         if not ahead or gap >= p.leader_gap_m:
             return v
