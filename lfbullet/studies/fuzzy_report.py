@@ -21,6 +21,7 @@ from lfbullet.studies.fuzzy_table import (
     PAPER_TABLE_III,
     acceptance,
     fig10,
+    fig10_summary,
     plot_responses,
     summarise,
     table_iii,
@@ -215,6 +216,14 @@ def study_main(argv: list[str] | None = None) -> int:
                 f"  {r['world']:14s} {r['mode']:10s} s{r['seed']}: {r['success']}, "
                 f"{r['time_to_goal_s']}, {r['collisions']}, {r['min_clearance_m']:.3f} / "
                 f"{r['leader_min_clearance_m']:.3f} m, {r['formation_error_mean_m']}"
+            )
+        report["fig10_summary"] = fig10_summary(rows)
+        print("Fig. 10 per world and mode (means over seeds; collisions summed):")
+        for r in report["fig10_summary"]:
+            print(
+                f"  {r['world']:14s} {r['mode']:10s} goal {r['successes']}/{r['runs']}, "
+                f"{r['time_to_goal_s']:.1f} s, collisions {r['collisions']}, clearance "
+                f"{r['min_clearance_m']:.3f} m (leader {r['leader_min_clearance_m']:.3f} m)"
             )
     (args.out / "results.json").write_text(json.dumps(report, indent=1, default=_json), "utf-8")
     return 0

@@ -215,3 +215,27 @@ def fig10(worlds: tuple[str, ...], seeds: list[int], out: Path) -> list[dict[str
                 png = out / f"fig10_{name}_{mode}_s{seed}.png"
                 tasks.append((world, mode, str(png)))
     return evaluate(_fig10_task, tasks)
+
+
+def fig10_summary(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per world and mode over its seeds: successes, total collisions, mean time to goal and
+    mean minimum clearance (team, leader)."""
+    out = []
+    for key in dict.fromkeys((r["world"], r["mode"]) for r in rows):
+        mine = [r for r in rows if (r["world"], r["mode"]) == key]
+        times = [r["time_to_goal_s"] for r in mine if r["time_to_goal_s"] is not None]
+        out.append(
+            {
+                "world": key[0],
+                "mode": key[1],
+                "runs": len(mine),
+                "successes": sum(bool(r["success"]) for r in mine),
+                "collisions": sum(r["collisions"] for r in mine),
+                "time_to_goal_s": float(np.mean(times)) if times else math.nan,
+                "min_clearance_m": float(np.mean([r["min_clearance_m"] for r in mine])),
+                "leader_min_clearance_m": float(
+                    np.mean([r["leader_min_clearance_m"] for r in mine])
+                ),
+            }
+        )
+    return out
