@@ -46,3 +46,14 @@ def test_observation_holds_no_ground_truth():
 
     names = {f.name for f in fields(Observation)}
     assert not names & {"pose", "truth", "xy", "yaw", "position", "velocity"}
+
+
+def test_on_board_code_never_imports_the_simulator():
+    on_board = ("agents", "control", "planning", "estimation", "world")
+    offenders = [
+        p
+        for p, text in _sources()
+        if p.relative_to(PACKAGE).parts[0] in on_board
+        and re.search(r"^\s*(from|import) lfbullet\.(sim|simulation)\b", text, re.M)
+    ]
+    assert offenders == []
