@@ -48,9 +48,14 @@ ITERATIONS = {"follower": 5, "leader": 8}
 # step world's own, then mirrored cases heading away from the slot (θ must turn past the
 # leader's heading to close e_y, so these are the ones where θ overshoot is at stake).
 FOLLOWER_STARTS = ((-0.06, -0.04, 0.3), (0.06, 0.04, 0.3), (-0.05, -0.035, -0.35))
-# Rise + settling (s) per axis, 0.05 s per % overshoot plus 0.1 s per % beyond 2 %, and
-# 0.5 × ITAE (s²): with θ overshoot near 60 % the hinge alone is worth ~6 s of settling.
-COST = {"free_pct": 2.0, "excess_s_per_pct": 0.1, "itae_per_s": 0.5}
+# StepCost weights per target: rise + settling (s) per axis, 0.05 s per % overshoot plus a hinge
+# beyond free_pct, and 0.5 × ITAE (s²). The follower's θ overshoot is largely geometric (it must
+# turn past the leader's heading to close e_y), so its hinge is soft (~6 s at 60 %); the leader
+# can reach its waypoint without turning past its final heading, so its hinge is steep.
+COST = {
+    "follower": {"free_pct": 2.0, "excess_s_per_pct": 0.1, "itae_per_s": 0.5},
+    "leader": {"free_pct": 0.5, "excess_s_per_pct": 0.5, "itae_per_s": 0.5},
+}
 GAIN_BOUNDS = (np.array([0.1, 0.1]), np.array([10.0, 15.0]))  # k_d (1/s), k_θ (1/s)
 UNTUNED_GAINS = ProportionalController()
 # The fuzzy search space: per variable (e_d, e_θ, v, ω) three numbers in [0, 1] — the half-width
@@ -137,7 +142,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
             upper=SYMMETRIC_UPPER,
             encode=encode,
             scenarios=scenarios,
-            cost=StepCost(robot, **COST),
+            cost=StepCost(robot, **COST[target]),
             repair=partial(symmetric_vector, halves=config.halves),
             start=symmetric_fractions(config.vector(), config.halves),
         )
@@ -146,7 +151,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
         upper=GAIN_BOUNDS[1],
         encode=encode,
         scenarios=scenarios,
-        cost=StepCost(robot, **COST),
+        cost=StepCost(robot, **COST[target]),
         start=np.array([UNTUNED_GAINS.k_d, UNTUNED_GAINS.k_theta]),
     )
 
@@ -193,7 +198,7 @@ def run_tuning(
         "target": target,
         "world": f"worlds/{TARGETS[target][0]}",
         "scenarios": len(scenarios),
-        "cost": dict(COST),
+        "cost": dict(COST[target]),
         "population": population,
         "iterations": iterations,
         "seed": seed,
