@@ -11,7 +11,7 @@ then measures every controller over seeds that each draw a fresh start error or 
 
 Each candidate is scored on fixed tuning cases (:func:`tuning_scenarios`; none of them is a
 Table III draw): the follower on three start errors at once (behind its slot heading towards
-it, ahead heading away, behind heading away), the leader on its world's waypoint, with a cost
+it, ahead heading away, behind heading away), the leader on two waypoints, with a cost
 (:data:`COST`) whose overshoot hinge and ITAE term make θ overshoot expensive.
 """
 
@@ -41,13 +41,16 @@ TARGETS = {
     "leader": ("step_leader.yaml", "leader", "leader"),
 }
 POPULATIONS = (10, 20, 30, 40, 50)
-# Default DPSO iterations per target: the follower's three cases make each of its evaluations
-# three simulations, so it gets fewer moves (the whole default sweep is ~10 min on 2 cores).
-ITERATIONS = {"follower": 5, "leader": 8}
+# Default DPSO iterations per target: each evaluation is one simulation per case (three for the
+# follower, two for the leader's cheaper runs) (the whole default sweep is ~10 min on 2 cores).
+ITERATIONS = {"follower": 5, "leader": 6}
 # Follower start errors (e_x, e_y, e_θ) from its slot in the leader's frame (m, m, rad): the
 # step world's own, then mirrored cases heading away from the slot (θ must turn past the
 # leader's heading to close e_y, so these are the ones where θ overshoot is at stake).
 FOLLOWER_STARTS = ((-0.06, -0.04, 0.3), (0.06, 0.04, 0.3), (-0.05, -0.035, -0.35))
+# Leader waypoints (distance m, bearing rad) besides the step world's own (0.233 m, +0.54 rad):
+# one on the other side.
+LEADER_WAYPOINTS = ((0.19, -0.45),)
 # StepCost weights per target: rise + settling (s) per axis, 0.05 s per % overshoot plus a hinge
 # beyond free_pct, and 0.5 × ITAE (s²). The follower's θ overshoot is largely geometric (it must
 # turn past the leader's heading to close e_y), so its hinge is soft (~6 s at 60 %); the leader
@@ -123,7 +126,7 @@ def tuning_scenarios(target: str) -> tuple[WorldSpec, ...]:
     world = step_world(target)
     if target == "follower":
         return tuple(with_start_error(world, e) for e in FOLLOWER_STARTS)
-    return (world,)
+    return (world, *(with_waypoint(world, d, b) for d, b in LEADER_WAYPOINTS))
 
 
 def fuzzy_config(world: WorldSpec, target: str) -> FuzzyConfig:
