@@ -1,36 +1,36 @@
-# fuzzy controller of the follower step world, tuned by DPSO (population 10, 8 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 10 --iterations 8 --seed 0
+# fuzzy controller of the follower step world, tuned by DPSO (population 10, 5 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 10 --iterations 5 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.034291
+- -0.074178
 - -0.0
-- -0.1155
+- -0.050302
 - 0.0
-- 0.1155
+- 0.050302
 - 0.0
-- 0.034291
-- -0.798471
+- 0.074178
+- -1.956062
 - -0.0
-- -1.920928
+- -1.808773
 - 0.0
-- 1.920928
+- 1.808773
 - 0.0
-- 0.798471
-- -0.16801
+- 1.956062
+- -0.11633
 - -0.0
-- -0.020669
+- -0.103122
 - 0.0
-- 0.020669
+- 0.103122
 - 0.0
-- 0.16801
-- -1.366388
+- 0.11633
+- -2.204645
 - -0.0
-- -2.285749
+- -1.404775
 - 0.0
-- 2.285749
+- 1.404775
 - 0.0
-- 1.366388
+- 2.204645
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
@@ -40,20 +40,22 @@ fuzzy:
 tuning:
   target: follower
   world: worlds/step_follower.yaml
+  scenarios: 3
+  cost:
+    free_pct: 2.0
+    excess_s_per_pct: 0.1
+    itae_per_s: 0.5
   population: 10
-  iterations: 8
+  iterations: 5
   seed: 0
-  start_cost: 12.7391
-  best_cost: 9.4427
+  start_cost: 31.5769
+  best_cost: 31.3339
   history:
-  - 12.7391
-  - 12.7391
-  - 12.7391
-  - 12.7391
-  - 11.1712
-  - 10.4433
-  - 9.7846
-  - 9.4777
-  - 9.4427
-  simulations: 90
-  wall_time_s: 12.7
+  - 31.5769
+  - 31.5769
+  - 31.5769
+  - 31.5769
+  - 31.5769
+  - 31.3339
+  simulations: 180
+  wall_time_s: 24.3

@@ -1,36 +1,36 @@
-# fuzzy controller of the follower step world, tuned by DPSO (population 20, 8 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 20 --iterations 8 --seed 0
+# fuzzy controller of the follower step world, tuned by DPSO (population 20, 5 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 20 --iterations 5 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.010925
+- -0.128703
 - -0.0
-- -0.098495
+- -0.088749
 - 0.0
-- 0.098495
+- 0.088749
 - 0.0
-- 0.010925
-- -1.270968
+- 0.128703
+- -1.907083
 - -0.0
-- -0.933827
+- -0.485399
 - 0.0
-- 0.933827
+- 0.485399
 - 0.0
-- 1.270968
-- -0.14442
+- 1.907083
+- -0.16241
+- -0.007129
+- -0.043598
+- 0.0
+- 0.043598
+- 0.007129
+- 0.16241
+- -1.053165
 - -0.0
-- -0.0684
+- -1.281882
 - 0.0
-- 0.0684
+- 1.281882
 - 0.0
-- 0.14442
-- -1.589555
-- -0.328897
-- -1.814808
-- 0.0
-- 1.814808
-- 0.328897
-- 1.589555
+- 1.053165
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
@@ -40,20 +40,22 @@ fuzzy:
 tuning:
   target: follower
   world: worlds/step_follower.yaml
+  scenarios: 3
+  cost:
+    free_pct: 2.0
+    excess_s_per_pct: 0.1
+    itae_per_s: 0.5
   population: 20
-  iterations: 8
+  iterations: 5
   seed: 0
-  start_cost: 12.7391
-  best_cost: 9.487
+  start_cost: 31.5769
+  best_cost: 29.1656
   history:
-  - 12.7391
-  - 12.7391
-  - 12.7391
-  - 12.7391
-  - 11.4009
-  - 10.037
-  - 9.6512
-  - 9.487
-  - 9.487
-  simulations: 180
-  wall_time_s: 31.7
+  - 31.5769
+  - 31.5769
+  - 31.5769
+  - 31.2519
+  - 31.131
+  - 29.1656
+  simulations: 360
+  wall_time_s: 61.0

@@ -1,36 +1,36 @@
-# fuzzy controller of the follower step world, tuned by DPSO (population 40, 8 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 40 --iterations 8 --seed 0
+# fuzzy controller of the follower step world, tuned by DPSO (population 40, 5 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 40 --iterations 5 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.007963
+- -0.09143
 - -0.0
-- -0.133355
+- -0.067333
 - 0.0
-- 0.133355
+- 0.067333
 - 0.0
-- 0.007963
-- -1.124036
+- 0.09143
+- -1.525252
 - -0.0
-- -2.487792
+- -1.758238
 - 0.0
-- 2.487792
+- 1.758238
 - 0.0
-- 1.124036
-- -0.191169
-- -0.0049
-- -0.051683
+- 1.525252
+- -0.08694
+- -0.0
+- -0.11487
 - 0.0
-- 0.051683
-- 0.0049
-- 0.191169
-- -1.088507
-- -0.107055
-- -1.867025
+- 0.11487
 - 0.0
-- 1.867025
-- 0.107055
-- 1.088507
+- 0.08694
+- -1.585969
+- -0.0
+- -1.728604
+- 0.0
+- 1.728604
+- 0.0
+- 1.585969
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
@@ -40,20 +40,22 @@ fuzzy:
 tuning:
   target: follower
   world: worlds/step_follower.yaml
+  scenarios: 3
+  cost:
+    free_pct: 2.0
+    excess_s_per_pct: 0.1
+    itae_per_s: 0.5
   population: 40
-  iterations: 8
+  iterations: 5
   seed: 0
-  start_cost: 12.7391
-  best_cost: 9.4112
+  start_cost: 31.5769
+  best_cost: 31.176
   history:
-  - 12.7391
-  - 12.7391
-  - 12.7391
-  - 12.2715
-  - 12.2715
-  - 9.819
-  - 9.6052
-  - 9.4629
-  - 9.4112
-  simulations: 360
-  wall_time_s: 64.4
+  - 31.5769
+  - 31.5769
+  - 31.3745
+  - 31.3745
+  - 31.3745
+  - 31.176
+  simulations: 720
+  wall_time_s: 86.1

@@ -1,36 +1,36 @@
-# fuzzy controller of the leader step world, tuned by DPSO (population 40, 8 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets leader --kinds fuzzy --populations 40 --iterations 8 --seed 0
+# fuzzy controller of the leader step world, tuned by DPSO (population 20, 6 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets leader --kinds fuzzy --populations 20 --iterations 6 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.128603
-- -0.000356
-- -0.01
+- -0.085849
+- -0.000638
+- -0.012256
 - 0.0
-- 0.01
-- 0.000356
-- 0.128603
-- -0.30864
-- -0.004191
+- 0.012256
+- 0.000638
+- 0.085849
+- -0.560012
+- -0.003733
 - -0.15708
 - 0.0
 - 0.15708
-- 0.004191
-- 0.30864
-- -0.211091
-- -0.017448
-- -0.062116
+- 0.003733
+- 0.560012
+- -0.198164
+- -0.05352
+- -0.132367
 - 0.0
-- 0.062116
-- 0.017448
-- 0.211091
-- -1.375377
-- -1.375377
-- -1.521076
+- 0.132367
+- 0.05352
+- 0.198164
+- -0.595488
+- -0.48764
+- -0.785455
 - 0.0
-- 1.521076
-- 1.375377
-- 1.375377
+- 0.785455
+- 0.48764
+- 0.595488
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
@@ -40,20 +40,23 @@ fuzzy:
 tuning:
   target: leader
   world: worlds/step_leader.yaml
-  population: 40
-  iterations: 8
+  scenarios: 2
+  cost:
+    free_pct: 0.5
+    excess_s_per_pct: 0.5
+    itae_per_s: 0.5
+  population: 20
+  iterations: 6
   seed: 0
-  start_cost: 16.7134
-  best_cost: 7.2657
+  start_cost: 18.1466
+  best_cost: 7.642
   history:
-  - 9.3539
-  - 8.4972
-  - 7.577
-  - 7.3892
-  - 7.3892
-  - 7.3675
-  - 7.3217
-  - 7.2989
-  - 7.2657
-  simulations: 360
-  wall_time_s: 30.8
+  - 9.8391
+  - 9.8391
+  - 9.8391
+  - 9.1348
+  - 9.1348
+  - 7.9327
+  - 7.642
+  simulations: 280
+  wall_time_s: 25.1
