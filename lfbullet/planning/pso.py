@@ -147,16 +147,6 @@ class Swarm:
         if not np.array_equal(before, self.pbest):
             self._reeval = True
 
-    def shift(self, offset: np.ndarray) -> None:
-        """Translate the whole swarm — particles, personal, neighbourhood and best positions — by
-        ``offset``: a planner whose search box moves with the robot keeps the swarm's shape
-        relative to it instead of dragging it along the box's edge (values are re-evaluated)."""
-        offset = np.asarray(offset, dtype=float)
-        for positions in (self.x, self.pbest, self.gbest, self._attractor):
-            positions += offset
-        if self._started:
-            self._reeval = True
-
     def notify_change(self, *, restart_schedule: bool = False) -> None:
         """The fitness landscape changed: re-evaluate personal bests next round and apply the
         variant's change response (re-initialise part of the swarm, never its best particle)."""

@@ -169,11 +169,7 @@ class RoutePlanner:
         self._d_here = float(grid.distance_at(np.array([pose.x]), np.array([pose.y]))[0])
         if math.isfinite(self._d_here):
             self._ref = self._d_here
-        previous_centre = 0.5 * (self._lo + self._hi)
         self._set_box(pose)
-        # The box follows the robot; move the swarm with it (fair to every variant: without this,
-        # clipping drags an inertia-free swarm such as GPSO along the box's trailing edge).
-        swarm.shift(0.5 * (self._lo + self._hi) - previous_centre)
         swarm.set_bounds(self._lo, self._hi)
         swarm.notify_change(restart_schedule=changed)
         for _ in range(p.iterations_per_tick):
