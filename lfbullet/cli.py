@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import sys
 import time
 import traceback
@@ -225,6 +226,9 @@ def main(argv: list[str] | None = None) -> int:
     except (WorldError, UsageError) as error:
         print(f"lfbullet: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # stdout closed early (e.g. piped into head): results are written
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keep interpreter shutdown quiet
+        return 0
     except Exception as error:  # noqa: BLE001 - the one place internal errors become exit 1
         log = Path(getattr(args, "out", None) or getattr(args, "run_dir", "runs")) / "error.log"
         try:
