@@ -42,7 +42,7 @@ class GridParams:
         0.067, doc="cells closer than this to a sensed obstacle are not traversable", unit="m"
     )
     safe_m: float = spec_field(
-        0.2, doc="clearance beyond which the cost is that of the open", unit="m"
+        0.1, doc="clearance beyond which the cost is that of the open", unit="m"
     )
     clearance_cost: float = spec_field(
         3.0, doc="extra cost per metre next to the blocked zone (falls to 0 at safe_m)"
