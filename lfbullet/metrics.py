@@ -17,7 +17,8 @@ import numpy as np
 from lfbullet.control.wheels import EPUCK
 from lfbullet.recorder import Trajectory
 from lfbullet.types import wrap_angles
-from lfbullet.world.spec import ObstacleSpec, WorldSpec
+from lfbullet.world.geometry import signed_distance
+from lfbullet.world.spec import WorldSpec
 
 COLLISION_KINDS = ("obstacle", "wall", "robot", "moving_obstacle")
 _MIN_STEP_M = 1e-3
@@ -41,20 +42,6 @@ def smoothness(xy: np.ndarray, yaw: np.ndarray) -> tuple[float, float]:
     return per_metre, curvature_sq
 
 
-def _gap_to_obstacle(xy: np.ndarray, obstacle: ObstacleSpec, centre: np.ndarray) -> np.ndarray:
-    """Distance (m) from points (T, 2) to an obstacle's surface (negative inside)."""
-    rel = xy - centre
-    if obstacle.shape == "cylinder":
-        assert obstacle.radius is not None
-        return np.hypot(*rel.T) - obstacle.radius
-    assert obstacle.size is not None
-    c, s = np.cos(obstacle.yaw), np.sin(obstacle.yaw)
-    local = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
-    q = np.abs(local) - 0.5 * np.asarray(obstacle.size)
-    outside = np.hypot(*np.maximum(q, 0.0).T)
-    return outside + np.minimum(np.max(q, axis=1), 0.0)
-
-
 def clearance(world: WorldSpec, traj: Trajectory, robot: int) -> np.ndarray:
     """Per tick, the gap (m) between robot ``robot``'s body and the nearest other body."""
     xy = traj.pose[:, robot, :2]
@@ -63,10 +50,10 @@ def clearance(world: WorldSpec, traj: Trajectory, robot: int) -> np.ndarray:
     for obstacle in world.obstacles:
         if obstacle.motion is None:
             assert obstacle.center is not None
-            gaps.append(_gap_to_obstacle(xy, obstacle, np.asarray(obstacle.center)))
+            gaps.append(signed_distance(xy, obstacle, np.asarray(obstacle.center)))
         else:
             centre = traj.moving[:, moving_index]
-            gaps.append(_gap_to_obstacle(xy, obstacle, centre))
+            gaps.append(signed_distance(xy, obstacle, centre))
             moving_index += 1
     if world.arena.walls:
         half = 0.5 * np.asarray(world.arena.size)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.control.wheels import EPUCK
-from lfbullet.metrics import _gap_to_obstacle
+from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import WorldSpec
 
 _MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -69,9 +69,7 @@ def free_map(
     for obstacle in world.obstacles:
         if obstacle.motion is None:
             assert obstacle.center is not None
-            np.minimum(
-                gap, _gap_to_obstacle(points, obstacle, np.asarray(obstacle.center)), out=gap
-            )
+            np.minimum(gap, signed_distance(points, obstacle, np.asarray(obstacle.center)), out=gap)
     if world.arena.walls:
         np.minimum(gap, np.min(half - np.abs(points), axis=1), out=gap)
     return FreeMap(gap.reshape(n_r, n_c) > inflate_m, (-half[0], -half[1]), cell_m)

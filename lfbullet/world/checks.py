@@ -15,6 +15,7 @@ from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
+from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import (
     AgentSpec,
     ArenaSpec,
@@ -174,16 +175,7 @@ def _xy(p: tuple[float, float]) -> str:
 
 def clearance(points: np.ndarray, obstacle: ObstacleSpec) -> np.ndarray:
     """Signed distance (m) from each point (N, 2) to the obstacle's footprint at t = 0."""
-    d = points - np.asarray(start_center(obstacle))
-    if obstacle.shape == "cylinder":
-        assert obstacle.radius is not None
-        return np.hypot(d[:, 0], d[:, 1]) - obstacle.radius
-    assert obstacle.size is not None
-    c, s = math.cos(obstacle.yaw), math.sin(obstacle.yaw)
-    local = np.abs(np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1))
-    q = local - 0.5 * np.asarray(obstacle.size)
-    outside = np.linalg.norm(np.maximum(q, 0.0), axis=1)
-    return outside + np.minimum(q.max(axis=1), 0.0)
+    return signed_distance(points, obstacle, np.asarray(start_center(obstacle)))
 
 
 def _check_robots(world: WorldSpec) -> None:
