@@ -4,7 +4,6 @@ PNG like Fig. 8, tuned input MFs like Table II) and the comparison (Table III, F
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import time
@@ -14,6 +13,7 @@ import numpy as np
 
 from lfbullet.control.fuzzy import memberships
 from lfbullet.render.plots import Series, save_plot
+from lfbullet.results import write_csv
 from lfbullet.studies.fuzzy import POPULATIONS, TARGETS, SweepEntry, sweep
 from lfbullet.studies.fuzzy_table import (
     AXES,
@@ -39,12 +39,15 @@ PAPER_TABLE_II = (
 def write_convergence(entries: list[SweepEntry], out: Path) -> list[Path]:
     """convergence.csv and one convergence_<target>_<kind>.png per tuned (target, kind)."""
     out.mkdir(parents=True, exist_ok=True)
-    with (out / "convergence.csv").open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["target", "controller", "population", "iteration", "best_cost"])
-        for e in entries:
-            for i, c in enumerate(e.result.history):
-                w.writerow([e.target, e.kind, e.population, i, f"{c:.5f}"])
+    write_csv(
+        out / "convergence.csv",
+        ["target", "controller", "population", "iteration", "best_cost"],
+        (
+            [e.target, e.kind, e.population, i, f"{c:.5f}"]
+            for e in entries
+            for i, c in enumerate(e.result.history)
+        ),
+    )
     paths = []
     for target, kind in dict.fromkeys((e.target, e.kind) for e in entries):
         mine = [e for e in entries if e.target == target and e.kind == kind]

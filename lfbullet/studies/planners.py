@@ -10,7 +10,6 @@ table (swarm sizes 10–50, §IV-C) and ``panels/<world>.png`` (OPSO | GPSO | DP
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 from pathlib import Path
 from typing import Any
@@ -19,7 +18,7 @@ import numpy as np
 
 from lfbullet.parallel import evaluate
 from lfbullet.planning.astar import shortest_path_length
-from lfbullet.results import build_results
+from lfbullet.results import build_results, write_csv
 from lfbullet.simulation import RunOptions, Simulation
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
@@ -255,13 +254,6 @@ def sweep_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(out) + "\n"
 
 
-def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
-    with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
-        writer.writeheader()
-        writer.writerows(rows)
-
-
 def panels(out: Path, seed: int) -> None:
     """OPSO | GPSO | DPSO top-down pictures of one seed per world (re-run, cheap)."""
     from lfbullet.render.panels import side_by_side
@@ -289,7 +281,7 @@ def main(out: Path, seeds: int = 10, workers: int = 2, sweep_seeds: int = 3) -> 
     out.mkdir(parents=True, exist_ok=True)
     tasks = [(w, p, s, None, s == 0) for w in WORLDS for p in PLANNERS for s in range(seeds)]
     rows = [row for result in evaluate(run_one, tasks, workers=workers) for row in result]
-    _write_csv(out / "runs.csv", rows)
+    write_csv(out / "runs.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in rows))
     sweep = [
         (w, p, s, n, False)
         for w in SWEEP_WORLDS
@@ -298,7 +290,7 @@ def main(out: Path, seeds: int = 10, workers: int = 2, sweep_seeds: int = 3) -> 
         for s in range(sweep_seeds)
     ]
     sweep_rows = [row for result in evaluate(run_one, sweep, workers=workers) for row in result]
-    _write_csv(out / "sweep.csv", sweep_rows)
+    write_csv(out / "sweep.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in sweep_rows))
     text = "\n".join(
         [
             "# OPSO / GPSO / DPSO route planning for a leader–follower pair (seed 000)",
