@@ -140,6 +140,27 @@ class StandstillBias:
         return self._sum / self.samples if self.samples else 0.0
 
 
+class AccelDeadReckoning:
+    """Shared state of the accelerometer estimators: encoder heading and the stand-still bias."""
+
+    requires: tuple[str, ...] = ("accelerometer",)  # sensors read besides the encoders
+
+    def __init__(self, params: WheelModel, geometry: DiffDriveGeometry, control_dt: float):
+        self.params = params
+        self.dt = control_dt
+        self._heading = EncoderPose(*params.resolve(geometry))
+        self._bias = StandstillBias()
+
+    @property
+    def bias(self) -> float:
+        """Current forward-bias estimate (m/s²)."""
+        return self._bias.bias
+
+    def _reset_heading_and_bias(self, start_pose: Pose2D) -> None:
+        self._heading.reset(start_pose)
+        self._bias.reset()
+
+
 def require_accel(obs: Observation) -> AccelReading:
     """The observation's accelerometer reading, or a clear error if the robot has none fitted."""
     if obs.accel is None:

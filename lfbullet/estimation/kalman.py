@@ -18,8 +18,7 @@ from filterpy.kalman import ExtendedKalmanFilter, KalmanFilter
 
 from lfbullet.control.wheels import DiffDriveGeometry
 from lfbullet.estimation.base import (
-    EncoderPose,
-    StandstillBias,
+    AccelDeadReckoning,
     WheelArcs,
     WheelModel,
     param,
@@ -80,7 +79,7 @@ def _gps_noise(std_m: float) -> np.ndarray:
     return (std_m * std_m) * np.eye(2)
 
 
-class KfAccelGps:
+class KfAccelGps(AccelDeadReckoning):
     """Kalman filter fusing bias-corrected forward acceleration with 1 Hz GPS.
 
     Prediction is the accelerometer odometry written as a linear model (see
@@ -89,13 +88,9 @@ class KfAccelGps:
     """
 
     Params = KfAccelGpsParams
-    requires: tuple[str, ...] = ("accelerometer",)  # sensors read besides the encoders
 
     def __init__(self, params: KfAccelGpsParams, geometry: DiffDriveGeometry, control_dt: float):
-        self.params = params
-        self.dt = control_dt
-        self._heading = EncoderPose(*params.resolve(geometry))
-        self._bias = StandstillBias()
+        super().__init__(params, geometry, control_dt)
         self._process = np.diag([params.k1, params.k1, params.k2, params.k2]) * control_dt
         self._kf = KalmanFilter(dim_x=4, dim_z=2)
         self._kf.H = _H_POS_VEL
@@ -105,13 +100,8 @@ class KfAccelGps:
     def covariance(self) -> np.ndarray:
         return self._kf.P.copy()
 
-    @property
-    def bias(self) -> float:
-        return self._bias.bias
-
     def reset(self, start_pose: Pose2D) -> None:
-        self._heading.reset(start_pose)
-        self._bias.reset()
+        self._reset_heading_and_bias(start_pose)
         self._kf.x = np.array([[start_pose.x], [start_pose.y], [0.0], [0.0]])
         self._kf.P = self.params.initial_var * np.eye(4)
 

@@ -6,7 +6,12 @@ import math
 from dataclasses import dataclass
 
 from lfbullet.control.wheels import DiffDriveGeometry
-from lfbullet.estimation.base import EncoderPose, StandstillBias, WheelModel, require_accel
+from lfbullet.estimation.base import (
+    AccelDeadReckoning,
+    EncoderPose,
+    WheelModel,
+    require_accel,
+)
 from lfbullet.types import Observation, Pose2D, wrap_angle
 
 
@@ -43,7 +48,7 @@ class WheelOdometry:
         return self._pose.pose()
 
 
-class AccelerometerOdometry:
+class AccelerometerOdometry(AccelDeadReckoning):
     """Forward acceleration integrated twice along the encoder heading (paper: odo_compute_acc).
 
     speed += (a_fwd − bias)·dt, then the position advances speed·dt along the mid-step encoder
@@ -52,23 +57,13 @@ class AccelerometerOdometry:
     """
 
     Params = AccelOdometryParams
-    requires: tuple[str, ...] = ("accelerometer",)  # sensors read besides the encoders
 
     def __init__(self, params: AccelOdometryParams, geometry: DiffDriveGeometry, control_dt: float):
-        self.params = params
-        self.dt = control_dt
-        self._heading = EncoderPose(*params.resolve(geometry))
-        self._bias = StandstillBias()
+        super().__init__(params, geometry, control_dt)
         self.x = self.y = self.speed = 0.0
 
-    @property
-    def bias(self) -> float:
-        """Current forward-bias estimate (m/s²)."""
-        return self._bias.bias
-
     def reset(self, start_pose: Pose2D) -> None:
-        self._heading.reset(start_pose)
-        self._bias.reset()
+        self._reset_heading_and_bias(start_pose)
         self.x, self.y, self.speed = start_pose.x, start_pose.y, 0.0
 
     def update(self, obs: Observation) -> Pose2D:
