@@ -16,6 +16,7 @@ batch (all robots of a team at once), with no Python loop over inputs or grid po
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 from dataclasses import dataclass
 from typing import Literal
 
@@ -197,11 +198,31 @@ class FuzzyController:
             start = int(np.flatnonzero(values[: peak + 1] == values[: peak + 1].min())[-1])
             idx = np.arange(start - 1, peak + 2, dtype=float)
             idx[0], idx[-1] = start, peak
-            levels.append(np.concatenate([[-0.5], values[start : peak + 1], [1.5]]) + 3.0 * row)
+            levels.append(np.concatenate([[-0.5], values[start : peak + 1], [1.5]]))
             positions.append((n - 1 - idx) if falling else idx)
-        self._cross_levels = np.concatenate(levels)
+        self._cross_levels = np.concatenate([lev + 3.0 * row for row, lev in enumerate(levels)])
         self._cross_positions = np.concatenate(positions)
         self._cross_offset = 3.0 * np.arange(12, dtype=float).reshape(2, 3, 2)
+        self._precompute_single(levels, positions)
+
+    def _precompute_single(self, levels: list[np.ndarray], positions: list[np.ndarray]) -> None:
+        """Python-float copies of the tables for :meth:`_single` (list indexing beats numpy's)."""
+        slope, icpt = self._in_slope, self._in_icpt
+        lines = np.stack([slope[0], icpt[0], slope[1], icpt[1]], -1)  # (2 inputs, 3 terms, 4)
+        self._s_inputs = [[tuple(term) for term in variable] for variable in lines.tolist()]
+        mask = self._rule_mask.astype(bool)
+        self._s_rules = [[np.flatnonzero(mask[o, k]).tolist() for k in range(3)] for o in range(2)]
+        self._s_mf = self._mf.tolist()  # [output][term][grid index]
+        self._s_cross = [  # [output][term][rising, falling] -> (levels, positions)
+            [
+                [
+                    (levels[row].tolist(), positions[row].tolist())
+                    for row in (6 * o + 2 * k, 6 * o + 2 * k + 1)
+                ]
+                for k in range(3)
+            ]
+            for o in range(2)
+        ]
 
     def rule_activations(self, e_d: np.ndarray, e_theta: np.ndarray) -> np.ndarray:
         """Clip levels (batch, 2 outputs, 3 terms) of v and ω for flat input arrays.
@@ -221,6 +242,9 @@ class FuzzyController:
         e_d, e_theta = np.asarray(e_d, dtype=float), np.asarray(e_theta, dtype=float)
         if e_d.shape != e_theta.shape:
             e_d, e_theta = np.broadcast_arrays(e_d, e_theta)
+        if e_d.size == 1:
+            v, omega = self._single(float(e_d.flat[0]), float(e_theta.flat[0]))
+            return np.full(e_d.shape, v), np.full(e_d.shape, omega)
         cuts = self.rule_activations(e_d.reshape(-1), e_theta.reshape(-1))
         out = self.grid[:, 0] + self._dx * self._centroid_index(cuts)  # (batch, 2)
         return out[:, 0].reshape(e_d.shape), out[:, 1].reshape(e_d.shape)
@@ -267,6 +291,57 @@ class FuzzyController:
         moment = sums[..., 1] + (twice_tri * (left + x + right)).sum(axis=-1)
         # An empty aggregate (nothing fired) defuzzifies to the middle of the universe.
         return (moment + 1e-300 * 0.5 * (n - 1)) / (area + 1e-300)
+
+    def _single(self, e_d: float, e_theta: float) -> tuple[float, float]:
+        """:meth:`__call__` for one input, on floats: same rules, same centroid as the batch."""
+        mu = []
+        for x, terms in zip((e_d, e_theta), self._s_inputs, strict=True):
+            for r1, b1, r2, b2 in terms:
+                up, down = r1 * x + b1, r2 * x + b2
+                m = up if up < down else down
+                mu.append(m if m > 0.0 else 0.0)
+        fired = [(a if a < b else b) for a in mu[:3] for b in mu[3:]]
+        cuts = [[max([fired[r] for r in rules]) for rules in out] for out in self._s_rules]
+        sums = (
+            np.minimum(np.array(cuts)[:, :, None], self._mf).max(axis=1) @ self._weights
+        ).tolist()
+        n, result = self._n, []
+        for out, cut, (area, moment) in zip(range(2), cuts, sums, strict=True):
+            curves = [(c, self._s_mf[out][k]) for k, c in enumerate(cut) if c > 0.0]
+            xs = []
+            for k, c in enumerate(cut):
+                if c > 0.0:  # a term that did not fire crosses its level on a grid point
+                    for lev, pos in self._s_cross[out][k]:
+                        j = bisect_right(lev, c) - 1
+                        xs.append(
+                            pos[j] + (c - lev[j]) * (pos[j + 1] - pos[j]) / (lev[j + 1] - lev[j])
+                        )
+            xs.sort()
+            prev, f_prev, last = -1.0, 0.0, n - 2
+            for x in xs:  # conditional expressions: builtin min/max calls dominate otherwise
+                cell = int(x) if x < last else last
+                t = x - cell
+                f_cell = f_x = f_next = 0.0
+                for c, mf in curves:
+                    lo, hi = mf[cell], mf[cell + 1]
+                    mid = lo + t * (hi - lo)
+                    lo, hi, mid = (
+                        (c if c < lo else lo),
+                        (c if c < hi else hi),
+                        (c if c < mid else mid),
+                    )
+                    f_cell = lo if lo > f_cell else f_cell
+                    f_next = hi if hi > f_next else f_next
+                    f_x = mid if mid > f_x else f_x
+                left, f_left = (prev, f_prev) if prev > cell else (cell, f_cell)
+                right = cell + 1.0
+                twice_tri = (right - left) * (f_x - f_left) - (x - left) * (f_next - f_left)
+                area += 3.0 * twice_tri
+                moment += twice_tri * (left + x + right)
+                prev, f_prev = x, f_x
+            index = (moment + 1e-300 * 0.5 * (n - 1)) / (area + 1e-300)
+            result.append(float(self.grid[out, 0]) + float(self._dx[out]) * index)
+        return result[0], result[1]
 
 
 _OUT = np.arange(2)[:, None]

@@ -58,7 +58,7 @@ def test_batch_evaluation_matches_one_by_one():
     e_d, e_theta = rng.uniform(-0.4, 0.4, 25), rng.uniform(-3.5, 3.5, 25)
     v, omega = controller(e_d, e_theta)
     singles = np.array([controller(a, b) for a, b in zip(e_d, e_theta, strict=True)])
-    np.testing.assert_allclose(np.stack([v, omega], -1), singles, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(np.stack([v, omega], -1), singles, rtol=0, atol=1e-12)
 
 
 def test_rejects_a_vector_of_the_wrong_size():
@@ -109,3 +109,6 @@ def test_agrees_with_scikit_fuzzy_on_a_50_by_50_grid(case):
     assert np.abs(v).max() > 0.1 * CONFIG.v_max and np.abs(omega).max() > 0.1 * CONFIG.omega_max
     np.testing.assert_allclose(v, v_ref, rtol=0, atol=1e-6)
     np.testing.assert_allclose(omega, omega_ref, rtol=0, atol=1e-6)
+    # One input at a time takes the scalar path: it must match the reference just as well.
+    singles = np.array([controller(a, b) for a, b in zip(e_d, e_theta, strict=True)])
+    np.testing.assert_allclose(singles, np.stack([v_ref, omega_ref], -1), rtol=0, atol=1e-6)
