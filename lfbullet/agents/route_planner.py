@@ -3,9 +3,12 @@
 Pose from the role's estimator; each tick the :class:`~lfbullet.planning.route.RoutePlanner`
 runs its fixed swarm budget on the pose estimate, the goal and the ring hits it has remembered,
 and a heading controller (or the fuzzy one, ``controller: fuzzy``) drives to the waypoint (slowing
-for obstacles straight ahead, which the
-ring sees, and near the goal). The leader broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}``
-every tick for its followers; team mates' broadcast poses are ignored in the obstacle memory.
+for obstacles straight ahead, which the ring sees, and near the goal). The fuzzy controller's
+heading error is bent away from ring hits closer than ``keep_m``
+(:func:`~lfbullet.control.drive.repelled_heading_error`), so its rules turn and slow the leader
+beside an obstacle instead of grazing it. The leader broadcasts
+``{"pose": [x, y, yaw], "twist": [v, ω]}`` every tick for its followers; team mates' broadcast
+poses are ignored in the obstacle memory.
 """
 
 from __future__ import annotations
@@ -18,7 +21,13 @@ import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
-from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller, rates
+from lfbullet.control.drive import (
+    TUNED_FILE_DOC,
+    check_choice,
+    make_error_controller,
+    rates,
+    repelled_heading_error,
+)
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import EPUCK, twist_to_wheels
@@ -44,6 +53,11 @@ class RoutePlannerParams(RouteParams):
     )
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
     tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " fuzzy (fuzzy files only)")
+    keep_m: float = spec_field(
+        0.09,
+        doc="fuzzy driving: ring hits closer than this bend the heading error away (0: off)",
+        unit="m",
+    )
 
     def __post_init__(self) -> None:
         check_choice(self.controller, self.tuned_file)
@@ -110,6 +124,7 @@ class RoutePlannerAgent(Agent):
             omega = p.heading_gain * error
             speed = p.speed_mps * max(0.0, math.cos(error)) ** 2 * clear
         else:  # the fuzzy rates on (distance, heading error), forward only, at most cruise speed
+            error = repelled_heading_error(error, obs.ring, p.keep_m)
             v, omega = rates(self._fuzzy, math.hypot(wx - pose.x, wy - pose.y), error)
             speed = min(max(v, 0.0), p.speed_mps) * clear
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))

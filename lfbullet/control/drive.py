@@ -21,7 +21,7 @@ import yaml
 
 from lfbullet.control.formation import ErrorController, ProportionalController
 from lfbullet.control.fuzzy import VECTOR_SIZE, FuzzyConfig, FuzzyController
-from lfbullet.types import Pose2D, wrap_angle
+from lfbullet.types import Pose2D, RangeScan, wrap_angle
 
 _ROOT = Path(__file__).resolve().parents[2]
 TUNED_FILE_DOC = (
@@ -122,6 +122,25 @@ def waypoint_errors(
     if reverse and abs(error) > 0.5 * math.pi:
         return -distance, wrap_angle(error - math.pi)
     return distance, error
+
+
+def repelled_heading_error(error: float, scan: RangeScan | None, keep_m: float) -> float:
+    """Heading error to a waypoint bent away from ring hits closer than ``keep_m`` (rad).
+
+    The unit vector to the waypoint plus, for each hit in the forward half-plane, a push
+    straight away from it growing as ((keep - r) / keep)² (a Khatib-style repulsion, ALGORITHMS
+    §8.1, in the robot frame): fed to the fuzzy rules, a close obstacle beside the path turns the
+    robot away and, through a larger |e_θ|, slows it — the rules then keep the distance.
+    """
+    if scan is None or keep_m <= 0.0:
+        return error
+    near = scan.hits & (scan.ranges < keep_m) & (np.abs(scan.angles) <= 0.5 * math.pi)
+    if not np.any(near):
+        return error
+    push = ((keep_m - scan.ranges[near]) / keep_m) ** 2
+    fx = math.cos(error) - float(np.sum(push * np.cos(scan.angles[near])))
+    fy = math.sin(error) - float(np.sum(push * np.sin(scan.angles[near])))
+    return math.atan2(fy, fx)
 
 
 def rates(controller: ErrorController, e_d: float, e_theta: float) -> tuple[float, float]:
