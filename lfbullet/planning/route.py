@@ -21,14 +21,24 @@ Each control tick the planner
    inside the inflation radius;
 4. returns the projected best position as the waypoint.
 
+The warm start keeps the swarm in world coordinates and clips it into the moved box; particles
+the box leaves behind land on its trailing edge, which keeps some spread for OPSO (w = 1) and
+DPSO (re-initialisation). Keeping the swarm in robot coordinates instead (moving it with the
+robot) was tried and made OPSO stall at walls on three of four worlds. Krohling's GPSO has no
+velocity memory, so its swarm collapses onto its best point within a few seconds (spread exactly
+zero); the robot then drives onto that point and stops, and the stall detector reports failure.
+That is the premature convergence seed 000 sets out to cure, shown here without a remedy.
+
 The memory starts empty (unknown cells are assumed free) unless ``map_known`` is set and the agent
 was handed the world's static layout, which then pre-fills it.
 
 The memory that escapes U-traps is the geodesic field D: a greedy descent of Euclidean distance
 sits in the trap, but D inside the trap grows as soon as its walls are sensed, so the best
 waypoint turns round and leaves. The planner never circles silently: if D at the robot has not
-improved by ``progress_m`` for ``stall_s`` seconds (reset when new obstacles raise D), it
-reports failure.
+improved by ``progress_m`` for ``stall_s`` seconds (reset when new obstacles raise D), or if the
+robot has stayed within ``stuck_m`` of one point for that long, it reports failure. The second test
+is needed because map changes near a stuck robot (a team mate or a moving obstacle passing by)
+raise and lower D and so look like progress to the first.
 """
 
 from __future__ import annotations
@@ -68,6 +78,9 @@ class RouteParams:
     )
     stall_s: float = spec_field(
         40.0, doc="report failure after this long without progress", unit="s"
+    )
+    stuck_m: float = spec_field(
+        0.1, doc="report failure after stall_s within this distance of one point", unit="m"
     )
     grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory")
     map_known: bool = spec_field(
@@ -119,6 +132,8 @@ class RoutePlanner:
         self._since_progress = 0.0
         self._last_d = math.inf
         self._d_here = math.inf
+        self._anchor = (start.x, start.y)
+        self._since_moved = 0.0
         self._ref = math.hypot(goal[0] - start.x, goal[1] - start.y)
         self._radius = p.step_radius_m
 
@@ -178,14 +193,24 @@ class RoutePlanner:
         waypoint = (pose.x + float(dx[0]), pose.y + float(dy[0]))
         if math.hypot(float(dx[0]), float(dy[0])) > 1e-6:
             self._prev_bearing = math.atan2(float(dy[0]), float(dx[0]))
+        stalled, stuck = self._stalled(changed), self._stuck(pose)  # both keep their clocks
         return RouteStep(
             waypoint=waypoint,
             cost=float(swarm.gbest_f),
             distance_to_goal=self._d_here,
             iterations=p.iterations_per_tick,
-            failed=self._stalled(changed),
+            failed=stalled or stuck,
             map_changed=changed,
         )
+
+    def _stuck(self, pose: Pose2D) -> bool:
+        """True once the robot has stayed within stuck_m of one point for stall_s seconds."""
+        if math.dist(self._anchor, (pose.x, pose.y)) > self.params.stuck_m:
+            self._anchor = (pose.x, pose.y)
+            self._since_moved = 0.0
+        else:
+            self._since_moved += self.control_dt
+        return self._since_moved >= self.params.stall_s
 
     def _stalled(self, changed: bool) -> bool:
         """True once D at the robot has not improved by progress_m for stall_s seconds."""

@@ -103,3 +103,23 @@ def test_reports_failure_when_the_goal_is_walled_off():
     for _ in range(200):  # the robot is held in place: no progress is possible
         failed = p.step(pose, wall_scan(pose, -0.1, rng)).failed or failed
     assert failed
+
+
+def test_reports_failure_when_held_in_place_while_obstacles_come_and_go():
+    """A mate passing a stuck robot raises and lowers the cost-to-goal; that is not progress."""
+    p = planner(stall_s=2.0)
+    rng = np.random.default_rng(0)
+    pose = Pose2D(-0.3, 0.0, 0.0)
+    failed = []
+    for tick in range(200):
+        # One tick in ten sees a wall right in front; the next scans clear it again.
+        wall_x = -0.2 if tick % 10 == 0 else 5.0
+        failed.append(p.step(pose, wall_scan(pose, wall_x, rng)).failed)
+    assert any(failed)
+    assert not any(failed[: int(2.0 / 0.05) - 1])  # not before stall_s has passed
+
+
+def test_a_moving_robot_is_not_reported_stuck():
+    p = planner(stall_s=2.0)
+    for tick in range(200):  # drives 4 mm per tick along an open line
+        assert not p.step(Pose2D(-0.8 + 0.004 * tick, 0.0, 0.0), None).failed
