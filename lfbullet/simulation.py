@@ -66,6 +66,7 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
             formation_offset=offsets.get(robot.name),
             leader_name=leader,
             ticks_per_rev=suite.encoders.ticks_per_rev,
+            ring=suite.ring,
             estimator=spec.estimator,
             estimator_params=spec.estimator_params,
             known_map=KnownMap(world.arena, static)

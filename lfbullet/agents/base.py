@@ -18,7 +18,7 @@ from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
 from lfbullet.types import AgentOutput, Observation, Pose2D
 
 if TYPE_CHECKING:  # world.spec imports the agent registry, which imports this module
-    from lfbullet.world.spec import ArenaSpec, ObstacleSpec
+    from lfbullet.world.spec import ArenaSpec, ObstacleSpec, RingSpec
 
 
 @dataclass(frozen=True)
@@ -55,6 +55,8 @@ class AgentContext:
     estimator_params: Any = None
     extras: dict[str, Any] = field(default_factory=dict)
     known_map: KnownMap | None = None
+    ring: RingSpec | None = None
+    """The ranging ring fitted to this robot (its firmware knows its own hardware)."""
 
     def new_estimator(self) -> Estimator:
         """A fresh instance of the role's estimator, reset at the start pose."""

@@ -88,6 +88,7 @@ class RoutePlannerAgent(Agent):
             context.control_dt,
             context.rng,
             (known.arena, known.obstacles) if params.map_known and known else None,
+            context.ring,
         )
         self._mates: dict[str, tuple[float, float]] = {}
         self._front = math.inf

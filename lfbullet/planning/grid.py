@@ -29,6 +29,7 @@ import numpy as np
 from lfbullet.types import Pose2D, RangeScan
 from lfbullet.world.spec import ArenaSpec, ObstacleSpec, spec_field
 
+_SCAN_SPARE = 3  # samples beyond the ring's range: rays start up to two cells off the centre
 _SHIFTS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
 
@@ -158,17 +159,28 @@ class SensedGrid:
         self.relax(4 * self.n)
 
     # -- sensing -----------------------------------------------------------------------------
+    def reserve_scan(self, rays: int, max_range_m: float) -> None:
+        """Allocate the per-scan work arrays for a ring now rather than on its first scan (so
+        the first tick's working memory is like every other's)."""
+        self._allocate_scan(rays, int(math.ceil(max_range_m / self.cell)) + _SCAN_SPARE)
+
+    def _allocate_scan(self, rays: int, samples: int) -> None:
+        self._scan_buffers = (
+            np.empty((rays, samples)),
+            np.empty((rays, samples)),
+            np.empty((rays, samples), dtype=np.intp),
+            np.empty((rays, samples), dtype=np.intp),
+            np.empty((rays, samples), dtype=bool),
+        )
+
     def _buffers(self, rays: int, samples: int) -> tuple[np.ndarray, ...]:
-        """Per-scan work arrays, allocated on the first scan (a ring's size never changes)."""
-        if self._scan_buffers is None or self._scan_buffers[0].shape != (rays, samples):
-            self._scan_buffers = (
-                np.empty((rays, samples)),
-                np.empty((rays, samples)),
-                np.empty((rays, samples), dtype=np.intp),
-                np.empty((rays, samples), dtype=np.intp),
-                np.empty((rays, samples), dtype=bool),
-            )
-        return self._scan_buffers
+        """Per-scan work arrays, rays × at least ``samples`` (allocated once: a ring never
+        changes; the spare samples lie beyond every ray's reach and are never free)."""
+        b = self._scan_buffers
+        if b is None or b[0].shape[0] != rays or b[0].shape[1] < samples:
+            self._allocate_scan(rays, samples)
+            b = self._scan_buffers
+        return b
 
     def integrate(self, pose: Pose2D, scan: RangeScan, ignore: np.ndarray | None = None) -> bool:
         """Add one ring scan taken at ``pose``; True if the occupied set changed.
@@ -183,7 +195,7 @@ class SensedGrid:
         # Free space: samples every cell from the centre to just before the hit / max range.
         samples = int(math.ceil((scan.origin_radius_m + scan.max_range_m) / cell))
         fx, fy, col, row, free = self._buffers(len(heading), samples)
-        s = np.arange(samples, dtype=float) * cell
+        s = np.arange(free.shape[1], dtype=float) * cell
         np.less(s[None, :], (reach - 0.75 * cell)[:, None], out=free)
         np.multiply(cos[:, None], s[None, :], out=fx)
         np.multiply(sin[:, None], s[None, :], out=fy)

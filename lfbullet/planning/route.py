@@ -53,7 +53,7 @@ from lfbullet.planning.grid import GridParams, SensedGrid
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import VARIANTS
 from lfbullet.types import Pose2D, RangeScan
-from lfbullet.world.spec import ArenaSpec, ObstacleSpec, spec_field
+from lfbullet.world.spec import ArenaSpec, ObstacleSpec, RingSpec, spec_field
 
 PlannerName = Literal["opso", "gpso", "dpso"]
 _SAMPLES = 4  # points checked along the straight move to a candidate waypoint
@@ -111,6 +111,7 @@ class RoutePlanner:
         control_dt: float,
         rng: np.random.Generator,
         known: tuple[ArenaSpec, tuple[ObstacleSpec, ...]] | None = None,
+        ring: RingSpec | None = None,
     ) -> None:
         self.params = p = params
         self.goal = goal
@@ -119,6 +120,8 @@ class RoutePlanner:
         self.grid = SensedGrid(p.grid, centre, goal)
         if known is not None:
             self.grid.preload(*known)
+        if ring is not None:
+            self.grid.reserve_scan(len(ring.angles) if ring.angles else ring.rays, ring.range_m)
         self._lo, self._hi = np.empty(2), np.empty(2)
         self._set_box(start)
         variant = VARIANTS[p.planner]()
