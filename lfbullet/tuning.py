@@ -85,29 +85,33 @@ class StepCost:
     rise + settling time + ``overshoot_s_per_pct`` · overshoot + ``excess_s_per_pct`` · the
     overshoot above ``free_pct`` + ``itae_per_s`` · ITAE, plus ``collision_s`` per collision.
 
-    The hinge makes an overshoot beyond a few per cent (θ included) cost as much as seconds of
-    settling, so the tuner cannot buy speed with it; the ITAE term counts an overshoot or a slow
-    tail for as long as it lasts. An undefined rise time costs the run's duration, an undefined
-    settling time (still outside the band at the end) twice the duration.
+    The hinge makes an overshoot beyond a few per cent cost as much as seconds of settling, so
+    the tuner cannot buy speed with it; ``excess_s_per_pct`` is one slope for all axes or an
+    (x, y, θ) triple (an overshoot the geometry forces, as a follower's θ, gets a soft one). The
+    ITAE term counts an overshoot or a slow tail for as long as it lasts. An undefined rise time
+    costs the run's duration, an undefined settling time (still outside the band at the end)
+    twice the duration.
     """
 
     robot: str
     band: float = 0.05
     overshoot_s_per_pct: float = 0.05
     free_pct: float = 2.0
-    excess_s_per_pct: float = 0.0
+    excess_s_per_pct: float | tuple[float, float, float] = 0.0
     itae_per_s: float = 0.0
     collision_s: float = 20.0
 
     def __call__(self, result: RunResult) -> float:
         duration = float(result.trajectory.t[-1])
         total = self.collision_s * len(result.trajectory.contacts)
-        for t, y, target in step_responses(result, self.robot).values():
+        slopes = np.broadcast_to(np.asarray(self.excess_s_per_pct, dtype=float), (3,))
+        responses = step_responses(result, self.robot).values()
+        for slope, (t, y, target) in zip(slopes, responses, strict=True):
             m = step_metrics(t, y, target, self.band)
             total += duration if math.isnan(m.rise_time_s) else m.rise_time_s
             total += 2.0 * duration if math.isnan(m.settling_time_s) else m.settling_time_s
             total += self.overshoot_s_per_pct * m.overshoot_pct
-            total += self.excess_s_per_pct * max(0.0, m.overshoot_pct - self.free_pct)
+            total += slope * max(0.0, m.overshoot_pct - self.free_pct)
             if self.itae_per_s:
                 total += self.itae_per_s * itae(t, y, target)
         return total

@@ -13,7 +13,7 @@ robots:
 formation: {type: leader_follower, offsets: {f1: [-0.15, 0.0]}}
 agents:
   leader: {stack: step_probe, estimator: odometry, legs: [{duration_s: 60.0, v_mps: 0.05}]}
-  follower: {stack: formation_follower, estimator: odometry, controller: proportional}
+  follower: {stack: formation_follower, estimator: odometry, controller: proportional, fuzzy: {rules: decoupled}}
 sensors:
   leader: {ring: null, ir: null, gps: null}
   follower: {ring: null, ir: null, gps: null}

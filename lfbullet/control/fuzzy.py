@@ -40,6 +40,12 @@ RULE_TABLES: dict[str, tuple[np.ndarray, np.ndarray]] = {
         np.array([[1, 0, 1], [1, 1, 1], [2, 2, 2]]),
         np.array([[0, 1, 2], [0, 1, 2], [0, 1, 2]]),
     ),
+    # v follows e_d alone (as a proportional k_d·e_d does): for a formation law that already
+    # scales its feed-forward speed by the heading error, so a turning follower still closes e_d.
+    "decoupled": (
+        np.array([[0, 0, 0], [1, 1, 1], [2, 2, 2]]),
+        np.array([[0, 1, 2], [0, 1, 2], [0, 1, 2]]),
+    ),
 }
 
 
@@ -123,8 +129,10 @@ class FuzzyConfig:
         0.1, doc="position error at which e_d is fully N or P (untuned layout)", unit="m"
     )
     grid_points: int = spec_field(201, doc="samples of each output universe for the centroid")
-    rules: Literal["standard", "slow_forward"] = spec_field(
-        "standard", doc="rule base: standard, or slow_forward (v = P whenever far ahead)"
+    rules: Literal["standard", "slow_forward", "decoupled"] = spec_field(
+        "standard",
+        doc="rule base: standard, slow_forward (v = P whenever far ahead) or decoupled"
+        " (v follows e_d alone, ω follows e_θ)",
     )
     params: tuple[float, ...] | None = spec_field(
         None, doc="28 breakpoints N(a,b) Z(c,d,e) P(f,g) of e_d, e_θ, v, ω; null: untuned"

@@ -10,8 +10,8 @@ files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies
 then measures every controller over seeds that each draw a fresh start error or waypoint.
 
 Each candidate is scored on fixed tuning cases (:func:`tuning_scenarios`; none of them is a
-Table III draw): the follower on three start errors at once (behind its slot heading towards
-it, ahead heading away, behind heading away), the leader on two waypoints, with a cost
+Table III draw): the follower on four start errors at once (behind or ahead of its slot,
+heading towards it or away), the leader on two waypoints, with a cost
 (:data:`COST`) whose overshoot hinge and ITAE term make θ overshoot expensive.
 """
 
@@ -41,22 +41,31 @@ TARGETS = {
     "leader": ("step_leader.yaml", "leader", "leader"),
 }
 POPULATIONS = (10, 20, 30, 40, 50)
-# Default DPSO iterations per target: each evaluation is one simulation per case (three for the
-# follower, two for the leader's cheaper runs) (the whole default sweep is ~10 min on 2 cores).
-ITERATIONS = {"follower": 5, "leader": 6}
-# Follower start errors (e_x, e_y, e_θ) from its slot in the leader's frame (m, m, rad): the
-# step world's own, then mirrored cases heading away from the slot (θ must turn past the
-# leader's heading to close e_y, so these are the ones where θ overshoot is at stake).
-FOLLOWER_STARTS = ((-0.06, -0.04, 0.3), (0.06, 0.04, 0.3), (-0.05, -0.035, -0.35))
+# Default DPSO iterations per target: each evaluation is one simulation per case (four for the
+# follower, two for the leader's cheaper runs); the follower needs 12 moves to get past its
+# untuned start (the whole default sweep is ~12 min on 2 cores).
+ITERATIONS = {"follower": 12, "leader": 6}
+# Follower start errors (e_x, e_y, e_θ) from its slot in the leader's frame (m, m, rad): up to
+# the mirror y -> -y, θ -> -θ there are four kinds — behind or ahead of the slot, heading
+# towards it or away (θ must turn past the leader's heading to close e_y, so these are the ones
+# where θ overshoot is at stake) — and Table III draws all four: one case of each.
+FOLLOWER_STARTS = (
+    (-0.06, -0.04, 0.3),
+    (0.06, 0.04, 0.3),
+    (-0.05, -0.035, -0.35),
+    (0.05, 0.035, -0.35),
+)
 # Leader waypoints (distance m, bearing rad) besides the step world's own (0.233 m, +0.54 rad):
 # one on the other side.
 LEADER_WAYPOINTS = ((0.19, -0.45),)
 # StepCost weights per target: rise + settling (s) per axis, 0.05 s per % overshoot plus a hinge
-# beyond free_pct, and 0.5 × ITAE (s²). The follower's θ overshoot is largely geometric (it must
-# turn past the leader's heading to close e_y), so its hinge is soft (~6 s at 60 %); the leader
-# can reach its waypoint without turning past its final heading, so its hinge is steep.
+# beyond free_pct, and 0.5 × ITAE (s²). The follower's x and y overshoots, which nothing forces,
+# cost 1 s per % beyond 0.5 %; its θ overshoot is largely geometric (it must turn past the
+# leader's heading to close e_y), so its θ hinge is softer (0.3 s per %: ~18 s at 60 %, which
+# still makes a turn-harder controller pay for its extra θ overshoot). The leader can reach its
+# waypoint without turning past its final heading, so its hinge is steep on every axis.
 COST = {
-    "follower": {"free_pct": 2.0, "excess_s_per_pct": 0.1, "itae_per_s": 0.5},
+    "follower": {"free_pct": 0.5, "excess_s_per_pct": (1.0, 1.0, 0.3), "itae_per_s": 0.5},
     "leader": {"free_pct": 0.5, "excess_s_per_pct": 0.5, "itae_per_s": 0.5},
 }
 GAIN_BOUNDS = (np.array([0.1, 0.1]), np.array([10.0, 15.0]))  # k_d (1/s), k_θ (1/s)

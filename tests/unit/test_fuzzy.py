@@ -92,11 +92,11 @@ def test_repair_works_on_a_swarm_at_once():
     np.testing.assert_array_equal(fixed, np.stack([repair(p, HALVES) for p in swarm]))
 
 
-@pytest.mark.parametrize("case", ["default", "slow_forward", "tuned"])
+@pytest.mark.parametrize("case", ["default", "slow_forward", "decoupled", "tuned"])
 def test_agrees_with_scikit_fuzzy_on_a_50_by_50_grid(case):
     pytest.importorskip("networkx")  # scikit-fuzzy's control module needs it
     pytest.importorskip("skfuzzy")
-    config = FuzzyConfig(rules="slow_forward") if case == "slow_forward" else CONFIG
+    config = FuzzyConfig(rules=case) if case in ("slow_forward", "decoupled") else CONFIG
     vector = None
     if case == "tuned":
         rng = np.random.default_rng(5)
@@ -112,3 +112,12 @@ def test_agrees_with_scikit_fuzzy_on_a_50_by_50_grid(case):
     # One input at a time takes the scalar path: it must match the reference just as well.
     singles = np.array([controller(a, b) for a, b in zip(e_d, e_theta, strict=True)])
     np.testing.assert_allclose(singles, np.stack([v_ref, omega_ref], -1), rtol=0, atol=1e-6)
+
+
+def test_decoupled_rules_close_the_position_error_while_turning():
+    standard, decoupled = FuzzyController(), FuzzyController(FuzzyConfig(rules="decoupled"))
+    e_d, e_theta = np.array([0.2, 0.2, -0.2, -0.2]), np.array([1.5, -1.5, 1.5, -1.5])
+    v, omega = decoupled(e_d, e_theta)
+    np.testing.assert_allclose(v, np.sign(e_d) * CONFIG.v_max, rtol=0.02)  # misaligned: ~full speed
+    assert np.all(np.abs(standard(e_d, e_theta)[0]) < 0.2 * np.abs(v))
+    np.testing.assert_allclose(omega, standard(e_d, e_theta)[1])  # ω rules are the same

@@ -95,3 +95,23 @@ def test_cost_is_the_mean_over_scenarios():
     np.testing.assert_allclose(
         evaluate_vectors(two, gains, backend="serial"), evaluate_vectors(one, gains, "serial")
     )
+
+
+def test_overshoot_hinge_per_axis_charges_each_axis_its_own_slope():
+    """An (x, y, θ) hinge slope adds up axis by axis to the one-slope cost (hinge always on)."""
+    from lfbullet.simulation import Simulation
+    from lfbullet.tuning import StepCost
+
+    sim = Simulation(short(step_world("leader"), 1.0))
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+
+    def cost(slope):
+        return StepCost("leader", free_pct=-10.0, excess_s_per_pct=slope)(result)
+
+    base = cost(0.0)
+    per_axis = [cost(tuple(float(i == k) for i in range(3))) - base for k in range(3)]
+    assert min(per_axis) >= 10.0 - 1e-9  # each axis' hinge is at least its 10 % offset
+    assert sum(per_axis) == pytest.approx(cost(1.0) - base)

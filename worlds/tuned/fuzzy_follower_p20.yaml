@@ -1,61 +1,71 @@
-# fuzzy controller of the follower step world, tuned by DPSO (population 20, 5 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 20 --iterations 5 --seed 0
+# fuzzy controller of the follower step world, tuned by DPSO (population 20, 12 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 20 --iterations 12 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.128703
+- -0.125802
 - -0.0
-- -0.088749
+- -0.050881
 - 0.0
-- 0.088749
+- 0.050881
 - 0.0
-- 0.128703
-- -1.907083
+- 0.125802
+- -1.58295
 - -0.0
-- -0.485399
+- -1.677027
 - 0.0
-- 0.485399
+- 1.677027
 - 0.0
-- 1.907083
-- -0.16241
-- -0.007129
-- -0.043598
+- 1.58295
+- -0.134028
+- -0.042177
+- -0.105547
 - 0.0
-- 0.043598
-- 0.007129
-- 0.16241
-- -1.053165
+- 0.105547
+- 0.042177
+- 0.134028
+- -1.565779
 - -0.0
-- -1.281882
+- -1.655634
 - 0.0
-- 1.281882
+- 1.655634
 - 0.0
-- 1.053165
+- 1.565779
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
   d_scale_m: 0.1
   grid_points: 201
-  rules: standard
+  rules: decoupled
 tuning:
   target: follower
   world: worlds/step_follower.yaml
-  scenarios: 3
+  scenarios: 4
   cost:
-    free_pct: 2.0
-    excess_s_per_pct: 0.1
+    free_pct: 0.5
+    excess_s_per_pct:
+    - 1.0
+    - 1.0
+    - 0.3
     itae_per_s: 0.5
   population: 20
-  iterations: 5
+  iterations: 12
   seed: 0
-  start_cost: 31.5769
-  best_cost: 29.1656
+  start_cost: 40.2154
+  best_cost: 38.7132
   history:
-  - 31.5769
-  - 31.5769
-  - 31.5769
-  - 31.2519
-  - 31.131
-  - 29.1656
-  simulations: 360
-  wall_time_s: 61.0
+  - 40.2154
+  - 40.2154
+  - 40.2154
+  - 40.2154
+  - 40.2154
+  - 39.8228
+  - 39.8228
+  - 39.5992
+  - 39.106
+  - 38.9222
+  - 38.9222
+  - 38.9222
+  - 38.7132
+  simulations: 1040
+  wall_time_s: 113.8

@@ -1,61 +1,71 @@
-# fuzzy controller of the follower step world, tuned by DPSO (population 40, 5 iterations, seed 0):
-# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 40 --iterations 5 --seed 0
+# fuzzy controller of the follower step world, tuned by DPSO (population 40, 12 iterations, seed 0):
+# PYTHONPATH=. python scripts/tune_fuzzy.py --targets follower --kinds fuzzy --populations 40 --iterations 12 --seed 0
 # Load it in a world with  tuned_file: worlds/tuned/<this file>
 controller: fuzzy
 vector:
-- -0.09143
+- -0.062815
 - -0.0
-- -0.067333
+- -0.041307
 - 0.0
-- 0.067333
+- 0.041307
 - 0.0
-- 0.09143
-- -1.525252
+- 0.062815
+- -1.094493
 - -0.0
-- -1.758238
+- -1.845114
 - 0.0
-- 1.758238
+- 1.845114
 - 0.0
-- 1.525252
-- -0.08694
-- -0.0
-- -0.11487
+- 1.094493
+- -0.188355
+- -0.083828
+- -0.161481
 - 0.0
-- 0.11487
+- 0.161481
+- 0.083828
+- 0.188355
+- -2.470771
+- -0.144178
+- -2.122936
 - 0.0
-- 0.08694
-- -1.585969
-- -0.0
-- -1.728604
-- 0.0
-- 1.728604
-- 0.0
-- 1.585969
+- 2.122936
+- 0.144178
+- 2.470771
 fuzzy:
   v_max: 0.129
   omega_max: 2.0
   d_scale_m: 0.1
   grid_points: 201
-  rules: standard
+  rules: decoupled
 tuning:
   target: follower
   world: worlds/step_follower.yaml
-  scenarios: 3
+  scenarios: 4
   cost:
-    free_pct: 2.0
-    excess_s_per_pct: 0.1
+    free_pct: 0.5
+    excess_s_per_pct:
+    - 1.0
+    - 1.0
+    - 0.3
     itae_per_s: 0.5
   population: 40
-  iterations: 5
+  iterations: 12
   seed: 0
-  start_cost: 31.5769
-  best_cost: 31.176
+  start_cost: 40.2154
+  best_cost: 37.3384
   history:
-  - 31.5769
-  - 31.5769
-  - 31.3745
-  - 31.3745
-  - 31.3745
-  - 31.176
-  simulations: 720
-  wall_time_s: 86.1
+  - 40.2154
+  - 40.2154
+  - 40.116
+  - 39.8599
+  - 39.1801
+  - 38.7761
+  - 38.6724
+  - 38.0863
+  - 38.0541
+  - 37.4177
+  - 37.3384
+  - 37.3384
+  - 37.3384
+  simulations: 2080
+  wall_time_s: 245.1
