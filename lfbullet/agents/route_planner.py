@@ -36,6 +36,7 @@ from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelComm
 from lfbullet.world.spec import spec_field
 
 _MATE_RADIUS_M = EPUCK.body_radius_m + 0.025  # ring hits this close to a team mate are the mate
+_HOLD_M = 0.01  # a waypoint this close gives no heading (a collapsed swarm sits on the robot)
 
 
 @dataclass(frozen=True)
@@ -119,6 +120,8 @@ class RoutePlannerAgent(Agent):
             self._failed = True
             return self._output(Twist(0.0, 0.0), pose, "failed", step.iterations)
         wx, wy = step.waypoint
+        if math.hypot(wx - pose.x, wy - pose.y) < _HOLD_M:  # no heading to steer by: hold still
+            return self._output(Twist(0.0, 0.0), pose, "hold", step.iterations)
         error = wrap_angle(math.atan2(wy - pose.y, wx - pose.x) - pose.yaw)
         clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
         if self._fuzzy is None:

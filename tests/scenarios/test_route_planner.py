@@ -40,3 +40,22 @@ def test_default_leader_escapes_a_u_trap_without_static_collisions(seed):
     static = [c for c in result.trajectory.contacts if c.kind in ("obstacle", "wall")]
     assert static == []
     assert result.budgets["leader"]["iterations"] == 5 * (len(result.trajectory.t) - 1)
+
+
+def test_a_collapsed_gpso_swarm_holds_the_leader_still_and_reports_failure():
+    """Krohling's GPSO has no velocity memory: its swarm collapses onto the robot. The leader
+    must hold still (not spin on a waypoint it is standing on) and say it failed."""
+    text = U_TRAP.replace(
+        "stop: leader_at_goal}",
+        "stop: leader_at_goal}\nagents:\n"
+        "  leader: {stack: route_planner, planner: gpso, stall_s: 4.0}",
+    )
+    sim = Simulation(parse_world(text, "<u>"))
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    assert result.stop_reason == "agent_failed"
+    assert result.trajectory.t[-1] < 60.0 - 1.0
+    leader_modes = [modes[0] for modes in result.trajectory.modes]
+    assert "hold" in leader_modes
