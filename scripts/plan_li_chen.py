@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
-from lfbullet.studies import li_chen
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.studies import li_chen  # noqa: E402
 
 
 def main() -> None:

@@ -1,6 +1,11 @@
 """Fuzzy-DPSO tuning sweep (seed 000 Fig. 8, Table II): see lfbullet.studies.fuzzy_report."""
 
-from lfbullet.studies.fuzzy_report import tune_main
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.studies.fuzzy_report import tune_main  # noqa: E402
 
 if __name__ == "__main__":
     raise SystemExit(tune_main())
