@@ -42,10 +42,6 @@ def test_follower_yields_to_an_obstacle_crossing_behind_the_leader(seed):
     finally:
         sim.close()
     assert result.stop_reason == "leader_at_goal"
-    follower = [
-        c
-        for c in result.trajectory.contacts
-        if c.robot == 1 or (c.kind == "robot" and c.other == 1)
-    ]
+    follower = [c for c in result.trajectory.contacts if c.robot == 1 or (c.kind == "robot" and c.other == 1)]
     assert follower == []
     assert "yield" in [modes[1] for modes in result.trajectory.modes]
