@@ -17,16 +17,6 @@ behind its rigid slot when the way bends; it does so while obstacles are within 
 ring and for ``trail_hold_s`` after (in the open the rigid slot is kept). With the leader closer
 than ``leader_gap_m`` (surface to surface) in front, the follower does not move towards it; closer
 than half that, it backs away.
-
-Moving obstacles are told from static ones on board by free-space violation: a point
-``yield_depth_m`` inside an obstacle behind a ring hit, that a ray of the scan ``yield_lag_s``
-earlier passed through (within ``yield_width_m`` of it, ``yield_margin_m`` short of that ray's
-range), was not occupied then, so the obstacle moved in. Looking behind the hit surface rather than
-at it keeps the edges and flanks of static obstacles, where old rays graze past, from counting.
-When such hits (not near a team mate) are within ``yield_m`` in ``yield_scans`` scans in a row,
-the follower yields for ``yield_hold_s``: it lines its axis up with the way away from the mover
-and drives along it at ``yield_mps``, forwards or backwards — stopping would not help against
-something crossing into its side.
 """
 
 from __future__ import annotations
@@ -97,24 +87,6 @@ class FormationFollowerParams:
     back_off_mps: float = spec_field(
         0.03, doc="reverse speed when the leader is closer than half leader_gap_m", unit="m/s"
     )
-    yield_m: float = spec_field(
-        0.12, doc="ring range within which a moving obstacle makes the follower yield", unit="m"
-    )
-    yield_lag_s: float = spec_field(
-        1.0, doc="age of the scan that hits are checked against for free space", unit="s"
-    )
-    yield_depth_m: float = spec_field(
-        0.03, doc="depth behind a hit of the point checked for past free space", unit="m"
-    )
-    yield_width_m: float = spec_field(
-        0.01, doc="how close an old ray must have passed that point to have seen it", unit="m"
-    )
-    yield_margin_m: float = spec_field(
-        0.01, doc="how far the old ray must have reached beyond that point", unit="m"
-    )
-    yield_scans: int = spec_field(2, doc="scans in a row with a close mover that start a yield")
-    yield_mps: float = spec_field(0.1, doc="speed of the yielding move", unit="m/s")
-    yield_hold_s: float = spec_field(1.0, doc="a yield lasts this long after", unit="s")
 
     def __post_init__(self) -> None:
         check_choice(self.controller, self.tuned_file)
@@ -131,35 +103,6 @@ def _without_mates(scan: RangeScan, pose: Pose2D, mates: list[tuple[float, float
     near = np.hypot(hx[:, None] - m[None, :, 0], hy[:, None] - m[None, :, 1]) < _MATE_RADIUS_M
     hits = scan.hits & ~np.any(near, axis=1)
     return replace(scan, hits=hits, ranges=np.where(hits, scan.ranges, scan.max_range_m))
-
-
-class MoverDetector:
-    """Flags ring hits whose obstacle body an older scan's ray passed through: obstacles that moved.
-
-    Scans are kept with the pose they were taken from (world frame, from the estimate) in a
-    fixed buffer of ``lag`` ticks; each new scan is checked against the oldest one.
-    """
-
-    def __init__(self, lag: int, depth: float, width: float, margin: float) -> None:
-        self._old: list[tuple[Pose2D, RangeScan]] = []
-        self.lag, self.depth, self.width, self.margin = max(1, lag), depth, width, margin
-
-    def update(self, scan: RangeScan, pose: Pose2D) -> np.ndarray:
-        """World-frame points (k, 2) of this scan's hits that were free ``lag`` scans ago."""
-        self._old.append((pose, scan))
-        if len(self._old) <= self.lag:
-            return np.zeros((0, 2))
-        old_pose, old = self._old.pop(0)
-        heading = scan.angles[scan.hits] + pose.yaw
-        reach = scan.origin_radius_m + scan.ranges[scan.hits]
-        pts = np.column_stack([pose.x + reach * np.cos(heading), pose.y + reach * np.sin(heading)])
-        inner = pts + self.depth * np.column_stack([np.cos(heading), np.sin(heading)])
-        d = np.column_stack([np.cos(old.angles + old_pose.yaw), np.sin(old.angles + old_pose.yaw)])
-        q = inner[:, None, :] - (np.array([old_pose.x, old_pose.y]) + old.origin_radius_m * d)
-        along = q[..., 0] * d[:, 0] + q[..., 1] * d[:, 1]
-        lateral = np.abs(q[..., 0] * d[:, 1] - q[..., 1] * d[:, 0])
-        seen_free = (lateral < self.width) & (along > 0.0) & (along < old.ranges - self.margin)
-        return pts[np.any(seen_free, axis=1)]
 
 
 class Trail:
@@ -214,10 +157,6 @@ class FormationFollower(Agent):
         self._near_until = -math.inf
         self._t = 0.0
         self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
-        self._movers: MoverDetector | None = None
-        self._away = (0.0, 0.0)  # world-frame direction away from the last close mover
-        self._yield_until = -math.inf
-        self._mover_scans = 0
 
     def _read_inbox(self, obs: Observation) -> None:
         for message in obs.inbox:
@@ -259,51 +198,19 @@ class FormationFollower(Agent):
             self._rear = front_range(behind)
             if np.any(scan.hits & (scan.ranges < p.trail_m)):
                 self._near_until = obs.t + p.trail_hold_s
-            self._watch_movers(scan, pose, obs)
         self._t = obs.t
         if self._leader is None:
             return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
         leader, leader_twist = self._leader_now(obs.t)
-        if self._yield_until > obs.t:
-            v, omega, mode = *self._yield_move(pose), "yield"
-        else:
-            twist = p.law.command(pose, *self._reference(leader, leader_twist), self.controller)
-            omega = twist.omega + p.avoid_gain * float(self._avoid[1])
-            v = self._give_way(pose, leader, twist.v)
-            mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
+        twist = p.law.command(pose, *self._reference(leader, leader_twist), self.controller)
+        omega = twist.omega + p.avoid_gain * float(self._avoid[1])
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
+        v = self._give_way(pose, leader, twist.v)
         room = self._front if v > 0.0 else self._rear
         v *= max(0.0, min(1.0, (room - p.stop_m) / (p.slow_m - p.stop_m)))
+        mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
         command = twist_to_wheels(Twist(v, omega), self.context.geometry)
         return AgentOutput(command, broadcast, mode, pose)
-
-    def _watch_movers(self, scan: RangeScan, pose: Pose2D, obs: Observation) -> None:
-        """Start (or extend) a yield when a moving obstacle is within ``yield_m``."""
-        p = self.params
-        if self._movers is None:
-            lag = int(round(p.yield_lag_s / max(obs.dt, 1e-9)))
-            self._movers = MoverDetector(lag, p.yield_depth_m, p.yield_width_m, p.yield_margin_m)
-        movers = self._movers.update(scan, pose)
-        gap = np.hypot(movers[:, 0] - pose.x, movers[:, 1] - pose.y) - scan.origin_radius_m
-        close = movers[gap < p.yield_m]
-        if self._mates:
-            m = np.asarray(list(self._mates.values()))
-            to_mate = np.hypot(close[:, None, 0] - m[None, :, 0], close[:, None, 1] - m[None, :, 1])
-            close = close[np.all(to_mate > 1.3 * _MATE_RADIUS_M, axis=1)]
-        self._mover_scans = self._mover_scans + 1 if len(close) else 0
-        if self._mover_scans >= p.yield_scans:
-            away = np.array([pose.x, pose.y]) - close.mean(axis=0)
-            self._away = (float(away[0]), float(away[1]))
-            self._yield_until = obs.t + p.yield_hold_s
-
-    def _yield_move(self, pose: Pose2D) -> tuple[float, float]:
-        """(v, ω) moving along the robot's axis, forwards or backwards, away from the mover."""
-        p = self.params
-        bearing = wrap_angle(math.atan2(self._away[1], self._away[0]) - pose.yaw)
-        reverse = abs(bearing) > 0.5 * math.pi
-        error = wrap_angle(bearing - math.pi) if reverse else bearing
-        v = p.yield_mps * max(0.0, math.cos(error)) * (-1.0 if reverse else 1.0)
-        return v, p.max_turn_rate * error / (0.5 * math.pi)
 
     def _reference(self, leader: Pose2D, twist: Twist) -> tuple[Pose2D, Twist, tuple[float, float]]:
         """(pose, twist, offset) the law tracks: the leader's, or its trail point behind it."""
