@@ -41,13 +41,17 @@ _HOLD_M = 0.01  # a waypoint this close gives no heading (a collapsed swarm sits
 
 @dataclass(frozen=True)
 class RoutePlannerParams(RouteParams):
-    speed_mps: float = spec_field(0.08, doc="cruise speed", unit="m/s")
-    heading_gain: float = spec_field(3.0, doc="turn rate per radian of heading error", unit="1/s")
-    max_turn_rate: float = spec_field(2.5, doc="turn-rate limit", unit="rad/s")
-    stop_m: float = spec_field(
-        0.02, doc="ring range straight ahead at which forward motion stops", unit="m"
+    speed_mps: float = spec_field(0.08, doc="cruise speed", unit="m/s", gt=0.0)
+    heading_gain: float = spec_field(
+        3.0, doc="turn rate per radian of heading error", unit="1/s", ge=0.0
     )
-    slow_m: float = spec_field(0.1, doc="ring range straight ahead where slowing starts", unit="m")
+    max_turn_rate: float = spec_field(2.5, doc="turn-rate limit", unit="rad/s", gt=0.0)
+    stop_m: float = spec_field(
+        0.02, doc="ring range straight ahead at which forward motion stops", unit="m", ge=0.0
+    )
+    slow_m: float = spec_field(
+        0.1, doc="ring range straight ahead where slowing starts", unit="m", gt=0.0
+    )
     controller: Literal["proportional", "fuzzy"] = spec_field(
         "proportional",
         doc="waypoint driving: proportional (heading_gain, cruise speed) or fuzzy (Fuzzy-DPSO)",
@@ -58,10 +62,13 @@ class RoutePlannerParams(RouteParams):
         0.09,
         doc="fuzzy driving: ring hits closer than this bend the heading error away (0: off)",
         unit="m",
+        ge=0.0,
     )
 
     def __post_init__(self) -> None:
         check_choice(self.controller, self.tuned_file)
+        if not self.stop_m < self.slow_m:
+            raise ValueError(f"stop_m ({self.stop_m:g}) must be below slow_m ({self.slow_m:g})")
 
 
 def front_range(scan: RangeScan, half_width: float = 0.8) -> float:

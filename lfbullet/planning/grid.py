@@ -35,24 +35,27 @@ _SHIFTS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
 @dataclass(frozen=True)
 class GridParams:
-    cell_m: float = spec_field(0.04, doc="grid cell size of the obstacle memory", unit="m")
+    cell_m: float = spec_field(0.04, doc="grid cell size of the obstacle memory", unit="m", gt=0.0)
     size_m: float = spec_field(
-        4.0, doc="side of the square memory, centred between start and goal", unit="m"
+        4.0, doc="side of the square memory, centred between start and goal", unit="m", gt=0.0
     )
     block_m: float = spec_field(
-        0.067, doc="cells closer than this to a sensed obstacle are not traversable", unit="m"
+        0.067,
+        doc="cells closer than this to a sensed obstacle are not traversable",
+        unit="m",
+        ge=0.0,
     )
     safe_m: float = spec_field(
-        0.1, doc="clearance beyond which the cost is that of the open", unit="m"
+        0.1, doc="clearance beyond which the cost is that of the open", unit="m", gt=0.0
     )
     clearance_cost: float = spec_field(
-        3.0, doc="extra cost per metre next to the blocked zone (falls to 0 at safe_m)"
+        3.0, doc="extra cost per metre next to the blocked zone (falls to 0 at safe_m)", ge=0.0
     )
-    hit_gain: int = spec_field(3, doc="evidence a ring hit adds to its cell")
-    evidence_max: int = spec_field(20, doc="evidence saturates here")
-    occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied")
+    hit_gain: int = spec_field(3, doc="evidence a ring hit adds to its cell", ge=1)
+    evidence_max: int = spec_field(20, doc="evidence saturates here", ge=1)
+    occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied", ge=1)
     relax_iters: int = spec_field(
-        40, doc="most geodesic relaxation sweeps per tick (continued next tick)"
+        40, doc="most geodesic relaxation sweeps per tick (continued next tick)", ge=1
     )
 
 

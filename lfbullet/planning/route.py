@@ -63,24 +63,28 @@ _UNREACHABLE_M = 1.0  # cost-to-goal excess given to candidates the geodesic can
 @dataclass(frozen=True)
 class RouteParams:
     planner: PlannerName = spec_field("dpso", doc="swarm variant: opso, gpso or dpso")
-    particles: int = spec_field(30, doc="swarm size")
-    iterations_per_tick: int = spec_field(5, doc="swarm iterations run every control tick")
+    particles: int = spec_field(30, doc="swarm size", ge=2)
+    iterations_per_tick: int = spec_field(5, doc="swarm iterations run every control tick", ge=1)
     schedule_iterations: int = spec_field(
-        1000, doc="T of the variant's schedule (DPSO's w and c1, c2 run over T iterations)"
+        1000, doc="T of the variant's schedule (DPSO's w and c1, c2 run over T iterations)", ge=1
     )
-    step_radius_m: float = spec_field(0.15, doc="waypoints lie within this distance", unit="m")
-    w_progress: float = spec_field(1.0, doc="weight of progress (geodesic cost-to-goal)")
-    w_block: float = spec_field(1.0, doc="cost of each blocked sample on the way to a waypoint")
-    w_turn: float = spec_field(0.3, doc="weight of the turn needed to face the waypoint")
-    w_smooth: float = spec_field(0.2, doc="weight of the change of waypoint direction")
+    step_radius_m: float = spec_field(
+        0.15, doc="waypoints lie within this distance", unit="m", gt=0.0
+    )
+    w_progress: float = spec_field(1.0, doc="weight of progress (geodesic cost-to-goal)", ge=0.0)
+    w_block: float = spec_field(
+        1.0, doc="cost of each blocked sample on the way to a waypoint", ge=0.0
+    )
+    w_turn: float = spec_field(0.3, doc="weight of the turn needed to face the waypoint", ge=0.0)
+    w_smooth: float = spec_field(0.2, doc="weight of the change of waypoint direction", ge=0.0)
     progress_m: float = spec_field(
-        0.05, doc="cost-to-goal decrease that counts as progress", unit="m"
+        0.05, doc="cost-to-goal decrease that counts as progress", unit="m", ge=0.0
     )
     stall_s: float = spec_field(
-        40.0, doc="report failure after this long without progress", unit="s"
+        40.0, doc="report failure after this long without progress", unit="s", gt=0.0
     )
     stuck_m: float = spec_field(
-        0.1, doc="report failure after stall_s within this distance of one point", unit="m"
+        0.1, doc="report failure after stall_s within this distance of one point", unit="m", ge=0.0
     )
     grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory")
     map_known: bool = spec_field(

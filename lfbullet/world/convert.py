@@ -122,6 +122,7 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
     for name, f in fields.items():
         if name in data:
             values[name] = convert(hints[name], data[name], join(path, name))
+            _check_bounds(f, values[name], join(path, name))
         elif is_required(f):
             raise WorldError(
                 join(path, name), f"required key is missing: {f.metadata.get('doc', name)}"
@@ -132,6 +133,17 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
         raise
     except ValueError as exc:  # the dataclass's own __post_init__ check (e.g. a stack's params)
         raise WorldError(path, str(exc)) from None
+
+
+def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
+    """The field's own bounds (``spec_field(gt=..., ge=...)``) on a number from the file."""
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        return
+    gt, ge = f.metadata.get("gt"), f.metadata.get("ge")
+    if gt is not None and not value > gt:
+        raise WorldError(path, f"must be > {gt:g}, got {value:g}")
+    if ge is not None and not value >= ge:
+        raise WorldError(path, f"must be at least {ge:g}, got {value:g}")
 
 
 def convert(tp: Any, value: Any, path: str) -> Any:

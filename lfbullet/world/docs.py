@@ -172,7 +172,13 @@ def _tables(cls: type, title: str, done: set[type], doc: str = "") -> list[str]:
                 children.append((nested, child))
                 done.add(nested)
         meta = f.metadata
-        row = [f"`{name}`", kind, _default(f), meta.get("unit", ""), meta.get("doc", "")]
+        bounds = [
+            f"{op} {meta[key]:g}"
+            for key, op in (("gt", ">"), ("ge", "≥"))
+            if meta.get(key) is not None
+        ]
+        doc = meta.get("doc", "") + (f" ({', '.join(bounds)})" if bounds else "")
+        row = [f"`{name}`", kind, _default(f), meta.get("unit", ""), doc]
         lines.append("| " + " | ".join(_cell(c) for c in row) + " |")
     lines.append("")
     for nested, child in children:

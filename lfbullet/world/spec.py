@@ -17,9 +17,18 @@ from lfbullet.types import Pose2D
 Vec2 = tuple[float, float]
 
 
-def spec_field(default: Any = ..., *, doc: str, unit: str = "", factory: Any = None) -> Any:
-    """A dataclass field with its world-format documentation attached."""
-    meta = {"doc": doc, "unit": unit}
+def spec_field(
+    default: Any = ...,
+    *,
+    doc: str,
+    unit: str = "",
+    factory: Any = None,
+    gt: float | None = None,
+    ge: float | None = None,
+) -> Any:
+    """A dataclass field with its world-format documentation attached; a world file's value
+    must be greater than ``gt`` / at least ``ge`` when those are given (checked on loading)."""
+    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge}
     if factory is not None:
         return field(default_factory=factory, metadata=meta)
     if default is ...:

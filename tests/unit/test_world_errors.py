@@ -164,6 +164,30 @@ SEMANTIC = [
         "number",
     ),
     (
+        "planner_too_few_particles",
+        edit("agents.leader", {"stack": "route_planner", "particles": 1}),
+        "agents.leader.particles",
+        "must be at least 2, got 1",
+    ),
+    (
+        "planner_negative_step_radius",
+        edit("agents.leader", {"stack": "route_planner", "step_radius_m": -0.1}),
+        "agents.leader.step_radius_m",
+        "must be > 0, got -0.1",
+    ),
+    (
+        "planner_zero_grid_cell",
+        edit("agents.leader", {"stack": "route_planner", "grid": {"cell_m": 0}}),
+        "agents.leader.grid.cell_m",
+        "must be > 0",
+    ),
+    (
+        "planner_stop_beyond_slow",
+        edit("agents.leader", {"stack": "route_planner", "stop_m": 0.3}),
+        "agents.leader",
+        "must be below slow_m",
+    ),
+    (
         "role_without_stack",
         lambda data: (drop("agents.follower")(data), edit("robots.1.role", "scout")(data)),
         "robots[1].role",
