@@ -79,7 +79,7 @@ class FormationFollowerParams:
     )
     trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s")
     trail_spacing_m: float = spec_field(
-        0.01, doc="spacing of the remembered leader positions", unit="m"
+        0.01, doc="spacing of the remembered leader positions", unit="m", gt=0.0
     )
     leader_gap_m: float = spec_field(
         0.05, doc="surface gap to the leader within which the follower does not close in", unit="m"

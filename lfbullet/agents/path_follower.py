@@ -55,7 +55,9 @@ class PathFollowerParams:
     max_lead_m: float = spec_field(
         0.05, doc="the reference waits while it is farther than this ahead of the robot", unit="m"
     )
-    spacing_m: float = spec_field(0.002, doc="waypoint spacing of the tracked polyline", unit="m")
+    spacing_m: float = spec_field(
+        0.002, doc="waypoint spacing of the tracked polyline", unit="m", gt=0.0
+    )
     gains: KanayamaGains = spec_field(factory=KanayamaGains, doc="Kanayama tracking gains")
 
     def __post_init__(self) -> None:

@@ -25,12 +25,12 @@ class BraitenbergParams:
     bias: tuple[float, float] = spec_field(
         (66.0, 72.0), doc="(left, right) wheel speed with nothing sensed, course units"
     )
-    divisor: float = spec_field(350.0, doc="weighted sensor sum is divided by this")
+    divisor: float = spec_field(350.0, doc="weighted sensor sum is divided by this", gt=0.0)
     unit_rad_s: float = spec_field(
         0.045, doc="rad/s per course speed unit (bias then cruises near half speed)", unit="rad/s"
     )
     max_intensity: float = spec_field(4095.0, doc="IR reading at contact")
-    falloff_m: float = spec_field(0.012, doc="IR intensity e-folding distance", unit="m")
+    falloff_m: float = spec_field(0.012, doc="IR intensity e-folding distance", unit="m", gt=0.0)
 
 
 def ir_intensity(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
