@@ -1,0 +1,32 @@
+"""Every bundled world loads and runs its first second (a renamed key or stack breaks no world)."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from lfbullet.results import build_results
+from lfbullet.simulation import Simulation
+from lfbullet.world import load_world
+
+WORLDS = sorted((Path(__file__).resolve().parents[2] / "worlds").glob("*.yaml"))
+
+
+def test_the_worlds_folder_is_found() -> None:
+    assert len(WORLDS) >= 10
+
+
+@pytest.mark.parametrize("path", WORLDS, ids=[p.stem for p in WORLDS])
+def test_bundled_world_runs_its_first_second(path: Path) -> None:
+    world = load_world(path)
+    world = dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=1.0))
+    sim = Simulation(world)
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    doc = build_results(result, {})
+    assert set(doc["robots"]) == {r.name for r in world.robots}
+    assert result.trajectory.t[-1] == pytest.approx(1.0, abs=1.5 / world.sim.control_hz)
