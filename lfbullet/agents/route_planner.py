@@ -119,6 +119,8 @@ class RoutePlannerAgent(Agent):
         assert goal is not None
         to_goal = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
         if self._failed or to_goal <= 0.5 * ctx.goal_tolerance:
+            if not self._failed:
+                self.planner.arrived()
             mode = "failed" if self._failed else "at_goal"
             return self._output(Twist(0.0, 0.0), pose, mode, 0)
         mates = np.array([(x, y, _MATE_RADIUS_M) for x, y in self._mates.values()])
@@ -127,8 +129,11 @@ class RoutePlannerAgent(Agent):
             self._failed = True
             return self._output(Twist(0.0, 0.0), pose, "failed", step.iterations)
         wx, wy = step.waypoint
-        if math.hypot(wx - pose.x, wy - pose.y) < _HOLD_M:  # no heading to steer by: hold still
-            return self._output(Twist(0.0, 0.0), pose, "hold", step.iterations)
+        if math.hypot(wx - pose.x, wy - pose.y) < _HOLD_M:  # no heading to steer by
+            if to_goal > p.step_radius_m:  # a collapsed swarm: hold still
+                return self._output(Twist(0.0, 0.0), pose, "hold", step.iterations)
+            wx, wy = goal  # the field is lowest at the goal's cell centre: finish on the goal
+
         error = wrap_angle(math.atan2(wy - pose.y, wx - pose.x) - pose.yaw)
         clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
         if self._fuzzy is None:

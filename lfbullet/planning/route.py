@@ -210,6 +210,10 @@ class RoutePlanner:
             map_changed=changed,
         )
 
+    def arrived(self) -> None:
+        """The robot is at its goal (and not stepping the planner): restart both failure clocks."""
+        self._since_progress = self._since_moved = 0.0
+
     def _stuck(self, pose: Pose2D) -> bool:
         """True once the robot has stayed within stuck_m of one point for stall_s seconds."""
         if math.dist(self._anchor, (pose.x, pose.y)) > self.params.stuck_m:

@@ -59,3 +59,21 @@ def test_a_collapsed_gpso_swarm_holds_the_leader_still_and_reports_failure():
     assert result.trajectory.t[-1] < 60.0 - 1.0
     leader_modes = [modes[0] for modes in result.trajectory.modes]
     assert "hold" in leader_modes
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_leader_finishes_on_a_goal_off_its_obstacle_memory_cell_centre(seed):
+    """The cost-to-goal is lowest at the goal cell's centre (2.2 cm from this goal): with a tight
+    tolerance the leader must still drive onto the goal itself, not stop at the centre."""
+    text = (
+        "name: tight_goal\nsim: {duration_s: 30, stop: leader_at_goal}\narena: {size: [2.0, 2.0]}\n"
+        "goal: {position: [0.4, 0.0], tolerance: 0.02}\n"
+        "robots: [{name: leader, role: leader, pose: [-0.4, 0.0, 0.0]}]\n"
+        f"seed: {seed}\n"
+    )
+    sim = Simulation(parse_world(text, "<tight>"))
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    assert result.stop_reason == "leader_at_goal"
