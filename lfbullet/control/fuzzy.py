@@ -128,7 +128,7 @@ class FuzzyConfig:
     d_scale_m: float = spec_field(
         0.1, doc="position error at which e_d is fully N or P (untuned layout)", unit="m"
     )
-    grid_points: int = spec_field(201, doc="samples of each output universe for the centroid")
+    grid_points: int = spec_field(201, doc="samples of each output universe for the centroid", ge=2)
     rules: Literal["standard", "slow_forward", "decoupled"] = spec_field(
         "standard",
         doc="rule base: standard, slow_forward (v = P whenever far ahead) or decoupled"

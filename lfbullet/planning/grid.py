@@ -51,12 +51,18 @@ class GridParams:
     clearance_cost: float = spec_field(
         3.0, doc="extra cost per metre next to the blocked zone (falls to 0 at safe_m)", ge=0.0
     )
-    hit_gain: int = spec_field(3, doc="evidence a ring hit adds to its cell", ge=1)
-    evidence_max: int = spec_field(20, doc="evidence saturates here", ge=1)
+    hit_gain: int = spec_field(3, doc="evidence a ring hit adds to its cell", ge=1, le=255)
+    evidence_max: int = spec_field(
+        20, doc="evidence saturates here (one byte per cell)", ge=1, le=255
+    )
     occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied", ge=1)
     relax_iters: int = spec_field(
         40, doc="most geodesic relaxation sweeps per tick (continued next tick)", ge=1
     )
+
+    def __post_init__(self) -> None:
+        if not self.block_m < self.safe_m:
+            raise ValueError(f"block_m ({self.block_m:g}) must be below safe_m ({self.safe_m:g})")
 
 
 class SensedGrid:

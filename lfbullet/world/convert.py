@@ -139,11 +139,13 @@ def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
     """The field's own bounds (``spec_field(gt=..., ge=...)``) on a number from the file."""
     if not isinstance(value, int | float) or isinstance(value, bool):
         return
-    gt, ge = f.metadata.get("gt"), f.metadata.get("ge")
+    gt, ge, le = (f.metadata.get(key) for key in ("gt", "ge", "le"))
     if gt is not None and not value > gt:
         raise WorldError(path, f"must be > {gt:g}, got {value:g}")
     if ge is not None and not value >= ge:
         raise WorldError(path, f"must be at least {ge:g}, got {value:g}")
+    if le is not None and not value <= le:
+        raise WorldError(path, f"must be at most {le:g}, got {value:g}")
 
 
 def convert(tp: Any, value: Any, path: str) -> Any:

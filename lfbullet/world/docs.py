@@ -174,7 +174,7 @@ def _tables(cls: type, title: str, done: set[type], doc: str = "") -> list[str]:
         meta = f.metadata
         bounds = [
             f"{op} {meta[key]:g}"
-            for key, op in (("gt", ">"), ("ge", "≥"))
+            for key, op in (("gt", ">"), ("ge", "≥"), ("le", "≤"))
             if meta.get(key) is not None
         ]
         doc = meta.get("doc", "") + (f" ({', '.join(bounds)})" if bounds else "")

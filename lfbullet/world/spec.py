@@ -25,10 +25,12 @@ def spec_field(
     factory: Any = None,
     gt: float | None = None,
     ge: float | None = None,
+    le: float | None = None,
 ) -> Any:
     """A dataclass field with its world-format documentation attached; a world file's value
-    must be greater than ``gt`` / at least ``ge`` when those are given (checked on loading)."""
-    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge}
+    must be greater than ``gt`` / at least ``ge`` / at most ``le`` when those are given (checked
+    on loading)."""
+    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge, "le": le}
     if factory is not None:
         return field(default_factory=factory, metadata=meta)
     if default is ...:

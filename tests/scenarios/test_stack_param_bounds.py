@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
 import typing
 
 import pytest
@@ -25,27 +27,48 @@ BASE = {
 }
 
 
-def _numeric_fields(cls: type) -> list[str]:
-    hints = typing.get_type_hints(cls)
-    return [name for name in input_fields(cls) if hints[name] in (int, float)]
+def _numeric_paths(cls: type, prefix: tuple[str, ...] = ()) -> list[tuple[str, ...]]:
+    """Key paths of every int or float parameter, nested parameter groups included."""
+    hints, paths = typing.get_type_hints(cls), []
+    for name in input_fields(cls):
+        tp = hints[name]
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        if tp in (int, float) or (len(args) == 1 and args[0] in (int, float)):
+            paths.append((*prefix, name))
+        elif dataclasses.is_dataclass(tp):
+            paths += _numeric_paths(tp, (*prefix, name))
+    return paths
+
+
+def _nested(path: tuple[str, ...], value: float) -> dict:
+    return {path[0]: value if len(path) == 1 else _nested(path[1:], value)}
+
+
+def _controllers(cls: type) -> list[dict]:
+    """The stack's defaults, plus ``controller: fuzzy`` where it has that choice."""
+    hint = typing.get_type_hints(cls).get("controller")
+    return [{}, {"controller": "fuzzy"}] if "fuzzy" in typing.get_args(hint) else [{}]
 
 
 @pytest.mark.parametrize("stack", sorted(stacks()))
 def test_zero_or_negative_parameters_never_crash_a_run(stack: str) -> None:
     role = "follower" if "follower" in stack else "leader"
+    params = stacks()[stack].params
     crashes = []
-    for name in _numeric_fields(stacks()[stack].params):
-        for value in (-1, 0):
-            world_data = {**BASE, "agents": {role: {"stack": stack, name: value}}}
-            try:
-                world = parse_world(yaml.safe_dump(world_data), "<probe>")
-            except WorldError:
-                continue
+    for base, path, value in itertools.product(
+        _controllers(params), _numeric_paths(params), (-1, 0)
+    ):
+        agent = {"stack": stack, **base, **_nested(path, value)}
+        try:
+            world = parse_world(yaml.safe_dump({**BASE, "agents": {role: agent}}), "<probe>")
+        except WorldError:
+            continue
+        try:
             sim = Simulation(world)
             try:
                 sim.run()
-            except Exception as exc:  # noqa: BLE001 - the test reports every kind of crash
-                crashes.append(f"{name}={value}: {type(exc).__name__}: {exc}")
             finally:
                 sim.close()
+        except Exception as exc:  # noqa: BLE001 - the test reports every kind of crash
+            crashes.append(f"{base} {'.'.join(path)}={value}: {type(exc).__name__}: {exc}")
     assert crashes == []

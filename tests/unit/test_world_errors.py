@@ -182,6 +182,18 @@ SEMANTIC = [
         "must be > 0",
     ),
     (
+        "planner_grid_safe_below_block",
+        edit("agents.leader", {"stack": "route_planner", "grid": {"safe_m": 0.05}}),
+        "agents.leader.grid",
+        "must be below safe_m",
+    ),
+    (
+        "planner_grid_evidence_past_a_byte",
+        edit("agents.leader", {"stack": "route_planner", "grid": {"evidence_max": 300}}),
+        "agents.leader.grid.evidence_max",
+        "must be at most 255, got 300",
+    ),
+    (
         "planner_stop_beyond_slow",
         edit("agents.leader", {"stack": "route_planner", "stop_m": 0.3}),
         "agents.leader",
