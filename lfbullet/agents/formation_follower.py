@@ -62,7 +62,7 @@ class FormationFollowerParams:
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
     tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " gains or fuzzy")
     avoid_gain: float = spec_field(
-        60.0, doc="turn rate per unit of sensed repulsion (lateral part)", unit="rad/s"
+        60.0, doc="turn rate per unit of sensed repulsion (lateral part)", unit="rad/s", ge=0.0
     )
     potential: PotentialParams = spec_field(
         factory=lambda: PotentialParams(influence_m=0.12),
@@ -75,17 +75,23 @@ class FormationFollowerParams:
         False, doc="take a slot behind the leader on the leader's path near obstacles"
     )
     trail_m: float = spec_field(
-        0.15, doc="ring range within which obstacles switch to the trail", unit="m"
+        0.15, doc="ring range within which obstacles switch to the trail", unit="m", ge=0.0
     )
-    trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s")
+    trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s", ge=0.0)
     trail_spacing_m: float = spec_field(
         0.01, doc="spacing of the remembered leader positions", unit="m", gt=0.0
     )
     leader_gap_m: float = spec_field(
-        0.05, doc="surface gap to the leader within which the follower does not close in", unit="m"
+        0.05,
+        doc="surface gap to the leader within which the follower does not close in",
+        unit="m",
+        ge=0.0,
     )
     back_off_mps: float = spec_field(
-        0.03, doc="reverse speed when the leader is closer than half leader_gap_m", unit="m/s"
+        0.03,
+        doc="reverse speed when the leader is closer than half leader_gap_m",
+        unit="m/s",
+        ge=0.0,
     )
 
     def __post_init__(self) -> None:

@@ -23,13 +23,19 @@ from lfbullet.world.spec import spec_field
 
 @dataclass(frozen=True)
 class GoToGoalParams:
-    speed_mps: float = spec_field(0.1, doc="cruise speed", unit="m/s")
+    speed_mps: float = spec_field(0.1, doc="cruise speed", unit="m/s", gt=0.0)
     heading_gain: float = spec_field(2.0, doc="turn rate per radian of heading error", unit="1/s")
     smoothing: float = spec_field(
-        0.3, doc="share of a new scan's repulsion taken each tick (1 = no filtering)"
+        0.3,
+        doc="share of a new scan's repulsion taken each tick (1 = no filtering)",
+        gt=0.0,
+        le=1.0,
     )
     vortex_share: float = spec_field(
-        0.7, doc="share of the repulsion turned sideways so the robot slides along obstacles"
+        0.7,
+        doc="share of the repulsion turned sideways so the robot slides along obstacles",
+        ge=0.0,
+        le=1.0,
     )
     potential: PotentialParams = spec_field(
         factory=PotentialParams, doc="potential field used to avoid sensed obstacles"

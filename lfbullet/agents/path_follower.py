@@ -39,21 +39,29 @@ class PathFollowerParams:
         (), doc="known obstacle centres the path is planned around (world frame)", unit="m"
     )
     scale: float = spec_field(
-        1.0, doc="world metres per planning unit (0.25: a 1 m run is the paper's 4 m)", unit="m"
+        1.0,
+        doc="world metres per planning unit (0.25: a 1 m run is the paper's 4 m)",
+        unit="m",
+        gt=0.0,
     )
     rho_eff: float = spec_field(
-        0.557, doc="obstacle influence radius, in planning units (paper: 0.557)"
+        0.557, doc="obstacle influence radius, in planning units (paper: 0.557)", gt=0.0
     )
     crosspoints: Literal["foot", "particle"] = spec_field(
         "foot", doc="cross points solved as perpendicular feet, or searched (paper's layout)"
     )
     particles: int = spec_field(20, doc="PSO swarm size (paper: 20)")
-    iterations: int = spec_field(1200, doc="PSO iterations of the one plan at start (paper: 1200)")
+    iterations: int = spec_field(
+        1200, doc="PSO iterations of the one plan at start (paper: 1200)", ge=1
+    )
     speed_mps: float = spec_field(
-        0.06, doc="speed of the reference point along the path", unit="m/s"
+        0.06, doc="speed of the reference point along the path", unit="m/s", gt=0.0
     )
     max_lead_m: float = spec_field(
-        0.05, doc="the reference waits while it is farther than this ahead of the robot", unit="m"
+        0.05,
+        doc="the reference waits while it is farther than this ahead of the robot",
+        unit="m",
+        gt=0.0,
     )
     spacing_m: float = spec_field(
         0.002, doc="waypoint spacing of the tracked polyline", unit="m", gt=0.0

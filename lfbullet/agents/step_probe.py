@@ -48,7 +48,9 @@ class StepProbeParams:
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
     tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " gains or fuzzy")
     reverse: bool = spec_field(True, doc="back up to a waypoint behind rather than turn round")
-    arrive_m: float = spec_field(0.003, doc="stop within this distance of the waypoint", unit="m")
+    arrive_m: float = spec_field(
+        0.003, doc="stop within this distance of the waypoint", unit="m", gt=0.0
+    )
 
     def __post_init__(self) -> None:
         check_choice(self.controller, self.tuned_file)

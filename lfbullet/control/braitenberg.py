@@ -27,9 +27,12 @@ class BraitenbergParams:
     )
     divisor: float = spec_field(350.0, doc="weighted sensor sum is divided by this", gt=0.0)
     unit_rad_s: float = spec_field(
-        0.045, doc="rad/s per course speed unit (bias then cruises near half speed)", unit="rad/s"
+        0.045,
+        doc="rad/s per course speed unit (bias then cruises near half speed)",
+        unit="rad/s",
+        gt=0.0,
     )
-    max_intensity: float = spec_field(4095.0, doc="IR reading at contact")
+    max_intensity: float = spec_field(4095.0, doc="IR reading at contact", ge=0.0)
     falloff_m: float = spec_field(0.012, doc="IR intensity e-folding distance", unit="m", gt=0.0)
 
 

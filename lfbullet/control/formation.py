@@ -35,8 +35,8 @@ class ErrorController(Protocol):
 class ProportionalController:
     """Rates proportional to the errors: k_d·e_d and k_θ·e_θ."""
 
-    k_d: float = spec_field(1.0, doc="gain on the position error", unit="1/s")
-    k_theta: float = spec_field(2.0, doc="gain on the orientation error", unit="1/s")
+    k_d: float = spec_field(1.0, doc="gain on the position error", unit="1/s", ge=0.0)
+    k_theta: float = spec_field(2.0, doc="gain on the orientation error", unit="1/s", ge=0.0)
 
     def __call__(self, e_d: np.ndarray, e_theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.k_d * np.asarray(e_d, dtype=float), self.k_theta * np.asarray(e_theta, float)
@@ -125,7 +125,7 @@ class CartesianLaw(FormationLaw):
     """
 
     lookahead_m: float = spec_field(
-        0.1, doc="distance down the slot's path that the follower steers for", unit="m"
+        0.1, doc="distance down the slot's path that the follower steers for", unit="m", gt=0.0
     )
 
     def rates(self, follower, leader, leader_twist, offset, controller):

@@ -123,10 +123,14 @@ def memberships(points: np.ndarray, x: np.ndarray) -> np.ndarray:
 class FuzzyConfig:
     """Parameters of the fuzzy controller (world-file ``controller: fuzzy`` block)."""
 
-    v_max: float = spec_field(0.129, doc="forward-speed scale of the v universe", unit="m/s")
-    omega_max: float = spec_field(2.0, doc="turn-rate scale of the ω universe", unit="rad/s")
+    v_max: float = spec_field(
+        0.129, doc="forward-speed scale of the v universe", unit="m/s", gt=0.0
+    )
+    omega_max: float = spec_field(
+        2.0, doc="turn-rate scale of the ω universe", unit="rad/s", gt=0.0
+    )
     d_scale_m: float = spec_field(
-        0.1, doc="position error at which e_d is fully N or P (untuned layout)", unit="m"
+        0.1, doc="position error at which e_d is fully N or P (untuned layout)", unit="m", gt=0.0
     )
     grid_points: int = spec_field(201, doc="samples of each output universe for the centroid", ge=2)
     rules: Literal["standard", "slow_forward", "decoupled"] = spec_field(

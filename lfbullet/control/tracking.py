@@ -23,9 +23,11 @@ from lfbullet.world.spec import spec_field
 
 @dataclass(frozen=True)
 class KanayamaGains:
-    k_x: float = spec_field(1.0, doc="along-track gain", unit="1/s")
-    k_y: float = spec_field(400.0, doc="cross-track gain", unit="1/m^2")
-    k_theta: float = spec_field(40.0, doc="heading gain (2 √k_y: critically damped)", unit="1/m")
+    k_x: float = spec_field(1.0, doc="along-track gain", unit="1/s", ge=0.0)
+    k_y: float = spec_field(400.0, doc="cross-track gain", unit="1/m^2", ge=0.0)
+    k_theta: float = spec_field(
+        40.0, doc="heading gain (2 √k_y: critically damped)", unit="1/m", ge=0.0
+    )
 
 
 def kanayama(

@@ -16,16 +16,21 @@ from lfbullet.world.spec import spec_field
 
 @dataclass(frozen=True)
 class PotentialParams:
-    attraction_gain: float = spec_field(1.0, doc="ξ: attractive force per metre to the goal")
-    attraction_cap_m: float = spec_field(
-        0.3, doc="d*: beyond this distance the attraction stops growing (conic well)", unit="m"
+    attraction_gain: float = spec_field(
+        1.0, doc="ξ: attractive force per metre to the goal", ge=0.0
     )
-    repulsion_gain: float = spec_field(0.001, doc="η (D in seed 001): repulsion strength")
+    attraction_cap_m: float = spec_field(
+        0.3,
+        doc="d*: beyond this distance the attraction stops growing (conic well)",
+        unit="m",
+        gt=0.0,
+    )
+    repulsion_gain: float = spec_field(0.001, doc="η (D in seed 001): repulsion strength", ge=0.0)
     influence_m: float = spec_field(
-        0.15, doc="l_t: obstacles farther than this do not repel", unit="m"
+        0.15, doc="l_t: obstacles farther than this do not repel", unit="m", gt=0.0
     )
     min_distance_m: float = spec_field(
-        0.01, doc="l_x: repulsion saturates at this distance", unit="m"
+        0.01, doc="l_x: repulsion saturates at this distance", unit="m", gt=0.0
     )
 
 
