@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from lfbullet.agents.base import Agent
 from lfbullet.agents.registry import register_stack
-from lfbullet.simulation import Simulation
+from lfbullet.simulation import RunResult, Simulation
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world import WorldSpec, parse_world
 from lfbullet.world.spec import spec_field
@@ -38,3 +38,12 @@ def world(text: str) -> WorldSpec:
 def run_ticks(sim: Simulation, ticks: int) -> None:
     for _ in range(ticks):
         sim.step()
+
+
+def run_world(spec: WorldSpec) -> RunResult:
+    """Run ``spec`` to its stop condition and release the physics client."""
+    sim = Simulation(spec)
+    try:
+        return sim.run()
+    finally:
+        sim.close()

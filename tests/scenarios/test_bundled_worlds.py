@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from lfbullet.results import build_results
-from lfbullet.simulation import Simulation
 from lfbullet.world import load_world
+from tests.helpers import run_world
 
 WORLDS = sorted((Path(__file__).resolve().parents[2] / "worlds").glob("*.yaml"))
 
@@ -22,11 +22,7 @@ def test_the_worlds_folder_is_found() -> None:
 def test_bundled_world_runs_its_first_second(path: Path) -> None:
     world = load_world(path)
     world = dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=1.0))
-    sim = Simulation(world)
-    try:
-        result = sim.run()
-    finally:
-        sim.close()
+    result = run_world(world)
     doc = build_results(result, {})
     assert set(doc["robots"]) == {r.name for r in world.robots}
     assert result.trajectory.t[-1] == pytest.approx(1.0, abs=1.5 / world.sim.control_hz)

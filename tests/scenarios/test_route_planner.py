@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from lfbullet.simulation import Simulation
 from lfbullet.world import parse_world
+from tests.helpers import run_world
 
 U_TRAP = """
 name: small_u
@@ -28,14 +28,10 @@ sensors:
 
 @pytest.mark.parametrize("seed", [0, 1])
 def test_default_leader_escapes_a_u_trap_without_static_collisions(seed):
-    world = parse_world(U_TRAP, "<u>")
+    world = parse_world(U_TRAP, "<u>", seed_override=seed)
     assert world.agents["leader"].stack == "route_planner"
     assert world.agents["leader"].params.planner == "dpso"
-    sim = Simulation(world)
-    try:
-        result = sim.run()
-    finally:
-        sim.close()
+    result = run_world(world)
     assert result.stop_reason == "leader_at_goal"
     static = [c for c in result.trajectory.contacts if c.kind in ("obstacle", "wall")]
     assert static == []
@@ -50,11 +46,7 @@ def test_a_collapsed_gpso_swarm_holds_the_leader_still_and_reports_failure():
         "stop: leader_at_goal}\nagents:\n"
         "  leader: {stack: route_planner, planner: gpso, stall_s: 4.0}",
     )
-    sim = Simulation(parse_world(text, "<u>"))
-    try:
-        result = sim.run()
-    finally:
-        sim.close()
+    result = run_world(parse_world(text, "<u>"))
     assert result.stop_reason == "agent_failed"
     assert result.trajectory.t[-1] < 60.0 - 1.0
     leader_modes = [modes[0] for modes in result.trajectory.modes]
@@ -71,9 +63,5 @@ def test_leader_finishes_on_a_goal_off_its_obstacle_memory_cell_centre(seed):
         "robots: [{name: leader, role: leader, pose: [-0.4, 0.0, 0.0]}]\n"
         f"seed: {seed}\n"
     )
-    sim = Simulation(parse_world(text, "<tight>"))
-    try:
-        result = sim.run()
-    finally:
-        sim.close()
+    result = run_world(parse_world(text, "<tight>"))
     assert result.stop_reason == "leader_at_goal"

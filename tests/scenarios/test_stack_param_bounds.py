@@ -10,9 +10,9 @@ import pytest
 import yaml
 
 from lfbullet.agents.registry import stacks
-from lfbullet.simulation import Simulation
 from lfbullet.world import WorldError, parse_world
 from lfbullet.world.convert import input_fields
+from tests.helpers import run_world
 
 BASE = {
     "name": "probe",
@@ -64,11 +64,7 @@ def test_zero_or_negative_parameters_never_crash_a_run(stack: str) -> None:
         except WorldError:
             continue
         try:
-            sim = Simulation(world)
-            try:
-                sim.run()
-            finally:
-                sim.close()
+            run_world(world)
         except Exception as exc:  # noqa: BLE001 - the test reports every kind of crash
             crashes.append(f"{base} {'.'.join(path)}={value}: {type(exc).__name__}: {exc}")
     assert crashes == []
