@@ -6,10 +6,10 @@ from dataclasses import dataclass
 
 from lfbullet.agents.base import Agent
 from lfbullet.agents.registry import register_stack
+from lfbullet.schema import spec_field
 from lfbullet.simulation import RunResult, Simulation
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world import WorldSpec, parse_world
-from lfbullet.world.spec import spec_field
 
 
 @dataclass(frozen=True)

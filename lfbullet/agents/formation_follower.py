@@ -35,6 +35,7 @@ from lfbullet.control.formation import CartesianLaw, ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import EPUCK, twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, repulsion
+from lfbullet.schema import spec_field
 from lfbullet.types import (
     AgentOutput,
     Observation,
@@ -45,7 +46,6 @@ from lfbullet.types import (
     wrap_angle,
     wrap_angles,
 )
-from lfbullet.world.spec import spec_field
 
 _MATE_RADIUS_M = EPUCK.body_radius_m + 0.025
 

@@ -17,8 +17,8 @@ from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, attraction, repulsion, with_vortex
+from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand, wrap_angle
-from lfbullet.world.spec import spec_field
 
 
 @dataclass(frozen=True)

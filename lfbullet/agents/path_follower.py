@@ -27,8 +27,8 @@ from lfbullet.control.tracking import KanayamaGains, PathTracker
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
 from lfbullet.planning.polynomial import LiChenProblem, PolynomialPath, plan, to_path_frame
 from lfbullet.planning.polynomial import waypoints as path_waypoints
+from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, WheelCommand
-from lfbullet.world.spec import spec_field
 
 STOP = WheelCommand(0.0, 0.0)
 

@@ -16,8 +16,8 @@ import numpy as np
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
-from lfbullet.world.spec import spec_field
 
 
 @dataclass(frozen=True)

@@ -32,8 +32,8 @@ from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import EPUCK, twist_to_wheels
 from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
-from lfbullet.world.spec import spec_field
 
 _MATE_RADIUS_M = EPUCK.body_radius_m + 0.025  # ring hits this close to a team mate are the mate
 _HOLD_M = 0.01  # a waypoint this close gives no heading (a collapsed swarm sits on the robot)

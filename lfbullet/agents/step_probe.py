@@ -29,8 +29,8 @@ from lfbullet.control.drive import (
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist
-from lfbullet.world.spec import spec_field
 
 
 @dataclass(frozen=True)

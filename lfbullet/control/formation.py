@@ -21,8 +21,8 @@ from typing import Any, Protocol
 import numpy as np
 
 from lfbullet.control.fuzzy import FuzzyConfig, FuzzyController
+from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, Twist, wrap_angles
-from lfbullet.world.spec import spec_field
 
 
 class ErrorController(Protocol):

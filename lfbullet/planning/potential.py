@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lfbullet.schema import spec_field
 from lfbullet.types import RangeScan
-from lfbullet.world.spec import spec_field
 
 
 @dataclass(frozen=True)

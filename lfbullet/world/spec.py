@@ -12,30 +12,10 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
+from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
 
 Vec2 = tuple[float, float]
-
-
-def spec_field(
-    default: Any = ...,
-    *,
-    doc: str,
-    unit: str = "",
-    factory: Any = None,
-    gt: float | None = None,
-    ge: float | None = None,
-    le: float | None = None,
-) -> Any:
-    """A dataclass field with its world-format documentation attached; a world file's value
-    must be greater than ``gt`` / at least ``ge`` / at most ``le`` when those are given (checked
-    on loading)."""
-    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge, "le": le}
-    if factory is not None:
-        return field(default_factory=factory, metadata=meta)
-    if default is ...:
-        return field(metadata=meta)
-    return field(default=default, metadata=meta)
 
 
 @dataclass(frozen=True)

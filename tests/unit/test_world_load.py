@@ -9,6 +9,7 @@ from typing import Literal
 import pytest
 
 from lfbullet.agents.registry import stacks
+from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
 from lfbullet.world import (
     AgentSpec,
@@ -28,7 +29,6 @@ from lfbullet.world import (
     parse_world,
 )
 from lfbullet.world.convert import from_mapping
-from lfbullet.world.spec import spec_field
 
 # A complete, valid world; test_world_errors.py breaks it one field at a time.
 GOOD = """\
