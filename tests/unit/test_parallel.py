@@ -1,23 +1,106 @@
-"""The evaluation interface returns results in task order on every local backend."""
+"""The evaluation interface: task order, failures as values, worker caps, progress, Ray."""
 
 from __future__ import annotations
 
+import argparse
+import io
+
 import pytest
 
-from lfbullet.parallel import evaluate
+from lfbullet.parallel import (
+    EvaluationError,
+    TaskFailure,
+    add_parallel_arguments,
+    evaluate,
+    resolve_workers,
+)
+from tests.tasks import die_on_two, square, square_but_not_three
 
 
-def _square(x: int) -> int:
-    return x * x
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
 
 
 @pytest.mark.parametrize("backend", ["serial", "process"])
 def test_results_in_task_order(backend):
-    assert evaluate(_square, list(range(7)), backend=backend, workers=2) == [
-        x * x for x in range(7)
-    ]
+    assert evaluate(square, list(range(7)), backend=backend, workers=2) == [x * x for x in range(7)]
 
 
 def test_unknown_backend_is_an_error():
     with pytest.raises(ValueError, match="unknown backend"):
-        evaluate(_square, [1, 2], backend="carrier-pigeon", workers=2)
+        evaluate(square, [1, 2], backend="carrier-pigeon", workers=2)
+
+
+@pytest.mark.parametrize("backend", ["serial", "process"])
+def test_a_failing_task_comes_back_as_a_value_naming_its_parameters(backend):
+    tasks = [(i, f"p{i}") for i in range(5)]
+    out = evaluate(
+        square_but_not_three,
+        [i for i, _ in tasks],
+        backend=backend,
+        workers=2,
+        errors="return",
+        describe=lambda x: f"x={x}",
+    )
+    assert [o for k, o in enumerate(out) if k != 3] == [0, 1, 4, 16]
+    failure = out[3]
+    assert isinstance(failure, TaskFailure)
+    assert failure.index == 3 and failure.task == "x=3"
+    assert failure.error == "ValueError: three is not allowed (got 3)"
+    assert "square_but_not_three" in failure.traceback
+    assert str(failure) == "task 3 (x=3) failed: ValueError: three is not allowed (got 3)"
+
+
+def test_failures_raise_one_error_after_every_task_ran():
+    with pytest.raises(EvaluationError) as info:
+        evaluate(square_but_not_three, [3, 1, 3], backend="serial")
+    assert [f.index for f in info.value.failures] == [0, 2]
+    assert str(info.value).startswith("2 of 3 tasks failed; task 0 (3) failed: ValueError")
+
+
+def test_a_dead_worker_fails_tasks_instead_of_the_evaluation():
+    out = evaluate(die_on_two, [0, 1, 2], backend="process", workers=2, errors="return")
+    assert isinstance(out[2], TaskFailure)
+    assert "BrokenProcessPool" in out[2].error
+    assert all(o == i or isinstance(o, TaskFailure) for i, o in enumerate(out))
+
+
+def test_workers_are_capped_by_the_cores():
+    assert resolve_workers(8, cores=2) == 2
+    assert resolve_workers(1, cores=2) == 1
+    assert resolve_workers(None, cores=3) == 3
+    with pytest.raises(ValueError, match="at least 1"):
+        resolve_workers(0, cores=2)
+
+
+def test_progress_line_only_on_a_terminal(monkeypatch):
+    terminal = _Terminal()
+    monkeypatch.setattr("sys.stderr", terminal)
+    evaluate(square, [1, 2, 3], backend="serial", progress="squares")
+    text = terminal.getvalue()
+    assert "\rsquares: 3/3 runs" in text and "ETA 0:00" in text and text.endswith("\n")
+    piped = io.StringIO()
+    monkeypatch.setattr("sys.stderr", piped)
+    evaluate(square, [1, 2, 3], backend="serial", progress="squares")
+    assert piped.getvalue() == ""
+
+
+def test_script_options_are_checked():
+    parser = argparse.ArgumentParser()
+    add_parallel_arguments(parser, workers=2)
+    args = parser.parse_args(["--backend", "ray"])
+    assert (args.backend, args.workers) == ("ray", 2)
+    with pytest.raises(SystemExit):
+        parser.parse_args(["--workers", "0"])
+    with pytest.raises(SystemExit):
+        parser.parse_args(["--backend", "mpi"])
+
+
+def test_ray_gives_the_process_pool_results_and_failures(local_ray):
+    tasks = list(range(6))
+    ray_out = evaluate(square_but_not_three, tasks, backend="ray", workers=2, errors="return")
+    pool_out = evaluate(square_but_not_three, tasks, backend="process", workers=2, errors="return")
+    assert ray_out[:3] == pool_out[:3] and ray_out[4:] == pool_out[4:]
+    assert ray_out[3].error == pool_out[3].error
+    assert "square_but_not_three" in ray_out[3].traceback

@@ -1,0 +1,22 @@
+"""Tiny picklable task functions for the evaluation tests (importable by Ray workers, which do
+not see pytest's test-module paths)."""
+
+from __future__ import annotations
+
+import os
+
+
+def square(x: int) -> int:
+    return x * x
+
+
+def square_but_not_three(x: int) -> int:
+    if x == 3:
+        raise ValueError(f"three is not allowed (got {x})")
+    return x * x
+
+
+def die_on_two(x: int) -> int:
+    if x == 2:
+        os._exit(3)  # a worker that dies, as a segfaulting simulation would
+    return x
