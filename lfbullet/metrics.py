@@ -125,6 +125,12 @@ def team_metrics(
         return team
     leaders = [n for n, e in robots.items() if e["role"] == "leader"]
     deciders = leaders if world.sim.stop == "leader_at_goal" and leaders else list(robots)
+    if world.sim.stop == "any_at_goal":  # the first robot there (an elected leader) decides
+        arrived = [e["time_to_goal_s"] for e in robots.values() if e["reached_goal"]]
+        team["success"] = bool(arrived)
+        if arrived:
+            team["time_to_goal_s"] = min(arrived)
+        return team
     team["success"] = all(robots[n]["reached_goal"] for n in deciders)
     if team["success"]:
         team["time_to_goal_s"] = max(robots[n]["time_to_goal_s"] for n in deciders)

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from lfbullet import __version__, metrics
+from lfbullet.faults import fault_log
 from lfbullet.simulation import RunResult
 
 TIMING_KEYS = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick")
@@ -63,6 +64,7 @@ def build_results(result: RunResult, parameters: dict[str, Any]) -> dict[str, An
         "robots": robots,
         "radio": result.radio,
         "contacts": [asdict(c) for c in traj.contacts],
+        "faults": fault_log(world.faults),
     }
 
 

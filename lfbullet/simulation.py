@@ -16,6 +16,7 @@ from lfbullet.agents.base import Agent, AgentContext, KnownMap
 from lfbullet.agents.budget import Budget
 from lfbullet.agents.registry import stacks
 from lfbullet.comms import Radio
+from lfbullet.faults import FaultLayer
 from lfbullet.recorder import Recorder, Trajectory
 from lfbullet.rng import RngBank
 from lfbullet.sim.engine import PhysicsEngine
@@ -97,6 +98,7 @@ class Simulation:
         self.engine = PhysicsEngine(self.world, gui=self.options.gui)
         self.sensors = Sensors(self.world, self.engine, rngs)
         self.radio = Radio(self.world.radio, self.names, self.control_dt, rngs.get("radio"))
+        self.faults = FaultLayer(self.world)
         self.agents = build_agents(self.world, rngs)
         self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
         self.recorder = Recorder(len(self.names))
@@ -112,6 +114,9 @@ class Simulation:
         """One control tick: sense all robots, let all agents think, act, step physics."""
         engine = self.engine
         assert engine is not None
+        self.faults.begin_tick(self.t)
+        for index in self.faults.removals():
+            engine.remove_robot(index)
         truth = self._truth
         frame = self.sensors.read(truth, self.t)
         inboxes = self.radio.deliver(self.tick)
@@ -131,14 +136,20 @@ class Simulation:
                 inbox=inboxes[i],
                 goal=goal,
             )
-            outputs.append(self.budget.measure(robot.name, _bind(agent, obs)))
+            seen = self.faults.observation(i, obs)
+            if seen is None:  # removed: no firmware runs
+                outputs.append(_REMOVED)
+                continue
+            outputs.append(self.budget.measure(robot.name, _bind(agent, seen)))
         engine.set_wheel_speeds(
-            np.array([o.command.left for o in outputs]),
-            np.array([o.command.right for o in outputs]),
+            *self.faults.wheels(
+                np.array([o.command.left for o in outputs]),
+                np.array([o.command.right for o in outputs]),
+            )
         )
         for i, out in enumerate(outputs):
             self.status[self.names[i]] = out.status
-            if out.broadcast is not None:
+            if out.broadcast is not None and self.faults.can_send(i):
                 self.radio.send(self.tick, self.t, i, out.broadcast, truth.xy)
         self.recorder.record(self.t, truth, outputs, engine.moving_obstacle_positions())
         engine.step_control_period()
@@ -161,6 +172,8 @@ class Simulation:
         at_goal = np.hypot(*(xy - np.asarray(goal.position)).T) <= goal.tolerance
         if self.world.sim.stop == "leader_at_goal" and self._leader is not None:
             return "leader_at_goal" if at_goal[self._leader] else None
+        if self.world.sim.stop == "any_at_goal":
+            return "any_at_goal" if bool(np.any(at_goal)) else None
         return "all_at_goal" if bool(np.all(at_goal)) else None
 
     def run(self, progress: Callable[[float, float], None] | None = None) -> RunResult:
@@ -201,6 +214,9 @@ class Simulation:
         if self.engine is not None:
             self.engine.close()
             self.engine = None
+
+
+_REMOVED = AgentOutput(WheelCommand(0.0, 0.0), mode="removed", status="removed")
 
 
 def _bind(agent: Agent, obs: Observation) -> Callable[[], AgentOutput]:

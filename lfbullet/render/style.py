@@ -24,6 +24,7 @@ ROBOT_COLORS: tuple[Color, ...] = (
 )
 GOAL: Color = (230, 171, 2)
 COLLISION: Color = (214, 39, 40)
+FAULT: Color = (148, 0, 211)
 OBSTACLE: Color = (150, 150, 158)
 MOVING: Color = (217, 115, 38)
 WALL: Color = (90, 90, 97)

@@ -146,6 +146,19 @@ def _markers(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) -
     for contact in traj.contacts:
         p = tuple(lay.ipx(contact.xy)[0])
         cv2.drawMarker(img, p, style.COLLISION, cv2.MARKER_TILTED_CROSS, 14, 2, cv2.LINE_AA)
+    _faults(img, lay, world, traj)
+
+
+def _faults(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) -> None:
+    """A triangle where each faulted robot was when its fault began, labelled kind and time."""
+    names = [r.name for r in world.robots]
+    for fault in world.faults:
+        k = min(int(np.searchsorted(traj.t, fault.start_s - 1e-9)), len(traj.t) - 1)
+        for i in [i for i, n in enumerate(names) if fault.robot in (None, n)]:
+            p = tuple(lay.ipx(traj.pose[k, i, :2])[0])
+            cv2.drawMarker(img, p, style.FAULT, cv2.MARKER_TRIANGLE_UP, 18, 2, cv2.LINE_AA)
+            label = f"{fault.kind} {fault.start_s:g}s"
+            style.text(img, label, (p[0] + 10, p[1] - 10), 0.4, color=style.FAULT)
 
 
 def _footer(img: np.ndarray, lay: Layout, world: WorldSpec) -> None:
@@ -173,6 +186,10 @@ def _footer(img: np.ndarray, lay: Layout, world: WorldSpec) -> None:
             lambda c: cv2.drawMarker(img, c, style.COLLISION, cv2.MARKER_TILTED_CROSS, 12, 2),
         ),
     ]
+    if world.faults:
+        symbols.append(
+            ("fault", lambda c: cv2.drawMarker(img, c, style.FAULT, cv2.MARKER_TRIANGLE_UP, 12, 2))
+        )
     for label, draw in symbols:
         draw((x + 8, y))
         style.text(img, label, (x + 20, y + 5), 0.5)

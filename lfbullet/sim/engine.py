@@ -16,6 +16,8 @@ import pybullet as pb
 from lfbullet.sim import bodies, raycast, robot
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
+_FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
+
 
 @dataclass(frozen=True)
 class TruthState:
@@ -69,6 +71,8 @@ class PhysicsEngine:
         for i, handle in enumerate(self.robots):
             self._kind_of[handle.body_id] = (bodies.KIND_ROBOT, i)
         self._robot_ids = [h.body_id for h in self.robots]
+        self._removed = np.zeros(len(self.robots), dtype=bool)
+        self._last_truth: TruthState | None = None
         self._build_ray_scene(world)
         self._touching: set[tuple[int, int]] = set()
         # Settle the robots onto the floor before the run's clock starts.
@@ -92,14 +96,25 @@ class PhysicsEngine:
         return len(self.robots)
 
     def truth(self) -> TruthState:
-        """Read every robot's state once (positions, yaw, velocities, wheel angles)."""
+        """Read every robot's state once (positions, yaw, velocities, wheel angles).
+
+        A removed robot keeps the pose it was removed at, at rest (see :meth:`remove_robot`).
+        """
         n = self.n_robots
         xy = np.empty((n, 2))
         yaw = np.empty(n)
-        vel = np.empty((n, 2))
-        rate = np.empty(n)
+        vel = np.zeros((n, 2))
+        rate = np.zeros(n)
         c = self.client
+        last = self._last_truth
+        wheels = np.zeros((n, 2))
+        present = np.flatnonzero(~self._removed)
+        wheels[present] = robot.wheel_angles(c, [self.robots[i] for i in present])
         for i, body in enumerate(self._robot_ids):
+            if self._removed[i]:
+                assert last is not None
+                xy[i], yaw[i], wheels[i] = last.xy[i], last.yaw[i], last.wheel_angles[i]
+                continue
             pos, quat = pb.getBasePositionAndOrientation(body, physicsClientId=c)
             lin, ang = pb.getBaseVelocity(body, physicsClientId=c)
             xy[i] = pos[0], pos[1]
@@ -107,7 +122,27 @@ class PhysicsEngine:
             yaw[i] = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
             vel[i] = lin[0], lin[1]
             rate[i] = ang[2]
-        return TruthState(xy, yaw, vel, rate, robot.wheel_angles(c, self.robots))
+        self._last_truth = TruthState(xy, yaw, vel, rate, wheels)
+        return self._last_truth
+
+    def remove_robot(self, index: int) -> None:
+        """Take robot ``index`` out of the world (a failed robot lifted off the floor).
+
+        Its body is deleted, so nothing collides with it and no ray sees it; :meth:`truth`
+        keeps reporting the pose it had, at rest, so logs and metrics stay aligned.
+        """
+        if self._removed[index]:
+            return
+        if self._last_truth is None:
+            self.truth()
+        pb.removeBody(self._robot_ids[index], physicsClientId=self.client)
+        self._removed[index] = True
+        self._touching = {pair for pair in self._touching if pair[0] != index}
+
+    @property
+    def removed(self) -> np.ndarray:
+        """(N,) which robots have been removed (read-only copy)."""
+        return self._removed.copy()
 
     def cast_rays(
         self,
@@ -124,6 +159,7 @@ class PhysicsEngine:
         in plan (every body is a vertical prism; see :mod:`lfbullet.sim.raycast`).
         """
         moving_xy = self.moving_obstacle_positions()
+        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
         circles = raycast.Circles(
             np.vstack([self._circles.centres, robot_xy, moving_xy[self._moving_is_circle]]),
             np.concatenate(
@@ -142,7 +178,9 @@ class PhysicsEngine:
         return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
 
     def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
-        robot.set_wheel_speeds(self.client, self.robots, left, right)
+        keep = ~self._removed
+        robots = [h for h, k in zip(self.robots, keep, strict=True) if k]
+        robot.set_wheel_speeds(self.client, robots, np.asarray(left)[keep], np.asarray(right)[keep])
 
     def step_control_period(self) -> None:
         """Advance one control period: move obstacles and step physics ``substeps`` times."""
@@ -158,6 +196,8 @@ class PhysicsEngine:
         touching: set[tuple[int, int]] = set()
         c = self.client
         for i, body in enumerate(self._robot_ids):
+            if self._removed[i]:
+                continue
             for point in pb.getContactPoints(bodyA=body, physicsClientId=c):
                 other = point[2]
                 if other != self.floor:

@@ -15,6 +15,7 @@ from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
+from lfbullet.world.fault_checks import check_faults
 from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import (
     AgentSpec,
@@ -59,6 +60,7 @@ def check_world(world: WorldSpec) -> None:
     for role, agent in world.agents.items():
         _check_estimator(agent, world.sensors_for(role), f"agents.{role}")
     _check_radio(world.radio)
+    check_faults(world)
 
 
 def _positive(value: float, path: str) -> None:

@@ -25,9 +25,10 @@ class SimSpec:
         20, doc="control ticks per second; must divide physics_hz exactly", unit="Hz"
     )
     duration_s: float = spec_field(60.0, doc="longest a run may last (sim time)", unit="s")
-    stop: Literal["leader_at_goal", "all_at_goal", "duration"] = spec_field(
+    stop: Literal["leader_at_goal", "all_at_goal", "any_at_goal", "duration"] = spec_field(
         "leader_at_goal",
-        doc="when a run ends before duration_s: leader_at_goal, all_at_goal or duration",
+        doc="when a run ends before duration_s: leader_at_goal, all_at_goal, any_at_goal (the "
+        "first robot there: for teams that elect their leader on board) or duration",
     )
 
 
@@ -179,6 +180,46 @@ class RenderSpec:
     )
 
 
+FaultKind = Literal[
+    "motor_failure",
+    "robot_removed",
+    "radio_blackout",
+    "sensor_dropout",
+    "wheel_failure",
+    "speed_limit",
+]
+
+
+@dataclass(frozen=True)
+class FaultSpec:
+    """One injected fault: what fails, on which robot, from when to when (docs/hybrid.md)."""
+
+    kind: FaultKind = spec_field(
+        doc="motor_failure (motors stop; firmware and radio go on), robot_removed (taken out of "
+        "the world: no body, sensing, radio or firmware), radio_blackout (sends and receives "
+        "nothing), sensor_dropout (one sensor reads nothing), wheel_failure (one wheel's speed "
+        "scaled: 0 = stuck), speed_limit (battery sag: wheel speeds capped)"
+    )
+    start_s: float = spec_field(doc="when the fault starts (sim time)", unit="s", ge=0.0)
+    end_s: float | None = spec_field(
+        None, doc="when it ends (sim time, after start_s; null: until the run ends)", unit="s"
+    )
+    robot: str | None = spec_field(None, doc="the robot's name (null: every robot)")
+    sensor: Literal["ring", "ir", "gps", "encoders", "accelerometer"] | None = spec_field(
+        None,
+        doc="sensor_dropout: ring, ir, gps or accelerometer read nothing (null in the "
+        "Observation); encoders hold their last counts",
+    )
+    wheel: Literal["left", "right"] | None = spec_field(None, doc="wheel_failure: which wheel")
+    factor: float | None = spec_field(
+        None,
+        doc="wheel_failure: share of the commanded speed the wheel turns at (0 = stuck); "
+        "speed_limit: share of the top wheel speed the motors can still reach",
+        ge=0.0,
+        le=1.0,
+    )
+
+
 @dataclass(frozen=True)
 class AgentSpec:
     """Which on-board stack a role runs; ``params`` is the stack's own frozen params dataclass.
@@ -215,6 +256,9 @@ class WorldSpec:
     )
     radio: RadioSpec = spec_field(factory=RadioSpec, doc="radio channel shared by all robots")
     render: RenderSpec = spec_field(factory=RenderSpec, doc="video camera, size, fps (--video)")
+    faults: tuple[FaultSpec, ...] = spec_field(
+        (), doc="injected faults: robot, motor, wheel, radio and sensor failures in time windows"
+    )
     source: str = field(default="<memory>", compare=False, metadata={"internal": True})
 
     def sensors_for(self, role: str) -> SensorSuiteSpec:
