@@ -25,3 +25,34 @@ class RngBank:
             key = int.from_bytes(hashlib.sha256(name.encode()).digest()[:8], "little")
             self._issued[name] = np.random.default_rng(np.random.SeedSequence([self.seed, key]))
         return self._issued[name]
+
+
+class NormalBlocks:
+    """Standard-normal noise for several members (robots), each from its own named stream.
+
+    Every tick :meth:`next` returns ``sum(widths)`` draws: member ``i``'s ``widths[i]`` values come
+    from ``generators[i]`` alone, so one robot's noise does not depend on which other robots exist
+    or in what order. Draws are made ``block`` ticks at a time (a Generator fills an array in
+    order, so this equals drawing tick by tick) to keep the per-tick cost one slice.
+    """
+
+    def __init__(
+        self, generators: list[np.random.Generator], widths: list[int], block: int = 64
+    ) -> None:
+        self.generators = generators
+        self.widths = widths
+        self.block = block
+        self._buffer = np.zeros((0, int(sum(widths))))
+        self._row = 0
+
+    def next(self) -> np.ndarray:
+        """This tick's draws, members concatenated in order (a view: read, do not keep)."""
+        if self._row == len(self._buffer):
+            blocks = [
+                g.standard_normal((self.block, w))
+                for g, w in zip(self.generators, self.widths, strict=True)
+            ]
+            self._buffer = np.concatenate(blocks, axis=1) if blocks else np.zeros((self.block, 0))
+            self._row = 0
+        self._row += 1
+        return self._buffer[self._row - 1]

@@ -2,8 +2,10 @@
 
 Ranging rings and IR rings of all robots go through one batched ray test; encoders, the
 accelerometer and GPS are derived from the tick's ground truth with the noise, bias and rate
-their world spec gives. Noise comes from one Generator per sensor kind (DESIGN §8), drawn the
-same way whatever the faults, so a faulted run sees the same noise as its clean twin.
+their world spec gives. Noise comes from one stream per robot and sensor
+(``sensors/<robot>/<sensor>``), so adding or reordering robots leaves every other robot's noise
+unchanged, and is drawn the same way whatever the faults, so a faulted run sees the same noise
+as its clean twin.
 
 Faults are applied here, to the readings, so estimators meet them as firmware would: encoder
 slip (a wheel's counted rotation scaled during a window), accelerometer bias drift (bias grows
@@ -17,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.rng import RngBank
+from lfbullet.rng import NormalBlocks, RngBank
 from lfbullet.sim.engine import PhysicsEngine, TruthState
 from lfbullet.sim.robot import BODY_RADIUS_M, IR_YAWS_RAD
 from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeScan
@@ -81,10 +83,11 @@ class Sensors:
         suites = [world.sensors_for(r.role) for r in world.robots]
         self.suites = suites
         self.ticks_per_rev = np.array([s.encoders.ticks_per_rev for s in suites])
-        self._rng_ring = rngs.get("sensors/ring")
-        self._rng_ir = rngs.get("sensors/ir")
-        self._rng_accel = rngs.get("sensors/accel")
-        self._rng_gps = rngs.get("sensors/gps")
+        names = [r.name for r in world.robots]
+
+        def streams(sensor: str, robots: list[int], widths: list[int]) -> NormalBlocks:
+            return NormalBlocks([rngs.get(f"sensors/{names[i]}/{sensor}") for i in robots], widths)
+
         control_hz = world.sim.control_hz
         ring_robots = [i for i, s in enumerate(suites) if s.ring is not None]
         self.ring = _RayGroup(
@@ -102,6 +105,11 @@ class Sensors:
             [suites[i].ir.noise_std for i in ir_robots],
             [1 for _ in ir_robots],
         )
+        everyone = list(range(len(suites)))
+        self._noise_ring = streams("ring", ring_robots, self.ring.counts.tolist())
+        self._noise_ir = streams("ir", ir_robots, self.ir.counts.tolist())
+        self._noise_accel = streams("accel", everyone, [2] * len(everyone))
+        self._noise_gps = streams("gps", everyone, [2] * len(everyone))
         n = len(suites)
         self._gps_next_t = np.zeros(n)
         self._prev_velocity: np.ndarray | None = None
@@ -127,7 +135,7 @@ class Sensors:
 
     def _scan(self, truth: TruthState) -> tuple[list[RangeScan | None], list[RangeScan | None]]:
         """Ring and IR scans of every robot whose sensor is due, from one batched ray test."""
-        groups = ((self.ring, self._rng_ring), (self.ir, self._rng_ir))
+        groups = ((self.ring, self._noise_ring), (self.ir, self._noise_ir))
         due = [g.due_robots(self._tick) for g, _ in groups]
         ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
         geometry = [g.geometry(truth) for g, _ in groups]
@@ -141,7 +149,7 @@ class Sensors:
         )
         out: list[list[RangeScan | None]] = []
         offset = 0
-        for (group, rng), robot_due, mask in zip(groups, due, ray_due, strict=True):
+        for (group, noise), robot_due, mask in zip(groups, due, ray_due, strict=True):
             scans: list[RangeScan | None] = [None] * self.engine.n_robots
             out.append(scans)
             if not group.robots:
@@ -151,7 +159,7 @@ class Sensors:
             frac[mask] = fractions[offset : offset + count]
             offset += count
             hits = frac < 1.0
-            noisy = frac * group.length + rng.normal(0.0, 1.0, len(frac)) * group.noise
+            noisy = frac * group.length + noise.next() * group.noise
             ranges = np.where(hits, np.clip(noisy, 0.0, group.length), group.length)
             per_robot = zip(
                 group.robots,
@@ -189,7 +197,7 @@ class Sensors:
         c, s = np.cos(truth.yaw), np.sin(truth.yaw)
         forward = accel_world[:, 0] * c + accel_world[:, 1] * s
         lateral = -accel_world[:, 0] * s + accel_world[:, 1] * c
-        noise = self._rng_accel.normal(0.0, 1.0, (len(forward), 2))
+        noise = self._noise_accel.next().reshape(-1, 2)
         readings: list[AccelReading | None] = []
         for i, suite in enumerate(self.suites):
             spec = suite.accelerometer
@@ -207,7 +215,7 @@ class Sensors:
         return readings
 
     def _gps(self, truth: TruthState, t: float) -> list[GpsFix | None]:
-        noise = self._rng_gps.normal(0.0, 1.0, (len(self.suites), 2))
+        noise = self._noise_gps.next().reshape(-1, 2)
         fixes: list[GpsFix | None] = []
         for i, suite in enumerate(self.suites):
             spec = suite.gps

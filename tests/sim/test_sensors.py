@@ -7,7 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.sim.sensors import _RIM_M
+from lfbullet.rng import NormalBlocks, RngBank
+from lfbullet.sim.engine import TruthState
+from lfbullet.sim.sensors import _RIM_M, Sensors
 from lfbullet.simulation import Simulation
 from tests.helpers import run_ticks, world
 
@@ -109,3 +111,67 @@ def test_accelerometer_sees_forward_acceleration_from_rest():
     first_moving = sim.agents[0].seen[1].accel.forward
     assert first_moving > 0.5  # 0.08 m/s reached within one 50 ms tick
     sim.close()
+
+
+class _OpenSpace:
+    """An engine stand-in where every ray hits something halfway along (so range noise shows)."""
+
+    def __init__(self, n_robots: int) -> None:
+        self.n_robots = n_robots
+
+    def cast_rays(self, starts, directions, lengths, owners, robot_xy):
+        return np.full(len(lengths), 0.5)
+
+
+def _noise_seen_by(
+    robots: list[tuple[str, float]], who: str = "a", ticks: int = 30
+) -> dict[str, np.ndarray]:
+    """Robot ``who``'s ring, IR, accelerometer and GPS readings over ``ticks`` at a fixed pose."""
+    lines = "\n".join(f"  - {{name: {n}, role: probe, pose: [{x}, 0.0, 0.0]}}" for n, x in robots)
+    spec = world(
+        f"""
+name: streams
+seed: 7
+sim: {{stop: duration}}
+arena: {{size: [4.0, 1.0]}}
+robots:
+{lines}
+agents: {{probe: {{stack: test_constant_wheels}}}}
+sensors: {{probe: {{gps: {{rate_hz: 20.0, noise_std: 0.01}}}}}}
+"""
+    )
+    n = len(robots)
+    truth = TruthState(
+        np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2)), np.zeros(n), np.zeros((n, 2))
+    )
+    sensors = Sensors(spec, _OpenSpace(n), RngBank(spec.seed))
+    a = [name for name, _ in robots].index(who)
+    frames = [sensors.read(truth, k / 20.0) for k in range(ticks)]
+    return {
+        "ring": np.array([f.ring[a].ranges for f in frames]),
+        "ir": np.array([f.ir[a].ranges for f in frames]),
+        "accel": np.array([[f.accel[a].forward, f.accel[a].lateral] for f in frames]),
+        "gps": np.array([[f.gps[a].x, f.gps[a].y] for f in frames]),
+    }
+
+
+def test_adding_or_reordering_robots_leaves_another_robots_noise_unchanged():
+    alone = _noise_seen_by([("a", 0.0), ("b", 1.0)])
+    crowded = _noise_seen_by([("c", -1.0), ("b", 1.0), ("a", 0.0)])
+    for sensor, readings in alone.items():
+        assert np.std(readings) > 0.0, sensor  # the readings are noisy...
+        np.testing.assert_array_equal(readings, crowded[sensor], err_msg=sensor)  # ...identically
+    # b's streams are not a's: the same seed gives different robots different noise.
+    seen_by_b = _noise_seen_by([("a", 0.0), ("b", 1.0)], who="b")
+    assert not np.array_equal(alone["gps"], seen_by_b["gps"])
+
+
+def test_noise_blocks_equal_drawing_tick_by_tick():
+    widths = [3, 1]
+    blocks = NormalBlocks([np.random.default_rng(s) for s in (1, 2)], widths, block=4)
+    direct = [np.random.default_rng(s) for s in (1, 2)]
+    for _ in range(10):  # crosses two block refills
+        expected = np.concatenate(
+            [g.standard_normal(w) for g, w in zip(direct, widths, strict=True)]
+        )
+        np.testing.assert_array_equal(blocks.next(), expected)
