@@ -15,6 +15,7 @@ from lfbullet.simulation import Simulation
 from lfbullet.studies import localization
 from lfbullet.types import Observation, Pose2D
 from lfbullet.world import WorldError, load_world
+from lfbullet.world.spec import EncoderSlipSpec
 from tests.helpers import world
 
 DT = 0.05
@@ -96,10 +97,14 @@ def test_ekf_gps_outage_error_grows_smoothly_and_recovers():
     spec = localization.without_faults(load_world("worlds/localization.yaml"))
     solo = spec.sensors["solo"]
     gps = dataclasses.replace(solo.gps, outages=((10.0, 20.0),))
+    # A 5 % slip of the left encoder during the outage makes dead reckoning drift well past the
+    # GPS noise (without it, drift over 10 s is below the noise and "drifts" is a coin toss).
+    slip = (EncoderSlipSpec("left", 1.05, 10.0, 20.0),)
+    encoders = dataclasses.replace(solo.encoders, slip=slip)
     spec = dataclasses.replace(
         spec,
         sim=dataclasses.replace(spec.sim, duration_s=26.0),
-        sensors={"solo": dataclasses.replace(solo, gps=gps)},
+        sensors={"solo": dataclasses.replace(solo, gps=gps, encoders=encoders)},
     )
     sim = Simulation(spec)
     traj = sim.run().trajectory
@@ -114,8 +119,8 @@ def test_ekf_gps_outage_error_grows_smoothly_and_recovers():
     outage = (t >= 10.0) & (t < 20.0)
     assert np.abs(np.diff(error[outage])).max() < 0.01  # no jump: < 1 cm per 50 ms tick
     assert error[outage].max() < 0.5  # drifts, does not blow up
-    assert error[outage].max() > pre  # dead reckoning alone does drift
-    assert level(22.0, 23.0) < 1.5 * pre  # back within 3 s of GPS returning at 20 s
+    assert error[outage].max() > 5.0 * pre  # dead reckoning alone does drift
+    assert level(22.0, 23.0) < 0.2 * error[outage].max()  # GPS pulls it back within 3 s
 
 
 def test_study_is_deterministic_per_seed():
