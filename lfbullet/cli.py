@@ -45,7 +45,11 @@ def _parser() -> argparse.ArgumentParser:
         help="measure each agent's peak memory per tick (tracemalloc; slower)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress line")
-    p.add_argument("--video", type=Path, help="render the run to this .mp4 after it ends")
+    p.add_argument(
+        "--video",
+        type=Path,
+        help="after the run, render it to this .webm (VP9) or .mp4 (H.264 with the video extra)",
+    )
     _video_options(p)
     return p
 
@@ -63,7 +67,9 @@ def _render_parser() -> argparse.ArgumentParser:
         prog="lfbullet render", description="Re-render a finished run's pictures and video."
     )
     p.add_argument("run_dir", type=Path, help="a run directory (results.json, trajectory.csv)")
-    p.add_argument("--video", type=Path, help="video path (default RUN_DIR/video.mp4)")
+    p.add_argument(
+        "--video", type=Path, help="video path, .webm or .mp4 (default RUN_DIR/video.webm)"
+    )
     _video_options(p)
     return p
 
@@ -71,9 +77,15 @@ def _render_parser() -> argparse.ArgumentParser:
 def video_settings(world: WorldSpec, args: argparse.Namespace):  # noqa: ANN201
     """The video settings of the world file and the command line, or a UsageError."""
     from lfbullet.render.replay import video_settings as settings
+    from lfbullet.render.video import codec_for
 
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: must be at least 1, got {args.workers}")
+    if args.video is not None:
+        try:
+            codec_for(args.video)
+        except ValueError as error:
+            raise UsageError(f"--video: {error}") from None
     try:
         return settings(world, args.camera, args.size, args.fps, args.renderer)
     except ValueError as error:
@@ -87,7 +99,6 @@ def write_pictures(
     planner: str | None,
     video: Path | None,
     settings,  # noqa: ANN001 - lfbullet.render.replay.VideoSettings
-    real_time_factor: float | None,
     workers: int | None,
 ) -> str:
     """topdown.png always; the video and its video.json sidecar when ``video`` is given."""
@@ -99,12 +110,12 @@ def write_pictures(
     save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
     if video is None:
         return ""
-    report = export_video(world, trajectory, video, settings, real_time_factor, workers)
+    report = export_video(world, trajectory, video, settings, workers)
     atomic_write(out_dir / "video.json", json.dumps(dataclasses.asdict(report), indent=2) + "\n")
     cut = ", interrupted" if report.interrupted else ""
     return (
-        f"; video {video} ({report.frames} frames, {report.camera}, {report.renderer}, "
-        f"{report.wall_time_s:.1f} s{cut})"
+        f"; video {video} ({report.frames} frames, {report.codec}, {report.camera}, "
+        f"{report.renderer}, {report.wall_time_s:.1f} s{cut})"
     )
 
 
@@ -191,9 +202,8 @@ def run_world(args: argparse.Namespace) -> int:
         f"collisions {sum(team['collisions'].values())}; results in {out_dir}/",
         flush=True,
     )
-    rtf = document["real_time_factor"]
     pictures = write_pictures(
-        out_dir, world, result.trajectory, args.planner, args.video, settings, rtf, args.workers
+        out_dir, world, result.trajectory, args.planner, args.video, settings, args.workers
     )
     print(f"  topdown.png{pictures}")
     return 0
@@ -208,10 +218,9 @@ def render_run(args: argparse.Namespace) -> int:
     except (FileNotFoundError, ValueError) as error:
         raise UsageError(str(error)) from None
     settings = video_settings(run.world, args)
-    video = args.video or args.run_dir / "video.mp4"
-    rtf = run.results.get("real_time_factor")
+    video = args.video or args.run_dir / "video.webm"
     pictures = write_pictures(
-        args.run_dir, run.world, run.trajectory, run.planner, video, settings, rtf, args.workers
+        args.run_dir, run.world, run.trajectory, run.planner, video, settings, args.workers
     )
     print(f"{args.run_dir}: topdown.png{pictures}")
     return 0

@@ -19,9 +19,12 @@ from lfbullet.sim.camera import camera_mount
 from lfbullet.world.spec import WorldSpec
 
 KINDS = ("overhead", "chase", "robot")
-CHASE_BACK_M = 0.35
-CHASE_UP_M = 0.3
-CHASE_LEAD_M = 0.15
+# The chase camera hangs high and close behind its robot and looks steeply down past it, so the
+# robot sits in the lower third of the frame with what lies ahead above it, and a follower
+# trailing a formation slot (0.1-0.2 m behind) stays under the camera, out of the picture.
+CHASE_BACK_M = 0.28
+CHASE_UP_M = 0.65
+CHASE_LEAD_M = 0.35
 CHASE_SMOOTH_S = 0.4  # time constant of the chase camera's heading filter
 ONBOARD_FOV_DEG = 56.0  # the e-puck camera's horizontal field of view is about 56 degrees
 
@@ -96,9 +99,11 @@ class CameraTrack:
 
 
 def _overhead(world: WorldSpec, frames: int, aspect: float) -> tuple[np.ndarray, ...]:
+    """Straight down on the arena's centre, high enough that the tops of the walls — the part
+    nearest the camera, so the widest in the picture — fit the frame with a small margin."""
     fov = 40.0
     w, h = world.arena.size
-    margin = 2.0 * world.arena.wall_thickness + 0.1
+    margin = 2.0 * world.arena.wall_thickness + 0.04
     half_y = 0.5 * max(h + margin, (w + margin) / aspect)
     height = half_y / math.tan(math.radians(fov) / 2.0) + world.arena.wall_height
     eye = np.tile([0.0, 0.0, height], (frames, 1))

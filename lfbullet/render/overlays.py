@@ -1,4 +1,4 @@
-"""OpenCV overlays on rendered frames: trails, names, goal, HUD and collision flashes (item 3).
+"""OpenCV overlays on rendered frames: trails, names, goal, HUD and collision flashes.
 
 Overlays are drawn from a run's recorded :class:`~lfbullet.recorder.Trajectory` alone, through the
 camera's own matrices (:func:`lfbullet.render.camera.project`), so the model classes know
@@ -35,10 +35,10 @@ class OverlayData:
     goal: tuple[float, float, float] | None  # x, y, tolerance
     contact_t: np.ndarray  # (C,)
     contact_xy: np.ndarray  # (C, 2)
-    real_time_factor: float | None
+    playback_rate: float  # sim seconds per second of video
 
     @classmethod
-    def of(cls, world: WorldSpec, traj: Trajectory, real_time_factor: float | None) -> OverlayData:
+    def of(cls, world: WorldSpec, traj: Trajectory, playback_rate: float = 1.0) -> OverlayData:
         goal = world.goal
         return cls(
             names=tuple(r.name for r in world.robots),
@@ -50,7 +50,7 @@ class OverlayData:
             goal=(*goal.position, goal.tolerance) if goal else None,
             contact_t=np.array([c.t for c in traj.contacts]),
             contact_xy=np.array([c.xy for c in traj.contacts]).reshape(-1, 2),
-            real_time_factor=real_time_factor,
+            playback_rate=playback_rate,
         )
 
 
@@ -65,9 +65,16 @@ def draw(
     view: np.ndarray,
     projection: np.ndarray,
     camera_robot: int = -1,
+    bodies: np.ndarray | None = None,
 ) -> None:
-    """Draw every overlay for sim time ``t`` onto ``image`` (H, W, 3) in place."""
+    """Draw every overlay for sim time ``t`` onto ``image`` (H, W, 3) in place.
+
+    Floor overlays (goal, trails, collision rings) go under the robots: the pixels of
+    ``bodies`` (an (H, W) mask of robot pixels) are restored after drawing them. Names, the
+    collision border and the HUD go on top.
+    """
     size = (image.shape[1], image.shape[0])
+    rendered = image.copy() if bodies is not None else None
     k = max(1, int(np.searchsorted(data.t, t + 1e-9, side="right")))
     n = len(data.names)
 
@@ -93,34 +100,33 @@ def draw(
             style.polyline(image, px, ok, style.lighter(data.colors[i], 0.55), 1)
         px, ok = proj(_on_floor(data.xy[:k, i], TRAIL_Z_M))
         style.polyline(image, px, ok, data.colors[i], 2)
+    recent = (data.contact_t <= t + 1e-9) & (data.contact_t > t - FLASH_S)
+    px, ok = proj(_on_floor(data.contact_xy[recent], TRAIL_Z_M))
+    for p in np.round(px[ok]).astype(int):
+        cv2.circle(image, tuple(p), max(8, image.shape[0] // 25), style.COLLISION, 2, cv2.LINE_AA)
+    if rendered is not None:
+        image[bodies] = rendered[bodies]
+    if recent.any():  # a red frame border while a collision is recent
+        h, w = image.shape[:2]
+        cv2.rectangle(image, (0, 0), (w - 1, h - 1), style.COLLISION, max(4, h // 60))
     labels, ok = proj(_on_floor(data.xy[k - 1], LABEL_Z_M))
     for i in range(n):
         if ok[i] and i != camera_robot:
             x, y = np.round(labels[i]).astype(int)
             w, _ = style.text_size(data.names[i], 0.4)
-            style.text(image, data.names[i], (x - w // 2, y - 8), 0.4, data.colors[i])
-    _flash(image, data, t, proj)
+            style.outlined_text(image, data.names[i], (x - w // 2, y - 8), 0.4, data.colors[i])
     _hud(image, data, t, k)
 
 
-def _flash(image: np.ndarray, data: OverlayData, t: float, proj) -> None:  # noqa: ANN001
-    """A red frame border and a ring at each collision of the last :data:`FLASH_S` seconds."""
-    recent = (data.contact_t <= t + 1e-9) & (data.contact_t > t - FLASH_S)
-    if not recent.any():
-        return
-    h, w = image.shape[:2]
-    cv2.rectangle(image, (0, 0), (w - 1, h - 1), style.COLLISION, max(4, h // 60))
-    px, ok = proj(_on_floor(data.contact_xy[recent], TRAIL_Z_M))
-    for p in np.round(px[ok]).astype(int):
-        cv2.circle(image, tuple(p), max(8, h // 25), style.COLLISION, 2, cv2.LINE_AA)
-
-
 def _hud(image: np.ndarray, data: OverlayData, t: float, k: int) -> None:
-    """Top-left panel: sim time, the run's real-time factor, each robot's current mode."""
+    """Top-left panel: sim time, the playback rate, each robot's current mode.
+
+    The video's clock is sim time (frames fall at k / fps of sim time), so the rate says how
+    many sim seconds one second of video shows — not how fast the simulation ran.
+    """
     scale = 0.4 if image.shape[0] < 400 else 0.5
     line_h = style.text_size("Ag", scale)[1] + 6
-    rtf = f"   {data.real_time_factor:.1f}x real time" if data.real_time_factor else ""
-    lines = [(f"t = {t:6.2f} s{rtf}", style.WHITE)]
+    lines = [(f"sim t = {t:6.2f} s   playback {data.playback_rate:g}x", style.WHITE)]
     modes = data.modes[k - 1]
     lines += [
         (f"{name}: {mode}", style.lighter(c, 0.35))

@@ -92,6 +92,7 @@ class VideoReport:
     """What an export produced; written beside the run as video.json."""
 
     path: str
+    codec: str  # vp9, h264, mpeg4 (see lfbullet.render.video.codec_for), none without a file
     frames: int
     fps: int
     size: tuple[int, int]
@@ -127,7 +128,7 @@ class _Worker:
         for k in range(lo, hi):
             self.scene.place(job.frames.poses[k], job.frames.moving[k])
             view = job.track.views[k]
-            image = self.scene.render(view, job.track.projection, job.track.size)
+            image, bodies = self.scene.render_layers(view, job.track.projection, job.track.size)
             overlays.draw(
                 image,
                 job.overlay,
@@ -135,6 +136,7 @@ class _Worker:
                 view,
                 job.track.projection,
                 job.camera_robot,
+                bodies,
             )
             out.append(image)
         return self.scene.renderer, np.stack(out)
@@ -197,7 +199,6 @@ def export_video(
     traj: Trajectory,
     path: str | os.PathLike[str] | None,
     settings: VideoSettings,
-    real_time_factor: float | None = None,
     workers: int | None = None,
 ) -> VideoReport:
     """Render ``traj`` to ``path`` (None: nothing, through a null recorder) and report on it.
@@ -212,7 +213,7 @@ def export_video(
         world=world,
         frames=frames,
         track=track(settings.camera, world, frames.t, frames.poses, settings.size),
-        overlay=overlays.OverlayData.of(world, traj, real_time_factor),
+        overlay=overlays.OverlayData.of(world, traj),
         camera_robot=settings.camera.robot if settings.camera.kind == "robot" else -1,
         renderer=settings.renderer,
     )
@@ -230,6 +231,7 @@ def export_video(
             interrupted = True
     return VideoReport(
         path=str(Path(path)) if path is not None else "",
+        codec=recorder.codec,
         frames=recorder.frames,
         fps=settings.fps,
         size=settings.size,

@@ -26,7 +26,7 @@ GOAL: Color = (230, 171, 2)
 COLLISION: Color = (214, 39, 40)
 FAULT: Color = (148, 0, 211)
 OBSTACLE: Color = (150, 150, 158)
-MOVING: Color = (217, 115, 38)
+MOVING: Color = (45, 45, 52)  # near black: every hue is taken by a robot
 WALL: Color = (90, 90, 97)
 FLOOR: Color = (245, 245, 240)
 INK: Color = (30, 30, 30)
@@ -62,6 +62,13 @@ def text(
     if halo is not None:
         cv2.putText(image, label, org, FONT, scale, halo, thickness + 2, cv2.LINE_AA)
     cv2.putText(image, label, org, FONT, scale, color, thickness, cv2.LINE_AA)
+
+
+def outlined_text(
+    image: np.ndarray, label: str, org: tuple[int, int], scale: float, color: Color
+) -> None:
+    """A label that reads on any background: a dark outline under a light fill of ``color``."""
+    text(image, label, org, scale, lighter(color, 0.35), 1, halo=INK)
 
 
 def text_size(label: str, scale: float = 0.45, thickness: int = 1) -> tuple[int, int]:

@@ -22,7 +22,7 @@ KIND_FLOOR = "floor"
 
 _GREY = (0.55, 0.55, 0.6, 1.0)
 _WALL = (0.35, 0.35, 0.38, 1.0)
-_MOVING = (0.85, 0.45, 0.15, 1.0)
+_MOVING = (0.18, 0.18, 0.2, 1.0)  # near black, as in lfbullet.render.style.MOVING
 
 
 class WaypointPath:

@@ -9,20 +9,24 @@ in worker processes, with any camera. The view and projection matrices come from
 The floor is not a body here: shading it costs TinyRenderer about 85 % of an overhead frame.
 Pixels where nothing was drawn (depth 1) get the floor colour when their view ray points down
 at z = 0 and the sky colour otherwise, which looks the same and is about 5x faster.
+
+Each robot also carries a render-only marker body (no collision shape, never in a physics
+client): a white arrow on its lid pointing forward and two dark wheels at its sides, so a
+viewer can tell which way a robot faces even in a small overhead frame.
 """
 
 from __future__ import annotations
 
 import contextlib
-import os
+import math
 import pkgutil
-import sys
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 import pybullet as pb
 
+from lfbullet.quiet import quiet_output
 from lfbullet.sim import bodies, robot
 from lfbullet.world.spec import WorldSpec
 
@@ -44,22 +48,50 @@ def camera_mount() -> tuple[float, float, float]:
     return robot.urdf_frames()["camera"].xyz
 
 
-@contextlib.contextmanager
-def _quiet_c_output() -> Iterator[None]:
-    """Silence C-level prints to fds 1 and 2 (the EGL plugin reports its GL context there)."""
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved = [os.dup(1), os.dup(2)]
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 1)
-        os.dup2(devnull, 2)
-        yield
-    finally:
-        for fd, copy in zip((1, 2), saved, strict=True):
-            os.dup2(copy, fd)
-            os.close(copy)
-        os.close(devnull)
+LID_Z_M = robot.WHEEL_RADIUS_M + 0.0295  # the shell's top: link frame at axle height + 29.5 mm
+MARK_RGBA = (1.0, 1.0, 1.0, 1.0)
+WHEEL_RGBA = (0.12, 0.12, 0.12, 1.0)
+
+
+def _marker_body(client: int) -> int:
+    """A visual-only body in the robot frame (origin on the floor under the robot's centre):
+    an arrow on the lid (shaft and a wider head at the front) and the two wheels."""
+    r, lid = robot.BODY_RADIUS_M, LID_Z_M + 0.0015
+    wheel_y = r + 0.003
+    bar = 0.004  # half width of the arrow's strokes
+    tip, barb = 0.8 * r, 0.4 * r  # the arrow's tip and the half length of each barb
+    parts = [  # (half extents, centre, yaw, colour): a shaft and two barbs meeting at the tip
+        ((0.55 * r, bar, 0.0015), (0.25 * r, 0.0, lid), 0.0, MARK_RGBA),
+        *(
+            (
+                (barb, bar, 0.0015),
+                (tip + barb * math.cos(a), barb * math.sin(a), lid),
+                a,
+                MARK_RGBA,
+            )
+            for a in (math.radians(145.0), math.radians(-145.0))
+        ),
+        *(
+            (
+                (robot.WHEEL_RADIUS_M, 0.003, robot.WHEEL_RADIUS_M),
+                (0.0, side * wheel_y, robot.WHEEL_RADIUS_M),
+                0.0,
+                WHEEL_RGBA,
+            )
+            for side in (1.0, -1.0)
+        ),
+    ]
+    shape = pb.createVisualShapeArray(
+        shapeTypes=[pb.GEOM_BOX] * len(parts),
+        halfExtents=[list(h) for h, _, _, _ in parts],
+        visualFramePositions=[list(c) for _, c, _, _ in parts],
+        visualFrameOrientations=[pb.getQuaternionFromEuler([0.0, 0.0, a]) for _, _, a, _ in parts],
+        rgbaColors=[list(rgba) for _, _, _, rgba in parts],
+        physicsClientId=client,
+    )
+    return pb.createMultiBody(
+        baseMass=0.0, baseCollisionShapeIndex=-1, baseVisualShapeIndex=shape, physicsClientId=client
+    )
 
 
 def _looks_down(view: np.ndarray, projection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -100,12 +132,14 @@ class SceneRenderer:
         self._robots = [robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw) for r in world.robots]
         for handle, rgb in zip(self._robots, colors, strict=False):
             pb.changeVisualShape(handle.body_id, -1, rgbaColor=(*rgb, 1.0), physicsClientId=c)
+        self._marks = [_marker_body(c) for _ in self._robots]
+        self._robot_bodies = np.array([h.body_id for h in self._robots] + self._marks)
 
     def _load_egl(self) -> int:
         loader = pkgutil.get_loader("eglRenderer")
         if loader is None:
             return -1
-        with _quiet_c_output():
+        with quiet_output():
             return pb.loadPlugin(
                 loader.get_filename(),  # type: ignore[attr-defined]
                 "_eglRendererPlugin",
@@ -115,8 +149,13 @@ class SceneRenderer:
     def place(self, poses: np.ndarray, moving: np.ndarray) -> None:
         """Put robot i at ``poses[i]`` = (x, y, yaw) and moving obstacle j at ``moving[j]``."""
         c = self.client
-        for handle, (x, y, yaw) in zip(self._robots, poses.tolist(), strict=True):
+        for handle, mark, (x, y, yaw) in zip(
+            self._robots, self._marks, poses.tolist(), strict=True
+        ):
             robot.place_robot(c, handle, x, y, yaw)
+            pb.resetBasePositionAndOrientation(
+                mark, [x, y, 0.0], pb.getQuaternionFromEuler([0.0, 0.0, yaw]), physicsClientId=c
+            )
         for body, (x, y) in zip(self._moving, moving.tolist(), strict=False):
             pb.resetBasePositionAndOrientation(
                 body.body_id, [x, y, body.z], body.orientation, physicsClientId=c
@@ -124,9 +163,16 @@ class SceneRenderer:
 
     def render(self, view: np.ndarray, projection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
         """(H, W, 3) uint8 RGB image for 4x4 view and projection matrices (OpenGL convention)."""
+        return self.render_layers(view, projection, size)[0]
+
+    def render_layers(
+        self, view: np.ndarray, projection: np.ndarray, size: tuple[int, int]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The RGB image and an (H, W) mask of the pixels showing a robot, so overlays drawn on
+        the floor (trails, goal) can be put back under the robots' bodies."""
         width, height = size
         # The EGL plugin names the GL vendor whenever it sets up a frame size; keep it quiet.
-        quiet = _quiet_c_output() if self._plugin >= 0 else contextlib.nullcontext()
+        quiet = quiet_output() if self._plugin >= 0 else contextlib.nullcontext()
         with quiet:
             image = pb.getCameraImage(
                 width,
@@ -136,22 +182,23 @@ class SceneRenderer:
                 renderer=pb.ER_BULLET_HARDWARE_OPENGL if self._plugin >= 0 else pb.ER_TINY_RENDERER,
                 lightDirection=_LIGHT_DIRECTION,
                 shadow=0,
-                flags=pb.ER_NO_SEGMENTATION_MASK,
                 physicsClientId=self.client,
             )
-        image, depth = image[2], image[3]
+        image, depth, segmentation = image[2], image[3], image[4]
         rgb = np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+        bodies_seen = np.asarray(segmentation).reshape(height, width)
+        robots = np.isin(bodies_seen, self._robot_bodies)
         empty = np.asarray(depth).reshape(height, width) >= _EMPTY_DEPTH
         if empty.any():
             floor = _looks_down(view, projection, size)
             rgb[empty & floor] = FLOOR_RGB
             rgb[empty & ~floor] = SKY_RGB
-        return rgb
+        return rgb, robots
 
     def close(self) -> None:
         if not pb.isConnected(self.client):
             return
-        with _quiet_c_output():
+        with quiet_output():
             if self._plugin >= 0:
                 pb.unloadPlugin(self._plugin, physicsClientId=self.client)
             pb.disconnect(self.client)

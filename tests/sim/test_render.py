@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import cv2
 import numpy as np
 import pytest
@@ -13,7 +15,8 @@ from lfbullet.render.plots import Series, line_plot, nice_ticks
 from lfbullet.render.replay import export_video, parse_size, video_settings
 from lfbullet.render.topdown import Layout, topdown
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
-from lfbullet.sim.camera import SceneRenderer
+from lfbullet.sim.camera import LID_Z_M, SceneRenderer
+from lfbullet.sim.robot import BODY_RADIUS_M
 from lfbullet.simulation import Simulation
 from lfbullet.world import parse_world
 
@@ -69,25 +72,70 @@ def test_exported_video_has_size_and_duration_times_fps_frames(world, result, tm
     assert report.frames == count and report.renderer in ("tiny", "egl")
 
 
-@pytest.mark.parametrize("pose", [(-0.3, 0.25, 0.0), (0.3, -0.2, 2.0)])
-def test_overhead_frame_shows_the_robot_at_its_projected_pixel(world, pose):
-    color = (0.9, 0.1, 0.1)
-    scene = SceneRenderer(world, [color], renderer="tiny")
+def _render(world, poses, camera: str, colors, size=(320, 240)):
+    scene = SceneRenderer(world, colors, renderer="tiny")
     try:
-        poses = np.array([pose])
-        scene.place(poses, np.array([[0.0, -0.35]]))
-        cam = track(parse_camera("overhead", world), world, np.zeros(1), poses[None], (320, 240))
-        image = scene.render(cam.views[0], cam.projection, cam.size)
+        scene.place(np.asarray(poses, float), np.array([[0.0, -0.35]]))
+        cam = track(parse_camera(camera, world), world, np.zeros(1), np.asarray(poses)[None], size)
+        image, bodies = scene.render_layers(cam.views[0], cam.projection, cam.size)
     finally:
         scene.close()
-    top = np.array([[pose[0], pose[1], 0.05], [-pose[0], -pose[1], 0.05]])
-    px, in_front = project(top, cam.views[0], cam.projection, cam.size)
+    return image, bodies, cam
+
+
+def _robot_frame_pixels(cam, pose, points_xy) -> np.ndarray:
+    """Pixels of points given in the robot's frame (x forward, y left) on top of its shell."""
+    x, y, yaw = pose
+    c, s = np.cos(yaw), np.sin(yaw)
+    world_xy = [(x + c * px - s * py, y + s * px + c * py) for px, py in points_xy]
+    lid = [[wx, wy, LID_Z_M] for wx, wy in world_xy]
+    px, in_front = project(np.array(lid), cam.views[0], cam.projection, cam.size)
     assert in_front.all()
-    (u, v), (u_far, v_far) = np.round(px).astype(int)
-    here = image[v - 1 : v + 2, u - 1 : u + 2].reshape(-1, 3).mean(axis=0)
-    there = image[v_far, u_far].astype(float)
-    assert here[0] > 120 and here[0] > 2 * here[1] and here[0] > 2 * here[2]  # shaded red
-    assert not (there[0] > 2 * there[1] and there[0] > 120)  # no robot on the opposite side
+    return np.round(px).astype(int)
+
+
+def _mean(image, uv) -> np.ndarray:
+    u, v = uv
+    return image[v - 1 : v + 2, u - 1 : u + 2].reshape(-1, 3).mean(axis=0)
+
+
+def _red(pixel) -> bool:
+    return pixel[0] > 120 and pixel[0] > 2 * pixel[1] and pixel[0] > 2 * pixel[2]
+
+
+@pytest.mark.parametrize("pose", [(-0.3, 0.25, 0.0), (0.3, -0.2, 2.0)])
+def test_overhead_frame_shows_the_robot_and_its_heading_at_the_projected_pixels(world, pose):
+    image, bodies, cam = _render(world, [pose], "overhead", [(0.9, 0.1, 0.1)], (640, 480))
+    r = BODY_RADIUS_M
+    side, ahead, behind = _robot_frame_pixels(
+        cam, pose, [(0.0, 0.6 * r), (0.6 * r, 0), (-0.6 * r, 0)]
+    )
+    assert _red(_mean(image, side))  # the shaded red shell
+    assert _mean(image, ahead).min() > 200  # the white arrow on the lid points forward...
+    assert _red(_mean(image, behind))  # ...and does not reach as far back
+    assert bodies[side[1], side[0]] and bodies[ahead[1], ahead[0]]
+    (far,) = _robot_frame_pixels(cam, (-pose[0], -pose[1], 0.0), [(0.0, 0.0)])
+    assert not _red(image[far[1], far[0]].astype(float))  # no robot on the opposite side
+    assert not bodies[far[1], far[0]]
+
+
+def test_chase_camera_sees_its_robot_unoccluded_by_a_follower_behind_it(world):
+    leader, follower = (0.0, 0.0, 0.4), (-0.15 * np.cos(0.4), -0.15 * np.sin(0.4), 0.4)
+    two = dataclasses.replace(
+        world,
+        robots=(world.robots[0], dataclasses.replace(world.robots[0], name="f1", role="follower")),
+    )
+    image, _, cam = _render(
+        two, [leader, follower], "chase:solo", [(0.9, 0.1, 0.1), (0.1, 0.1, 0.9)], (320, 240)
+    )
+    r = BODY_RADIUS_M
+    points = [(0.0, 0.6 * r), (0.0, -0.6 * r), (-0.6 * r, 0.0)]
+    for u, v in _robot_frame_pixels(cam, leader, points):
+        assert 0 <= u < 320 and 0 <= v < 240 * 0.95  # in the frame, above its bottom edge
+        assert _red(_mean(image, (u, v)))  # the chased robot's own shell, not the follower's
+    rgb = image.astype(int)
+    blue = (rgb[:, :, 2] > 120) & (rgb[:, :, 2] > 2 * rgb[:, :, 0])
+    assert blue.mean() < 0.05  # the follower does not fill the frame (it used to fill a third)
 
 
 def test_recorder_leaves_a_playable_file_after_an_exception(tmp_path):
