@@ -20,6 +20,7 @@ def side_by_side(
     """One RGB image: ``images`` left to right, each under its caption, on white.
 
     Images of different heights are top-aligned; an optional ``title`` runs across the top.
+    Captions and the title shrink to fit their width.
     """
     if len(images) != len(captions) or not images:
         raise ValueError(f"need one caption per image, got {len(images)} and {len(captions)}")
@@ -28,12 +29,14 @@ def side_by_side(
     width = sum(im.shape[1] for im in images) + gap_px * (len(images) + 1)
     out = np.full((height, width, 3), 255, np.uint8)
     if title:
-        style.text(out, title, (gap_px, CAPTION_PX - 12), 0.8, thickness=2)
+        scale = style.fit_scale(title, width - 2 * gap_px, 0.8, 2)
+        style.text(out, title, (gap_px, CAPTION_PX - 12), scale, thickness=2)
     x = gap_px
     for image, caption in zip(images, captions, strict=True):
         h, w = image.shape[:2]
         out[top : top + h, x : x + w] = image
-        tw, _ = style.text_size(caption, 0.7, 2)
-        style.text(out, caption, (x + (w - tw) // 2, top - 12), 0.7, thickness=2)
+        scale = style.fit_scale(caption, w + gap_px, 0.7, 2)
+        tw, _ = style.text_size(caption, scale, 2)
+        style.text(out, caption, (max(0, x + (w - tw) // 2), top - 12), scale, thickness=2)
         x += w + gap_px
     return out

@@ -8,9 +8,11 @@ convergence, step responses)::
               title="Localization error", xlabel="t [s]", ylabel="error [m]")
 
 Each :class:`Series` is drawn as a line, markers, both, or a step (zero-order hold) in its own
-colour (the robot palette unless given). NaNs break a line. Axes get "nice" ticks (1, 2, 5 x
+colour (the robot palette unless given); ``dashed`` draws a reference curve (a paper's values)
+that leaves the curve under it visible. NaNs break a line. Axes get "nice" ticks (1, 2, 5 x
 10^k) with a light grid; ``logy=True`` uses decade ticks and drops non-positive values; limits
-default to the data's range with a small margin. The legend lists the labelled series.
+default to the data's range with a small margin. The legend lists the labelled series in a
+column right of the axes, so it never covers a curve; a title too long for the width shrinks.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ class Series:
     x: np.ndarray
     y: np.ndarray
     color: style.Color | None = None
-    kind: Literal["line", "markers", "line+markers", "step"] = "line"
+    kind: Literal["line", "dashed", "markers", "line+markers", "step"] = "line"
     width: int = 2
 
 
@@ -105,7 +107,7 @@ def line_plot(
     """Draw ``series`` on one pair of axes; returns an RGB uint8 image of ``size`` (W, H)."""
     width, height = size
     img = np.full((height, width, 3), 255, np.uint8)
-    x0, x1 = MARGIN["left"], width - MARGIN["right"]
+    x0, x1 = MARGIN["left"], width - MARGIN["right"] - _legend_width(series)
     y0, y1 = MARGIN["top"], height - MARGIN["bottom"]
     xs = [np.asarray(s.x, float) for s in series]
     ys = [np.asarray(s.y, float) for s in series]
@@ -144,40 +146,56 @@ def line_plot(
             x, y = np.repeat(x, 2)[1:], np.repeat(y, 2)[:-1]
         px = to_px(x, y) - (x0, y0)
         ok = np.isfinite(px).all(axis=1)
-        if s.kind != "markers":
+        if s.kind == "dashed":
+            style.dashed_polyline(plot, px, ok, color, s.width)
+        elif s.kind != "markers":
             style.polyline(plot, px, ok, color, s.width)
         if s.kind in ("markers", "line+markers"):
             for p in np.round(px[ok]).astype(int):
                 cv2.circle(plot, tuple(p), s.width + 2, color, -1, cv2.LINE_AA)
     if title:
-        tw, _ = style.text_size(title, 0.65, 2)
-        style.text(img, title, ((x0 + x1 - tw) // 2, y0 - 14), 0.65, thickness=2, halo=None)
+        scale = style.fit_scale(title, width - 16, 0.65, 2)
+        tw, _ = style.text_size(title, scale, 2)
+        u = min(max(8, (x0 + x1 - tw) // 2), width - 8 - tw)
+        style.text(img, title, (u, y0 - 14), scale, thickness=2, halo=None)
     if xlabel:
-        tw, _ = style.text_size(xlabel, 0.5)
-        style.text(img, xlabel, ((x0 + x1 - tw) // 2, height - 12), 0.5, halo=None)
+        scale = style.fit_scale(xlabel, x1 - x0, 0.5)
+        tw, _ = style.text_size(xlabel, scale)
+        style.text(img, xlabel, ((x0 + x1 - tw) // 2, height - 12), scale, halo=None)
     if ylabel:
         _vertical_text(img, ylabel, (16, (y0 + y1) // 2))
-    _legend(img, series, (x1, y0))
+    _legend(img, series, (x1 + 12, y0))
     return img
 
 
-def _legend(img: np.ndarray, series: Sequence[Series], corner: tuple[int, int]) -> None:
-    labelled = [(i, s) for i, s in enumerate(series) if s.label]
+LEGEND_LINE_PX = 20
+LEGEND_KEY_PX = 38  # the sample line or marker left of each label
+
+
+def _labelled(series: Sequence[Series]) -> list[tuple[int, Series]]:
+    return [(i, s) for i, s in enumerate(series) if s.label]
+
+
+def _legend_width(series: Sequence[Series]) -> int:
+    """Pixels the legend column takes right of the axes (0 without labelled series)."""
+    labelled = _labelled(series)
     if not labelled:
-        return
-    line_h = 20
-    w = max(style.text_size(s.label)[0] for _, s in labelled) + 46
-    x, y = corner[0] - w - 8, corner[1] + 8
-    cv2.rectangle(img, (x, y), (x + w, y + line_h * len(labelled) + 6), style.WHITE, -1)
-    cv2.rectangle(img, (x, y), (x + w, y + line_h * len(labelled) + 6), (180, 180, 180), 1)
-    for row, (i, s) in enumerate(labelled):
-        yy = y + line_h * row + 15
+        return 0
+    return max(style.text_size(s.label)[0] for _, s in labelled) + LEGEND_KEY_PX + 20
+
+
+def _legend(img: np.ndarray, series: Sequence[Series], corner: tuple[int, int]) -> None:
+    for row, (i, s) in enumerate(_labelled(series)):
+        x, yy = corner[0], corner[1] + LEGEND_LINE_PX * row + 15
         color = s.color or style.robot_color(i)
         if s.kind == "markers":
-            cv2.circle(img, (x + 18, yy - 4), s.width + 2, color, -1, cv2.LINE_AA)
+            cv2.circle(img, (x + 15, yy - 4), s.width + 2, color, -1, cv2.LINE_AA)
+        elif s.kind == "dashed":
+            key = np.array([[x + 2.0, yy - 4.0], [x + 30.0, yy - 4.0]])
+            style.dashed_polyline(img, key, np.array([True, True]), color, s.width, 6)
         else:
-            cv2.line(img, (x + 6, yy - 4), (x + 30, yy - 4), color, s.width, cv2.LINE_AA)
-        style.text(img, s.label, (x + 38, yy), halo=None)
+            cv2.line(img, (x + 2, yy - 4), (x + 30, yy - 4), color, s.width, cv2.LINE_AA)
+        style.text(img, s.label, (x + LEGEND_KEY_PX, yy), halo=None)
 
 
 def save_plot(path: str | os.PathLike[str], series: Sequence[Series], **kwargs: object) -> Path:

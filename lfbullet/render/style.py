@@ -6,6 +6,9 @@ when writing files.
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
+
 import cv2
 import numpy as np
 
@@ -56,9 +59,15 @@ def text(
 ) -> None:
     """Antialiased text with its baseline-left corner at ``org``; a halo keeps it legible.
 
-    OpenCV's Hershey fonts are ASCII only; other characters are shown as '?'.
+    OpenCV's Hershey fonts are ASCII only; other characters are shown as '?'. Text that would
+    run off the image is reported to :func:`clipped_text` recorders (figures must fit).
     """
     label = label.encode("ascii", "replace").decode("ascii")
+    if _CLIP_RECORDERS:
+        (w, h), base = cv2.getTextSize(label, FONT, scale, thickness + (2 if halo else 0))
+        x, y = org
+        if x < 0 or y - h < 0 or x + w > image.shape[1] or y + base > image.shape[0]:
+            _CLIP_RECORDERS[-1].append(label)
     if halo is not None:
         cv2.putText(image, label, org, FONT, scale, halo, thickness + 2, cv2.LINE_AA)
     cv2.putText(image, label, org, FONT, scale, color, thickness, cv2.LINE_AA)
@@ -69,6 +78,39 @@ def outlined_text(
 ) -> None:
     """A label that reads on any background: a dark outline under a light fill of ``color``."""
     text(image, label, org, scale, lighter(color, 0.35), 1, halo=INK)
+
+
+_CLIP_RECORDERS: list[list[str]] = []
+
+
+@contextlib.contextmanager
+def clipped_text() -> Iterator[list[str]]:
+    """Collect, during the block, every label :func:`text` drew partly outside its image."""
+    clipped: list[str] = []
+    _CLIP_RECORDERS.append(clipped)
+    try:
+        yield clipped
+    finally:
+        _CLIP_RECORDERS.pop()
+
+
+def fit_scale(label: str, max_width: int, scale: float, thickness: int = 1) -> float:
+    """The largest scale up to ``scale`` (down to 0.3) at which ``label`` is ``max_width`` wide
+    at most, so long titles shrink instead of running off the picture."""
+    while scale > 0.3 and text_size(label, scale, thickness)[0] > max_width:
+        scale -= 0.05
+    return scale
+
+
+def wrap(label: str, max_width: int, scale: float, thickness: int = 1) -> list[str]:
+    """``label`` broken at spaces into lines at most ``max_width`` pixels wide (where it can)."""
+    lines: list[str] = []
+    for word in label.split():
+        if lines and text_size(f"{lines[-1]} {word}", scale, thickness)[0] <= max_width:
+            lines[-1] = f"{lines[-1]} {word}"
+        else:
+            lines.append(word)
+    return lines or [""]
 
 
 def text_size(label: str, scale: float = 0.45, thickness: int = 1) -> tuple[int, int]:
@@ -84,3 +126,32 @@ def polyline(image: np.ndarray, px: np.ndarray, ok: np.ndarray, color: Color, wi
     lines = [np.round(r).astype(np.int32) for r in runs if len(r) > 1]
     if lines:
         cv2.polylines(image, lines, False, color, width, cv2.LINE_AA)
+
+
+def dashed_polyline(
+    image: np.ndarray, px: np.ndarray, ok: np.ndarray, color: Color, width: int, dash_px: int = 10
+) -> None:
+    """Like :func:`polyline`, drawn as dashes ``dash_px`` long with gaps as long, so a reference
+    curve drawn over another one leaves it visible."""
+    good = ok[:-1] & ok[1:]
+    a, b = px[:-1][good], px[1:][good]
+    seg = np.hypot(*(b - a).T)
+    start = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
+    for p0, p1, s0, length in zip(a, b, start, seg, strict=True):
+        if length <= 0:
+            continue
+        # Cut the segment where the dash pattern (period 2 * dash_px) switches on and off.
+        cuts = np.arange((s0 // dash_px + 1) * dash_px, s0 + length, dash_px)
+        marks = np.concatenate([[s0], cuts, [s0 + length]])
+        for m0, m1 in zip(marks[:-1], marks[1:], strict=True):
+            if int((0.5 * (m0 + m1)) // dash_px) % 2 == 0:
+                q0 = p0 + (p1 - p0) * (m0 - s0) / length
+                q1 = p0 + (p1 - p0) * (m1 - s0) / length
+                cv2.line(
+                    image,
+                    tuple(np.round(q0).astype(int)),
+                    tuple(np.round(q1).astype(int)),
+                    color,
+                    width,
+                    cv2.LINE_AA,
+                )

@@ -1,11 +1,12 @@
-"""topdown.png: one clean picture of a run from above, drawn with OpenCV (issue 3, item 4).
+"""topdown.png: one clean picture of a run from above, drawn with OpenCV.
 
 Pure drawing from a :class:`WorldSpec` and a :class:`Trajectory` (no pybullet, a few tens of
 milliseconds): arena and walls, obstacles (moving ones with the path they took), every robot's
 true path in its own colour (its estimated path lighter and thinner), start and end poses, the
 goal with its tolerance, collision points, a metre grid with a scale bar, a legend and a title
-with the world, planner and seed. :class:`Layout` maps world metres to pixels, so tests and
-callers can find anything the world places.
+with the world, planner and seed. The subtitle and the legend wrap onto as many lines as the
+picture's width needs, so nothing is cut off at the right edge. :class:`Layout` maps world
+metres to pixels, so tests and callers can find anything the world places.
 """
 
 from __future__ import annotations
@@ -21,8 +22,10 @@ from lfbullet.render import style
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
 ROBOT_RADIUS_M = 0.037
-TITLE_PX = 64
-FOOTER_PX = 56
+TITLE_PX = 64  # title and one subtitle line
+SUBTITLE_LINE_PX = 22
+FOOTER_PX = 56  # the scale bar and one legend row
+LEGEND_ROW_PX = 28
 SIDE_PX = 24
 
 
@@ -36,13 +39,19 @@ class Layout:
     image_size: tuple[int, int]  # width, height
 
     @classmethod
-    def fit(cls, world: WorldSpec, long_side_px: int = 900) -> Layout:
+    def fit(
+        cls,
+        world: WorldSpec,
+        long_side_px: int = 900,
+        title_px: int = TITLE_PX,
+        footer_px: int = FOOTER_PX,
+    ) -> Layout:
         w, h = world.arena.size
         s = long_side_px / max(w, h)
         pad = max(SIDE_PX, int(math.ceil(world.arena.wall_thickness * s)) + 8)
         width = int(round(w * s)) + 2 * pad
-        height = int(round(h * s)) + TITLE_PX + FOOTER_PX + 2 * pad
-        return cls((w, h), s, (pad, TITLE_PX + pad), (width, height))
+        height = int(round(h * s)) + title_px + footer_px + 2 * pad
+        return cls((w, h), s, (pad, title_px + pad), (width, height))
 
     def to_px(self, xy: np.ndarray) -> np.ndarray:
         """(P, 2) float pixel coordinates of world points (P, 2)."""
@@ -161,46 +170,114 @@ def _faults(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) ->
             style.text(img, label, (p[0] + 10, p[1] - 10), 0.4, color=style.FAULT)
 
 
-def _footer(img: np.ndarray, lay: Layout, world: WorldSpec) -> None:
-    w_m, h_m = world.arena.size
-    y = lay.image_size[1] - FOOTER_PX // 2
+LEGEND_SCALE = 0.5
+
+
+def _legend_items(world: WorldSpec, traj: Trajectory) -> list[tuple[str, object]]:
+    """(label, draw(image, centre)) for every kind of thing the picture shows."""
+
+    def robot_line(color: style.Color, width: int):  # noqa: ANN202
+        return lambda img, c: cv2.line(img, (c[0] - 11, c[1]), (c[0] + 11, c[1]), color, width)
+
+    items: list[tuple[str, object]] = [
+        (r.name, robot_line(style.robot_color(i), 3)) for i, r in enumerate(world.robots)
+    ]
+    if np.isfinite(traj.estimate[:, :, 0]).any():
+        items.append(("estimated path", robot_line(style.lighter(style.INK, 0.5), 1)))
+    items += [
+        ("start", lambda img, c: cv2.circle(img, c, 6, style.INK, 1, cv2.LINE_AA)),
+        ("end", lambda img, c: cv2.drawMarker(img, c, style.INK, cv2.MARKER_SQUARE, 10, 1)),
+    ]
+    if world.goal is not None:
+        items.append(("goal", lambda img, c: cv2.circle(img, c, 6, style.GOAL, 2, cv2.LINE_AA)))
+    if any(o.motion is not None for o in world.obstacles):
+        items.append(
+            ("moving obstacle", lambda img, c: cv2.circle(img, c, 6, style.MOVING, -1, cv2.LINE_AA))
+        )
+    items.append(
+        (
+            "collision",
+            lambda img, c: cv2.drawMarker(img, c, style.COLLISION, cv2.MARKER_TILTED_CROSS, 12, 2),
+        )
+    )
+    if world.faults:
+        items.append(
+            (
+                "fault",
+                lambda img, c: cv2.drawMarker(img, c, style.FAULT, cv2.MARKER_TRIANGLE_UP, 12, 2),
+            )
+        )
+    return items
+
+
+def _legend_rows(
+    items: list[tuple[str, object]], x0: int, x_max: int
+) -> list[list[tuple[str, object, int]]]:
+    """Items placed left to right from ``x0``, a new row whenever one would pass ``x_max``."""
+    rows: list[list[tuple[str, object, int]]] = [[]]
+    x = x0
+    for label, draw in items:
+        width = 32 + style.text_size(label, LEGEND_SCALE)[0]
+        if rows[-1] and x + width > x_max:
+            rows.append([])
+            x = x0
+        rows[-1].append((label, draw, x))
+        x += width + 14
+    return rows
+
+
+def _scale_bar_m(world: WorldSpec) -> float:
+    span = max(world.arena.size)
+    return 1.0 if span >= 4.0 else nice_length(span)
+
+
+def _footer(img: np.ndarray, lay: Layout, world: WorldSpec, rows) -> None:  # noqa: ANN001
+    h_m = world.arena.size[1]
+    y = lay.origin[1] + lay.metres(h_m) + (lay.image_size[1] - lay.origin[1] - lay.metres(h_m)) // 2
+    y -= (len(rows) - 1) * LEGEND_ROW_PX // 2
     x0 = lay.origin[0]
-    length = 1.0 if max(w_m, h_m) >= 2.0 else nice_length(max(w_m, h_m))
+    length = _scale_bar_m(world)
     x1 = x0 + lay.metres(length)
     cv2.line(img, (x0, y), (x1, y), style.INK, 3)
     for x in (x0, x1):
         cv2.line(img, (x, y - 6), (x, y + 6), style.INK, 2)
-    style.text(img, f"{length:g} m", (x1 + 8, y + 5), 0.5)
-    x = x1 + 60
-    items = [(r.name, style.robot_color(i)) for i, r in enumerate(world.robots)]
-    for name, color in items:
-        cv2.line(img, (x, y), (x + 22, y), color, 3, cv2.LINE_AA)
-        style.text(img, name, (x + 28, y + 5), 0.5)
-        x += 40 + style.text_size(name, 0.5)[0]
-    symbols = [
-        ("start", lambda c: cv2.circle(img, c, 6, style.INK, 1, cv2.LINE_AA)),
-        ("end", lambda c: cv2.drawMarker(img, c, style.INK, cv2.MARKER_SQUARE, 10, 1)),
-        ("goal", lambda c: cv2.circle(img, c, 6, style.GOAL, 2, cv2.LINE_AA)),
-        (
-            "collision",
-            lambda c: cv2.drawMarker(img, c, style.COLLISION, cv2.MARKER_TILTED_CROSS, 12, 2),
-        ),
-    ]
-    if world.faults:
-        symbols.append(
-            ("fault", lambda c: cv2.drawMarker(img, c, style.FAULT, cv2.MARKER_TRIANGLE_UP, 12, 2))
-        )
-    for label, draw in symbols:
-        draw((x + 8, y))
-        style.text(img, label, (x + 20, y + 5), 0.5)
-        x += 36 + style.text_size(label, 0.5)[0]
+    style.text(img, f"{length:g} m", (x1 + 8, y + 5), LEGEND_SCALE)
+    for r, row in enumerate(rows):
+        for label, draw, x in row:
+            draw(img, (x + 11, y + r * LEGEND_ROW_PX))
+            style.text(img, label, (x + 28, y + r * LEGEND_ROW_PX + 5), LEGEND_SCALE)
+
+
+def _text_blocks(world: WorldSpec, traj: Trajectory, lay: Layout):  # noqa: ANN202
+    """The subtitle's lines and the legend's rows, wrapped to the picture's width."""
+    inner = lay.image_size[0] - 2 * lay.origin[0]  # text runs between the side margins
+    sub = f"{float(traj.t[-1]):.1f} s sim;  {len(traj.contacts)} collision(s)"
+    sub_lines = style.wrap(
+        (world.description + ";  " if world.description else "") + sub, inner, 0.45
+    )
+    x0 = lay.origin[0] + lay.metres(_scale_bar_m(world)) + 70  # right of the scale bar
+    return sub_lines, _legend_rows(_legend_items(world, traj), x0, lay.origin[0] + inner)
+
+
+def run_layout(world: WorldSpec, traj: Trajectory, long_side_px: int = 900) -> Layout:
+    """The layout :func:`topdown` draws ``traj`` with: the arena's scale and offsets once the
+    subtitle and legend are wrapped (their line counts set the header and footer heights)."""
+    sub_lines, rows = _text_blocks(world, traj, Layout.fit(world, long_side_px))
+    return Layout.fit(
+        world,
+        long_side_px,
+        TITLE_PX + SUBTITLE_LINE_PX * (len(sub_lines) - 1),
+        FOOTER_PX + LEGEND_ROW_PX * (len(rows) - 1),
+    )
 
 
 def topdown(
     world: WorldSpec, traj: Trajectory, planner: str | None = None, long_side_px: int = 900
 ) -> np.ndarray:
     """The run's top-down picture as an RGB uint8 image."""
-    lay = Layout.fit(world, long_side_px)
+    lay = run_layout(world, traj, long_side_px)
+    sub_lines, rows = _text_blocks(world, traj, lay)
+    inner = lay.image_size[0] - 2 * lay.origin[0]
     width, height = lay.image_size
     img = np.full((height, width, 3), 255, np.uint8)
     _arena(img, lay, world)
@@ -218,13 +295,8 @@ def topdown(
     _paths(img, lay, traj, len(world.robots))
     _markers(img, lay, world, traj)
     title = f"{world.name}   {planner_label(world, planner)}   seed {world.seed}"
-    style.text(img, title, (lay.origin[0], 30), 0.75, thickness=2)
-    sub = f"{float(traj.t[-1]):.1f} s sim;  {len(traj.contacts)} collision(s)"
-    style.text(
-        img,
-        (world.description + ";  " if world.description else "") + sub,
-        (lay.origin[0], 54),
-        0.45,
-    )
-    _footer(img, lay, world)
+    style.text(img, title, (lay.origin[0], 30), style.fit_scale(title, inner, 0.75, 2), thickness=2)
+    for k, line in enumerate(sub_lines):
+        style.text(img, line, (lay.origin[0], 54 + k * SUBTITLE_LINE_PX), 0.45)
+    _footer(img, lay, world, rows)
     return img

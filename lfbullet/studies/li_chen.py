@@ -38,7 +38,7 @@ def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarra
     except ImportError:
         return []
     ring = np.linspace(0.0, 2.0 * np.pi, 121)
-    series = [Series("ours", paths[:, 0], paths[:, 1]), Series("paper", paths[:, 0], paths[:, 2])]
+    series = []
     for i, (ox, oy) in enumerate(problem.obstacles):
         label = "obstacle, rho_eff" if i == 0 else ""
         circle_x, circle_y = (
@@ -49,6 +49,9 @@ def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarra
     series.append(
         Series("", problem.obstacles[:, 0], problem.obstacles[:, 1], (90, 90, 90), "markers")
     )
+    series.append(Series("ours", paths[:, 0], paths[:, 1], width=3))
+    # The paper's curve goes last and dashed, so where the two agree ours shows through it.
+    series.append(Series("paper", paths[:, 0], paths[:, 2], color=(200, 60, 60), kind="dashed"))
     written = [
         save_plot(out / "paths.png", series, size=(900, 500), xlim=(-0.1, 4.1), ylim=(-1.0, 1.0),
                   title="Li & Chen 2005: PSO quintic path", xlabel="x [m]", ylabel="y [m]")
@@ -59,10 +62,10 @@ def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarra
         swarm = conv[:, first : first + 3]  # mean, min, max of the swarm
         panels.append(line_plot(
             [Series(f"best {name}", it, conv[:, col]),
-             Series(f"paper {name}", it[[0, -1]], [paper, paper], color=(200, 60, 60), width=1),
              Series("swarm mean", it, swarm[:, 0], color=(120, 170, 220), width=1),
              Series("swarm min/max", it, swarm[:, 1], color=(200, 200, 200), width=1),
-             Series("", it, swarm[:, 2], color=(200, 200, 200), width=1)],
+             Series("", it, swarm[:, 2], color=(200, 200, 200), width=1),
+             Series(f"paper {name}", it[[0, -1]], [paper, paper], (200, 60, 60), "dashed")],
             size=(900, 340), ylim=(0.5 * paper, 1.5 * paper),
             title=f"convergence of {name} (cf. Fig. 2b)", xlabel="iteration", ylabel=name,
         ))  # fmt: skip

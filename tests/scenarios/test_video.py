@@ -50,20 +50,32 @@ def _video(path: Path) -> tuple[int, int, int]:
     return count, *size
 
 
-def test_run_with_video_then_rerender_with_a_chase_camera(tmp_path):
+def _codec(path: Path) -> str:
+    cap = cv2.VideoCapture(str(path))
+    fourcc = int(cap.get(cv2.CAP_PROP_FOURCC)).to_bytes(4, "little").decode("ascii", "replace")
+    cap.release()
+    return fourcc.lower()
+
+
+def test_webm_run_then_rerender_to_h264_mp4_with_a_chase_camera(tmp_path):
     out = tmp_path / "run"
-    args = [str(_world(tmp_path, 2.5)), "--out", str(out), "--quiet", "--video", str(out / "v.mp4")]
+    video = out / "v.webm"
+    args = [str(_world(tmp_path, 2.5)), "--out", str(out), "--quiet", "--video", str(video)]
     assert main(args) == 0
     results = json.loads((out / "results.json").read_text())
-    assert _video(out / "v.mp4") == (round(results["sim_time_s"] * 10), 160, 120)
+    assert _video(video) == (round(results["sim_time_s"] * 10), 160, 120)
+    assert _codec(video) == "vp90"  # VP9: plays in browsers
     assert (out / "topdown.png").stat().st_size > 0
     sidecar = json.loads((out / "video.json").read_text())
     assert sidecar["renderer"] in ("tiny", "egl") and sidecar["camera"] == "overhead"
+    assert sidecar["codec"] == "vp9"
     again = tmp_path / "chase.mp4"
     argv = ["render", str(out), "--camera", "chase:f1", "--video", str(again), "--size", "96x64"]
     assert main([*argv, "--workers", "2"]) == 0
     assert _video(again) == (round(results["sim_time_s"] * 10), 96, 64)
-    assert json.loads((out / "video.json").read_text())["camera"] == "chase:f1"
+    sidecar = json.loads((out / "video.json").read_text())
+    assert sidecar["camera"] == "chase:f1" and sidecar["codec"] == "h264"  # the test extra has it
+    assert _codec(again) in ("avc1", "h264")
 
 
 @pytest.mark.parametrize(
@@ -72,6 +84,7 @@ def test_run_with_video_then_rerender_with_a_chase_camera(tmp_path):
         (["--size", "0x5"], "--size"),
         (["--camera", "chase:nobody"], "no robot named 'nobody'"),
         (["--fps", "-3"], "--fps"),
+        (["--video", "x.mkv"], "--video: video file must end in .webm (VP9) or .mp4"),
     ],
 )
 def test_bad_video_values_are_one_line_errors(tmp_path, capsys, extra, message):

@@ -13,7 +13,7 @@ from lfbullet.render.camera import parse_camera, project, track
 from lfbullet.render.panels import side_by_side
 from lfbullet.render.plots import Series, line_plot, nice_ticks
 from lfbullet.render.replay import export_video, parse_size, video_settings
-from lfbullet.render.topdown import Layout, topdown
+from lfbullet.render.topdown import run_layout, topdown
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
 from lfbullet.sim.camera import LID_Z_M, SceneRenderer
 from lfbullet.sim.robot import BODY_RADIUS_M
@@ -134,8 +134,10 @@ def test_chase_camera_sees_its_robot_unoccluded_by_a_follower_behind_it(world):
         assert 0 <= u < 320 and 0 <= v < 240 * 0.95  # in the frame, above its bottom edge
         assert _red(_mean(image, (u, v)))  # the chased robot's own shell, not the follower's
     rgb = image.astype(int)
+    red = (rgb[:, :, 0] > 120) & (rgb[:, :, 0] > 2 * rgb[:, :, 2])
     blue = (rgb[:, :, 2] > 120) & (rgb[:, :, 2] > 2 * rgb[:, :, 0])
-    assert blue.mean() < 0.05  # the follower does not fill the frame (it used to fill a third)
+    # The follower, nearer the camera, must not dwarf the subject (it used to fill a third).
+    assert blue.sum() < 0.5 * red.sum()
 
 
 def test_recorder_leaves_a_playable_file_after_an_exception(tmp_path):
@@ -172,7 +174,7 @@ def _close(pixel: np.ndarray, color: style.Color, tol: int = 40) -> bool:
 
 def test_topdown_puts_start_and_goal_where_the_world_does(world, result):
     image = topdown(world, result.trajectory)
-    layout = Layout.fit(world)
+    layout = run_layout(world, result.trajectory)
     start_pose = world.robots[0].pose
     assert image.shape[1::-1] == layout.image_size
     start, goal, empty = np.round(
