@@ -95,7 +95,7 @@ class Simulation:
             self.engine.close()
         self.seed = seed
         rngs = RngBank(seed)
-        self.engine = PhysicsEngine(self.world, gui=self.options.gui)
+        self.engine = PhysicsEngine(self.world, gui=self.options.gui, rngs=rngs)
         self.sensors = Sensors(self.world, self.engine, rngs)
         self.radio = Radio(self.world.radio, self.names, self.control_dt, rngs.get("radio"))
         self.faults = FaultLayer(self.world)
@@ -141,11 +141,15 @@ class Simulation:
                 outputs.append(_REMOVED)
                 continue
             outputs.append(self.budget.measure(robot.name, _bind(agent, seen)))
-        engine.set_wheel_speeds(
-            *self.faults.wheels(
-                np.array([o.command.left for o in outputs]),
-                np.array([o.command.right for o in outputs]),
-            )
+        left, right = self.faults.wheels(
+            np.array([o.command.left for o in outputs]),
+            np.array([o.command.right for o in outputs]),
+        )
+        engine.apply_commands(
+            [
+                type(o.command)(float(lw), float(rw))
+                for o, lw, rw in zip(outputs, left, right, strict=True)
+            ]
         )
         for i, out in enumerate(outputs):
             self.status[self.names[i]] = out.status

@@ -58,6 +58,22 @@ class WheelCommand:
 
 
 @dataclass(frozen=True, slots=True)
+class TorqueCommand:
+    """Wheel torques (N m, positive drives forward) for a robot with ``drive: torque``.
+
+    The motors clip each to their bound; a velocity-driven robot refuses this command and a
+    torque-driven one refuses a :class:`WheelCommand`.
+    """
+
+    left: float
+    right: float
+
+
+DriveCommand = WheelCommand | TorqueCommand
+"""What an agent may send its wheels: the robot's drive mode decides which one."""
+
+
+@dataclass(frozen=True, slots=True)
 class RangeScan:
     """One reading of a ranging ring (or the IR ring) in the robot frame.
 
@@ -135,13 +151,14 @@ class Observation:
 class AgentOutput:
     """What an agent returns from one tick.
 
-    ``command`` drives the wheels; ``broadcast`` (if any) is sent over the radio; ``mode`` names
+    ``command`` drives the wheels (a :class:`WheelCommand`, or a :class:`TorqueCommand` for a
+    torque-driven robot); ``broadcast`` (if any) is sent over the radio; ``mode`` names
     the active behaviour for the trajectory log and HUD; ``estimate`` is the agent's own pose
     belief (logged beside the truth, never fed back into the simulation); ``status`` lets a
     planner declare ``"failed"`` so the run reports it instead of running out the clock.
     """
 
-    command: WheelCommand
+    command: DriveCommand
     broadcast: dict[str, Any] | None = None
     mode: str = ""
     estimate: Pose2D | None = None

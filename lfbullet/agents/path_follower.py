@@ -34,7 +34,9 @@ STOP = WheelCommand(0.0, 0.0)
 
 
 @dataclass(frozen=True)
-class PathFollowerParams:
+class PathPlanParams:
+    """The on-board Li–Chen plan and the reference speed: shared by every path-tracking stack."""
+
     obstacles: tuple[tuple[float, float], ...] = spec_field(
         (), doc="known obstacle centres the path is planned around (world frame)", unit="m"
     )
@@ -57,16 +59,9 @@ class PathFollowerParams:
     speed_mps: float = spec_field(
         0.06, doc="speed of the reference point along the path", unit="m/s", gt=0.0
     )
-    max_lead_m: float = spec_field(
-        0.05,
-        doc="the reference waits while it is farther than this ahead of the robot",
-        unit="m",
-        gt=0.0,
-    )
     spacing_m: float = spec_field(
         0.002, doc="waypoint spacing of the tracked polyline", unit="m", gt=0.0
     )
-    gains: KanayamaGains = spec_field(factory=KanayamaGains, doc="Kanayama tracking gains")
 
     def __post_init__(self) -> None:
         if not (self.scale > 0.0 and self.rho_eff > 0.0 and self.speed_mps > 0.0):
@@ -75,11 +70,22 @@ class PathFollowerParams:
             raise ValueError("need particles >= 2 and iterations >= 1")
 
 
+@dataclass(frozen=True)
+class PathFollowerParams(PathPlanParams):
+    max_lead_m: float = spec_field(
+        0.05,
+        doc="the reference waits while it is farther than this ahead of the robot",
+        unit="m",
+        gt=0.0,
+    )
+    gains: KanayamaGains = spec_field(factory=KanayamaGains, doc="Kanayama tracking gains")
+
+
 def plan_path(
     start: np.ndarray,
     goal: np.ndarray,
     obstacles: np.ndarray,
-    params: PathFollowerParams,
+    params: PathPlanParams,
     rng: np.random.Generator,
 ) -> tuple[PolynomialPath, float, np.ndarray]:
     """The Li–Chen plan (planning units), its fitness and its world-frame waypoints."""
@@ -108,25 +114,31 @@ class PathFollower(Agent):
         self.path: PolynomialPath | None = None
         self.fitness = float("nan")
 
-    def _plan(self) -> None:
+    def _plan(self) -> np.ndarray:
+        """Plan the path (once, at the first tick) and return its world-frame waypoints."""
         start = self.context.start_pose.xy
         goal = np.asarray(self.context.goal, dtype=float)
         obstacles = np.asarray(self.params.obstacles, dtype=float).reshape(-1, 2)
         self.path, self.fitness, points = plan_path(
             start, goal, obstacles, self.params, self.context.rng
         )
-        self.tracker = PathTracker(
-            points, self.params.speed_mps, self.params.gains, self.params.max_lead_m
-        )
+        return points
+
+    def plan_stats(self) -> dict[str, float]:
+        """The first tick's telemetry: the plan's iterations, coefficients and fitness."""
+        assert self.path is not None
+        return {"iterations": float(self.params.iterations), "a5": self.path.a5,
+                "a3": self.path.a3, "fitness": self.fitness}  # fmt: skip
 
     def tick(self, obs: Observation) -> AgentOutput:
         pose = self.estimator.update(obs)
         stats: dict[str, float] = {}
         if self.tracker is None:
-            self._plan()
-            assert self.path is not None
-            stats = {"iterations": float(self.params.iterations), "a5": self.path.a5,
-                     "a3": self.path.a3, "fitness": self.fitness}  # fmt: skip
+            points = self._plan()
+            self.tracker = PathTracker(
+                points, self.params.speed_mps, self.params.gains, self.params.max_lead_m
+            )
+            stats = self.plan_stats()
         assert self.tracker is not None
         goal = self.context.goal
         near = np.hypot(goal[0] - pose.x, goal[1] - pose.y) <= 0.5 * self.context.goal_tolerance

@@ -23,6 +23,7 @@ _STACK_MODULES = (
     "lfbullet.agents.route_planner",
     "lfbullet.agents.formation_follower",
     "lfbullet.agents.step_probe",
+    "lfbullet.agents.torque_tracker",
 )
 
 # The stack a role runs when the world's agents block does not name one.
@@ -40,16 +41,23 @@ class StackInfo:
     params: type
     build: Callable[[AgentContext, Any], Agent]
     doc: str
+    drive: str = "velocity"  # the robots[i].drive its commands are for: velocity or torque
 
 
 _STACKS: dict[str, StackInfo] = {}
 
 
-def register_stack(name: str, params: type, doc: str) -> Callable[[type[Agent]], type[Agent]]:
-    """Class decorator: make an Agent subclass available to world files as ``stack: name``."""
+def register_stack(
+    name: str, params: type, doc: str, drive: str = "velocity"
+) -> Callable[[type[Agent]], type[Agent]]:
+    """Class decorator: make an Agent subclass available to world files as ``stack: name``.
+
+    ``drive`` says which wheel commands the stack sends: ``velocity`` (WheelCommand) or
+    ``torque`` (TorqueCommand); a world must give its robots the matching ``drive``.
+    """
 
     def decorate(cls: type[Agent]) -> type[Agent]:
-        _STACKS[name] = StackInfo(name=name, params=params, build=cls, doc=doc)
+        _STACKS[name] = StackInfo(name=name, params=params, build=cls, doc=doc, drive=drive)
         return cls
 
     return decorate

@@ -15,6 +15,7 @@ class DiffDriveGeometry:
     axle_m: float = 0.052
     max_wheel_speed: float = 6.28  # rad/s
     body_radius_m: float = 0.037  # the shell (diameter 0.074 m)
+    max_wheel_torque_nm: float = 0.005  # motor torque bound per wheel (N m)
 
     @property
     def max_speed_mps(self) -> float:

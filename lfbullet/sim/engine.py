@@ -13,7 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from lfbullet.rng import RngBank
 from lfbullet.sim import bodies, raycast, robot
+from lfbullet.sim.disturbance import TorqueDisturbance
+from lfbullet.types import DriveCommand, TorqueCommand
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
 _FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
@@ -42,7 +45,7 @@ class ContactEvent:
 class PhysicsEngine:
     """Dynamic pybullet simulation of one world: wheels, contacts and friction."""
 
-    def __init__(self, world: WorldSpec, gui: bool = False) -> None:
+    def __init__(self, world: WorldSpec, gui: bool = False, rngs: RngBank | None = None) -> None:
         self.world = world
         self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
         self.physics_dt = 1.0 / world.sim.physics_hz
@@ -73,6 +76,7 @@ class PhysicsEngine:
         self._robot_ids = [h.body_id for h in self.robots]
         self._removed = np.zeros(len(self.robots), dtype=bool)
         self._last_truth: TruthState | None = None
+        self._setup_drives(world, rngs or RngBank(world.seed))
         self._build_ray_scene(world)
         self._touching: set[tuple[int, int]] = set()
         # Settle the robots onto the floor before the run's clock starts.
@@ -177,19 +181,75 @@ class PhysicsEngine:
         )
         return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
 
+    def _setup_drives(self, world: WorldSpec, rngs: RngBank) -> None:
+        """Payloads, and free wheels plus disturbances for the robots with ``drive: torque``."""
+        for spec, handle in zip(world.robots, self.robots, strict=True):
+            if spec.payload is not None:
+                robot.add_payload(
+                    self.client, handle, spec.payload.mass_kg, spec.payload.inertia_kgm2
+                )
+            if spec.drive == "torque":
+                robot.release_motors(self.client, handle)
+        self._torque = np.array([r.drive == "torque" for r in world.robots], dtype=bool)
+        self._torques = np.zeros((len(self.robots), 2))  # commanded, clipped; torque robots only
+        self._disturbances = [
+            (i, TorqueDisturbance(term, rngs.get(f"disturbance/{r.name}/{j}")))
+            for i, r in enumerate(world.robots)
+            for j, term in enumerate(r.disturbance)
+        ]
+
     def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
         keep = ~self._removed
         robots = [h for h, k in zip(self.robots, keep, strict=True) if k]
         robot.set_wheel_speeds(self.client, robots, np.asarray(left)[keep], np.asarray(right)[keep])
 
+    def apply_commands(self, commands: list[DriveCommand]) -> None:
+        """Hand every robot its tick's command: speeds to velocity motors, torques to free wheels.
+
+        A command of the wrong kind for the robot's drive is an error (the world loader already
+        refuses a stack whose commands do not match the drive). Torques are clipped to the motor
+        bound and held for the whole control period.
+        """
+        kinds = np.array([isinstance(c, TorqueCommand) for c in commands], dtype=bool)
+        wrong = np.flatnonzero((kinds != self._torque) & ~self._removed)
+        if wrong.size:
+            i = int(wrong[0])
+            spec = self.world.robots[i]
+            raise TypeError(
+                f"robot '{spec.name}' has drive: {spec.drive} but its stack sent a "
+                f"{type(commands[i]).__name__}"
+            )
+        pairs = np.array([[c.left, c.right] for c in commands], dtype=float).reshape(-1, 2)
+        velocity = ~self._torque & ~self._removed
+        if velocity.any():
+            robot.set_wheel_speeds(
+                self.client,
+                [h for h, v in zip(self.robots, velocity, strict=True) if v],
+                pairs[velocity, 0],
+                pairs[velocity, 1],
+            )
+        limit = robot.MOTOR_TORQUE_NM
+        self._torques = np.where(self._torque[:, None], np.clip(pairs, -limit, limit), 0.0)
+
     def step_control_period(self) -> None:
         """Advance one control period: move obstacles and step physics ``substeps`` times."""
         c = self.client
+        driven = np.flatnonzero(self._torque & ~self._removed)
         for _ in range(self.substeps):
+            if driven.size:
+                torques = self._wheel_torques()[driven]
+                robot.set_wheel_torques(c, [self.robots[i] for i in driven], torques)
             self.time_s += self.physics_dt
             if self.moving:
                 bodies.move_obstacles(c, self.moving, self.time_s)
             pb.stepSimulation(physicsClientId=c)
+
+    def _wheel_torques(self) -> np.ndarray:
+        """(N, 2) torques on the wheels of every robot now: motors' minus τ̄d (torque drive)."""
+        torques = self._torques.copy()
+        for i, disturbance in self._disturbances:
+            torques[i] -= disturbance.at(self.time_s)
+        return torques
 
     def new_contacts(self) -> list[ContactEvent]:
         """Contact episodes that began since the last call; each episode is reported once."""

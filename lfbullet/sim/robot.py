@@ -3,7 +3,8 @@
 The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
 :data:`lfbullet.control.wheels.EPUCK` (a test checks it). This module adds what a URDF cannot
 say: friction per link (grippy wheels, frictionless casters and shell), no velocity damping, and
-a velocity-controlled motor with bounded torque and the e-puck's speed limit.
+a velocity-controlled motor with bounded torque and the e-puck's speed limit — or, for a robot
+with ``drive: torque``, free wheels driven by the torques its firmware commands, and a payload.
 
 The URDF's sensor and camera frames are fixed, massless links. Loaded as links they double the
 physics cost (and pybullet's own link merging drops the base's centre-of-mass offset), so the
@@ -55,7 +56,7 @@ IR_POSITIONS_M.setflags(write=False)
 # Peak motor torque per wheel (N m): 0 -> full speed in ~40 ms. While accelerating, the motors'
 # reaction torque presses one caster down and unloads the wheels; the tyres slip (and the robot
 # veers) above tau = mu m g / 2 / (1 / r + mu / caster_lever) ~ 0.009 N m, so this keeps a margin.
-MOTOR_TORQUE_NM = 0.005
+MOTOR_TORQUE_NM = EPUCK.max_wheel_torque_nm
 WHEEL_FRICTION = 1.0  # combined with the floor's by product in Bullet
 WHEEL_SPINNING_FRICTION = 0.0
 WHEEL_ROLLING_FRICTION = 0.0
@@ -235,6 +236,51 @@ def set_wheel_speeds(
             forces=forces,
             physicsClientId=client_id,
         )
+
+
+def release_motors(client_id: int, handle: RobotHandle) -> None:
+    """Switch a robot to torque drive: its velocity motors off, so the wheels turn freely.
+
+    pybullet's default joint motor is a velocity motor; with its force set to zero only the
+    torques of :func:`set_wheel_torques` drive the wheels.
+    """
+    pb.setJointMotorControlArray(
+        handle.body_id,
+        [handle.left_wheel_joint, handle.right_wheel_joint],
+        pb.VELOCITY_CONTROL,
+        targetVelocities=[0.0, 0.0],
+        forces=[0.0, 0.0],
+        physicsClientId=client_id,
+    )
+
+
+def set_wheel_torques(client_id: int, robots: Sequence[RobotHandle], torques: np.ndarray) -> None:
+    """Apply (N, 2) [left, right] wheel torques (N m) for the next physics step only.
+
+    pybullet clears joint torques after each step, so the engine calls this every substep.
+    The torques are applied as given: bounding them is the caller's job.
+    """
+    for robot, (left, right) in zip(robots, np.asarray(torques, dtype=float).tolist(), strict=True):
+        pb.setJointMotorControlArray(
+            robot.body_id,
+            [robot.left_wheel_joint, robot.right_wheel_joint],
+            pb.TORQUE_CONTROL,
+            forces=[left, right],
+            physicsClientId=client_id,
+        )
+
+
+def add_payload(client_id: int, handle: RobotHandle, mass_kg: float, inertia_kgm2: float) -> None:
+    """Load the body with extra mass at its centre of mass and extra yaw inertia."""
+    info = pb.getDynamicsInfo(handle.body_id, -1, physicsClientId=client_id)
+    mass, inertia = info[0], info[2]
+    pb.changeDynamics(
+        handle.body_id,
+        -1,
+        mass=mass + mass_kg,
+        localInertiaDiagonal=[inertia[0], inertia[1], inertia[2] + inertia_kgm2],
+        physicsClientId=client_id,
+    )
 
 
 def wheel_angles(client_id: int, robots: Sequence[RobotHandle]) -> np.ndarray:

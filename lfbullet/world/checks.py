@@ -11,6 +11,7 @@ import re
 
 import numpy as np
 
+from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import did_you_mean
@@ -18,6 +19,7 @@ from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults
 from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import (
+    MAX_WHEEL_TORQUE_NM,
     AgentSpec,
     ArenaSpec,
     ObstacleSpec,
@@ -46,6 +48,7 @@ def check_world(world: WorldSpec) -> None:
     for i, obstacle in enumerate(world.obstacles):
         _check_obstacle(obstacle, world.arena, f"obstacles[{i}]")
     _check_robots(world)
+    _check_drives(world)
     _check_goal(world)
     _check_formation(world)
     roles = {r.role for r in world.robots}
@@ -224,6 +227,35 @@ def _check_robots(world: WorldSpec) -> None:
             f"overlaps robots[{i}] ('{robots[i].name}'): centres {gap[i, j]:.3g} m apart, "
             f"robots need at least {2 * ROBOT_RADIUS_M:g} m",
         )
+
+
+def _check_drives(world: WorldSpec) -> None:
+    """Each robot's drive matches the commands its role's stack sends; τ̄d needs torque drive."""
+    registry = stacks()
+    for i, robot in enumerate(world.robots):
+        agent = world.agents.get(robot.role)
+        name = agent.stack if agent else DEFAULT_STACK_FOR_ROLE.get(robot.role)
+        info = registry.get(name) if name else None
+        if info is not None and info.drive != robot.drive:
+            raise WorldError(
+                f"robots[{i}].drive",
+                f"'{robot.drive}' does not fit stack '{name}' (role {robot.role}), which drives "
+                f"its wheels by {info.drive}: set drive: {info.drive} or choose a "
+                f"{robot.drive} stack",
+            )
+        if robot.disturbance and robot.drive != "torque":
+            raise WorldError(
+                f"robots[{i}].disturbance",
+                "a torque disturbance needs drive: torque (velocity motors hold their speed)",
+            )
+        for side in ("left", "right"):
+            bound = sum(abs(getattr(term, f"{side}_nm")) for term in robot.disturbance)
+            if bound > MAX_WHEEL_TORQUE_NM + _EPS:
+                raise WorldError(
+                    f"robots[{i}].disturbance",
+                    f"the {side} wheel's terms add up to {bound:g} N m, more than the motor "
+                    f"bound {MAX_WHEEL_TORQUE_NM:g} N m (no controller could reject it)",
+                )
 
 
 def _check_goal(world: WorldSpec) -> None:

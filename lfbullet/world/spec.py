@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
@@ -74,11 +75,69 @@ class ObstacleSpec:
     motion: MotionSpec | None = spec_field(None, doc="makes the obstacle move along waypoints")
 
 
+MAX_WHEEL_TORQUE_NM = EPUCK.max_wheel_torque_nm  # N m, the bound of a disturbance too
+
+
+@dataclass(frozen=True)
+class PayloadSpec:
+    """Extra mass and yaw inertia carried at the robot's centre of mass (an unmodelled load)."""
+
+    mass_kg: float = spec_field(
+        0.0, doc="extra mass (the e-puck's own is 0.15 kg)", unit="kg", ge=0.0, le=1.0
+    )
+    inertia_kgm2: float = spec_field(
+        0.0,
+        doc="extra moment of inertia about the vertical axis (the body's own is 8.9e-5)",
+        unit="kg m^2",
+        ge=0.0,
+        le=1e-3,
+    )
+
+
+@dataclass(frozen=True)
+class DisturbanceSpec:
+    """A bounded torque disturbance τ̄d on the wheels, subtracted from the motors' torques."""
+
+    kind: Literal["constant", "sinusoidal", "noise"] = spec_field(
+        doc="constant; sinusoidal (amplitude · sin 2πft); noise (uniform within ±amplitude, "
+        "redrawn every hold_s, seeded)"
+    )
+    left_nm: float = spec_field(
+        0.0,
+        doc="left wheel: the constant value, sine amplitude or noise bound",
+        unit="N m",
+        ge=-MAX_WHEEL_TORQUE_NM,
+        le=MAX_WHEEL_TORQUE_NM,
+    )
+    right_nm: float = spec_field(
+        0.0,
+        doc="right wheel: the constant value, sine amplitude or noise bound",
+        unit="N m",
+        ge=-MAX_WHEEL_TORQUE_NM,
+        le=MAX_WHEEL_TORQUE_NM,
+    )
+    frequency_hz: float = spec_field(0.5, doc="sinusoidal: frequency", unit="Hz", gt=0.0, le=100.0)
+    hold_s: float = spec_field(
+        0.1, doc="noise: how long each draw is held", unit="s", gt=0.0, le=1000.0
+    )
+
+
 @dataclass(frozen=True)
 class RobotSpec:
     name: str = spec_field(doc="unique robot name")
     role: str = spec_field(doc="leader, follower, wanderer, ... (chooses the agents entry)")
     pose: Pose2D = spec_field(doc="start pose [x, y, yaw]", unit="m, m, rad")
+    drive: Literal["velocity", "torque"] = spec_field(
+        "velocity",
+        doc="velocity: wheel motors hold commanded speeds; torque: wheels take bounded torques "
+        "(the role's stack must be a torque stack)",
+    )
+    payload: PayloadSpec | None = spec_field(None, doc="extra mass and inertia carried")
+    disturbance: tuple[DisturbanceSpec, ...] = spec_field(
+        (),
+        doc="torque disturbance τ̄d on the wheels: terms summed, |τ̄d| per wheel at most the "
+        "motor bound 0.005 N m (torque drive only)",
+    )
 
 
 @dataclass(frozen=True)
