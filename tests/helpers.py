@@ -31,6 +31,22 @@ class ConstantWheels(Agent):
         return AgentOutput(WheelCommand(self.params.left, self.params.right), mode="scripted")
 
 
+@dataclass(frozen=True)
+class FragileParams:
+    speed: float = spec_field(1.0, doc="both wheels' speed", unit="rad/s")
+    breaks_above: float = spec_field(4.0, doc="tick raises when speed exceeds this", unit="rad/s")
+
+
+@register_stack("test_fragile", FragileParams, doc="test only: fixed speed, raises when too fast")
+class Fragile(Agent):
+    """Drives straight at ``speed``; a firmware bug (ValueError) for speeds above the limit."""
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        if self.params.speed > self.params.breaks_above:
+            raise ValueError(f"speed {self.params.speed} is too fast")
+        return AgentOutput(WheelCommand(self.params.speed, self.params.speed), mode="straight")
+
+
 def world(text: str) -> WorldSpec:
     return parse_world(text, "<test>")
 

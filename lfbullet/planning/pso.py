@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -352,6 +352,46 @@ class Swarm:
         for _ in range(k):
             self.tell(f(self.ask()))
         return self.stats()
+
+    # -- checkpoints ------------------------------------------------------------------------
+    _ARRAYS = ("x", "v", "pbest", "pbest_f", "_pbest_count", "gbest")
+    _SCALARS = (
+        "gbest_f",
+        "gbest_index",
+        "iteration",
+        "rounds",
+        "evaluations",
+        "reinits",
+        "changes",
+        "_started",
+        "_reeval",
+        "_reinit_pending",
+        "_stag",
+        "_stag_ref",
+    )
+
+    def state(self) -> dict[str, Any]:
+        """The whole swarm between a tell() and the next ask(), as plain data (lists, numbers,
+        the RNG state): :meth:`restore` on a swarm built with the same arguments continues
+        exactly as this one would."""
+        if self._asked[0]:
+            raise RuntimeError("state() between ask() and tell(): finish the round first")
+        out: dict[str, Any] = {k: getattr(self, k).tolist() for k in self._ARRAYS}
+        out.update({k: getattr(self, k) for k in self._SCALARS})
+        out["rng"] = self.rng.bit_generator.state
+        return out
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Load a :meth:`state` (in place: the arrays keep their shared buffers)."""
+        for k in self._ARRAYS:
+            np.copyto(getattr(self, k), np.asarray(state[k], dtype=float))
+        for k in self._SCALARS:
+            setattr(self, k, type(getattr(self, k))(state[k]))
+        self.rng.bit_generator.state = state["rng"]
+        if self.topology == "global":
+            np.copyto(self._attractor, self.gbest)
+        elif self._started:
+            self._update_ring()
 
     def stats(self) -> SwarmStats:
         centred = self.x - self.x.mean(axis=0)

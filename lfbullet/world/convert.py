@@ -16,12 +16,14 @@ import math
 import types
 import typing
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Any, Literal, TypeVar, Union
 
 from lfbullet.agents.registry import stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.types import Pose2D, wrap_angle
 from lfbullet.world.errors import WorldError
+from lfbullet.world.safe_yaml import parse_yaml
 from lfbullet.world.spec import AgentSpec
 
 T = TypeVar("T")
@@ -244,6 +246,8 @@ def _agent(value: Any, path: str) -> AgentSpec:
             join(path, "stack"), f"unknown stack '{name}'{did_you_mean(name, available)}"
         )
     params = {k: v for k, v in value.items() if k not in _AGENT_KEYS}
+    if value.get("params_file") is not None:
+        params = {**_params_file(value["params_file"], name, join(path, "params_file")), **params}
     estimator, estimator_params = _estimator(value, path)
     return AgentSpec(
         stack=name,
@@ -254,7 +258,30 @@ def _agent(value: Any, path: str) -> AgentSpec:
 
 
 # Keys of an agents entry that every stack has; the rest are the stack's own parameters.
-_AGENT_KEYS = ("stack", "estimator", "estimator_params")
+_AGENT_KEYS = ("stack", "estimator", "estimator_params", "params_file")
+# Keys of a params file that are not parameters: its stack, and how it was made.
+_PARAMS_FILE_KEYS = ("stack", "tuning")
+
+
+def _params_file(file: Any, stack: str, path: str) -> dict[str, Any]:
+    """The parameters in a params file (``{stack: NAME, ...parameters, tuning: {...}}``, as
+    ``scripts/tune.py`` writes), read now so the world carries them as data; the entry's own
+    keys override them. A relative path is taken from the current directory."""
+    name = _str(file, path)
+    try:
+        data = parse_yaml(Path(name).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise WorldError(
+            path, f"cannot read {name!r}: {getattr(exc, 'strerror', None) or exc}"
+        ) from None
+    except WorldError as exc:
+        raise WorldError(path, f"{name}: {exc}") from None
+    if not isinstance(data, dict) or data.get("stack") != stack:
+        got = data.get("stack") if isinstance(data, dict) else None
+        raise WorldError(
+            path, f"{name} holds parameters of stack {got!r}, not of this entry's stack '{stack}'"
+        )
+    return {k: v for k, v in data.items() if k not in _PARAMS_FILE_KEYS}
 
 
 def _estimator(value: dict[str, Any], path: str) -> tuple[str, Any]:

@@ -1,0 +1,19 @@
+# avoidance: the 16 Braitenberg weights tuned by noise-resistant PSO with the Floreano–Mondada
+# fitness in the simplified avoidance world, each of the four robots running its own candidate
+# (public individual heterogeneous), as the EPFL DIS course does (Pugh, Zhang & Martinoli 2005).
+#   nice python scripts/tune.py worlds/tuning/avoidance.yaml --workers 2
+name: avoidance
+description: 16 Braitenberg weights, Floreano–Mondada fitness, individual heterogeneous
+world: ../pso_avoidance.yaml
+parameters:
+  - {path: wanderer.weights, lower: -100, upper: 100}
+fitness: floreano_mondada
+strategy: individual_heterogeneous
+particles: 8
+iterations: 10
+runs_per_evaluation: 1
+spawn: random
+initial: random
+noise_resistant: true
+final_runs: 3
+seed: 0
