@@ -126,7 +126,7 @@ def evaluate(
     backend: Backend = "process",
     workers: int | None = None,
     *,
-    progress: str | None = None,
+    progress: str | Callable[[int, int], None] | None = None,
     errors: ErrorPolicy = "raise",
     describe: Callable[[Task], str] | None = None,
 ) -> list[Any]:
@@ -136,7 +136,8 @@ def evaluate(
     ``errors="return"`` puts a :class:`TaskFailure` in the slot of each task that raised;
     ``"raise"`` raises :class:`EvaluationError` after all tasks ran. ``describe(task)`` names a
     task's parameters in failures (default: a shortened repr). ``progress`` labels the
-    progress line (none when None or when stderr is not a terminal).
+    progress line (none when None or when stderr is not a terminal); a callable instead gets
+    ``(runs done, total)`` after each run.
     """
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; choose serial, process or ray")

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable
 from typing import TextIO
 
 
@@ -69,14 +70,24 @@ class ProgressLine:
 
 
 class RunCounter:
-    """``label: 12/40 runs, 0:35 elapsed, ETA 1:10`` for a batch of ``total`` runs."""
+    """``label: 12/40 runs, 0:35 elapsed, ETA 1:10`` for a batch of ``total`` runs, or, when
+    ``label`` is a callable, ``label(done, total)`` after each run (a caller that draws its own
+    line, such as the tuner's)."""
 
-    def __init__(self, label: str | None, total: int, stream: TextIO | None = None) -> None:
+    def __init__(
+        self,
+        label: str | Callable[[int, int], None] | None,
+        total: int,
+        stream: TextIO | None = None,
+    ) -> None:
         self.label, self.total, self.done = label, total, 0
-        self.line = ProgressLine(stream, enabled=None if label is not None else False)
+        self.line = ProgressLine(stream, enabled=None if isinstance(label, str) else False)
 
     def advance(self, k: int = 1) -> None:
         self.done += k
+        if callable(self.label):
+            self.label(self.done, self.total)
+            return
         elapsed = self.line.elapsed_s()
         self.line.show(
             f"{self.label}: {self.done}/{self.total} runs, {clock(elapsed)} elapsed, "

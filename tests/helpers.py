@@ -34,7 +34,9 @@ class ConstantWheels(Agent):
 @dataclass(frozen=True)
 class FragileParams:
     speed: float = spec_field(1.0, doc="both wheels' speed", unit="rad/s")
-    breaks_above: float = spec_field(4.0, doc="tick raises when speed exceeds this", unit="rad/s")
+    breaks_above: float = spec_field(
+        4.0, doc="tick raises when speed exceeds this", unit="rad/s", gt=0.0
+    )
 
 
 @register_stack("test_fragile", FragileParams, doc="test only: fixed speed, raises when too fast")

@@ -238,11 +238,10 @@ def run_tuning(
     state = load_checkpoint(out, swarm) if resume else TuningState()
     rounds = total_rounds(tuning)
     failures: list[TaskFailure] = []
-    started, done_at_start = time.perf_counter(), state.evaluations
-    line = line or ProgressLine()
+    status = _Status(tuning, state, line or ProgressLine())
     while state.round < rounds:
-        label = f"{spec.name}: iteration {state.round}/{rounds - 1}"
         positions = swarm.ask()
+        status.begin(len(positions))
         fitness, sims = evaluate_positions(
             tuning,
             plan,
@@ -251,7 +250,7 @@ def run_tuning(
             swarm.rng,
             backend,
             workers,
-            progress=label if line.enabled else None,
+            progress=status.runs if status.line.enabled else None,
             failures=failures,
         )
         swarm.tell(-fitness)
@@ -264,23 +263,51 @@ def run_tuning(
         _log_failures(out, failures)
         failures.clear()
         save_checkpoint(out, swarm, state)
-        rate = (state.evaluations - done_at_start) / max(time.perf_counter() - started, 1e-9)
-        left = _budget(tuning) - state.evaluations
-        line.show(
-            f"{label}, best {state.history[-1]:.4f}, {rate:.2f} evaluations/s, "
-            f"ETA {clock(left / rate if rate > 0 else float('inf'))}",
-            force=True,
-        )
+        status.end()
         if state.round < rounds and stop():
-            line.close()
+            status.line.close()
             return TuningOutcome(swarm.gbest.copy(), state.history[-1], state, False)
-    line.close()
+    status.line.close()
     if state.final is None:
         vector, value = _select(tuning, plan, swarm, backend, workers, failures)
         _log_failures(out, failures)
         state.final = {"vector": vector.tolist(), "fitness": value}
         save_checkpoint(out, swarm, state)
     return TuningOutcome(np.array(state.final["vector"]), state.final["fitness"], state, True)
+
+
+class _Status:
+    """``avoidance: iteration 3/20, runs 12/40, best 0.4123, 5.20 evaluations/s, ETA 4:10``
+    (iteration 0 is the initial swarm)."""
+
+    def __init__(self, tuning: Tuning, state: TuningState, line: ProgressLine) -> None:
+        self.tuning, self.state, self.line = tuning, state, line
+        self.rounds, self.budget = total_rounds(tuning), _budget(tuning)
+        self.started, self.done_at_start, self.asked = time.perf_counter(), state.evaluations, 0
+
+    def begin(self, asked: int) -> None:
+        self.asked = asked
+
+    def runs(self, done: int, total: int) -> None:
+        """During an iteration: ``done`` of its ``total`` simulations have finished."""
+        self._show(
+            self.state.round, self.state.evaluations + self.asked * done / total, done, total
+        )
+
+    def end(self) -> None:
+        """After an iteration's checkpoint."""
+        self._show(self.state.round - 1, self.state.evaluations, 1, 1)
+
+    def _show(self, iteration: int, evaluations: float, done: int, total: int) -> None:
+        state = self.state
+        rate = (evaluations - self.done_at_start) / max(time.perf_counter() - self.started, 1e-9)
+        eta = (self.budget - evaluations) / rate if rate > 0 else float("inf")
+        best = f"{state.history[-1]:.4f}" if state.history else "-"
+        self.line.show(
+            f"{self.tuning.spec.name}: iteration {iteration}/{self.rounds - 1}, runs {done}/"
+            f"{total}, best {best}, {rate:.2f} evaluations/s, ETA {clock(eta)}",
+            force=done == total,
+        )
 
 
 def _budget(tuning: Tuning) -> int:

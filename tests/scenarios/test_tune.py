@@ -3,12 +3,14 @@ failing candidates reported and survived, equal budgets, the tuned file loads in
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
 import numpy as np
 
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
+from lfbullet.progress import ProgressLine
 from lfbullet.tuner.cli import main
 from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
 from lfbullet.tuner.spec import load_tuning
@@ -63,7 +65,11 @@ def test_resumed_run_ends_exactly_where_an_uninterrupted_one_does(tmp_path):
     tuning = load_tuning(setup(tmp_path, TINY, AVOID_WORLD))
     whole, parts = tmp_path / "whole", tmp_path / "parts"
     whole.mkdir(), parts.mkdir()
-    done = run_tuning(tuning, whole, backend="serial")
+    terminal = io.StringIO()
+    line = ProgressLine(terminal, min_interval_s=0.0, enabled=True)
+    done = run_tuning(tuning, whole, backend="serial", line=line)
+    assert "tiny: iteration 2/2, runs 1/1, best " in terminal.getvalue()
+    assert "evaluations/s, ETA 0:00" in terminal.getvalue()
     stopped = run_tuning(tuning, parts, backend="serial", stop=lambda: True)
     assert not stopped.finished and checkpoint(parts)["state"]["round"] == 1
     resumed = run_tuning(tuning, parts, backend="serial", resume=True)
