@@ -161,10 +161,14 @@ def evaluate_vectors(
     vectors: np.ndarray,
     backend: Backend = "process",
     workers: int | None = None,
+    label: str | None = None,
 ) -> np.ndarray:
-    """Mean cost over the scenarios of each (already repaired) vector, shape (n,)."""
+    """Mean cost over the scenarios of each (already repaired) vector, shape (n,); ``label``
+    names the progress line of the batch."""
     tasks = [(problem.encode(w, v), problem.cost) for v in vectors for w in problem.scenarios]
-    costs = np.array(evaluate(simulate_cost, tasks, backend=backend, workers=workers))
+    costs = np.array(
+        evaluate(simulate_cost, tasks, backend=backend, workers=workers, progress=label)
+    )
     return costs.reshape(len(vectors), len(problem.scenarios)).mean(axis=1)
 
 
@@ -177,8 +181,10 @@ def tune(
     backend: Backend = "process",
     workers: int | None = None,
     progress: Callable[[int, float], None] | None = None,
+    label: str | None = None,
 ) -> TuningResult:
-    """Minimise the problem's cost with a swarm of ``n_particles`` for ``iterations`` moves."""
+    """Minimise the problem's cost with a swarm of ``n_particles`` for ``iterations`` moves;
+    ``label`` names a progress line (iteration, runs done / total, ETA) on a terminal."""
     rng = np.random.default_rng(seed)
     swarm = Swarm(variant, problem.lower, problem.upper, n_particles, rng, budget=iterations)
     if problem.start is not None:
@@ -186,7 +192,8 @@ def tune(
     history, start_cost, evaluations = [], None, 0
     for round_ in range(iterations + 1):
         asked = swarm.ask()
-        costs = evaluate_vectors(problem, problem.candidates(asked), backend, workers)
+        where = None if label is None else f"{label}, iteration {round_}/{iterations}"
+        costs = evaluate_vectors(problem, problem.candidates(asked), backend, workers, where)
         evaluations += len(asked)
         if round_ == 0 and problem.start is not None:
             start_cost = float(costs[0])

@@ -16,11 +16,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("world", nargs="?", default="worlds/localization.yaml")
     ap.add_argument("--seed", type=int, help="root seed (overrides the world's)")
-    ap.add_argument("--out", default="runs/localization", help="output directory")
+    ap.add_argument(
+        "--out",
+        help="output directory (default runs/localization; with --clean runs/localization_clean)",
+    )
     ap.add_argument("--clean", action="store_true", help="remove the world's sensor faults")
     ap.add_argument("--no-grid", action="store_true", help="skip the grid search")
     args = ap.parse_args()
-    localization.run(args.world, args.seed, args.out, clean=args.clean, grid=not args.no_grid)
+    out = args.out or ("runs/localization_clean" if args.clean else "runs/localization")
+    localization.run(args.world, args.seed, out, clean=args.clean, grid=not args.no_grid)
 
 
 if __name__ == "__main__":

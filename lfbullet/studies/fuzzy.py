@@ -178,10 +178,16 @@ class SweepEntry:
     file: Path
 
 
-def tuned_file(target: str, kind: str, population: int | None = None) -> Path:
-    """worlds/tuned/<fuzzy|proportional>_<target>[_p<N>].yaml; no N: the one worlds use."""
+BUNDLED_TUNED = ROOT / "worlds" / "tuned"
+
+
+def tuned_file(
+    target: str, kind: str, population: int | None = None, folder: Path = BUNDLED_TUNED
+) -> Path:
+    """<folder>/<fuzzy|proportional>_<target>[_p<N>].yaml; no N: the one worlds use. The
+    bundled files (worlds/tuned/) are only read here; a tuning run writes under its --out."""
     suffix = f"_p{population}" if population is not None else ""
-    return ROOT / "worlds" / "tuned" / f"{kind}_{target}{suffix}.yaml"
+    return folder / f"{kind}_{target}{suffix}.yaml"
 
 
 def run_tuning(
@@ -190,15 +196,25 @@ def run_tuning(
     population: int,
     iterations: int,
     seed: int,
+    out_dir: Path,
     backend: Backend = "process",
     workers: int | None = None,
 ) -> SweepEntry:
-    """Tune one controller of one target; write its tuned file; return the record."""
+    """Tune one controller of one target; write its tuned file into ``out_dir``; return the
+    record."""
     scenarios = tuning_scenarios(target)
     world = scenarios[0]
     problem = make_problem(target, kind, scenarios)
     start = time.perf_counter()
-    result = tune(problem, population, iterations, seed, backend=backend, workers=workers)
+    result = tune(
+        problem,
+        population,
+        iterations,
+        seed,
+        backend=backend,
+        workers=workers,
+        label=f"tuning {kind} {target}, population {population}",
+    )
     wall = time.perf_counter() - start
     if kind == "fuzzy":
         controller = replace(
@@ -225,9 +241,9 @@ def run_tuning(
         f"(population {population}, {iterations} iterations, seed {seed}):\n"
         f"PYTHONPATH=. python scripts/tune_fuzzy.py --targets {target} --kinds {kind} "
         f"--populations {population} --iterations {iterations} --seed {seed}\n"
-        "Load it in a world with  tuned_file: worlds/tuned/<this file>"
+        "Load it in a world with  tuned_file: <path of this file>"
     )
-    path = save_tuned(tuned_file(target, kind, population), controller, info, header)
+    path = save_tuned(tuned_file(target, kind, population, out_dir), controller, info, header)
     return SweepEntry(target, kind, population, result, wall, path)
 
 
@@ -241,8 +257,10 @@ def sweep(
     populations: tuple[int, ...],
     iterations: int | None,
     seed: int,
+    out_dir: Path,
     proportional_population: int = 20,
     backend: Backend = "process",
+    workers: int | None = None,
     report=print,  # noqa: ANN001
 ) -> list[SweepEntry]:
     """Tune every (target, kind); fuzzy over ``populations``, proportional at one population;
@@ -250,7 +268,8 @@ def sweep(
 
     The best fuzzy population of each target (lowest cost) is also written as
     ``fuzzy_<target>.yaml`` and the proportional one as ``proportional_<target>.yaml``: the
-    files the comparison and the Fig. 10 worlds load.
+    files the comparison and the Fig. 10 worlds load once copied into worlds/tuned/
+    (``tune_fuzzy.py --update-bundled``). Everything is written under ``out_dir``.
     """
     entries = []
     for target in targets:
@@ -259,7 +278,7 @@ def sweep(
             mine = []
             for n in pops:
                 moves = ITERATIONS[target] if iterations is None else iterations
-                entry = run_tuning(target, kind, n, moves, seed, backend)
+                entry = run_tuning(target, kind, n, moves, seed, out_dir, backend, workers)
                 r = entry.result
                 report(
                     f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "
@@ -267,6 +286,8 @@ def sweep(
                 )
                 mine.append(entry)
             best = min(mine, key=lambda e: e.result.best_cost)
-            tuned_file(target, kind).write_text(best.file.read_text(encoding="utf-8"))
+            tuned_file(target, kind, folder=out_dir).write_text(
+                best.file.read_text(encoding="utf-8")
+            )
             entries.extend(mine)
     return entries

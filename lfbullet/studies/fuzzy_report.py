@@ -12,9 +12,10 @@ from pathlib import Path
 import numpy as np
 
 from lfbullet.control.fuzzy import memberships
+from lfbullet.parallel import add_parallel_arguments
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results import write_csv
-from lfbullet.studies.fuzzy import POPULATIONS, TARGETS, SweepEntry, sweep
+from lfbullet.studies.fuzzy import BUNDLED_TUNED, POPULATIONS, TARGETS, SweepEntry, sweep
 from lfbullet.studies.fuzzy_table import (
     AXES,
     FIG10_WORLDS,
@@ -36,6 +37,15 @@ PAPER_TABLE_II = (
 )
 
 
+def _cost_curve(entry: SweepEntry) -> tuple[np.ndarray, np.ndarray]:
+    """(x, best cost): the hand-tuned start's cost at x = 0 (when the swarm started from one),
+    then the swarm's best after each round at x = 1, 2, ..."""
+    history = np.asarray(entry.result.history, float)
+    start = entry.result.start_cost
+    costs = history if start is None else np.concatenate([[start], history])
+    return np.arange(len(costs)), costs
+
+
 def write_convergence(entries: list[SweepEntry], out: Path) -> list[Path]:
     """convergence.csv and one convergence_<target>_<kind>.png per tuned (target, kind)."""
     out.mkdir(parents=True, exist_ok=True)
@@ -52,20 +62,14 @@ def write_convergence(entries: list[SweepEntry], out: Path) -> list[Path]:
     for target, kind in dict.fromkeys((e.target, e.kind) for e in entries):
         mine = [e for e in entries if e.target == target and e.kind == kind]
         series = [
-            Series(
-                f"{e.population} particles",
-                np.arange(len(e.result.history)),
-                e.result.history,
-                kind="line+markers",
-            )
-            for e in mine
+            Series(f"{e.population} particles", *_cost_curve(e), kind="line+markers") for e in mine
         ]
         path = out / f"convergence_{target}_{kind}.png"
         save_plot(
             path,
             series,
             title=f"DPSO tuning of the {kind} {target} controller (Fig. 8)",
-            xlabel="iteration",
+            xlabel="round (0: the hand-tuned start, then the swarm's best after each round)",
             ylabel="best step cost [s]",
         )
         paths.append(path)
@@ -124,19 +128,33 @@ def tune_main(argv: list[str] | None = None) -> int:
         "--iterations", type=int, default=None, help="DPSO moves (default: per target, ITERATIONS)"
     )
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--backend", default="process", choices=["serial", "process", "ray"])
-    ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
+    add_parallel_arguments(ap)
+    ap.add_argument(
+        "--out", type=Path, default=Path("runs/study_fuzzy"), help="everything is written here"
+    )
+    ap.add_argument(
+        "--update-bundled",
+        action="store_true",
+        help="also copy the tuned files into worlds/tuned/ (the ones the bundled worlds load)",
+    )
     args = ap.parse_args(argv)
     start = time.perf_counter()
+    tuned_dir = args.out / "tuned"
     entries = sweep(
         tuple(args.targets),
         tuple(args.kinds),
         tuple(args.populations),
         args.iterations,
         args.seed,
+        tuned_dir,
         args.proportional_population,
         args.backend,
+        args.workers,
     )
+    if args.update_bundled:
+        for path in sorted(tuned_dir.glob("*.yaml")):
+            (BUNDLED_TUNED / path.name).write_text(path.read_text(encoding="utf-8"), "utf-8")
+        print(f"copied {len(list(tuned_dir.glob('*.yaml')))} tuned files into {BUNDLED_TUNED}")
     paths = write_convergence(entries, args.out) + write_memberships(entries, args.out)
     text = table_ii(entries)
     (args.out / "table_ii.txt").write_text(text + "\n", encoding="utf-8")
@@ -186,29 +204,38 @@ def study_main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
     ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
     ap.add_argument("--step-duration", type=float, default=None, help="Table III record length (s)")
-    ap.add_argument("--fig10-worlds", nargs="*", default=list(FIG10_WORLDS))
+    ap.add_argument(
+        "--fig10-worlds",
+        nargs="+",
+        default=list(FIG10_WORLDS),
+        help=f"route-planner worlds of Fig. 10 (default: {' '.join(FIG10_WORLDS)})",
+    )
+    ap.add_argument("--no-fig10", action="store_true", help="skip Fig. 10")
     ap.add_argument("--fig10-seeds", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
+    add_parallel_arguments(ap)
     args = ap.parse_args(argv)
+    parallel = {"backend": args.backend, "workers": args.workers}
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(args.seeds))
     report: dict = {"seeds": seeds}
     for target in args.targets:
         start = time.perf_counter()
-        table = table_iii(target, seeds, args.step_duration)
+        table = table_iii(target, seeds, args.step_duration, **parallel)
         summary = summarise(table)
         text = format_table_iii(target, summary, len(seeds), args.step_duration)
         accept = acceptance(table)
         (args.out / f"table_iii_{target}.txt").write_text(text + "\n", encoding="utf-8")
-        plot_responses(target, table, args.out)
+        plot_responses(target, table, args.out, seeds[0])
         print(text)
         print(f"Fuzzy-DPSO better on k of {len(seeds)} seeds (rise, settling, overshoot no worse):")
         for key, counts in accept.items():
             print(f"  {key:32s} {counts}")
         print(f"({time.perf_counter() - start:.0f} s wall)")
         report[target] = {"summary": summary, "acceptance": accept}
-    if args.fig10_worlds:
-        rows = fig10(tuple(args.fig10_worlds), list(range(args.fig10_seeds)), args.out)
+    if not args.no_fig10:
+        seeds10 = list(range(args.fig10_seeds))
+        rows = fig10(tuple(args.fig10_worlds), seeds10, args.out, **parallel)
         report["fig10"] = rows
         print(
             "Fig. 10: world, mode, seed: success, time to goal, collisions, min clearance (team /"

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from lfbullet.metrics import robot_metrics, team_metrics
-from lfbullet.parallel import evaluate
+from lfbullet.parallel import Backend, evaluate
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.render.topdown import topdown
 from lfbullet.render.video import save_png
@@ -87,7 +87,11 @@ def _step_task(task: tuple[WorldSpec, str]) -> dict[str, Any]:
 
 
 def table_iii(
-    target: str, seeds: list[int], duration_s: float | None = None
+    target: str,
+    seeds: list[int],
+    duration_s: float | None = None,
+    backend: Backend = "process",
+    workers: int | None = None,
 ) -> dict[str, list[dict[str, Any]]]:
     """Per controller row, the per-seed step results of the target's robot; ``duration_s``
     (None: the step world's) lengthens the record so slow tails can settle inside it."""
@@ -102,7 +106,9 @@ def table_iii(
                 world = dataclasses.replace(world, sim=sim)
             tasks.append((world, robot))
             rows.append(name)
-    results = evaluate(_step_task, tasks)
+    results = evaluate(
+        _step_task, tasks, backend, workers, progress=f"Table III, {target} step world"
+    )
     table: dict[str, list[dict[str, Any]]] = {name: [] for name in CONTROLLERS}
     for name, r in zip(rows, results, strict=True):
         table[name].append(r)
@@ -148,8 +154,11 @@ def acceptance(table: dict[str, list[dict[str, Any]]]) -> dict[str, Any]:
     return out
 
 
-def plot_responses(target: str, table: dict[str, list[dict[str, Any]]], out: Path) -> list[Path]:
-    """Fig. 9 like: normalised x, y, θ responses of every controller on the first seed."""
+def plot_responses(
+    target: str, table: dict[str, list[dict[str, Any]]], out: Path, seed: int
+) -> list[Path]:
+    """Fig. 9 like: normalised x, y, θ responses of every controller on the first seed,
+    ``seed`` (named in the title)."""
     paths = []
     for axis in AXES:
         series = [Series(name, *runs[0][axis + "_curve"]) for name, runs in table.items()]
@@ -157,7 +166,7 @@ def plot_responses(target: str, table: dict[str, list[dict[str, Any]]], out: Pat
         save_plot(
             path,
             series,
-            title=f"{target} step response, {axis} (normalised)",
+            title=f"{target} step response, {axis} (normalised), seed {seed}",
             xlabel="t [s]",
             ylabel="s(t)",
         )
@@ -203,7 +212,13 @@ def fuzzy_dpso_world(world: WorldSpec) -> WorldSpec:
     return world
 
 
-def fig10(worlds: tuple[str, ...], seeds: list[int], out: Path) -> list[dict[str, Any]]:
+def fig10(
+    worlds: tuple[str, ...],
+    seeds: list[int],
+    out: Path,
+    backend: Backend = "process",
+    workers: int | None = None,
+) -> list[dict[str, Any]]:
     """DPSO only vs Fuzzy-DPSO on route-planner worlds: one row per world, mode and seed."""
     from lfbullet.world import load_world
 
@@ -214,7 +229,7 @@ def fig10(worlds: tuple[str, ...], seeds: list[int], out: Path) -> list[dict[str
             for mode, world in (("DPSO", base), ("Fuzzy-DPSO", fuzzy_dpso_world(base))):
                 png = out / f"fig10_{name}_{mode}_s{seed}.png"
                 tasks.append((world, mode, str(png)))
-    return evaluate(_fig10_task, tasks)
+    return evaluate(_fig10_task, tasks, backend, workers, progress="Fig. 10")
 
 
 def fig10_summary(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:

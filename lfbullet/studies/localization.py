@@ -29,6 +29,7 @@ from lfbullet.estimation import (
     KfAccelGpsParams,
     make_estimator,
 )
+from lfbullet.progress import RunCounter
 from lfbullet.results import write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.types import Observation, Pose2D
@@ -129,7 +130,7 @@ def markdown_table(summary: dict[str, dict[str, float]]) -> str:
 
 
 def grid_ekf(
-    log: ProbeLog, bs=GRID_B, rs=GRID_R, ks=GRID_K
+    log: ProbeLog, bs=GRID_B, rs=GRID_R, ks=GRID_K, progress: RunCounter | None = None
 ) -> list[tuple[float, float, float, float]]:
     """(mean error, b, R, k) for every grid point, best first."""
     rows = []
@@ -137,15 +138,21 @@ def grid_ekf(
         params = EkfEncoderGpsParams(wheel_radius_m=r, axle_m=b, k=k)
         error = position_error(log, replay(log, "ekf_encoders_gps", params))
         rows.append((float(error.mean()), b, r, k))
+        if progress is not None:
+            progress.advance()
     return sorted(rows)
 
 
-def grid_kf(log: ProbeLog, k1s=GRID_K12, k2s=GRID_K12) -> list[tuple[float, float, float]]:
+def grid_kf(
+    log: ProbeLog, k1s=GRID_K12, k2s=GRID_K12, progress: RunCounter | None = None
+) -> list[tuple[float, float, float]]:
     """(mean error, k1, k2) for every grid point, best first."""
     rows = []
     for k1, k2 in itertools.product(k1s, k2s):
         error = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(k1=k1, k2=k2)))
         rows.append((float(error.mean()), k1, k2))
+        if progress is not None:
+            progress.advance()
     return sorted(rows)
 
 
@@ -195,8 +202,14 @@ def run(
 
 
 def _grid_report(log: ProbeLog, out: Path) -> dict[str, Any]:
-    ekf = grid_ekf(log)
-    kf = grid_kf(log)
+    counter = RunCounter(
+        "grid search", len(GRID_B) * len(GRID_R) * len(GRID_K) + len(GRID_K12) ** 2
+    )
+    try:
+        ekf = grid_ekf(log, progress=counter)
+        kf = grid_kf(log, progress=counter)
+    finally:
+        counter.close()
     write_csv(out / "grid_ekf.csv", ["mean_error_m", "b_m", "R_m", "k"], ekf)
     write_csv(out / "grid_kf.csv", ["mean_error_m", "k1", "k2"], kf)
     # The paper's values in the same filters as the grid (our GPS noise σ in both).
@@ -207,18 +220,20 @@ def _grid_report(log: ProbeLog, out: Path) -> dict[str, Any]:
     paper_kf = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(**PAPER_KF)))
     best_ekf, best_kf = ekf[0], kf[0]
     print()
-    print(f"Grid search ({len(ekf)} EKF and {len(kf)} KF parameter sets, mean error over the run):")
-    print("| filter | parameter | paper | ours (grid best) |")
+    print(f"Grid search ({len(ekf)} EKF and {len(kf)} KF parameter sets, mean error over the run).")
+    print("Parameters: the paper's published values beside our grid's best:")
+    print("| filter | parameter | paper (published) | ours (grid best) |")
     print("|---|---|---:|---:|")
     for label, value in zip(("b (m)", "R (m)", "k"), best_ekf[1:], strict=True):
         key = label.split()[0]
         print(f"| EKF encoders+GPS | {label} | {PAPER_EKF[key]:g} | {value:g} |")
-    print(f"| EKF encoders+GPS | mean error (mm) | {1e3 * paper_ekf.mean():.1f} | "
-          f"{1e3 * best_ekf[0]:.1f} |")  # fmt: skip
     for label, value in zip(("k1", "k2"), best_kf[1:], strict=True):
         print(f"| KF accel+GPS | {label} | {PAPER_KF[label]:g} | {value:g} |")
-    print(f"| KF accel+GPS | mean error (mm) | {1e3 * paper_kf.mean():.1f} | "
-          f"{1e3 * best_kf[0]:.1f} |")  # fmt: skip
+    print("Mean position error in our simulation (the paper shows these only as curves, Fig. 3):")
+    print("| filter | with the paper's parameters (mm) | with the grid best (mm) |")
+    print("|---|---:|---:|")
+    print(f"| EKF encoders+GPS | {1e3 * paper_ekf.mean():.1f} | {1e3 * best_ekf[0]:.1f} |")
+    print(f"| KF accel+GPS | {1e3 * paper_kf.mean():.1f} | {1e3 * best_kf[0]:.1f} |")
     return {
         "grid_ekf_best": dict(zip(("mean_error_m", "b", "R", "k"), best_ekf, strict=True)),
         "grid_kf_best": dict(zip(("mean_error_m", "k1", "k2"), best_kf, strict=True)),
