@@ -173,6 +173,7 @@ def run_world(args: argparse.Namespace) -> int:
     from lfbullet.simulation import RunOptions, Simulation
 
     settings = video_settings(world, args)
+    check_display(args.gui)
     out_dir = args.out or Path("runs") / f"{world.name}-{world.seed}"
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -187,7 +188,7 @@ def run_world(args: argparse.Namespace) -> int:
         sim.close()
         progress.done()
     parameters = {
-        "world_file": str(args.world),
+        "world_file": _shown_path(Path(args.world)),
         "planner": args.planner,
         "duration_s": world.sim.duration_s,
     }
@@ -207,6 +208,22 @@ def run_world(args: argparse.Namespace) -> int:
     )
     print(f"  topdown.png{pictures}")
     return 0
+
+
+def _shown_path(path: Path) -> str:
+    """``path`` relative to the repository when it lies inside it (results of two checkouts,
+    or of one run from two folders, then name the same world file), else as given."""
+    try:
+        return path.resolve().relative_to(REPO_ROOT).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def check_display(gui: bool) -> None:
+    """UsageError for ``--gui`` where no window can open (Linux without an X display): the
+    pybullet GUI would otherwise die with a raw X error after the world was built."""
+    if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        raise UsageError("--gui: no display to open a window on (DISPLAY is not set); drop --gui")
 
 
 def render_run(args: argparse.Namespace) -> int:

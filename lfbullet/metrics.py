@@ -122,6 +122,7 @@ def team_metrics(
         collisions[contact.kind] += 1
     team: dict[str, Any] = {"collisions": collisions}
     if world.goal is None:
+        team["success"] = None  # no goal, no mission to succeed at: always present, null here
         return team
     leaders = [n for n, e in robots.items() if e["role"] == "leader"]
     deciders = leaders if world.sim.stop == "leader_at_goal" and leaders else list(robots)

@@ -22,8 +22,10 @@ def main() -> None:
         default="foot",
         help="cross points solved as perpendicular feet (default) or searched (paper's layout)",
     )
+    ap.add_argument("--quick", action="store_true", help="smoke run: 50 iterations")
     args = ap.parse_args()
-    li_chen.run(args.seed, args.iterations, args.out, args.crosspoints)
+    iterations = 50 if args.quick else args.iterations
+    li_chen.run(args.seed, iterations, args.out, args.crosspoints)
 
 
 if __name__ == "__main__":

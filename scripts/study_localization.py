@@ -7,14 +7,16 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
 
 from lfbullet.studies import localization  # noqa: E402
+from lfbullet.world import WorldError  # noqa: E402
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("world", nargs="?", default="worlds/localization.yaml")
+    ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "localization.yaml"))
     ap.add_argument("--seed", type=int, help="root seed (overrides the world's)")
     ap.add_argument(
         "--out",
@@ -22,10 +24,18 @@ def main() -> None:
     )
     ap.add_argument("--clean", action="store_true", help="remove the world's sensor faults")
     ap.add_argument("--no-grid", action="store_true", help="skip the grid search")
+    ap.add_argument("--quick", action="store_true", help="smoke run: a 2-point grid per filter")
     args = ap.parse_args()
     out = args.out or ("runs/localization_clean" if args.clean else "runs/localization")
-    localization.run(args.world, args.seed, out, clean=args.clean, grid=not args.no_grid)
+    try:
+        localization.run(
+            args.world, args.seed, out, clean=args.clean, grid=not args.no_grid, quick=args.quick
+        )
+    except WorldError as error:
+        print(error, file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

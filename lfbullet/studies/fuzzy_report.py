@@ -133,11 +133,19 @@ def tune_main(argv: list[str] | None = None) -> int:
         "--out", type=Path, default=Path("runs/study_fuzzy"), help="everything is written here"
     )
     ap.add_argument(
+        "--quick",
+        action="store_true",
+        help="smoke run: leader, proportional, 2 particles, 1 iteration (checks the pipeline)",
+    )
+    ap.add_argument(
         "--update-bundled",
         action="store_true",
         help="also copy the tuned files into worlds/tuned/ (the ones the bundled worlds load)",
     )
     args = ap.parse_args(argv)
+    if args.quick:
+        args.targets, args.kinds, args.iterations = ["leader"], ["proportional"], 1
+        args.populations, args.proportional_population = [2], 2
     start = time.perf_counter()
     tuned_dir = args.out / "tuned"
     entries = sweep(
@@ -211,10 +219,16 @@ def study_main(argv: list[str] | None = None) -> int:
         help=f"route-planner worlds of Fig. 10 (default: {' '.join(FIG10_WORLDS)})",
     )
     ap.add_argument("--no-fig10", action="store_true", help="skip Fig. 10")
+    ap.add_argument(
+        "--quick", action="store_true", help="smoke run: one seed, the leader, one Fig. 10 world"
+    )
     ap.add_argument("--fig10-seeds", type=int, default=1)
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
     add_parallel_arguments(ap)
     args = ap.parse_args(argv)
+    if args.quick:
+        args.seeds, args.targets, args.fig10_seeds = 1, ["leader"], 1
+        args.fig10_worlds = args.fig10_worlds[:1]
     parallel = {"backend": args.backend, "workers": args.workers}
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(args.seeds))

@@ -176,8 +176,10 @@ def run(
     out_dir: str | Path = "runs/localization",
     clean: bool = False,
     grid: bool = True,
+    quick: bool = False,
 ) -> dict[str, Any]:
-    """The whole study: record, compare, grid search, write files, print the tables."""
+    """The whole study: record, compare, grid search, write files, print the tables;
+    ``quick``: a two-point grid per parameter (a smoke run of the whole pipeline)."""
     world = load_world(world_path, seed_override=seed)
     if clean:
         world = without_faults(world)
@@ -197,17 +199,16 @@ def run(
     print(markdown_table(summary))
     report: dict[str, Any] = {"summary": summary, "files": [str(out / "errors.csv"), str(png)]}
     if grid:
-        report.update(_grid_report(log, out))
+        report.update(_grid_report(log, out, quick))
     return report
 
 
-def _grid_report(log: ProbeLog, out: Path) -> dict[str, Any]:
-    counter = RunCounter(
-        "grid search", len(GRID_B) * len(GRID_R) * len(GRID_K) + len(GRID_K12) ** 2
-    )
+def _grid_report(log: ProbeLog, out: Path, quick: bool = False) -> dict[str, Any]:
+    bs, rs, ks, k12 = (g[::3] if quick else g for g in (GRID_B, GRID_R, GRID_K, GRID_K12))
+    counter = RunCounter("grid search", len(bs) * len(rs) * len(ks) + len(k12) ** 2)
     try:
-        ekf = grid_ekf(log, progress=counter)
-        kf = grid_kf(log, progress=counter)
+        ekf = grid_ekf(log, bs, rs, ks, progress=counter)
+        kf = grid_kf(log, k12, k12, progress=counter)
     finally:
         counter.close()
     write_csv(out / "grid_ekf.csv", ["mean_error_m", "b_m", "R_m", "k"], ekf)
