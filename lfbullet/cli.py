@@ -167,6 +167,8 @@ class _Progress:
 def run_world(args: argparse.Namespace) -> int:
     world = load_world(args.world, seed_override=args.seed)
     world = apply_overrides(world, args)
+    if args.gui and world.sim.engine == "kinematic":
+        raise UsageError(f"--gui: {args.world} runs sim.engine kinematic; the GUI needs dynamic")
     # Imported only once the input is known good: pybullet prints a banner when it loads, and a
     # bad world file should get exactly one line.
     from lfbullet.results import atomic_write, write_run

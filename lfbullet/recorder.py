@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.sim.engine import ContactEvent, TruthState
+from lfbullet.sim.interface import ContactEvent, TruthState
 from lfbullet.types import AgentOutput
 
 

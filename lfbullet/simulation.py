@@ -19,7 +19,8 @@ from lfbullet.comms import Radio
 from lfbullet.faults import FaultLayer
 from lfbullet.recorder import Recorder, Trajectory
 from lfbullet.rng import RngBank
-from lfbullet.sim.engine import PhysicsEngine
+from lfbullet.sim.engines import make_engine
+from lfbullet.sim.interface import Engine
 from lfbullet.sim.sensors import Sensors
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
@@ -86,7 +87,7 @@ class Simulation:
         self.options = options
         self.control_dt = 1.0 / world.sim.control_hz
         self.names = [r.name for r in world.robots]
-        self.engine: PhysicsEngine | None = None
+        self.engine: Engine | None = None
         self.reset(world.seed)
 
     def reset(self, seed: int) -> None:
@@ -95,7 +96,7 @@ class Simulation:
             self.engine.close()
         self.seed = seed
         rngs = RngBank(seed)
-        self.engine = PhysicsEngine(self.world, gui=self.options.gui, rngs=rngs)
+        self.engine = make_engine(self.world, gui=self.options.gui, rngs=rngs)
         self.sensors = Sensors(self.world, self.engine, rngs)
         self.radio = Radio(self.world.radio, self.names, self.control_dt, rngs.get("radio"))
         self.faults = FaultLayer(self.world)

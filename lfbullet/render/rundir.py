@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from lfbullet.recorder import Contact, Trajectory
-from lfbullet.sim.bodies import WaypointPath
+from lfbullet.sim.paths import obstacle_paths
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
@@ -48,7 +48,7 @@ def read_trajectory(path: Path, world: WorldSpec, contacts: list[dict[str, Any]]
     values = np.array([[_float(row[c]) for c in columns] for row in rows]).reshape(-1, n, 8)
     t = np.array([float(row["t"]) for row in rows[::n]])
     modes = [[row["mode"] for row in rows[k : k + n]] for k in range(0, len(rows), n)]
-    paths = [WaypointPath(o.motion) for o in world.obstacles if o.motion is not None]
+    paths = obstacle_paths(world.obstacles)
     moving = np.array([[p.position(float(s)) for p in paths] for s in t]).reshape(len(t), -1, 2)
     return Trajectory(
         t=t,

@@ -6,52 +6,16 @@ waypoint path every physics step, so robots collide with them as with a wall tha
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-import numpy as np
-import pybullet as pb
-
-from lfbullet.world.spec import MotionSpec, ObstacleSpec, WorldSpec
-
-KIND_WALL = "wall"
-KIND_OBSTACLE = "obstacle"
-KIND_MOVING = "moving_obstacle"
-KIND_ROBOT = "robot"
-KIND_FLOOR = "floor"
+from lfbullet.sim.paths import WaypointPath
+from lfbullet.sim.plan import wall_specs
+from lfbullet.sim.pybullet_quiet import pb
+from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
 _GREY = (0.55, 0.55, 0.6, 1.0)
 _WALL = (0.35, 0.35, 0.38, 1.0)
 _MOVING = (0.18, 0.18, 0.2, 1.0)  # near black, as in lfbullet.render.style.MOVING
-
-
-class WaypointPath:
-    """Constant-speed motion along a polyline, looping or ping-ponging; pure geometry."""
-
-    def __init__(self, motion: MotionSpec) -> None:
-        points = np.asarray(motion.waypoints, dtype=float)
-        if motion.mode == "loop":
-            points = np.vstack([points, points[:1]])
-        else:
-            points = np.vstack([points, points[-2::-1]])
-        seg = np.diff(points, axis=0)
-        lengths = np.hypot(seg[:, 0], seg[:, 1])
-        self._points = points
-        self._cum = np.concatenate([[0.0], np.cumsum(lengths)])
-        self._period_m = float(self._cum[-1])
-        self._speed = motion.speed_mps
-
-    def position(self, t: float) -> tuple[float, float]:
-        """Centre at sim time ``t`` (s)."""
-        if self._period_m <= 0.0:
-            return float(self._points[0, 0]), float(self._points[0, 1])
-        s = math.fmod(self._speed * t, self._period_m)
-        i = int(np.searchsorted(self._cum, s, side="right")) - 1
-        i = min(max(i, 0), len(self._points) - 2)
-        seg_len = self._cum[i + 1] - self._cum[i]
-        f = 0.0 if seg_len <= 0 else (s - self._cum[i]) / seg_len
-        p = self._points[i] + f * (self._points[i + 1] - self._points[i])
-        return float(p[0]), float(p[1])
 
 
 @dataclass
@@ -109,23 +73,6 @@ def build_floor(client: int, world: WorldSpec) -> int:
     floor = _place(client, col, vis, 0.0, 0.0, -0.01, 0.0)
     pb.changeDynamics(floor, -1, lateralFriction=1.0, physicsClientId=client)
     return floor
-
-
-def wall_specs(world: WorldSpec) -> list[ObstacleSpec]:
-    """The arena's four walls as box obstacles whose inner faces are the arena's edges."""
-    if not world.arena.walls:
-        return []
-    w, h = world.arena.size
-    t, height = world.arena.wall_thickness, world.arena.wall_height
-    return [
-        ObstacleSpec(shape="box", center=(cx, cy), size=(sx, sy), height=height)
-        for cx, cy, sx, sy in (
-            (0.0, 0.5 * (h + t), w + 2 * t, t),
-            (0.0, -0.5 * (h + t), w + 2 * t, t),
-            (0.5 * (w + t), 0.0, t, h),
-            (-0.5 * (w + t), 0.0, t, h),
-        )
-    ]
 
 
 def build_walls(client: int, world: WorldSpec) -> list[int]:

@@ -24,10 +24,10 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 
 from lfbullet.quiet import quiet_output
 from lfbullet.sim import bodies, robot
+from lfbullet.sim.pybullet_quiet import pb
 from lfbullet.world.spec import WorldSpec
 
 RENDERERS = ("auto", "tiny", "egl")

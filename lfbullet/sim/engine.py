@@ -1,45 +1,34 @@
-"""The pybullet physics backend: client, bodies, stepping, ray casts, contacts (DESIGN §1, §9).
+"""The ``dynamic`` engine: pybullet client, bodies, stepping, ray casts, contacts.
 
-The rest of the package talks to physics only through :class:`PhysicsEngine`'s narrow
-interface (truth, rays, wheels, stepping, contacts), so a second, kinematic engine can be a
-second class rather than a fork of the control loop.
+It implements :class:`lfbullet.sim.interface.Engine` (truth, rays, wheels, stepping, contacts);
+the ``kinematic`` engine (:mod:`lfbullet.sim.kinematic`) is the other implementation.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
 from lfbullet.rng import RngBank
-from lfbullet.sim import bodies, raycast, robot
+from lfbullet.sim import bodies, robot
 from lfbullet.sim.disturbance import TorqueDisturbance
+from lfbullet.sim.epuck import IR_HEIGHT_M
+from lfbullet.sim.interface import (
+    KIND_FLOOR,
+    KIND_MOVING,
+    KIND_OBSTACLE,
+    KIND_ROBOT,
+    KIND_WALL,
+    ContactEvent,
+    TruthState,
+)
+from lfbullet.sim.plan import PlanScene
+from lfbullet.sim.pybullet_quiet import pb
 from lfbullet.types import DriveCommand, TorqueCommand
-from lfbullet.world.spec import ObstacleSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
 
 _FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
-
-
-@dataclass(frozen=True)
-class TruthState:
-    """Ground truth of every robot at one instant; for sensors and the recorder only."""
-
-    xy: np.ndarray  # (N, 2) m
-    yaw: np.ndarray  # (N,) rad
-    velocity: np.ndarray  # (N, 2) m/s, world frame
-    yaw_rate: np.ndarray  # (N,) rad/s
-    wheel_angles: np.ndarray  # (N, 2) rad, [left, right]
-
-
-@dataclass(frozen=True)
-class ContactEvent:
-    """A new contact episode between robot ``robot`` and something of ``kind``."""
-
-    robot: int
-    kind: str
-    other: int  # robot index for robot-robot contacts, obstacle index otherwise (-1 for walls)
 
 
 class PhysicsEngine:
@@ -63,37 +52,25 @@ class PhysicsEngine:
             robot.spawn_robot(c, r.pose.x, r.pose.y, r.pose.yaw, floor_id=self.floor)
             for r in world.robots
         ]
-        self._kind_of: dict[int, tuple[str, int]] = {self.floor: (bodies.KIND_FLOOR, -1)}
+        self._kind_of: dict[int, tuple[str, int]] = {self.floor: (KIND_FLOOR, -1)}
         for wall in self.walls:
-            self._kind_of[wall] = (bodies.KIND_WALL, -1)
+            self._kind_of[wall] = (KIND_WALL, -1)
         static_indices = [i for i, o in enumerate(world.obstacles) if o.motion is None]
         for body, index in zip(self.static_obstacles, static_indices, strict=True):
-            self._kind_of[body] = (bodies.KIND_OBSTACLE, index)
+            self._kind_of[body] = (KIND_OBSTACLE, index)
         for m in self.moving:
-            self._kind_of[m.body_id] = (bodies.KIND_MOVING, m.index)
+            self._kind_of[m.body_id] = (KIND_MOVING, m.index)
         for i, handle in enumerate(self.robots):
-            self._kind_of[handle.body_id] = (bodies.KIND_ROBOT, i)
+            self._kind_of[handle.body_id] = (KIND_ROBOT, i)
         self._robot_ids = [h.body_id for h in self.robots]
         self._removed = np.zeros(len(self.robots), dtype=bool)
         self._last_truth: TruthState | None = None
         self._setup_drives(world, rngs or RngBank(world.seed))
-        self._build_ray_scene(world)
+        self._scene = PlanScene.of(world, min_height=IR_HEIGHT_M)
         self._touching: set[tuple[int, int]] = set()
         # Settle the robots onto the floor before the run's clock starts.
         for _ in range(max(1, int(0.1 / self.physics_dt))):
             pb.stepSimulation(physicsClientId=c)
-
-    def _build_ray_scene(self, world: WorldSpec) -> None:
-        """Plan-view shapes the ray sensors see: walls and obstacles taller than the sensors."""
-        visible = [o for o in world.obstacles if o.height > robot.IR_HEIGHT_M]
-        walls = bodies.wall_specs(world)
-        static = [o for o in visible if o.motion is None]
-        moving = [o for o in world.obstacles if o.motion is not None]
-        self._circles = _circles([o for o in static if o.shape == "cylinder"])
-        self._boxes = _boxes([o for o in walls + static if o.shape == "box"])
-        self._moving_is_circle = np.array([o.shape == "cylinder" for o in moving], dtype=bool)
-        self._moving_circles = _circles([o for o in moving if o.shape == "cylinder"])
-        self._moving_boxes = _boxes([o for o in moving if o.shape == "box"])
 
     @property
     def n_robots(self) -> int:
@@ -156,30 +133,11 @@ class PhysicsEngine:
         owners: np.ndarray,
         robot_xy: np.ndarray,
     ) -> np.ndarray:
-        """Hit fraction (1: nothing within ``lengths``) of horizontal rays at sensor height.
-
-        ``origins``/``directions`` are (M, 2) plan-view starts and unit directions, ``owners``
-        the robot each ray belongs to and ``robot_xy`` every robot's centre now. Solved exactly
-        in plan (every body is a vertical prism; see :mod:`lfbullet.sim.raycast`).
-        """
-        moving_xy = self.moving_obstacle_positions()
+        """Hit fraction of horizontal rays at sensor height, solved exactly in plan."""
         robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
-        circles = raycast.Circles(
-            np.vstack([self._circles.centres, robot_xy, moving_xy[self._moving_is_circle]]),
-            np.concatenate(
-                [
-                    self._circles.radii,
-                    np.full(len(robot_xy), robot.BODY_RADIUS_M),
-                    self._moving_circles.radii,
-                ]
-            ),
+        return self._scene.cast_rays(
+            origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
         )
-        boxes = raycast.Boxes(
-            np.vstack([self._boxes.centres, moving_xy[~self._moving_is_circle]]),
-            np.vstack([self._boxes.half, self._moving_boxes.half]),
-            np.concatenate([self._boxes.yaw, self._moving_boxes.yaw]),
-        )
-        return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
 
     def _setup_drives(self, world: WorldSpec, rngs: RngBank) -> None:
         """Payloads, and free wheels plus disturbances for the robots with ``drive: torque``."""
@@ -264,8 +222,8 @@ class PhysicsEngine:
                     touching.add((i, other))
         events = []
         for i, other in sorted(touching - self._touching):
-            kind, index = self._kind_of.get(other, (bodies.KIND_OBSTACLE, -1))
-            if kind == bodies.KIND_ROBOT and index < i and (index, self._robot_ids[i]) in touching:
+            kind, index = self._kind_of.get(other, (KIND_OBSTACLE, -1))
+            if kind == KIND_ROBOT and index < i and (index, self._robot_ids[i]) in touching:
                 continue  # the same robot-robot episode, already reported from the other side
             events.append(ContactEvent(robot=i, kind=kind, other=index))
         self._touching = touching
@@ -279,17 +237,3 @@ class PhysicsEngine:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
 
-
-def _circles(obstacles: list[ObstacleSpec]) -> raycast.Circles:
-    return raycast.Circles(
-        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
-        np.array([o.radius for o in obstacles], dtype=float),
-    )
-
-
-def _boxes(obstacles: list[ObstacleSpec]) -> raycast.Boxes:
-    return raycast.Boxes(
-        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
-        0.5 * np.array([o.size for o in obstacles], dtype=float).reshape(-1, 2),
-        np.array([o.yaw for o in obstacles], dtype=float),
-    )

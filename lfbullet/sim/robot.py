@@ -16,7 +16,6 @@ those frames.
 from __future__ import annotations
 
 import hashlib
-import math
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
@@ -25,33 +24,14 @@ from functools import cache
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.sim.epuck import MAX_WHEEL_SPEED, WHEEL_RADIUS_M
+from lfbullet.sim.pybullet_quiet import pb
 
 URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "epuck.urdf"
 
-BODY_RADIUS_M = EPUCK.body_radius_m
-WHEEL_RADIUS_M = EPUCK.wheel_radius_m
-AXLE_M = EPUCK.axle_m
-MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster
 # pybullet's base position is the centre of mass, 8 mm below the axle (see the URDF header).
 BASE_COM_HEIGHT_M = WHEEL_RADIUS_M - 0.008
-IR_HEIGHT_M = 0.033  # above the floor
-CAMERA_HEIGHT_M = 0.028  # above the floor
-# e-puck IR sensor yaws, REP-103 (counter-clockwise from forward): ps0 front-right, ps7 front-left.
-IR_YAWS_DEG: tuple[float, ...] = (-17.2, -45.9, -90.0, -151.5, 151.2, 90.0, 45.8, 17.1)
-IR_YAWS_RAD: tuple[float, ...] = tuple(math.radians(d) for d in IR_YAWS_DEG)
-# The same frames as numbers, for vectorised sensor code: (8, 3) positions in the robot frame
-# with z above the floor (the URDF places links ps0..ps7 here, x pointing outwards).
-IR_POSITIONS_M: np.ndarray = np.column_stack(
-    [
-        BODY_RADIUS_M * np.cos(IR_YAWS_RAD),
-        BODY_RADIUS_M * np.sin(IR_YAWS_RAD),
-        np.full(len(IR_YAWS_RAD), IR_HEIGHT_M),
-    ]
-)
-IR_POSITIONS_M.setflags(write=False)
 
 # Peak motor torque per wheel (N m): 0 -> full speed in ~40 ms. While accelerating, the motors'
 # reaction torque presses one caster down and unloads the wheels; the tyres slip (and the robot

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.rng import NormalBlocks, RngBank
-from lfbullet.sim.engine import PhysicsEngine, TruthState
-from lfbullet.sim.robot import BODY_RADIUS_M, IR_YAWS_RAD
+from lfbullet.sim.epuck import BODY_RADIUS_M, IR_YAWS_RAD
+from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeScan
 from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
@@ -77,7 +77,7 @@ class _RayGroup:
 class Sensors:
     """Builds each tick's :class:`SensorFrame` from the engine and the tick's ground truth."""
 
-    def __init__(self, world: WorldSpec, engine: PhysicsEngine, rngs: RngBank) -> None:
+    def __init__(self, world: WorldSpec, engine: Engine, rngs: RngBank) -> None:
         self.engine = engine
         self.control_dt = 1.0 / world.sim.control_hz
         suites = [world.sensors_for(r.role) for r in world.robots]

@@ -31,6 +31,12 @@ class SimSpec:
         doc="when a run ends before duration_s: leader_at_goal, all_at_goal, any_at_goal (the "
         "first robot there: for teams that elect their leader on board) or duration",
     )
+    engine: Literal["dynamic", "kinematic"] = spec_field(
+        "dynamic",
+        doc="dynamic: pybullet wheels, contacts and friction; kinematic: unicycle motion with "
+        "exact plan-view collisions in numpy, for hundreds to thousands of robots "
+        "(docs/kinematic.md)",
+    )
 
 
 @dataclass(frozen=True)

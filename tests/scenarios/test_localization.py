@@ -10,7 +10,7 @@ import pytest
 
 from lfbullet.agents.registry import stacks
 from lfbullet.estimation import ESTIMATORS, EkfEncoderGps, GpsOnly
-from lfbullet.sim.engine import TruthState
+from lfbullet.sim.interface import TruthState
 from lfbullet.simulation import Simulation
 from lfbullet.studies import localization
 from lfbullet.types import Observation, Pose2D

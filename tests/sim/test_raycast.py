@@ -6,7 +6,7 @@ import numpy as np
 import pybullet as pb
 
 from lfbullet.sim.engine import PhysicsEngine
-from lfbullet.sim.robot import IR_HEIGHT_M
+from lfbullet.sim.epuck import IR_HEIGHT_M
 from tests.helpers import world
 
 CLUTTER = world(

@@ -16,7 +16,7 @@ import pybullet as pb
 import pytest
 
 from lfbullet.control.wheels import EPUCK
-from lfbullet.sim import robot
+from lfbullet.sim import epuck, robot
 from lfbullet.types import wrap_angles
 
 PHYSICS_HZ = 240
@@ -114,7 +114,7 @@ def test_urdf_agrees_with_firmware_geometry(bare_world: BareWorld) -> None:
         assert shape[3][0] == pytest.approx(R)
     shell = pb.getCollisionShapeData(body, -1, physicsClientId=client)
     cylinders = [s for s in shell if s[2] == pb.GEOM_CYLINDER]
-    assert [s[3][1] for s in cylinders] == pytest.approx([robot.BODY_RADIUS_M])
+    assert [s[3][1] for s in cylinders] == pytest.approx([epuck.BODY_RADIUS_M])
 
 
 def test_straight_line(bare_world: BareWorld) -> None:
@@ -192,15 +192,15 @@ def test_sensor_frames_are_on_the_rim_at_the_epuck_angles() -> None:
     frames = robot.urdf_frames()
     ir = np.array([frames[f"ps{k}"].xyz for k in range(8)])
     ir_yaw = np.array([frames[f"ps{k}"].yaw for k in range(8)])
-    assert np.hypot(ir[:, 0], ir[:, 1]) == pytest.approx(robot.BODY_RADIUS_M, abs=1e-4)
-    assert ir[:, 2] == pytest.approx(robot.IR_HEIGHT_M, abs=1e-3)
-    assert np.abs(wrap_angles(np.arctan2(ir[:, 1], ir[:, 0]) - robot.IR_YAWS_RAD)).max() < 1e-3
-    assert np.abs(wrap_angles(ir_yaw - np.array(robot.IR_YAWS_RAD))).max() < 1e-3
+    assert np.hypot(ir[:, 0], ir[:, 1]) == pytest.approx(epuck.BODY_RADIUS_M, abs=1e-4)
+    assert ir[:, 2] == pytest.approx(epuck.IR_HEIGHT_M, abs=1e-3)
+    assert np.abs(wrap_angles(np.arctan2(ir[:, 1], ir[:, 0]) - epuck.IR_YAWS_RAD)).max() < 1e-3
+    assert np.abs(wrap_angles(ir_yaw - np.array(epuck.IR_YAWS_RAD))).max() < 1e-3
     assert ir[0, 1] < 0.0 < ir[7, 1]  # ps0 front-right, ps7 front-left
-    assert ir == pytest.approx(robot.IR_POSITIONS_M, abs=1e-3)
+    assert ir == pytest.approx(epuck.IR_POSITIONS_M, abs=1e-3)
     camera = frames["camera"]
-    assert camera.xyz[:2] == pytest.approx((robot.BODY_RADIUS_M, 0.0), abs=1e-4)
-    assert camera.xyz[2] == pytest.approx(robot.CAMERA_HEIGHT_M, abs=1e-3)
+    assert camera.xyz[:2] == pytest.approx((epuck.BODY_RADIUS_M, 0.0), abs=1e-4)
+    assert camera.xyz[2] == pytest.approx(epuck.CAMERA_HEIGHT_M, abs=1e-3)
     assert camera.yaw == pytest.approx(0.0)
 
 

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from lfbullet.planning.astar import astar, free_map, path_length, shortest_path_length
-from lfbullet.sim.robot import BODY_RADIUS_M
+from lfbullet.sim.epuck import BODY_RADIUS_M
 from tests.helpers import world
 
 BASE = """

@@ -1,0 +1,133 @@
+"""The plan view of a world: every body as a circle or an oriented box (no pybullet).
+
+Every body in a world is a vertical prism, so both engines meet the world in plan: the ray
+sensors (:func:`PlanScene.cast_rays`, for either engine) and the kinematic engine's collisions
+(:mod:`lfbullet.sim.contact`). Shapes carry their contact kind and world-file index, so a
+contact names what was hit the same way in both engines.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.sim import raycast
+from lfbullet.sim.epuck import BODY_RADIUS_M
+from lfbullet.sim.interface import KIND_OBSTACLE, KIND_WALL
+from lfbullet.world.spec import ObstacleSpec, WorldSpec
+
+
+def wall_specs(world: WorldSpec) -> list[ObstacleSpec]:
+    """The arena's four walls as box obstacles whose inner faces are the arena's edges."""
+    if not world.arena.walls:
+        return []
+    w, h = world.arena.size
+    t, height = world.arena.wall_thickness, world.arena.wall_height
+    return [
+        ObstacleSpec(shape="box", center=(cx, cy), size=(sx, sy), height=height)
+        for cx, cy, sx, sy in (
+            (0.0, 0.5 * (h + t), w + 2 * t, t),
+            (0.0, -0.5 * (h + t), w + 2 * t, t),
+            (0.5 * (w + t), 0.0, t, h),
+            (-0.5 * (w + t), 0.0, t, h),
+        )
+    ]
+
+
+@dataclass(frozen=True)
+class PlanScene:
+    """Static circles and boxes (walls included) and the moving obstacles' shapes.
+
+    ``*_kind`` / ``*_index`` say what each static shape is (wall or obstacle) and its index in
+    ``world.obstacles`` (-1 for walls). Moving obstacles keep their world-file order; their
+    centres are given per call since they move.
+    """
+
+    circles: raycast.Circles
+    circle_index: np.ndarray
+    boxes: raycast.Boxes
+    box_kind: np.ndarray
+    box_index: np.ndarray
+    moving_is_circle: np.ndarray
+    moving_circles: raycast.Circles  # centres unused (zeros): radii of the moving cylinders
+    moving_boxes: raycast.Boxes  # centres unused (zeros): extents and yaws of the moving boxes
+    moving_index: np.ndarray
+
+    @classmethod
+    def of(cls, world: WorldSpec, min_height: float = 0.0) -> PlanScene:
+        """The scene of ``world``: static obstacles taller than ``min_height``, every wall and
+        every moving obstacle (rays at sensor height pass over lower static obstacles)."""
+        static = [
+            (i, o)
+            for i, o in enumerate(world.obstacles)
+            if o.motion is None and o.height > min_height
+        ]
+        moving = [(i, o) for i, o in enumerate(world.obstacles) if o.motion is not None]
+        circles = [(i, o) for i, o in static if o.shape == "cylinder"]
+        boxes = [(-1, o) for o in wall_specs(world)] + [
+            (i, o) for i, o in static if o.shape == "box"
+        ]
+        return cls(
+            circles=_circles([o for _, o in circles]),
+            circle_index=np.array([i for i, _ in circles], dtype=int),
+            boxes=_boxes([o for _, o in boxes]),
+            box_kind=np.array([KIND_WALL if i < 0 else KIND_OBSTACLE for i, _ in boxes]),
+            box_index=np.array([i for i, _ in boxes], dtype=int),
+            moving_is_circle=np.array([o.shape == "cylinder" for _, o in moving], dtype=bool),
+            moving_circles=_circles([o for _, o in moving if o.shape == "cylinder"]),
+            moving_boxes=_boxes([o for _, o in moving if o.shape == "box"]),
+            moving_index=np.array([i for i, _ in moving], dtype=int),
+        )
+
+    def moving_shapes(self, moving_xy: np.ndarray) -> tuple[raycast.Circles, raycast.Boxes]:
+        """The moving obstacles as circles and boxes centred at ``moving_xy`` (M, 2)."""
+        circles = raycast.Circles(moving_xy[self.moving_is_circle], self.moving_circles.radii)
+        boxes = raycast.Boxes(
+            moving_xy[~self.moving_is_circle], self.moving_boxes.half, self.moving_boxes.yaw
+        )
+        return circles, boxes
+
+    def cast_rays(
+        self,
+        origins: np.ndarray,
+        directions: np.ndarray,
+        lengths: np.ndarray,
+        owners: np.ndarray,
+        robot_xy: np.ndarray,
+        moving_xy: np.ndarray,
+    ) -> np.ndarray:
+        """Hit fraction (1: nothing within ``lengths``) of horizontal rays at sensor height.
+
+        ``origins``/``directions`` are (M, 2) plan-view starts and unit directions, ``owners``
+        the robot each ray belongs to, ``robot_xy`` every robot's centre (robots are circles of
+        the body radius) and ``moving_xy`` the moving obstacles' centres now.
+        """
+        moving_circles, moving_boxes = self.moving_shapes(moving_xy)
+        circles = raycast.Circles(
+            np.vstack([self.circles.centres, robot_xy, moving_circles.centres]),
+            np.concatenate(
+                [self.circles.radii, np.full(len(robot_xy), BODY_RADIUS_M), moving_circles.radii]
+            ),
+        )
+        boxes = raycast.Boxes(
+            np.vstack([self.boxes.centres, moving_boxes.centres]),
+            np.vstack([self.boxes.half, moving_boxes.half]),
+            np.concatenate([self.boxes.yaw, moving_boxes.yaw]),
+        )
+        return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
+
+
+def _circles(obstacles: list[ObstacleSpec]) -> raycast.Circles:
+    return raycast.Circles(
+        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
+        np.array([o.radius for o in obstacles], dtype=float),
+    )
+
+
+def _boxes(obstacles: list[ObstacleSpec]) -> raycast.Boxes:
+    return raycast.Boxes(
+        np.array([o.center or (0.0, 0.0) for o in obstacles], dtype=float).reshape(-1, 2),
+        0.5 * np.array([o.size for o in obstacles], dtype=float).reshape(-1, 2),
+        np.array([o.yaw for o in obstacles], dtype=float),
+    )
