@@ -18,8 +18,8 @@ WHEEL_RADIUS_M = EPUCK.wheel_radius_m
 AXLE_M = EPUCK.axle_m
 MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster
 # The wheel acceleration the dynamic robot's torque-limited motors reach (rad/s^2; 0 -> full
-# speed in ~40 ms, see lfbullet/sim/robot.py). The kinematic engine slews its wheels at this rate.
-MAX_WHEEL_ACCEL = MAX_WHEEL_SPEED / 0.04
+# speed in ~42 ms: 0.62 rad/s per 1/240 s step, measured). The kinematic engine slews at it.
+MAX_WHEEL_ACCEL = 150.0
 IR_HEIGHT_M = 0.033  # above the floor
 CAMERA_HEIGHT_M = 0.028  # above the floor
 # e-puck IR sensor yaws, REP-103 (counter-clockwise from forward): ps0 front-right, ps7 front-left.

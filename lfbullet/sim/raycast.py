@@ -39,7 +39,7 @@ class Boxes:
         return np.hypot(self.half[:, 0], self.half[:, 1])
 
 
-def _ray_circles(
+def ray_circles(
     origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, radius: np.ndarray
 ) -> np.ndarray:
     """Distance along each (ray, circle) pair to the first crossing into the circle."""
@@ -52,7 +52,7 @@ def _ray_circles(
     return np.where((disc >= 0.0) & (t >= 0.0) & (c > 0.0), t, _NO_HIT)
 
 
-def _ray_boxes(
+def ray_boxes(
     origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray
 ) -> np.ndarray:
     """Distance along each (ray, box) pair to the box (slab method in the box's frame)."""
@@ -112,11 +112,11 @@ def cast(
     reach += 0.05  # rays start a little outside the robot's centre
     rays, k = _candidates(owners, owner_xy, reach, circles.centres, circles.radii)
     if len(rays):
-        t = _ray_circles(origins[rays], directions[rays], circles.centres[k], circles.radii[k])
+        t = ray_circles(origins[rays], directions[rays], circles.centres[k], circles.radii[k])
         np.minimum.at(best, rays, t)
     rays, k = _candidates(owners, owner_xy, reach, boxes.centres, boxes.bounding_radii)
     if len(rays):
-        t = _ray_boxes(
+        t = ray_boxes(
             origins[rays], directions[rays], boxes.centres[k], boxes.half[k], boxes.yaw[k]
         )
         np.minimum.at(best, rays, t)
