@@ -14,8 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 _NO_HIT = np.inf
+_DENSE_PAIRS = 20_000  # up to this many (robot, shape) pairs a dense test is faster
 
 
 @dataclass
@@ -83,12 +85,32 @@ def _candidates(
     shape_xy: np.ndarray,
     shape_r: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(ray, shape) index pairs whose shape is within reach of the ray's robot."""
+    """(ray, shape) index pairs whose shape is within reach of the ray's robot.
+
+    Small scenes test every (robot, shape) pair; large ones (many robots, so many robot
+    circles) ask k-d trees for the pairs within the largest reach, so the cost grows with the
+    pairs that are near rather than with robots x shapes.
+    """
     if len(shape_xy) == 0 or len(owners) == 0:
         return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-    gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
-    near = gap <= reach[:, None] + shape_r[None, :]
-    return np.nonzero(near[owners])
+    if len(owner_xy) * len(shape_xy) <= _DENSE_PAIRS:
+        gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
+        return np.nonzero((gap <= reach[:, None] + shape_r[None, :])[owners])
+    near = cKDTree(owner_xy).sparse_distance_matrix(
+        cKDTree(shape_xy), float(reach.max() + shape_r.max()), output_type="ndarray"
+    )
+    robot, shape = near["i"], near["j"]
+    keep = near["v"] <= reach[robot] + shape_r[shape]
+    robot, shape = robot[keep], shape[keep]
+    order = np.argsort(robot, kind="stable")
+    robot, shape = robot[order], shape[order]
+    # Expand (robot, shape) pairs to (ray, shape) pairs: every ray of a robot meets its shapes.
+    first = np.searchsorted(robot, np.arange(len(owner_xy)))
+    count = np.bincount(robot, minlength=len(owner_xy))
+    per_ray = count[owners]
+    rays = np.repeat(np.arange(len(owners)), per_ray)
+    within = np.arange(len(rays)) - np.repeat(np.cumsum(per_ray) - per_ray, per_ray)
+    return rays, shape[np.repeat(first[owners], per_ray) + within]
 
 
 def cast(
