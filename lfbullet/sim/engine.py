@@ -236,4 +236,3 @@ class PhysicsEngine:
     def close(self) -> None:
         if pb.isConnected(self.client):
             pb.disconnect(self.client)
-

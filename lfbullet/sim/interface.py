@@ -56,6 +56,11 @@ class Engine(Protocol):
         """Every robot's state now (read once per control tick)."""
         ...
 
+    def remove_robot(self, index: int) -> None:
+        """Take a robot out of the world (a failed robot lifted off the floor): nothing collides
+        with it or sees it, and :meth:`truth` keeps reporting the pose it had, at rest."""
+        ...
+
     def cast_rays(
         self,
         origins: np.ndarray,

@@ -48,6 +48,7 @@ from lfbullet.sim.raycast import Boxes, Circles
 from lfbullet.types import wrap_angles
 from lfbullet.world.spec import WorldSpec
 
+_FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim
 _ROBOT_PASSES = 4  # robot-robot sweeps per tick before robots still meeting are held in place
 
@@ -86,6 +87,7 @@ class KinematicEngine:
             np.concatenate([scene.box_index, scene.moving_index[~scene.moving_is_circle]]),
         )
         self._touching: set[tuple[int, str, int]] = set()
+        self._removed = np.zeros(n, dtype=bool)
 
     @property
     def n_robots(self) -> int:
@@ -100,6 +102,23 @@ class KinematicEngine:
             self._wheel_angle.copy(),
         )
 
+    def remove_robot(self, index: int) -> None:
+        """Take robot ``index`` out of the world: it stops where it is, nothing meets or sees it."""
+        self._removed[index] = True
+        for state in (self._wheel_speed, self._target, self._velocity):
+            state[index] = 0.0
+        self._yaw_rate[index] = 0.0
+        self._touching = {
+            key
+            for key in self._touching
+            if index not in (key[0], key[2] if key[1] == KIND_ROBOT else -1)
+        }
+
+    @property
+    def removed(self) -> np.ndarray:
+        """(N,) which robots have been removed (read-only copy)."""
+        return self._removed.copy()
+
     def cast_rays(
         self,
         origins: np.ndarray,
@@ -108,12 +127,15 @@ class KinematicEngine:
         owners: np.ndarray,
         robot_xy: np.ndarray,
     ) -> np.ndarray:
+        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
         return self._rays.cast_rays(
             origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
         )
 
     def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
-        self._target = np.clip(np.column_stack([left, right]), -MAX_WHEEL_SPEED, MAX_WHEEL_SPEED)
+        target = np.clip(np.column_stack([left, right]), -MAX_WHEEL_SPEED, MAX_WHEEL_SPEED)
+        target[self._removed] = 0.0
+        self._target = target
 
     def moving_obstacle_positions(self, t: float | None = None) -> np.ndarray:
         t = self.time_s if t is None else t
@@ -166,6 +188,7 @@ class KinematicEngine:
         if len(start) < 2:
             return share
         pairs = cKDTree(start).query_pairs(2.0 * (r + reach.max()), output_type="ndarray")
+        pairs = pairs[~(self._removed[pairs[:, 0]] | self._removed[pairs[:, 1]])]
         a, b = pairs[:, 0], pairs[:, 1]
         for attempt in range(_ROBOT_PASSES):
             relative = share[a, None] * disp[a] - share[b, None] * disp[b]
@@ -214,7 +237,7 @@ class KinematicEngine:
             self._shove(i, contact.box_gaps(p, r, c, h, y), contact.box_normals(p, c, h, y))
 
     def _shove(self, robots: np.ndarray, gap: np.ndarray, normal: np.ndarray) -> None:
-        inside = gap < contact.SKIN_M
+        inside = (gap < contact.SKIN_M) & ~self._removed[robots]
         np.add.at(
             self._xy, robots[inside], (contact.SKIN_M - gap[inside])[:, None] * normal[inside]
         )
@@ -235,6 +258,8 @@ class KinematicEngine:
         if len(xy) > 1:
             pairs = cKDTree(xy).query_pairs(2.0 * BODY_RADIUS_M + CONTACT_GAP_M)
             touching |= {(a, KIND_ROBOT, b) for a, b in pairs}  # query_pairs gives a < b
+        gone = self._removed
+        touching = {k for k in touching if not (gone[k[0]] or (k[1] == KIND_ROBOT and gone[k[2]]))}
         events = [ContactEvent(*key) for key in sorted(touching - self._touching)]
         self._touching = touching
         return events

@@ -142,3 +142,24 @@ def test_the_world_file_chooses_the_engine_and_a_kinematic_run_never_loads_pybul
     )
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_a_removed_robot_is_neither_met_nor_seen_and_stays_put():
+    robots = """  - {name: a, role: probe, pose: [-0.3, 0.0, 0.0]}
+  - {name: b, role: probe, pose: [0.0, 0.0, 0.0]}"""
+    engine = _engine(robots)
+    engine.remove_robot(1)
+    origin = np.array([[-0.3 + BODY_RADIUS_M + 0.001, 0.0]])
+    seen = engine.cast_rays(
+        origin, np.array([[1.0, 0.0]]), np.array([0.5]), np.zeros(1, int), engine.truth().xy
+    )
+    assert seen == pytest.approx([1.0])
+    for _ in range(80):  # a drives straight through where b stands
+        engine.set_wheel_speeds(np.array([6.0, 6.0]), np.array([6.0, 6.0]))
+        engine.step_control_period()
+        assert engine.new_contacts() == []
+    truth = engine.truth()
+    assert truth.xy[0, 0] > 0.1
+    assert truth.xy[1] == pytest.approx([0.0, 0.0]) and truth.wheel_angles[1] == pytest.approx(
+        [0.0, 0.0]
+    )
