@@ -14,6 +14,8 @@ from typing import Protocol
 
 import numpy as np
 
+from lfbullet.types import DriveCommand
+
 # What a contact is with; ``ContactEvent.kind`` and the metrics' collision counts use these.
 KIND_WALL = "wall"
 KIND_OBSTACLE = "obstacle"
@@ -73,8 +75,9 @@ class Engine(Protocol):
         :meth:`lfbullet.sim.plan.PlanScene.cast_rays` for the arguments."""
         ...
 
-    def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
-        """Command every robot's wheel angular velocities (rad/s), clipped to the motor limit."""
+    def apply_commands(self, commands: list[DriveCommand]) -> None:
+        """Hand every robot its tick's command (wheel speeds, or torques for ``drive: torque``
+        robots, which only the dynamic engine has); speeds are clipped to the motor limit."""
         ...
 
     def step_control_period(self) -> None:

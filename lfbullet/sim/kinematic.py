@@ -45,7 +45,7 @@ from lfbullet.sim.interface import (
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.sim.plan import PlanScene
 from lfbullet.sim.raycast import Boxes, Circles
-from lfbullet.types import wrap_angles
+from lfbullet.types import DriveCommand, TorqueCommand, wrap_angles
 from lfbullet.world.spec import WorldSpec
 
 _FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
@@ -132,7 +132,15 @@ class KinematicEngine:
             origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
         )
 
+    def apply_commands(self, commands: list[DriveCommand]) -> None:
+        """Wheel-speed commands of every robot (the world loader refuses torque drive here)."""
+        if any(isinstance(c, TorqueCommand) for c in commands):
+            raise TypeError("the kinematic engine drives wheel speeds only, not torques")
+        pairs = np.array([[c.left, c.right] for c in commands], dtype=float).reshape(-1, 2)
+        self.set_wheel_speeds(pairs[:, 0], pairs[:, 1])
+
     def set_wheel_speeds(self, left: np.ndarray, right: np.ndarray) -> None:
+        """Target wheel speeds (rad/s) of every robot, clipped to the motor limit."""
         target = np.clip(np.column_stack([left, right]), -MAX_WHEEL_SPEED, MAX_WHEEL_SPEED)
         target[self._removed] = 0.0
         self._target = target

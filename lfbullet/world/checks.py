@@ -32,6 +32,7 @@ from lfbullet.world.spec import (
 ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (DESIGN §4)
 MAX_DURATION_S = 1e5
 MAX_ROBOTS = 1000
+MAX_KINEMATIC_ROBOTS = 20_000  # sim.engine: kinematic is built for swarms
 MAX_PHYSICS_HZ = 10_000
 MAX_ARENA_SIDE_M = 1000.0
 _NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
@@ -187,8 +188,13 @@ def _check_robots(world: WorldSpec) -> None:
     robots = world.robots
     if not robots:
         raise WorldError("robots", "needs at least one robot")
-    if len(robots) > MAX_ROBOTS:
-        raise WorldError("robots", f"{len(robots)} robots is absurd: at most {MAX_ROBOTS}")
+    limit = MAX_KINEMATIC_ROBOTS if world.sim.engine == "kinematic" else MAX_ROBOTS
+    if len(robots) > limit:
+        raise WorldError(
+            "robots",
+            f"{len(robots)} robots is absurd for the {world.sim.engine} engine: at most {limit} "
+            f"(sim.engine: kinematic takes up to {MAX_KINEMATIC_ROBOTS})",
+        )
     seen: dict[str, int] = {}
     for i, robot in enumerate(robots):
         _name(robot.name, f"robots[{i}].name")
@@ -242,6 +248,13 @@ def _check_drives(world: WorldSpec) -> None:
                 f"'{robot.drive}' does not fit stack '{name}' (role {robot.role}), which drives "
                 f"its wheels by {info.drive}: set drive: {info.drive} or choose a "
                 f"{robot.drive} stack",
+            )
+        if world.sim.engine == "kinematic" and (robot.drive == "torque" or robot.payload):
+            key = "drive" if robot.drive == "torque" else "payload"
+            raise WorldError(
+                f"robots[{i}].{key}",
+                f"{key} is not supported by the kinematic engine (its robots have no mass or "
+                "torques): use sim.engine: dynamic",
             )
         if robot.disturbance and robot.drive != "torque":
             raise WorldError(

@@ -77,7 +77,8 @@ Beyond types, the loader checks:
 - sizes, radii, rates, durations, tolerances and ranges are positive; noise levels and latency
   are not negative; `radio.drop_prob` is in [0, 1]; `seed` is a non-negative integer;
 - `sim.physics_hz` is a multiple of `sim.control_hz`, at most $max_hz; `sim.duration_s` is at
-  most $max_duration s; an arena side is at most $max_side m; at most $max_robots robots;
+  most $max_duration s; an arena side is at most $max_side m; at most $max_robots robots
+  ($max_kinematic_robots with `sim.engine: kinematic`);
 - sensor rates (`ring.rate_hz`, `gps.rate_hz`) are at most `sim.control_hz`;
 - every obstacle lies inside the arena, and so does a moving obstacle at every waypoint; a box
   has `size` and no `radius`, a cylinder `radius` and no `size`; a moving obstacle has at least
@@ -233,6 +234,7 @@ def render() -> str:
         max_duration=f"{checks.MAX_DURATION_S:g}",
         max_side=f"{checks.MAX_ARENA_SIDE_M:g}",
         max_robots=checks.MAX_ROBOTS,
+        max_kinematic_robots=checks.MAX_KINEMATIC_ROBOTS,
         radius=checks.ROBOT_RADIUS_M,
     )
     keys = ["## Keys", ""] + _tables(WorldSpec, "top level", set())

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ from lfbullet.sim import contact
 from lfbullet.sim.engines import make_engine
 from lfbullet.sim.epuck import AXLE_M, BODY_RADIUS_M, MAX_WHEEL_ACCEL, WHEEL_RADIUS_M
 from lfbullet.sim.kinematic import KinematicEngine
+from lfbullet.world import WorldError, load_world
 from tests.helpers import world
 
 R, A = WHEEL_RADIUS_M, MAX_WHEEL_ACCEL
@@ -163,3 +165,14 @@ def test_a_removed_robot_is_neither_met_nor_seen_and_stays_put():
     assert truth.xy[1] == pytest.approx([0.0, 0.0]) and truth.wheel_angles[1] == pytest.approx(
         [0.0, 0.0]
     )
+
+
+def test_the_kinematic_engine_refuses_torque_drive_at_load_time(tmp_path):
+    path = tmp_path / "torque.yaml"
+    bundled = Path(__file__).resolve().parents[2] / "worlds" / "li_chen_2005_torque.yaml"
+    text = bundled.read_text().replace(
+        "stop: leader_at_goal}", "stop: leader_at_goal, engine: kinematic}"
+    )
+    path.write_text(text)
+    with pytest.raises(WorldError, match=r"robots\[0\]\.drive: .*not supported by the kinematic"):
+        load_world(path)
