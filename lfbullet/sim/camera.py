@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from lfbullet.quiet import quiet_output
-from lfbullet.sim import bodies, robot
+from lfbullet.sim import bodies, epuck, robot
 from lfbullet.sim.pybullet_quiet import pb
 from lfbullet.world.spec import WorldSpec
 
@@ -48,7 +48,7 @@ def camera_mount() -> tuple[float, float, float]:
     return robot.urdf_frames()["camera"].xyz
 
 
-LID_Z_M = robot.WHEEL_RADIUS_M + 0.0295  # the shell's top: link frame at axle height + 29.5 mm
+LID_Z_M = epuck.WHEEL_RADIUS_M + 0.0295  # the shell's top: link frame at axle height + 29.5 mm
 MARK_RGBA = (1.0, 1.0, 1.0, 1.0)
 WHEEL_RGBA = (0.12, 0.12, 0.12, 1.0)
 
@@ -56,7 +56,7 @@ WHEEL_RGBA = (0.12, 0.12, 0.12, 1.0)
 def _marker_body(client: int) -> int:
     """A visual-only body in the robot frame (origin on the floor under the robot's centre):
     an arrow on the lid (shaft and a wider head at the front) and the two wheels."""
-    r, lid = robot.BODY_RADIUS_M, LID_Z_M + 0.0015
+    r, lid = epuck.BODY_RADIUS_M, LID_Z_M + 0.0015
     wheel_y = r + 0.003
     bar = 0.004  # half width of the arrow's strokes
     tip, barb = 0.8 * r, 0.4 * r  # the arrow's tip and the half length of each barb
@@ -73,8 +73,8 @@ def _marker_body(client: int) -> int:
         ),
         *(
             (
-                (robot.WHEEL_RADIUS_M, 0.003, robot.WHEEL_RADIUS_M),
-                (0.0, side * wheel_y, robot.WHEEL_RADIUS_M),
+                (epuck.WHEEL_RADIUS_M, 0.003, epuck.WHEEL_RADIUS_M),
+                (0.0, side * wheel_y, epuck.WHEEL_RADIUS_M),
                 0.0,
                 WHEEL_RGBA,
             )

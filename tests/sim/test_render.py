@@ -16,7 +16,7 @@ from lfbullet.render.replay import export_video, parse_size, video_settings
 from lfbullet.render.topdown import run_layout, topdown
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
 from lfbullet.sim.camera import LID_Z_M, SceneRenderer
-from lfbullet.sim.robot import BODY_RADIUS_M
+from lfbullet.sim.epuck import BODY_RADIUS_M
 from lfbullet.simulation import Simulation
 from lfbullet.world import parse_world
 
