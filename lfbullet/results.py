@@ -5,9 +5,8 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
+import math
 import subprocess
-import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -17,6 +16,7 @@ import numpy as np
 
 from lfbullet import __version__, metrics
 from lfbullet.faults import fault_log
+from lfbullet.files import write_text_atomic
 from lfbullet.simulation import RunResult
 
 TIMING_KEYS = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick")
@@ -68,17 +68,24 @@ def build_results(result: RunResult, parameters: dict[str, Any]) -> dict[str, An
     }
 
 
+def json_text(document: Any) -> str:
+    """Indented JSON with every NaN or infinity written as null (a bare NaN is not JSON)."""
+    return json.dumps(_finite(document), indent=2, allow_nan=False) + "\n"
+
+
+def _finite(value: Any) -> Any:
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: _finite(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(item) for item in value]
+    return value
+
+
 def atomic_write(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temp file in the same folder and a rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
-            handle.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Write ``text`` to ``path`` via a unique temp file in the same folder and a rename."""
+    write_text_atomic(path, text)
 
 
 def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> None:
@@ -123,5 +130,5 @@ def write_run(out_dir: Path, result: RunResult, parameters: dict[str, Any]) -> d
     """Write trajectory.csv then results.json (last, so its presence means the run is saved)."""
     document = build_results(result, parameters)
     atomic_write(out_dir / "trajectory.csv", trajectory_csv(result))
-    atomic_write(out_dir / "results.json", json.dumps(document, indent=2) + "\n")
+    atomic_write(out_dir / "results.json", json_text(document))
     return document

@@ -20,11 +20,13 @@ def spec_field(
     gt: float | None = None,
     ge: float | None = None,
     le: float | None = None,
+    file: type | None = None,
 ) -> Any:
     """A dataclass field with its world-format documentation attached; a world file's value
     must be greater than ``gt`` / at least ``ge`` / at most ``le`` when those are given (checked
-    on loading)."""
-    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge, "le": le}
+    on loading). ``file``: the value is the path of a YAML file holding that dataclass, which the
+    loader reads and checks as strictly as the world file itself."""
+    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge, "le": le, "file": file}
     if factory is not None:
         return field(default_factory=factory, metadata=meta)
     if default is ...:

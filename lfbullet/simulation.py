@@ -25,6 +25,9 @@ from lfbullet.sim.sensors import Sensors
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
 
+# Stop reason of a run whose true pose became NaN or infinite (the run failed; exit 1).
+NON_FINITE = "non_finite_pose"
+
 
 @dataclass(frozen=True)
 class RunOptions:
@@ -166,6 +169,8 @@ class Simulation:
 
     def stop_reason(self) -> str | None:
         """Why the run should end now, or None to go on."""
+        if not (np.isfinite(self._truth.xy).all() and np.isfinite(self._truth.yaw).all()):
+            return NON_FINITE  # the physics blew up: nothing after this tick means anything
         if self.t >= self.world.sim.duration_s - 1e-9:
             return "duration"
         if any(s == "failed" for s in self.status.values()):
@@ -206,7 +211,7 @@ class Simulation:
             seed=self.seed,
             trajectory=self.recorder.trajectory(),
             budgets={n: b.summary() for n, b in self.budget.per_agent.items()},
-            completed=not interrupted,
+            completed=not interrupted and reason != NON_FINITE,
             interrupted=interrupted,
             stop_reason=reason,
             sim_time_s=self.t,

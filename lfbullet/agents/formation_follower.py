@@ -30,7 +30,12 @@ import numpy as np
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_planner import front_range
-from lfbullet.control.drive import TUNED_FILE_DOC, check_choice, make_error_controller
+from lfbullet.control.drive import (
+    TUNED_FILE_DOC,
+    TunedFile,
+    check_choice,
+    make_error_controller,
+)
 from lfbullet.control.formation import CartesianLaw, ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import EPUCK, twist_to_wheels
@@ -60,7 +65,9 @@ class FormationFollowerParams:
         "proportional", doc="error controller of the law: proportional (gains) or fuzzy"
     )
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
-    tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " gains or fuzzy")
+    tuned_file: str | None = spec_field(
+        None, doc=TUNED_FILE_DOC + " gains or fuzzy", file=TunedFile
+    )
     avoid_gain: float = spec_field(
         60.0, doc="turn rate per unit of sensed repulsion (lateral part)", unit="rad/s", ge=0.0
     )

@@ -23,6 +23,7 @@ from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.control.drive import (
     TUNED_FILE_DOC,
+    TunedFile,
     check_choice,
     make_error_controller,
     rates,
@@ -57,7 +58,9 @@ class RoutePlannerParams(RouteParams):
         doc="waypoint driving: proportional (heading_gain, cruise speed) or fuzzy (Fuzzy-DPSO)",
     )
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
-    tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " fuzzy (fuzzy files only)")
+    tuned_file: str | None = spec_field(
+        None, doc=TUNED_FILE_DOC + " fuzzy (fuzzy files only)", file=TunedFile
+    )
     keep_m: float = spec_field(
         0.09,
         doc="fuzzy driving: ring hits closer than this bend the heading error away (0: off)",

@@ -21,6 +21,7 @@ from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_driver import RouteLeg
 from lfbullet.control.drive import (
     TUNED_FILE_DOC,
+    TunedFile,
     check_choice,
     make_error_controller,
     rates,
@@ -46,7 +47,9 @@ class StepProbeParams:
         factory=ProportionalController, doc="proportional gains on distance and heading errors"
     )
     fuzzy: FuzzyConfig = spec_field(factory=FuzzyConfig, doc="fuzzy controller parameters")
-    tuned_file: str | None = spec_field(None, doc=TUNED_FILE_DOC + " gains or fuzzy")
+    tuned_file: str | None = spec_field(
+        None, doc=TUNED_FILE_DOC + " gains or fuzzy", file=TunedFile
+    )
     reverse: bool = spec_field(True, doc="back up to a waypoint behind rather than turn round")
     arrive_m: float = spec_field(
         0.003, doc="stop within this distance of the waypoint", unit="m", gt=0.0

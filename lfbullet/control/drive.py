@@ -4,8 +4,9 @@ Stacks that turn an (e_d, e_θ) error into rates (formation_follower, step_probe
 waypoint driving in route_planner) share three world-file keys: ``controller`` (proportional or
 fuzzy), ``gains`` / ``fuzzy`` (the two controllers' parameters) and ``tuned_file`` — a YAML file
 written by ``scripts/tune_fuzzy.py`` (see :func:`save_tuned`) whose contents replace ``gains`` or
-``fuzzy``. A relative ``tuned_file`` is looked up from the current directory, then from the
-repository root (so ``worlds/tuned/fuzzy_follower.yaml`` works from anywhere in the checkout).
+``fuzzy``; its schema is :class:`TunedFile`, which the world loader checks like the world itself.
+A relative ``tuned_file`` is looked up from the current directory, then from the bundled data (so
+``worlds/tuned/fuzzy_follower.yaml`` works from any directory, installed or not).
 """
 
 from __future__ import annotations
@@ -13,17 +14,20 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import yaml
 
 from lfbullet.control.formation import ErrorController, ProportionalController
-from lfbullet.control.fuzzy import VECTOR_SIZE, FuzzyConfig, FuzzyController
+from lfbullet.control.fuzzy import FuzzyConfig, FuzzyController
+from lfbullet.files import UnreadableFile, read_limited_text, resolve_data_path, write_text_atomic
+from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, RangeScan, wrap_angle
 
-_ROOT = Path(__file__).resolve().parents[2]
+MAX_TUNED_FILE_BYTES = 1_000_000
 TUNED_FILE_DOC = (
     "tuned controller YAML from scripts/tune_fuzzy.py ({controller: fuzzy, vector: [28 numbers],"
     " fuzzy: {...}} or {controller: proportional, gains: {k_d, k_theta}}), e.g."
@@ -32,30 +36,62 @@ TUNED_FILE_DOC = (
 )
 
 
+@dataclass(frozen=True)
+class TunedFile:
+    """What a ``tuned_file`` holds (the world loader checks it field by field, with bounds)."""
+
+    controller: Literal["proportional", "fuzzy"] = spec_field(doc="proportional or fuzzy")
+    gains: ProportionalController | None = spec_field(None, doc="proportional: the gains")
+    vector: tuple[float, ...] | None = spec_field(None, doc="fuzzy: the 28 breakpoints")
+    fuzzy: FuzzyConfig | None = spec_field(None, doc="fuzzy: the rest of its configuration")
+    tuning: dict[str, Any] = spec_field(factory=dict, doc="how it was tuned (not read)")
+
+    def __post_init__(self) -> None:
+        needs, other = (
+            ("gains", "vector") if self.controller == "proportional" else ("vector", "gains")
+        )
+        if getattr(self, needs) is None:
+            raise ValueError(f"{needs}: required for a {self.controller} controller")
+        if getattr(self, other) is not None:
+            raise ValueError(f"{other}: a {self.controller} controller has no {other}")
+        if self.controller == "fuzzy":
+            self.config()  # checks the vector's length and order
+
+    def config(self) -> ProportionalController | FuzzyConfig:
+        """The controller's parameters, as the stack's ``gains`` / ``fuzzy`` key would hold them."""
+        if self.controller == "proportional":
+            assert self.gains is not None
+            return self.gains
+        assert self.vector is not None
+        return dataclasses.replace(self.fuzzy or FuzzyConfig(), params=self.vector)
+
+
 def resolve_tuned_path(path: str) -> Path:
-    """The file ``path`` names: absolute, else from the current directory, else the repo root."""
-    p = Path(path)
-    if p.is_absolute() or p.exists():
-        return p
-    return _ROOT / p
+    """The file ``path`` names: absolute, else from the current directory, else bundled data."""
+    return resolve_data_path(path)
 
 
 def load_tuned(path: str) -> ProportionalController | FuzzyConfig:
-    """The controller a tuned file describes; ValueError (one line) for a bad file."""
-    file = resolve_tuned_path(path)
+    """The controller a tuned file describes; ValueError (one line) for a bad file.
+
+    World files get the full check (types, unknown keys, bounds) from the world loader before
+    this runs; this reads what is known good, and stays safe (bounded, plain YAML) for any path.
+    """
     try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ValueError(f"tuned_file {path!r}: cannot read it ({exc})") from None
-    kind = data.get("controller") if isinstance(data, dict) else None
-    if kind == "proportional":
-        return ProportionalController(**{k: float(v) for k, v in data["gains"].items()})
-    if kind == "fuzzy":
-        vector = [float(x) for x in data.get("vector", [])]
-        if len(vector) != VECTOR_SIZE:
-            raise ValueError(f"tuned_file {path!r}: vector must have {VECTOR_SIZE} numbers")
-        return FuzzyConfig(**data.get("fuzzy", {}), params=tuple(vector))
-    raise ValueError(f"tuned_file {path!r}: 'controller' must be proportional or fuzzy")
+        data = yaml.safe_load(read_limited_text(resolve_tuned_path(path), MAX_TUNED_FILE_BYTES))
+        if not isinstance(data, dict):
+            raise ValueError("expected a mapping {controller: ..., ...}")
+        fields = dict(data)
+        if isinstance(fields.get("gains"), dict):
+            fields["gains"] = ProportionalController(**fields["gains"])
+        if isinstance(fields.get("fuzzy"), dict):
+            fields["fuzzy"] = FuzzyConfig(**fields["fuzzy"])
+        if fields.get("vector") is not None:
+            fields["vector"] = tuple(float(x) for x in fields["vector"])
+        return TunedFile(**fields).config()
+    except (UnreadableFile, yaml.YAMLError, ValueError, TypeError) as exc:
+        message = " ".join(str(exc).split())
+        raise ValueError(f"tuned_file {path!r}: {message}") from None
 
 
 def save_tuned(
@@ -74,12 +110,8 @@ def save_tuned(
         body = {"controller": "proportional", "gains": gains}
     body["tuning"] = info
     comment = "".join(f"# {line}\n" for line in header.splitlines())
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(out.suffix + ".tmp")
-    tmp.write_text(comment + yaml.safe_dump(body, sort_keys=False, width=100), encoding="utf-8")
-    tmp.replace(out)
-    return out
+    write_text_atomic(path, comment + yaml.safe_dump(body, sort_keys=False, width=100))
+    return Path(path)
 
 
 def check_choice(controller: str, tuned_file: str | None) -> None:

@@ -95,6 +95,27 @@ def repair(vector: np.ndarray, halves: np.ndarray, min_overlap: float = 0.02) ->
     return np.stack([a, b, c, d, e, f, g], axis=-1).reshape(np.shape(vector))
 
 
+def check_vector(vector: tuple[float, ...]) -> None:
+    """ValueError (one line) unless ``vector`` is 28 finite breakpoints, each variable's in order:
+    N(a, b) with a ≤ b, Z(c, d, e) with c ≤ d ≤ e, P(f, g) with f ≤ g, and cores a ≤ d ≤ g."""
+    if len(vector) != VECTOR_SIZE:
+        raise ValueError(
+            f"params: needs {VECTOR_SIZE} breakpoints (7 per variable: {', '.join(VARIABLES)}), "
+            f"got {len(vector)}"
+        )
+    points = np.asarray(vector, dtype=float).reshape(len(VARIABLES), POINTS_PER_VARIABLE)
+    if not np.isfinite(points).all():
+        raise ValueError("params: every breakpoint must be a finite number")
+    a, b, c, d, e, f, g = points.T
+    ordered = (a <= b) & (c <= d) & (d <= e) & (f <= g) & (a <= d) & (d <= g)
+    for name, ok, row in zip(VARIABLES, ordered, points, strict=True):
+        if not ok:
+            raise ValueError(
+                f"params: the breakpoints of {name} are out of order (need a ≤ b, c ≤ d ≤ e, "
+                f"f ≤ g and a ≤ d ≤ g for N(a,b) Z(c,d,e) P(f,g)), got {np.round(row, 6).tolist()}"
+            )
+
+
 def _line_coefficients(points: np.ndarray) -> tuple[np.ndarray, ...]:
     """Rising and falling lines (slope, intercept) of N, Z, P for each variable's 7 points.
 
@@ -141,6 +162,10 @@ class FuzzyConfig:
     params: tuple[float, ...] | None = spec_field(
         None, doc="28 breakpoints N(a,b) Z(c,d,e) P(f,g) of e_d, e_θ, v, ω; null: untuned"
     )
+
+    def __post_init__(self) -> None:
+        if self.params is not None:
+            check_vector(self.params)
 
     @property
     def halves(self) -> np.ndarray:

@@ -35,7 +35,7 @@ MAX_ROBOTS = 1000
 MAX_KINEMATIC_ROBOTS = 20_000  # sim.engine: kinematic is built for swarms
 MAX_PHYSICS_HZ = 10_000
 MAX_ARENA_SIDE_M = 1000.0
-_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
+_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
 _EPS = 1e-9
 
 
@@ -83,9 +83,11 @@ def _at_most(value: float, limit: float, path: str, why: str) -> None:
 
 
 def _name(value: str, path: str) -> None:
-    if not _NAME.match(value):
+    if not _NAME.fullmatch(value):
         raise WorldError(
-            path, f"'{value}' is not a valid name: use letters, digits, '_', '.' and '-'"
+            path,
+            f"{value!r} is not a valid name: 1 to 64 letters, digits, '_', '.' and '-' "
+            "(not starting with '.' or '-')",
         )
 
 

@@ -16,14 +16,14 @@ import math
 import types
 import typing
 from collections.abc import Iterable
-from pathlib import Path
 from typing import Any, Literal, TypeVar, Union
 
 from lfbullet.agents.registry import stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
+from lfbullet.files import resolve_data_path
 from lfbullet.types import Pose2D, wrap_angle
 from lfbullet.world.errors import WorldError
-from lfbullet.world.safe_yaml import parse_yaml
+from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec
 
 T = TypeVar("T")
@@ -125,6 +125,8 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
         if name in data:
             values[name] = convert(hints[name], data[name], join(path, name))
             _check_bounds(f, values[name], join(path, name))
+            if f.metadata.get("file") is not None and values[name] is not None:
+                load_referenced(values[name], f.metadata["file"], join(path, name))
         elif is_required(f):
             raise WorldError(
                 join(path, name), f"required key is missing: {f.metadata.get('doc', name)}"
@@ -135,6 +137,16 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
         raise
     except ValueError as exc:  # the dataclass's own __post_init__ check (e.g. a stack's params)
         raise WorldError(path, str(exc)) from None
+
+
+def load_referenced(name: str, schema: type[T], path: str) -> T:
+    """The file a field names (``tuned_file: ...``), read and checked exactly as a world file is
+    (regular file, size limit, strict YAML, every key, type and bound of ``schema``); an error
+    names the field, then the referenced file and its own field."""
+    try:
+        return from_mapping(schema, parse_yaml(read_yaml_text(resolve_data_path(name), "")))
+    except WorldError as exc:
+        raise WorldError(path, f"{name}: {exc}") from None
 
 
 def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
@@ -153,6 +165,8 @@ def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
 def convert(tp: Any, value: Any, path: str) -> Any:
     """Convert one YAML value to field type ``tp``."""
     origin, args = typing.get_origin(tp), typing.get_args(tp)
+    if tp is Any:  # free-form data kept as read (e.g. a tuned file's record of its tuning)
+        return value
     if tp in SPECIAL:
         return SPECIAL[tp](value, path)
     if dataclasses.is_dataclass(tp):
@@ -269,11 +283,7 @@ def _params_file(file: Any, stack: str, path: str) -> dict[str, Any]:
     keys override them. A relative path is taken from the current directory."""
     name = _str(file, path)
     try:
-        data = parse_yaml(Path(name).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise WorldError(
-            path, f"cannot read {name!r}: {getattr(exc, 'strerror', None) or exc}"
-        ) from None
+        data = parse_yaml(read_yaml_text(name, ""))  # a regular file within the size limit
     except WorldError as exc:
         raise WorldError(path, f"{name}: {exc}") from None
     if not isinstance(data, dict) or data.get("stack") != stack:

@@ -20,8 +20,18 @@ class WorldError(ValueError):
 
     def __str__(self) -> str:
         parts = [self.source, self.where, self.message]
-        return ": ".join(p for p in parts if p)
+        return one_line(": ".join(p for p in parts if p))
 
     def in_source(self, source: str) -> WorldError:
         """The same error attributed to ``source`` (the loader knows the file, checks do not)."""
         return WorldError(self.where, self.message, source)
+
+
+def one_line(text: str) -> str:
+    """``text`` safe to print on a terminal: line breaks, tabs and every other control character
+    (an ANSI escape in a name, a newline in a file name) shown escaped, as ``\\n`` or ``\\x1b``."""
+    if text.isprintable():
+        return text
+    return "".join(
+        ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in text
+    )

@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from pathlib import Path
 from typing import Any
 
 from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError
-from lfbullet.world.safe_yaml import parse_yaml
+from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec, WorldSpec
 
 __all__ = ["WorldError", "load_world", "parse_world", "world_from_data"]
@@ -27,13 +26,7 @@ def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -
     Errors name the file as the caller gave it (``worlds/x.yaml``), so the user recognises it.
     """
     source = os.fspath(path)
-    try:
-        text = Path(source).read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise WorldError("", f"cannot read file: not UTF-8 text ({exc.reason})", source) from None
-    except OSError as exc:
-        raise WorldError("", f"cannot read file: {exc.strerror or exc}", source) from None
-    return parse_world(text, source, seed_override)
+    return parse_world(read_yaml_text(source, source), source, seed_override)
 
 
 def parse_world(text: str, source: str = "<memory>", seed_override: int | None = None) -> WorldSpec:

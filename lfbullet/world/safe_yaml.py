@@ -13,6 +13,7 @@ from typing import Any
 
 import yaml
 
+from lfbullet.files import UnreadableFile, read_limited_text
 from lfbullet.world.errors import WorldError
 
 MAX_FILE_BYTES = 5_000_000
@@ -86,6 +87,15 @@ def _check_graph(root: yaml.Node) -> None:
         return total
 
     size(root)
+
+
+def read_yaml_text(path: str, source: str) -> str:
+    """The text of the YAML file ``path`` (a regular file of at most MAX_FILE_BYTES), or a
+    WorldError attributed to ``source``."""
+    try:
+        return read_limited_text(path, MAX_FILE_BYTES)
+    except UnreadableFile as exc:
+        raise WorldError("", str(exc), source) from None
 
 
 def parse_yaml(text: str) -> Any:
