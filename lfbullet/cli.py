@@ -1,30 +1,45 @@
 """Command-line entry points; scripts/run_world.py and the ``lfbullet`` script call main().
 
-``lfbullet [WORLD] [options]`` runs a world; ``lfbullet render RUN_DIR [options]`` re-renders a
-finished run's topdown.png and video (any camera) from its trajectory.
+``lfbullet [WORLD] [options]`` runs a world — a file, or a bundled world by name (``lfbullet
+u_trap``; ``lfbullet --list-worlds`` lists them); ``lfbullet render RUN_DIR [options]``
+re-renders a finished run's topdown.png and video (any camera) from its trajectory.
 
-Exit codes (DESIGN §5): 0 the run completed (whatever the mission's outcome), 2 bad input with a
-one-line message naming the file and field, 1 an internal error (one line; the traceback goes to
-``error.log`` in the run directory).
+Exit codes: 0 the run completed (whatever the mission's outcome); 2 bad input, one line naming
+the file and field (also: the --out directory is in use by another run); 1 an internal error
+(one line; the traceback goes to ``error.log`` in the run directory) or a failed run (a pose
+became non-finite; partial results are written); 130 interrupted by Ctrl-C or SIGTERM (the
+results so far are written and marked ``interrupted``).
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import os
+import signal
 import sys
 import time
 import traceback
 from pathlib import Path
 
+from lfbullet.files import (
+    DATA_ROOT,
+    WORLDS_DIR,
+    bundled_worlds,
+    read_limited_text,
+    resolve_data_path,
+    world_summary,
+)
+from lfbullet.run_lock import RunDirBusy, RunDirLock
 from lfbullet.world import WorldError, load_world
+from lfbullet.world.convert import did_you_mean
+from lfbullet.world.errors import one_line
+from lfbullet.world.safe_yaml import MAX_FILE_BYTES
 from lfbullet.world.spec import WorldSpec
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_WORLD = REPO_ROOT / "worlds" / "default.yaml"
+DEFAULT_WORLD = WORLDS_DIR / "default.yaml"
 MAX_DURATION_S = 1e5
+EXIT_INTERRUPTED = 130  # the shell's convention for a process ended by SIGINT (128 + 2)
 
 
 class UsageError(Exception):
@@ -33,7 +48,13 @@ class UsageError(Exception):
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="lfbullet", description="Run an lfbullet world file.")
-    p.add_argument("world", nargs="?", default=str(DEFAULT_WORLD), help="world YAML file")
+    p.add_argument(
+        "world",
+        nargs="?",
+        default=str(DEFAULT_WORLD),
+        help="world YAML file, or a bundled world's name (see --list-worlds)",
+    )
+    p.add_argument("--list-worlds", action="store_true", help="list the bundled worlds and exit")
     p.add_argument("--seed", type=int, help="root seed (overrides the world's)")
     p.add_argument("--planner", choices=("opso", "gpso", "dpso"), help="leader's swarm variant")
     p.add_argument("--duration", type=float, help="longest run, sim seconds")
@@ -74,6 +95,47 @@ def _render_parser() -> argparse.ArgumentParser:
     return p
 
 
+def resolve_world(name: str) -> Path:
+    """The world file ``name`` means: a path, else a bundled world (``u_trap`` or
+    ``worlds/u_trap.yaml`` from any directory), else a UsageError."""
+    path = Path(name)
+    if path.exists() or os.path.islink(path):
+        return path
+    bundled = bundled_worlds()
+    if name in bundled:
+        return bundled[name]
+    if resolve_data_path(name).exists():
+        return resolve_data_path(name)
+    raise UsageError(
+        f"{name}: no such world file, nor a bundled world{did_you_mean(path.stem, bundled, False)}"
+        " (lfbullet --list-worlds lists them)"
+    )
+
+
+def list_worlds() -> int:
+    """``lfbullet --list-worlds``: each bundled world's name and what it shows."""
+    worlds = bundled_worlds()
+    width = max(map(len, worlds), default=0)
+    for name, path in worlds.items():
+        print(f"{name:<{width}}  {world_summary(path)}")
+    return 0
+
+
+def check_video_target(video: Path | None) -> None:
+    """Refuse an unusable --video path before any simulation work (not after the run)."""
+    if video is None:
+        return
+    if video.is_dir():
+        raise UsageError(f"--video: {video} is a directory; give a file, e.g. {video / 'run.webm'}")
+    folder = video.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"--video: cannot create {folder}: {error.strerror}") from None
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise UsageError(f"--video: {folder} is not writable")
+
+
 def video_settings(world: WorldSpec, args: argparse.Namespace):  # noqa: ANN201
     """The video settings of the world file and the command line, or a UsageError."""
     from lfbullet.render.replay import video_settings as settings
@@ -100,23 +162,27 @@ def write_pictures(
     video: Path | None,
     settings,  # noqa: ANN001 - lfbullet.render.replay.VideoSettings
     workers: int | None,
-) -> str:
-    """topdown.png always; the video and its video.json sidecar when ``video`` is given."""
+) -> tuple[str, bool]:
+    """topdown.png always; the video and its video.json sidecar when ``video`` is given.
+
+    Returns the line to print and whether Ctrl-C / SIGTERM cut the video short (the frames
+    rendered so far are kept)."""
     from lfbullet.render.replay import export_video
     from lfbullet.render.topdown import topdown
     from lfbullet.render.video import save_png
-    from lfbullet.results import atomic_write
+    from lfbullet.results import atomic_write, json_text
 
     save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
     if video is None:
-        return ""
+        return "", False
     report = export_video(world, trajectory, video, settings, workers)
-    atomic_write(out_dir / "video.json", json.dumps(dataclasses.asdict(report), indent=2) + "\n")
+    atomic_write(out_dir / "video.json", json_text(dataclasses.asdict(report)))
     cut = ", interrupted" if report.interrupted else ""
-    return (
+    line = (
         f"; video {video} ({report.frames} frames, {report.codec}, {report.camera}, "
         f"{report.renderer}, {report.wall_time_s:.1f} s{cut})"
     )
+    return line, report.interrupted
 
 
 def apply_overrides(world: WorldSpec, args: argparse.Namespace) -> WorldSpec:
@@ -165,15 +231,14 @@ class _Progress:
 
 
 def run_world(args: argparse.Namespace) -> int:
-    world = load_world(args.world, seed_override=args.seed)
+    if args.list_worlds:
+        return list_worlds()
+    world_file = resolve_world(args.world)
+    world = load_world(world_file, seed_override=args.seed)
     world = apply_overrides(world, args)
     if args.gui and world.sim.engine == "kinematic":
         raise UsageError(f"--gui: {args.world} runs sim.engine kinematic; the GUI needs dynamic")
-    # Imported only once the input is known good: pybullet prints a banner when it loads, and a
-    # bad world file should get exactly one line.
-    from lfbullet.results import atomic_write, write_run
-    from lfbullet.simulation import RunOptions, Simulation
-
+    check_video_target(args.video)
     settings = video_settings(world, args)
     check_display(args.gui)
     out_dir = args.out or Path("runs") / f"{world.name}-{world.seed}"
@@ -181,6 +246,17 @@ def run_world(args: argparse.Namespace) -> int:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise UsageError(f"--out: cannot create {out_dir}: {error.strerror}") from error
+    with RunDirLock(out_dir):
+        return _run_locked(args, world, world_file, settings, out_dir)
+
+
+def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN001
+    """The run itself, once the input is known good and ``out_dir`` is locked."""
+    # Imported only once the input is known good: pybullet prints a banner when it loads, and a
+    # bad world file should get exactly one line.
+    from lfbullet.results import atomic_write, write_run
+    from lfbullet.simulation import NON_FINITE, RunOptions, Simulation
+
     sim = Simulation(world, RunOptions(gui=args.gui, trace_memory=args.profile_memory))
     progress = _Progress(world.sim.duration_s, sys.stderr.isatty() and not args.quiet)
     started = time.perf_counter()
@@ -190,33 +266,43 @@ def run_world(args: argparse.Namespace) -> int:
         sim.close()
         progress.done()
     parameters = {
-        "world_file": _shown_path(Path(args.world)),
+        "world_file": _shown_path(world_file),
         "planner": args.planner,
         "duration_s": world.sim.duration_s,
     }
     document = write_run(out_dir, result, parameters)
     # Keep the world beside its results so the run can be re-rendered or re-run later.
-    atomic_write(out_dir / "world.yaml", Path(args.world).read_text(encoding="utf-8"))
+    atomic_write(out_dir / "world.yaml", read_limited_text(world_file, MAX_FILE_BYTES))
+    if result.stop_reason == NON_FINITE:
+        print(
+            f"lfbullet: {world.source}: the run failed at t = {result.sim_time_s:.2f} s: a "
+            f"robot's pose became NaN or infinite (the physics blew up); results in {out_dir}/",
+            file=sys.stderr,
+        )
+        return 1
     team = document["team"]
     outcome = {True: "goal reached", False: "goal not reached"}.get(team.get("success"), "done")
     print(
-        f"{world.name} seed {world.seed}: {outcome} ({result.stop_reason}) after "
-        f"{result.sim_time_s:.1f} s sim in {time.perf_counter() - started:.1f} s; "
-        f"collisions {sum(team['collisions'].values())}; results in {out_dir}/",
+        one_line(
+            f"{world.name} seed {world.seed}: {outcome} ({result.stop_reason}) after "
+            f"{result.sim_time_s:.1f} s sim in {time.perf_counter() - started:.1f} s; "
+            f"collisions {sum(team['collisions'].values())}; results in {out_dir}/"
+        ),
         flush=True,
     )
-    pictures = write_pictures(
+    pictures, cut = write_pictures(  # an interrupted run still gets the video of what it ran
         out_dir, world, result.trajectory, args.planner, args.video, settings, args.workers
     )
-    print(f"  topdown.png{pictures}")
-    return 0
+    print(one_line(f"  topdown.png{pictures}"))
+    return EXIT_INTERRUPTED if result.interrupted or cut else 0
 
 
 def _shown_path(path: Path) -> str:
-    """``path`` relative to the repository when it lies inside it (results of two checkouts,
-    or of one run from two folders, then name the same world file), else as given."""
+    """``path`` relative to the repository (or the installed bundled data) when it lies inside
+    it (results of two checkouts, or of one run from two folders, then name the same world
+    file), else as given."""
     try:
-        return path.resolve().relative_to(REPO_ROOT).as_posix()
+        return path.resolve().relative_to(DATA_ROOT.resolve()).as_posix()
     except ValueError:
         return str(path)
 
@@ -236,24 +322,35 @@ def render_run(args: argparse.Namespace) -> int:
         run = load_run(args.run_dir)
     except (FileNotFoundError, ValueError) as error:
         raise UsageError(str(error)) from None
-    settings = video_settings(run.world, args)
     video = args.video or args.run_dir / "video.webm"
-    pictures = write_pictures(
-        args.run_dir, run.world, run.trajectory, run.planner, video, settings, args.workers
-    )
-    print(f"{args.run_dir}: topdown.png{pictures}")
-    return 0
+    check_video_target(video)
+    settings = video_settings(run.world, args)
+    with RunDirLock(args.run_dir):
+        pictures, cut = write_pictures(
+            args.run_dir, run.world, run.trajectory, run.planner, video, settings, args.workers
+        )
+    print(one_line(f"{args.run_dir}: topdown.png{pictures}"))
+    return EXIT_INTERRUPTED if cut else 0
+
+
+def _terminate(signum: int, frame: object) -> None:
+    """SIGTERM handler: end the run as Ctrl-C does (results kept, marked interrupted)."""
+    raise KeyboardInterrupt
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     rendering = bool(argv) and argv[0] == "render"
     args = _render_parser().parse_args(argv[1:]) if rendering else _parser().parse_args(argv)
+    previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         return render_run(args) if rendering else run_world(args)
-    except (WorldError, UsageError) as error:
-        print(f"lfbullet: {error}", file=sys.stderr)
+    except (WorldError, UsageError, RunDirBusy) as error:
+        print(f"lfbullet: {one_line(str(error))}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # outside the loop (loading, writing): nothing half-written
+        print("lfbullet: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except BrokenPipeError:  # stdout closed early (e.g. piped into head): results are written
         sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keep interpreter shutdown quiet
         return 0
@@ -265,8 +362,11 @@ def main(argv: list[str] | None = None) -> int:
             where = f" (traceback in {log})"
         except OSError:
             where = ""
-        print(f"lfbullet: internal error: {type(error).__name__}: {error}{where}", file=sys.stderr)
+        message = one_line(f"{type(error).__name__}: {error}{where}")
+        print(f"lfbullet: internal error: {message}", file=sys.stderr)
         return 1
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

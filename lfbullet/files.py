@@ -98,3 +98,23 @@ def current_umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
+
+
+def bundled_worlds() -> dict[str, Path]:
+    """The bundled world files by name (``u_trap`` -> ``worlds/u_trap.yaml``)."""
+    return {path.stem: path for path in sorted(WORLDS_DIR.glob("*.yaml"))}
+
+
+def world_summary(path: Path, width: int = 100) -> str:
+    """A world file's comment header (what the world shows) on one line of at most ``width``."""
+    try:
+        lines = read_limited_text(path, 1 << 20).splitlines()
+    except UnreadableFile:
+        return ""
+    header = []
+    for line in lines:
+        if not line.startswith("#"):
+            break
+        header.append(line.lstrip("#").strip())
+    text = " ".join(" ".join(header).split()).removeprefix(f"{path.stem}:").strip()
+    return text if len(text) <= width else text[: width - 1].rstrip() + "…"

@@ -116,7 +116,7 @@ def test_sigint_during_a_video_run_leaves_a_playable_mp4_and_interrupted_results
     time.sleep(1.5)  # the world is built and the control loop is running
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 0, err.decode()
+    assert proc.returncode == 130, err.decode()  # interrupted: the shell's 128 + SIGINT
     results = json.loads((out / "results.json").read_text())
     assert results["interrupted"] is True and results["completed"] is False
     assert 0 < results["sim_time_s"] < 500
