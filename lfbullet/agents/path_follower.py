@@ -5,8 +5,9 @@ its start pose to the goal past the obstacle centres it is told (the paper assum
 obstacles; they are a stack parameter, the robot's map), optimised by the seed's PSO (N = 20,
 constriction with ring topology). It then tracks a reference point moving along that path with
 the Kanayama law (:mod:`lfbullet.control.tracking`, the kinematic stand-in for the paper's
-adaptive-NN torque controller) and broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}`` (its
-estimate and its saturated command) every tick.
+adaptive-NN torque controller, which ``path_follower_nn`` runs on torque-driven wheels) and
+broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}`` (its estimate and its saturated command)
+every tick; ``stats`` carry the reference point and the estimated distance to it.
 
 Planning happens in the paper's units: world metres are divided by ``scale`` so that ρ_eff and
 the coefficients (a5, a3) mean what they mean in the paper (a 1 m run with ``scale: 0.25``
@@ -149,4 +150,7 @@ class PathFollower(Agent):
             command, mode = twist_to_wheels(twist, self.context.geometry), "track"
         sent = wheels_to_twist(command, self.context.geometry)
         broadcast = {"pose": [pose.x, pose.y, pose.yaw], "twist": [sent.v, sent.omega]}
+        ref, _ = self.tracker.path.pose_at(self.tracker.progress_m)
+        error = float(np.hypot(ref[0] - pose.x, ref[1] - pose.y))
+        stats |= {"ref_x": float(ref[0]), "ref_y": float(ref[1]), "error_m": error}
         return AgentOutput(command, broadcast=broadcast, mode=mode, estimate=pose, stats=stats)

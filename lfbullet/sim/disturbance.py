@@ -1,7 +1,8 @@
 """Bounded wheel-torque disturbances τ̄d of torque-driven robots (world key robots[i].disturbance).
 
 Li & Chen (2005) write the robot's dynamics M0 T p̈ + M0 Ṫ ṗ = Sᵀ B τ − τ̄d with τ̄d a bounded
-disturbance; here τ̄d acts on the wheels, subtracted from the torques the motors deliver. Three
+disturbance; here τ̄d is a torque on each wheel about its axle, against forward rolling (the
+engine applies it every physics step, whatever the robot's drive mode). Three
 kinds, each bounded by the spec's per-wheel amplitude a: constant (τ̄d = a), sinusoidal
 (τ̄d = a sin 2πft) and noise (uniform in [−|a|, |a|], redrawn every ``hold_s`` from the robot's
 own seeded stream, so a run is reproducible from its seed).

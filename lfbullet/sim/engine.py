@@ -140,7 +140,7 @@ class PhysicsEngine:
         )
 
     def _setup_drives(self, world: WorldSpec, rngs: RngBank) -> None:
-        """Payloads, and free wheels plus disturbances for the robots with ``drive: torque``."""
+        """Payloads, free wheels for the robots with ``drive: torque``, and disturbances."""
         for spec, handle in zip(world.robots, self.robots, strict=True):
             if spec.payload is not None:
                 robot.add_payload(
@@ -190,24 +190,24 @@ class PhysicsEngine:
         self._torques = np.where(self._torque[:, None], np.clip(pairs, -limit, limit), 0.0)
 
     def step_control_period(self) -> None:
-        """Advance one control period: move obstacles and step physics ``substeps`` times."""
+        """Advance one control period: move obstacles and step physics ``substeps`` times.
+
+        Each substep re-applies the torque-driven robots' wheel torques and the disturbances
+        (pybullet clears both after every step).
+        """
         c = self.client
         driven = np.flatnonzero(self._torque & ~self._removed)
+        handles = [self.robots[i] for i in driven]
         for _ in range(self.substeps):
-            if driven.size:
-                torques = self._wheel_torques()[driven]
-                robot.set_wheel_torques(c, [self.robots[i] for i in driven], torques)
+            if handles:
+                robot.set_wheel_torques(c, handles, self._torques[driven])
+            for i, disturbance in self._disturbances:
+                if not self._removed[i]:
+                    robot.resist_wheels(c, self.robots[i], disturbance.at(self.time_s))
             self.time_s += self.physics_dt
             if self.moving:
                 bodies.move_obstacles(c, self.moving, self.time_s)
             pb.stepSimulation(physicsClientId=c)
-
-    def _wheel_torques(self) -> np.ndarray:
-        """(N, 2) torques on the wheels of every robot now: motors' minus τ̄d (torque drive)."""
-        torques = self._torques.copy()
-        for i, disturbance in self._disturbances:
-            torques[i] -= disturbance.at(self.time_s)
-        return torques
 
     def new_contacts(self) -> list[ContactEvent]:
         """Contact episodes that began since the last call; each episode is reported once."""

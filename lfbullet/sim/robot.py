@@ -251,6 +251,27 @@ def set_wheel_torques(client_id: int, robots: Sequence[RobotHandle], torques: np
         )
 
 
+def resist_wheels(client_id: int, handle: RobotHandle, torques: np.ndarray) -> None:
+    """Apply [left, right] torques (N m) against each wheel's forward rolling, next step only.
+
+    An external torque about the axle on the wheel link alone: it decelerates the robot as a
+    motor torque of the opposite sign would, whichever way the wheels are driven (a velocity
+    motor fights it within its torque bound).
+    """
+    _, quat = pb.getBasePositionAndOrientation(handle.body_id, physicsClientId=client_id)
+    axle = np.array(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)[:, 1]  # the body's y axis
+    for joint, torque in zip(
+        (handle.left_wheel_joint, handle.right_wheel_joint), torques, strict=True
+    ):
+        pb.applyExternalTorque(
+            handle.body_id,
+            joint,
+            (-float(torque) * axle).tolist(),
+            pb.WORLD_FRAME,
+            physicsClientId=client_id,
+        )
+
+
 def add_payload(client_id: int, handle: RobotHandle, mass_kg: float, inertia_kgm2: float) -> None:
     """Load the body with extra mass at its centre of mass and extra yaw inertia."""
     info = pb.getDynamicsInfo(handle.body_id, -1, physicsClientId=client_id)

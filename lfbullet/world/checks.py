@@ -238,7 +238,7 @@ def _check_robots(world: WorldSpec) -> None:
 
 
 def _check_drives(world: WorldSpec) -> None:
-    """Each robot's drive matches the commands its role's stack sends; τ̄d needs torque drive."""
+    """Each robot's drive matches the commands its role's stack sends; τ̄d within the motors'."""
     registry = stacks()
     for i, robot in enumerate(world.robots):
         agent = world.agents.get(robot.role)
@@ -251,17 +251,21 @@ def _check_drives(world: WorldSpec) -> None:
                 f"its wheels by {info.drive}: set drive: {info.drive} or choose a "
                 f"{robot.drive} stack",
             )
-        if world.sim.engine == "kinematic" and (robot.drive == "torque" or robot.payload):
-            key = "drive" if robot.drive == "torque" else "payload"
+        dynamic_only = [
+            key
+            for key, used in (
+                ("drive", robot.drive == "torque"),
+                ("payload", robot.payload is not None),
+                ("disturbance", bool(robot.disturbance)),
+            )
+            if used
+        ]
+        if world.sim.engine == "kinematic" and dynamic_only:
+            key = dynamic_only[0]
             raise WorldError(
                 f"robots[{i}].{key}",
                 f"{key} is not supported by the kinematic engine (its robots have no mass or "
                 "torques): use sim.engine: dynamic",
-            )
-        if robot.disturbance and robot.drive != "torque":
-            raise WorldError(
-                f"robots[{i}].disturbance",
-                "a torque disturbance needs drive: torque (velocity motors hold their speed)",
             )
         for side in ("left", "right"):
             bound = sum(abs(getattr(term, f"{side}_nm")) for term in robot.disturbance)

@@ -102,7 +102,11 @@ class PayloadSpec:
 
 @dataclass(frozen=True)
 class DisturbanceSpec:
-    """A bounded torque disturbance τ̄d on the wheels, subtracted from the motors' torques."""
+    """A bounded torque disturbance τ̄d on the wheels: it acts against their forward rolling.
+
+    Under ``drive: torque`` it subtracts from the commanded torques; under ``drive: velocity``
+    the speed-holding motor fights it with its bounded torque.
+    """
 
     kind: Literal["constant", "sinusoidal", "noise"] = spec_field(
         doc="constant; sinusoidal (amplitude · sin 2πft); noise (uniform within ±amplitude, "
@@ -142,7 +146,7 @@ class RobotSpec:
     disturbance: tuple[DisturbanceSpec, ...] = spec_field(
         (),
         doc="torque disturbance τ̄d on the wheels: terms summed, |τ̄d| per wheel at most the "
-        "motor bound 0.005 N m (torque drive only)",
+        "motor bound 0.005 N m",
     )
 
 

@@ -97,6 +97,17 @@ def test_constant_disturbance_pushes_an_idle_robot_back():
         engine.close()
 
 
+def test_a_velocity_motor_holds_its_speed_against_the_disturbance():
+    extra = ", disturbance: [{kind: constant, left_nm: 0.001, right_nm: 0.001}]"
+    text = torque_world(extra, drive="velocity").replace("path_follower_pd", "go_to_goal")
+    engine = engine_for(text)
+    try:
+        drive(engine, WheelCommand(3.0, 3.0), 1.0)
+        assert engine.truth().velocity[0, 0] == pytest.approx(3.0 * R, rel=0.03)
+    finally:
+        engine.close()
+
+
 def test_noise_disturbance_is_seeded_and_bounded():
     extra = ", disturbance: [{kind: noise, left_nm: 0.001, right_nm: 0.002, hold_s: 0.05}]"
 

@@ -78,12 +78,10 @@ def test_bad_drive_keys_are_one_line_errors_naming_the_field(robot0, where, word
     assert words in message
 
 
-def test_a_disturbance_on_a_velocity_robot_and_a_torque_robot_on_a_velocity_stack():
+def test_a_torque_robot_on_a_velocity_stack_is_refused():
     data = yaml.safe_load(BASE)
     data["robots"][1]["disturbance"] = [{"kind": "constant", "left_nm": 0.001}]
-    with pytest.raises(WorldError, match=r"robots\[1\]\.disturbance: .*needs drive: torque"):
-        world_from_data(data, FILE)
-    data = yaml.safe_load(BASE)
+    assert world_from_data(data, FILE).robots[1].disturbance  # velocity motors resist τ̄d
     data["robots"][1]["drive"] = "torque"  # formation_follower sends wheel speeds
     with pytest.raises(WorldError, match=r"robots\[1\]\.drive: .*'formation_follower'"):
         world_from_data(data, FILE)
@@ -91,4 +89,14 @@ def test_a_disturbance_on_a_velocity_robot_and_a_torque_robot_on_a_velocity_stac
     data["agents"].pop("follower")  # the default follower stack is a velocity stack too
     data["robots"][1]["drive"] = "torque"
     with pytest.raises(WorldError, match=r"robots\[1\]\.drive: .*by velocity"):
+        world_from_data(data, FILE)
+
+
+def test_the_kinematic_engine_refuses_a_disturbance_on_a_velocity_robot():
+    data = yaml.safe_load(BASE)
+    data["sim"] = {"engine": "kinematic"}
+    data["robots"][1]["disturbance"] = [{"kind": "constant", "left_nm": 0.001}]
+    data["robots"][0]["drive"] = "velocity"
+    data["agents"]["leader"] = {"stack": "path_follower"}
+    with pytest.raises(WorldError, match=r"robots\[1\]\.disturbance: .*kinematic engine"):
         world_from_data(data, FILE)

@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Li & Chen 2005 tracking study: kinematic vs PD torque vs adaptive NN (studies/tracking.py).
+
+nice python scripts/study_tracking.py [--seeds 10] [--workers 2] [--backend process|ray] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.parallel import add_parallel_arguments  # noqa: E402
+from lfbullet.studies import tracking  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("world", nargs="?", default="worlds/li_chen_2005_torque.yaml")
+    ap.add_argument("--seeds", type=int, default=10, help="seeds per controller and condition")
+    ap.add_argument("--out", default="runs/study_tracking", help="output directory")
+    ap.add_argument("--controllers", nargs="+", choices=tuple(tracking.CONTROLLERS),
+                    default=tuple(tracking.CONTROLLERS))  # fmt: skip
+    ap.add_argument("--conditions", nargs="+", choices=tracking.CONDITIONS,
+                    default=tracking.CONDITIONS)  # fmt: skip
+    add_parallel_arguments(ap, workers=2)
+    a = ap.parse_args()
+    tracking.run(a.world, a.seeds, a.out, a.backend, a.workers, tuple(a.controllers),
+                 tuple(a.conditions))  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
