@@ -41,6 +41,7 @@ MOTOR_TORQUE_NM = EPUCK.max_wheel_torque_nm
 WHEEL_FRICTION = 1.0  # combined with the floor's by product in Bullet
 WHEEL_SPINNING_FRICTION = 0.0
 WHEEL_ROLLING_FRICTION = 0.0
+TORQUE_WHEEL_SPINNING_FRICTION = 0.0001  # tyre scrub of free wheels (see release_motors)
 
 
 @dataclass(frozen=True)
@@ -223,7 +224,10 @@ def release_motors(client_id: int, handle: RobotHandle) -> None:
     """Switch a robot to torque drive: its velocity motors off, so the wheels turn freely.
 
     pybullet's default joint motor is a velocity motor; with its force set to zero only the
-    torques of :func:`set_wheel_torques` drive the wheels.
+    torques of :func:`set_wheel_torques` drive the wheels. Free sphere wheels touch the floor
+    at points that pivot without resistance, and the body then creeps in yaw in every turn
+    (about 2° over the Li & Chen path, invisible to the encoders); the stiff velocity motors
+    hide this. A little spinning friction, the tyres' scrub, removes the creep.
     """
     pb.setJointMotorControlArray(
         handle.body_id,
@@ -233,6 +237,13 @@ def release_motors(client_id: int, handle: RobotHandle) -> None:
         forces=[0.0, 0.0],
         physicsClientId=client_id,
     )
+    for joint in (handle.left_wheel_joint, handle.right_wheel_joint):
+        pb.changeDynamics(
+            handle.body_id,
+            joint,
+            spinningFriction=TORQUE_WHEEL_SPINNING_FRICTION,
+            physicsClientId=client_id,
+        )
 
 
 def set_wheel_torques(client_id: int, robots: Sequence[RobotHandle], torques: np.ndarray) -> None:

@@ -208,7 +208,7 @@ def _plots(
     except ImportError:
         return []
     colors = {"kinematic": (90, 90, 90), "pd": (200, 60, 60), "nn": (40, 110, 200)}
-    panels, weights = [], []
+    panels, w_series, v_series = [], [], []
     for condition in conditions:
         series = []
         for controller in controllers:
@@ -216,17 +216,18 @@ def _plots(
             series.append(Series(controller, m[:, 0], m[:, 1], color=colors[controller]))
         panels.append(line_plot(series, size=(900, 300), title=f"tracking error: {condition}",
                                 xlabel="t [s]", ylabel="|p - p_d| [mm]"))  # fmt: skip
-        if "nn" not in controllers:
-            continue
-        m = mean_series(rows, "nn", condition)
-        weights += [Series(f"|W| {condition}", m[:, 0], m[:, 2]),
-                    Series(f"|V| {condition}", m[:, 0], m[:, 3], kind="dashed")]  # fmt: skip
+        if "nn" in controllers:
+            m = mean_series(rows, "nn", condition)
+            w_series.append(Series(condition, m[:, 0], m[:, 2]))
+            v_series.append(Series(condition, m[:, 0], m[:, 3]))
     written = [save_png(out / "errors.png", np.vstack(panels))]
-    if not weights:
-        return written
-    image = line_plot(weights, size=(1000, 420), title="adaptive NN weight norms (seed mean)",
-                      xlabel="t [s]", ylabel="Frobenius norm")  # fmt: skip
-    written.append(save_png(out / "weights.png", image))
+    if w_series:
+        weights = [
+            line_plot(s, size=(900, 300), title=f"adaptive NN: {name} (seed mean)",
+                      xlabel="t [s]", ylabel="Frobenius norm")
+            for s, name in ((w_series, "output weights |W|"), (v_series, "hidden weights |V|"))
+        ]  # fmt: skip
+        written.append(save_png(out / "weights.png", np.vstack(weights)))
     return written
 
 
