@@ -24,6 +24,7 @@ _STACK_MODULES = (
     "lfbullet.agents.formation_follower",
     "lfbullet.agents.step_probe",
     "lfbullet.agents.torque_tracker",
+    "lfbullet.agents.hybrid",
 )
 
 # The stack a role runs when the world's agents block does not name one.

@@ -54,6 +54,45 @@ def repulsion(scan: RangeScan, params: PotentialParams) -> np.ndarray:
     return -np.array([np.sum(magnitude * np.cos(angles)), np.sum(magnitude * np.sin(angles))])
 
 
+def saturated_magnitude(distance: np.ndarray, params: PotentialParams) -> np.ndarray:
+    """The hybrid-formation repulsion of one obstacle at ``distance`` l (docs/hybrid.md):
+
+        F(l) = D (1/l − 1/l_t)  for l_x < l ≤ l_t,   D (1/l_x − 1/l_t)  for l ≤ l_x,   0 beyond
+
+    with D = ``repulsion_gain``, l_t = ``influence_m`` (the sensors' reach), l_x =
+    ``min_distance_m`` (the limited distance, where the force saturates).
+    """
+    l = np.maximum(np.asarray(distance, dtype=float), params.min_distance_m)
+    force = params.repulsion_gain * (1.0 / l - 1.0 / params.influence_m)
+    return np.where(l <= params.influence_m, force, 0.0)
+
+
+def saturated_repulsion(scan: RangeScan, params: PotentialParams) -> np.ndarray:
+    """Sum of the rays' :func:`saturated_magnitude` along −ray, robot frame (rays that hit)."""
+    magnitude = np.where(scan.hits, saturated_magnitude(scan.ranges, params), 0.0)
+    return -np.array(
+        [np.sum(magnitude * np.cos(scan.angles)), np.sum(magnitude * np.sin(scan.angles))]
+    )
+
+
+def repulsion_from_points(
+    xy: np.ndarray, points: np.ndarray, clearance: float, params: PotentialParams
+) -> tuple[np.ndarray, np.ndarray]:
+    """Saturated repulsion at positions ``xy`` (..., 2) from obstacle points (K, 2), world frame.
+
+    Distances are measured from a body of radius ``clearance`` (the robot's shell) to the points.
+    Returns the force (..., 2) and the nearest gap (...,), for predictors that roll the field out
+    over many candidate positions at once.
+    """
+    if len(points) == 0:
+        return np.zeros_like(xy), np.full(xy.shape[:-1], np.inf)
+    rel = xy[..., None, :] - points  # (..., K, 2), from the points to the robot
+    centre = np.hypot(rel[..., 0], rel[..., 1])
+    gap = centre - clearance
+    magnitude = saturated_magnitude(gap, params) / np.maximum(centre, 1e-9)
+    return np.sum(magnitude[..., None] * rel, axis=-2), np.min(gap, axis=-1)
+
+
 def with_vortex(repulse: np.ndarray, toward: np.ndarray, share: float) -> np.ndarray:
     """Repulsion turned partly sideways, towards the side of ``toward`` (a vortex field).
 

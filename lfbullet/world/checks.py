@@ -304,19 +304,27 @@ def _check_formation(world: WorldSpec) -> None:
     if formation is None:
         return
     leaders = [r.name for r in world.robots if r.role == "leader"]
-    if len(leaders) != 1:
+    if len(leaders) > 1:
         raise WorldError(
-            "formation", f"needs exactly one robot with role leader, found {len(leaders)}"
+            "formation", f"needs at most one robot with role leader, found {len(leaders)}"
         )
+    # Without a leader role the team elects its leader on board: every robot has a slot in the
+    # formation's frame, and slots must be a robot diameter apart.
     names = {r.name for r in world.robots}
+    taken: dict[str, tuple[float, float]] = {"the leader": (0.0, 0.0)} if leaders else {}
     for name, offset in formation.offsets.items():
         path = f"formation.offsets.{name}"
-        if name == leaders[0]:
+        if leaders and name == leaders[0]:
             raise WorldError(path, f"'{name}' is the leader; offsets are for the followers")
         if name not in names:
             raise WorldError(path, f"no robot is named '{name}'{did_you_mean(name, names)}")
-        if math.hypot(*offset) < 2 * ROBOT_RADIUS_M:
-            raise WorldError(path, f"{_xy(offset)} is closer to the leader than one robot diameter")
+        for other, theirs in taken.items():
+            if math.hypot(offset[0] - theirs[0], offset[1] - theirs[1]) < 2 * ROBOT_RADIUS_M:
+                raise WorldError(
+                    path, f"{_xy(offset)} is closer to {other} than one robot diameter"
+                )
+        if not leaders:
+            taken[f"'{name}'s slot"] = offset
 
 
 def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:

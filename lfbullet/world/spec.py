@@ -154,7 +154,10 @@ class RobotSpec:
 class FormationSpec:
     type: Literal["leader_follower"] = spec_field("leader_follower", doc="formation law family")
     offsets: dict[str, Vec2] = spec_field(
-        factory=dict, doc="per follower: desired position in the leader's frame", unit="m"
+        factory=dict,
+        doc="per follower: desired position in the leader's frame; with no robot of role "
+        "leader, per robot: its slot in the formation's frame (the team elects its leader)",
+        unit="m",
     )
 
 

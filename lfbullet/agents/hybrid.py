@@ -1,0 +1,283 @@
+"""``hybrid_formation``: leader-following combined with potential fields, a virtual leader when
+the leader fails, and (optionally) online PSO of the robot's own parameters (docs/hybrid.md).
+
+Every robot of the team runs this stack. The robot nearest the goal leads
+(:class:`~lfbullet.agents.team.TeamView`); ``strategy`` chooses how the team moves:
+
+- ``leader_following``: the leader drives by the potential field to the goal; followers run the
+  offset-point law (:mod:`lfbullet.control.offset_point`, gains a1, a2) on the radioed leader
+  state and nothing else — no avoidance, no failure detection;
+- ``potential_field``: every robot drives by the potential field to its own slot at the goal
+  (the leader's slot is the goal itself); no leader-following law;
+- ``hybrid``: the leader-following law with the saturated repulsion of the robot's own ring
+  (:func:`~lfbullet.planning.potential.saturated_repulsion`) and of its mates' radioed
+  positions added to the steered point's velocity; followers may drive ``speedup`` faster near
+  obstacles and when the leader turns (corners); a failed leader is replaced by a virtual
+  leader, then by a newly elected one. The leader slows while its followers lag (formation
+  feedback, ``wait_gain``).
+
+The leader drives towards F = attraction + vortex(repulsion) (:mod:`lfbullet.planning.potential`)
+with speed ∝ cos²(heading error). Pose comes from the role's estimator; the leader's state,
+slots and team mates come from the radio only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Literal
+
+import numpy as np
+
+from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.formation_follower import _without_mates
+from lfbullet.agents.hybrid_tuning import OnlinePsoParams, OnlineTuner, TunedGains
+from lfbullet.agents.registry import register_stack
+from lfbullet.agents.route_planner import front_range
+from lfbullet.agents.team import Reference, TeamParams, TeamView
+from lfbullet.control.offset_point import OffsetPointLaw, offset_point_rates, slot_target
+from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.planning.potential import (
+    PotentialParams,
+    attraction,
+    repulsion_from_points,
+    saturated_repulsion,
+    with_vortex,
+)
+from lfbullet.schema import spec_field
+from lfbullet.types import AgentOutput, Observation, Pose2D, Twist, wrap_angle
+
+Strategy = Literal["hybrid", "leader_following", "potential_field"]
+
+
+@dataclass(frozen=True)
+class HybridParams:
+    strategy: Strategy = spec_field(
+        "hybrid", doc="hybrid, leader_following (law only) or potential_field (field only)"
+    )
+    speed_mps: float = spec_field(0.07, doc="the leader's cruise speed", unit="m/s", gt=0.0)
+    follower_speed_mps: float = spec_field(
+        0.1, doc="followers' speed limit in the open", unit="m/s", gt=0.0
+    )
+    speedup: float = spec_field(
+        0.25,
+        doc="followers' speed limit rises by this share near obstacles and at corners",
+        ge=0.0,
+    )
+    corner_rate: float = spec_field(
+        0.6, doc="leader turn rate at which followers are at a corner", unit="rad/s", gt=0.0
+    )
+    heading_gain: float = spec_field(
+        2.5, doc="turn rate per radian of heading error (field driving)", unit="1/s", gt=0.0
+    )
+    max_turn_rate: float = spec_field(3.0, doc="turn-rate limit", unit="rad/s", gt=0.0)
+    law: OffsetPointLaw = spec_field(factory=OffsetPointLaw, doc="the offset-point law (a1, a2)")
+    potential: PotentialParams = spec_field(
+        factory=lambda: PotentialParams(repulsion_gain=0.015, influence_m=0.2, min_distance_m=0.02),
+        doc="attraction (ξ, d*) and saturated repulsion (D, l_t, l_x) of the field",
+    )
+    vortex_share: float = spec_field(
+        0.6, doc="share of the repulsion turned sideways (field driving)", ge=0.0, le=1.0
+    )
+    avoid_gain: float = spec_field(
+        0.6, doc="followers: steered-point velocity per unit of repulsion", unit="m/s", ge=0.0
+    )
+    max_correction_mps: float = spec_field(
+        0.08, doc="followers: limit of the law's pull towards the slot", unit="m/s", gt=0.0
+    )
+    wait_gain: float = spec_field(
+        4.0,
+        doc="the leader's speed is divided by 1 + wait_gain × mean follower lag",
+        unit="1/m",
+        ge=0.0,
+    )
+    stop_m: float = spec_field(
+        0.02, doc="ring range ahead where the leader stops", unit="m", ge=0.0
+    )
+    slow_m: float = spec_field(0.1, doc="ring range ahead where the leader slows", unit="m", gt=0.0)
+    team: TeamParams = spec_field(factory=TeamParams, doc="election and failure detection")
+    pso: OnlinePsoParams = spec_field(factory=OnlinePsoParams, doc="online PSO of own parameters")
+
+    def __post_init__(self) -> None:
+        if not self.stop_m < self.slow_m:
+            raise ValueError(f"stop_m ({self.stop_m:g}) must be below slow_m ({self.slow_m:g})")
+
+
+@register_stack(
+    "hybrid_formation",
+    HybridParams,
+    doc="every robot: elected leader, offset-point law + saturated potential field, virtual "
+    "leader on failure, optional online PSO",
+)
+class HybridFormation(Agent):
+    def __init__(self, context: AgentContext, params: HybridParams) -> None:
+        super().__init__(context, params)
+        if context.goal is None:
+            raise ValueError("hybrid_formation needs a goal")
+        self.estimator = context.new_estimator()
+        self.slot = context.formation_offset or (0.0, 0.0)
+        detect = params.team.detect_failures and params.strategy != "leader_following"
+        self.team = TeamView(
+            context.name,
+            context.goal,
+            replace(params.team, detect_failures=detect),
+            context.control_dt,
+            params.max_turn_rate,
+            params.heading_gain,
+            context.goal_tolerance,
+        )
+        self.gains = TunedGains(
+            params.speed_mps, params.potential.repulsion_gain, params.law.a1, params.law.a2
+        )
+        self.tuner = OnlineTuner(params, context, self.gains) if params.pso.enabled else None
+        self._repulse = np.zeros(2)  # robot frame
+        self._front = math.inf
+        self._near = 0.0
+        self._points = np.zeros((0, 2))
+        self._side = np.zeros(2)  # world-frame side the field's vortex last turned to
+
+    # -- sensing -------------------------------------------------------------------------
+    def _sense(self, obs: Observation, pose: Pose2D) -> None:
+        """Ring repulsion (alive mates' hits removed) and the hit points, world frame."""
+        if obs.ring is None:
+            return
+        mates = [(m.pose.x, m.pose.y) for m in self.team.alive().values()]
+        scan = _without_mates(obs.ring, pose, mates)
+        field = replace(self.params.potential, repulsion_gain=self.gains.repulsion_gain)
+        self._repulse = saturated_repulsion(scan, field)
+        self._front = front_range(scan)
+        lt, lx = field.influence_m, field.min_distance_m
+        nearest = float(np.min(scan.ranges[scan.hits])) if np.any(scan.hits) else math.inf
+        self._near = min(1.0, max(0.0, (lt - nearest) / (lt - lx)))
+        reach = scan.origin_radius_m + scan.ranges[scan.hits]
+        bearing = scan.angles[scan.hits] + pose.yaw
+        self._points = np.column_stack(
+            [pose.x + reach * np.cos(bearing), pose.y + reach * np.sin(bearing)]
+        )
+
+    def _mates_push(self, pose: Pose2D) -> np.ndarray:
+        """World-frame repulsion of the alive mates' radioed positions (robot–robot spacing)."""
+        mates = np.array([(m.pose.x, m.pose.y) for m in self.team.alive().values()]).reshape(-1, 2)
+        field = replace(self.params.potential, repulsion_gain=self.gains.repulsion_gain)
+        force, _ = repulsion_from_points(pose.xy, mates, self.context.geometry.body_radius_m, field)
+        return force
+
+    def _world(self, pose: Pose2D, v: np.ndarray) -> np.ndarray:
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
+
+    # -- tick ----------------------------------------------------------------------------
+    def tick(self, obs: Observation) -> AgentOutput:
+        p = self.params
+        pose = self.estimator.update(obs)
+        self.team.hear(obs.inbox, obs.t)
+        self.team.update(obs.t)
+        self._sense(obs, pose)
+        reference = self.team.reference(obs.t)
+        iterations = 0
+        if self.tuner is not None:
+            iterations = self.tuner.step(obs.t, pose, reference, self._points, self.team, self.slot)
+        if self.team.leader is None and reference is None:
+            twist, mode = Twist(0.0, 0.0), "elect"
+        elif p.strategy == "potential_field":
+            twist, mode = self._field(pose, self._field_target(reference)), "field"
+        elif reference is None:
+            twist, mode = self._lead(pose), "lead"
+        else:
+            twist, mode = self._follow(pose, reference), reference.kind
+            mode = "follow" if mode == "leader" else mode
+        if twist.v == 0.0 and twist.omega == 0.0 and mode in ("lead", "field"):
+            mode = "at_goal"
+        broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps)
+        command = twist_to_wheels(twist, self.context.geometry)
+        stats = {"iterations": iterations} if iterations else {}
+        return AgentOutput(command, broadcast, mode, pose, stats=stats)
+
+    def _field_target(self, reference: Reference | None) -> tuple[float, float]:
+        """The goal for the leader; for the others their slot at the goal (formation facing
+        the way from the reference to the goal)."""
+        goal = self.context.goal
+        assert goal is not None
+        if reference is None:
+            return goal
+        yaw = math.atan2(goal[1] - reference.pose.y, goal[0] - reference.pose.x)
+        ox, oy = self.slot[0] - reference.slot[0], self.slot[1] - reference.slot[1]
+        c, s = math.cos(yaw), math.sin(yaw)
+        return goal[0] + c * ox - s * oy, goal[1] + s * ox + c * oy
+
+    def _field(self, pose: Pose2D, target: tuple[float, float], wait: float = 1.0) -> Twist:
+        """Drive along F = attraction + vortex(repulsion), robot frame; stop at the target."""
+        p = self.params
+        dx, dy = target[0] - pose.x, target[1] - pose.y
+        distance = math.hypot(dx, dy)
+        if distance <= 0.5 * self.context.goal_tolerance:
+            return Twist(0.0, 0.0)
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        pull = attraction(np.array([c * dx + s * dy, -s * dx + c * dy]), p.potential)
+        mates = self._mates_push(pose)
+        push = self._repulse + np.array([c * mates[0] + s * mates[1], -s * mates[0] + c * mates[1]])
+        # The vortex keeps turning the way it turned last (a wall met head-on has no side).
+        side = np.array(
+            [c * self._side[0] + s * self._side[1], -s * self._side[0] + c * self._side[1]]
+        )
+        toward = pull + 0.5 * float(np.hypot(*pull)) * side
+        force = pull + with_vortex(push, toward, p.vortex_share)
+        if np.any(push):
+            tangent = np.array([-push[1], push[0]])
+            tangent *= np.sign(tangent @ toward) or 1.0
+            self._side = self._world(pose, tangent / float(np.hypot(*tangent)))
+        error = wrap_angle(math.atan2(force[1], force[0]))
+        clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
+        speed = self.gains.speed_mps * max(0.0, math.cos(error)) ** 2 * clear * wait
+        omega = max(-p.max_turn_rate, min(p.max_turn_rate, p.heading_gain * error))
+        return Twist(min(speed, distance), omega)
+
+    def _lead(self, pose: Pose2D) -> Twist:
+        """The leader: field driving to the goal, slowed while the followers lag (hybrid)."""
+        goal = self.context.goal
+        assert goal is not None
+        wait = 1.0
+        if self.params.strategy == "hybrid":
+            lags = [
+                math.hypot(*(np.asarray(_slot_of(pose, self.slot, m.slot)) - m.pose.xy))
+                for m in self.team.alive().values()
+            ]
+            wait = 1.0 / (1.0 + self.params.wait_gain * (float(np.mean(lags)) if lags else 0.0))
+        return self._field(pose, goal, wait)
+
+    def _follow(self, pose: Pose2D, ref: Reference) -> Twist:
+        """The offset-point law on the reference (+ field and speed-up in the hybrid)."""
+        p = self.params
+        offset = np.array([self.slot[0] - ref.slot[0], self.slot[1] - ref.slot[1]])
+        d = p.law.d_m
+        target, velocity = slot_target(
+            ref.pose.xy, ref.pose.yaw, ref.twist.v, ref.twist.omega, offset, d
+        )
+        extra = None
+        limit = p.follower_speed_mps
+        if p.strategy == "hybrid":
+            push = self._world(pose, self._repulse) + self._mates_push(pose)
+            extra = p.avoid_gain * push
+            corner = min(1.0, abs(ref.twist.omega) / p.corner_rate)
+            limit *= 1.0 + p.speedup * max(self._near, corner)
+        v, omega = offset_point_rates(
+            pose.xy,
+            pose.yaw,
+            target,
+            velocity,
+            self.gains.a1,
+            self.gains.a2,
+            d,
+            extra,
+            p.max_correction_mps,
+        )
+        v = max(-limit, min(limit, float(v)))
+        omega = max(-p.max_turn_rate, min(p.max_turn_rate, float(omega)))
+        return Twist(v, omega)
+
+
+def _slot_of(leader: Pose2D, leader_slot, slot) -> tuple[float, float]:  # noqa: ANN001
+    """Where the robot of ``slot`` belongs, given the leader's pose and slot."""
+    ox, oy = slot[0] - leader_slot[0], slot[1] - leader_slot[1]
+    c, s = math.cos(leader.yaw), math.sin(leader.yaw)
+    return leader.x + c * ox - s * oy, leader.y + s * ox + c * oy
