@@ -257,7 +257,8 @@ class HybridFormation(Agent):
         limit = p.follower_speed_mps
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
-            extra = p.avoid_gain * push
+            point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
+            extra = p.avoid_gain * with_vortex(push, target - point, p.vortex_share)
             corner = min(1.0, abs(ref.twist.omega) / p.corner_rate)
             limit *= 1.0 + p.speedup * max(self._near, corner)
         v, omega = offset_point_rates(

@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from lfbullet.control.offset_point import offset_point_rates, slot_target
-from lfbullet.planning.potential import repulsion_from_points
+from lfbullet.planning.potential import repulsion_from_points, with_vortex
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import Constriction
 from lfbullet.schema import spec_field
@@ -43,10 +43,10 @@ if TYPE_CHECKING:  # the stack module imports this one
 @dataclass(frozen=True)
 class OnlinePsoParams:
     enabled: bool = spec_field(False, doc="tune the robot's own parameters online by PSO")
-    particles: int = spec_field(8, doc="particles per swarm", ge=2)
+    particles: int = spec_field(6, doc="particles per swarm", ge=2)
     iterations_per_tick: int = spec_field(1, doc="swarm iterations per control tick", ge=1)
     horizon_s: float = spec_field(1.5, doc="prediction horizon", unit="s", gt=0.0)
-    rollout_dt_s: float = spec_field(0.15, doc="time step of the prediction", unit="s", gt=0.0)
+    rollout_dt_s: float = spec_field(0.25, doc="time step of the prediction", unit="s", gt=0.0)
     replan_s: float = spec_field(
         0.5, doc="the horizon recedes (bests re-evaluated) this often", unit="s", gt=0.0
     )
@@ -180,10 +180,7 @@ class OnlineTuner:
             pull = field.attraction_gain * scale[:, None] * to_goal
             push, _ = repulsion_from_points(xy, points, self.context.geometry.body_radius_m, unit)
             push = gain[:, None] * push
-            tangent = np.column_stack([-push[:, 1], push[:, 0]])
-            flip = np.sum(tangent * pull, axis=1) < 0.0
-            tangent[flip] *= -1.0
-            force = pull + (1.0 - stack.vortex_share) * push + stack.vortex_share * tangent
+            force = pull + with_vortex(push, pull, stack.vortex_share)
             error = wrap_angles(np.arctan2(force[:, 1], force[:, 0]) - yaw)
             v = np.where(arrived, 0.0, speed * np.maximum(0.0, np.cos(error)) ** 2)
             omega = np.clip(stack.heading_gain * error, -stack.max_turn_rate, stack.max_turn_rate)
@@ -224,6 +221,8 @@ class OnlineTuner:
                 np.array([rx, ry]), ryaw, ref.twist.v, ref.twist.omega, offset, d
             )
             push, _ = repulsion_from_points(xy, points, self.context.geometry.body_radius_m, field)
+            point = xy + d * np.column_stack([np.cos(yaw), np.sin(yaw)])
+            push = with_vortex(push, target - point, stack.vortex_share)
             v, omega = offset_point_rates(
                 xy, yaw, target, velocity, a1, a2, d, stack.avoid_gain * push
             )

@@ -36,10 +36,6 @@ def heading(yaw: np.ndarray) -> np.ndarray:
     return np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
 
 
-def _perp(u: np.ndarray) -> np.ndarray:
-    return np.stack([-u[..., 1], u[..., 0]], axis=-1)
-
-
 def slot_target(
     leader_xy: np.ndarray,
     leader_yaw: np.ndarray,
@@ -49,13 +45,14 @@ def slot_target(
     d: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(p̂_F*, ṗ̂_F*): where a follower's offset point belongs and how that point moves."""
-    e = heading(np.asarray(leader_yaw, dtype=float))
-    ox, oy = np.asarray(offset, dtype=float)[..., 0], np.asarray(offset, dtype=float)[..., 1]
-    rotated = ox[..., None] * e + oy[..., None] * _perp(e)
-    lever = d * e + rotated
-    target = np.asarray(leader_xy, dtype=float) + lever
-    velocity = np.asarray(leader_v)[..., None] * e + np.asarray(leader_omega)[..., None] * _perp(
-        lever
+    c, s = np.cos(leader_yaw), np.sin(leader_yaw)
+    offset = np.asarray(offset, dtype=float)
+    ox, oy = offset[..., 0], offset[..., 1]
+    lx, ly = d * c + c * ox - s * oy, d * s + s * ox + c * oy  # lever from the leader's axle
+    leader_xy = np.asarray(leader_xy, dtype=float)
+    target = np.stack([leader_xy[..., 0] + lx, leader_xy[..., 1] + ly], axis=-1)
+    velocity = np.stack(
+        [leader_v * c - leader_omega * ly, leader_v * s + leader_omega * lx], axis=-1
     )
     return target, velocity
 
@@ -77,15 +74,13 @@ def offset_point_rates(
     in norm, so that far from its slot a follower's ``extra`` (its obstacle repulsion) is not
     drowned by the pull towards a slot that may lie behind an obstacle.
     """
-    e = heading(np.asarray(yaw, dtype=float))
-    point = np.asarray(xy, dtype=float) + d * e
-    error = np.asarray(target) - point
-    correction = np.stack([np.asarray(a1) * error[..., 0], np.asarray(a2) * error[..., 1]], axis=-1)
-    norm = np.linalg.norm(correction, axis=-1, keepdims=True)
-    correction = correction * np.minimum(1.0, max_correction / np.maximum(norm, 1e-12))
-    u = np.asarray(target_velocity, dtype=float) + correction
+    c, s = np.cos(yaw), np.sin(yaw)
+    xy, target = np.asarray(xy, dtype=float), np.asarray(target, dtype=float)
+    ux = a1 * (target[..., 0] - xy[..., 0] - d * c)
+    uy = a2 * (target[..., 1] - xy[..., 1] - d * s)
+    scale = np.minimum(1.0, max_correction / np.maximum(np.hypot(ux, uy), 1e-12))
+    ux = ux * scale + target_velocity[..., 0]
+    uy = uy * scale + target_velocity[..., 1]
     if extra is not None:
-        u = u + extra
-    v = np.sum(e * u, axis=-1)
-    omega = np.sum(_perp(e) * u, axis=-1) / d
-    return v, omega
+        ux, uy = ux + extra[..., 0], uy + extra[..., 1]
+    return c * ux + s * uy, (c * uy - s * ux) / d

@@ -98,8 +98,9 @@ def with_vortex(repulse: np.ndarray, toward: np.ndarray, share: float) -> np.nda
 
     A pure repulsion cancels the attraction in front of a wall and leaves the robot turning on
     the spot; rotating a ``share`` of it by 90° makes the robot slide along the obstacle instead.
+    Broadcasts over leading axes (..., 2), e.g. one row per candidate of a predictor.
     """
-    tangent = np.array([-repulse[1], repulse[0]])
-    if tangent @ toward < 0.0:
-        tangent = -tangent
-    return (1.0 - share) * repulse + share * tangent
+    repulse = np.asarray(repulse, dtype=float)
+    tangent = np.stack([-repulse[..., 1], repulse[..., 0]], axis=-1)
+    flip = np.sum(tangent * toward, axis=-1, keepdims=True) < 0.0
+    return (1.0 - share) * repulse + share * np.where(flip, -tangent, tangent)

@@ -1,0 +1,125 @@
+"""The hybrid formation's parts: offset-point law, saturated repulsion, team view, online PSO."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from lfbullet.agents.team import TeamParams, TeamView
+from lfbullet.control.offset_point import heading, offset_point_rates, slot_target
+from lfbullet.planning.potential import (
+    PotentialParams,
+    repulsion_from_points,
+    saturated_magnitude,
+    with_vortex,
+)
+from lfbullet.types import Message, Pose2D, Twist
+
+
+def test_offset_point_error_decays_exponentially_at_the_gains():
+    """Feedback linearisation: the steered point obeys ė = −diag(a1, a2) e exactly."""
+    a1, a2, d, dt = 0.8, 1.6, 0.03, 1e-4
+    xy, yaw = np.array([0.0, 0.0]), 0.3
+    target = np.array([0.2, -0.1])
+    e0 = target - (xy + d * heading(np.array(yaw)))
+    for _ in range(int(1.0 / dt)):
+        v, omega = offset_point_rates(xy, yaw, target, np.zeros(2), a1, a2, d)
+        xy = xy + dt * v * heading(np.array(yaw))
+        yaw += dt * omega
+    error = target - (xy + d * heading(np.array(yaw)))
+    np.testing.assert_allclose(error, e0 * np.exp(-np.array([a1, a2])), rtol=2e-3)
+
+
+def test_follower_on_its_slot_moves_with_the_leader():
+    leader_xy, leader_yaw, offset, d = np.array([1.0, 2.0]), 0.5, np.array([-0.2, 0.15]), 0.03
+    target, velocity = slot_target(leader_xy, leader_yaw, 0.07, 0.0, offset, d)
+    follower_xy = target - d * heading(np.array(leader_yaw))
+    v, omega = offset_point_rates(follower_xy, leader_yaw, target, velocity, 1.0, 1.0, d)
+    assert float(v) == pytest.approx(0.07) and float(omega) == pytest.approx(0.0, abs=1e-12)
+    # Turning leader: the slot point moves at v_L e + ω_L J (d e + R o) (finite difference).
+    dt = 1e-6
+    later = leader_xy + 0.07 * dt * heading(np.array(leader_yaw))
+    moved, _ = slot_target(later, leader_yaw + 0.4 * dt, 0.07, 0.4, offset, d)
+    start, velocity = slot_target(leader_xy, leader_yaw, 0.07, 0.4, offset, d)
+    np.testing.assert_allclose((moved - start) / dt, velocity, rtol=1e-5)
+
+
+def test_saturated_repulsion_is_the_piecewise_law():
+    p = PotentialParams(repulsion_gain=0.5, influence_m=0.2, min_distance_m=0.05)
+    got = saturated_magnitude(np.array([0.01, 0.05, 0.1, 0.2, 0.3]), p)
+    expected = [0.5 * (20 - 5), 0.5 * (20 - 5), 0.5 * (10 - 5), 0.0, 0.0]
+    np.testing.assert_allclose(got, expected)
+    force, gap = repulsion_from_points(
+        np.array([[0.0, 0.0]]), np.array([[0.0, 0.15]]), 0.05, p
+    )
+    np.testing.assert_allclose(force[0], [0.0, -0.5 * (10 - 5)])  # straight away from it
+    assert gap[0] == pytest.approx(0.1)
+
+
+def test_vortex_broadcasts_row_by_row():
+    rng = np.random.default_rng(0)
+    push, toward = rng.normal(size=(6, 2)), rng.normal(size=(6, 2))
+    rows = np.array([with_vortex(p, t, 0.6) for p, t in zip(push, toward, strict=True)])
+    np.testing.assert_allclose(with_vortex(push, toward, 0.6), rows)
+
+
+def _message(sender: str, t: float, xy, v: float = 0.07, slot=(0.0, 0.0), **extra) -> Message:
+    payload = {"pose": [xy[0], xy[1], 0.0], "twist": [v, 0.0], "slot": list(slot), "cruise": 0.07}
+    return Message(sender, t, payload | extra)
+
+
+def _view(name: str = "b", **params) -> TeamView:
+    return TeamView(name, (2.0, 0.0), TeamParams(**params), 0.05, 2.0, 2.5, 0.1)
+
+
+def test_the_robot_nearest_the_goal_is_elected_by_every_robot():
+    poses = {"a": (1.0, 0.5), "b": (0.5, 0.0), "c": (1.0, -0.5)}  # a and c tie: a wins on name
+    leaders = set()
+    for name in poses:
+        view = _view(name)
+        view.broadcast(Pose2D(*poses[name], 0.0), Twist(0.0, 0.0), (0.0, 0.0), 0.07)
+        view.hear(tuple(_message(n, 0.05, xy) for n, xy in poses.items() if n != name), 0.1)
+        view.update(0.1)
+        leaders.add(view.leader)
+    assert leaders == {"a"}
+
+
+@pytest.mark.parametrize("failure", ["silent", "stalled"])
+def test_a_failed_leader_is_replaced_by_a_virtual_leader_then_by_an_election(failure):
+    view = _view("b", timeout_s=0.5, stall_s=0.75, virtual_s=2.0)
+    view.broadcast(Pose2D(0.0, 0.3, 0.0), Twist(0.0, 0.0), (-0.2, 0.3), 0.07)
+    t, dt = 0.0, 0.05
+    leader_x = 1.0
+    detected = None
+    while t < 6.0:
+        t = round(t + dt, 10)
+        inbox = [_message("c", t - dt, (0.5, -0.3), v=0.0, slot=(-0.2, -0.3))]
+        if t < 2.0 or failure == "stalled":
+            leader_x += 0.07 * dt if t < 2.0 else 0.0  # stalled: commanded, not moving
+            inbox.append(_message("a", t - dt, (leader_x, 0.0)))
+            last_sent = t - dt
+        view.hear(tuple(inbox), t)
+        view.update(t)
+        if view.virtual is not None and detected is None:
+            detected = t
+            start = view.virtual
+    assert detected is not None
+    assert detected - 2.0 <= (0.55 if failure == "silent" else 0.8) + 1e-9
+    # Silent: carried on from its last message at its radioed speed; stalled: where it stopped.
+    carried = 0.07 * (detected - last_sent) if failure == "silent" else 0.0
+    assert start.x == pytest.approx(leader_x + carried, abs=1e-6)
+    assert view.leader == "c"  # the nearest live robot after virtual_s; a stays failed
+    assert view.mates["a"].failed
+
+
+def test_a_leader_the_team_counts_failed_stands_down():
+    view = _view("a")
+    view.broadcast(Pose2D(1.0, 0.0, 0.0), Twist(0.07, 0.0), (0.0, 0.0), 0.07)
+    view.hear((_message("b", 0.05, (0.5, 0.0)),), 0.1)
+    view.update(0.1)
+    assert view.leader == "a"
+    view.hear((_message("b", 0.1, (0.5, 0.0), leader="b", failed=["a"]),), 0.15)
+    view.update(0.15)
+    assert view.leader == "b"
