@@ -1,26 +1,26 @@
 # hybrid_formation: the complex-environment test of the hybrid leader-following + potential-field
-# formation control (docs/hybrid.md, Fig. 3 there): four robots in a wedge cross a room with
-# static obstacles and one moving obstacle to a goal; the robot nearest the goal is elected leader.
-# The paper reports a 100 % success rate, 120 s and a path length of 202 (units not given).
+# formation control (docs/hybrid.md): four robots in a wedge cross a room with static obstacles
+# and one moving obstacle to a goal; the robot nearest the goal is elected leader. The paper
+# reports a 100 % success rate, 120 s and a path length of 202 (units not given).
 name: hybrid_formation
 description: wedge of four through static obstacles and one moving obstacle (hybrid formation)
 seed: 0
-sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: any_at_goal}
-arena: {size: [4.0, 2.4], walls: true}
-goal: {position: [1.6, 0.0], tolerance: 0.1}
+sim: {physics_hz: 240, control_hz: 20, duration_s: 100, stop: any_at_goal}
+arena: {size: [3.0, 1.8], walls: true}
+goal: {position: [1.15, 0.0], tolerance: 0.1}
 obstacles:
-  - {shape: box, center: [-0.7, 0.15], size: [0.25, 0.9], yaw: 0.0}
-  - {shape: cylinder, center: [0.0, -0.6], radius: 0.15}
-  - {shape: box, center: [0.75, 0.4], size: [0.25, 0.7], yaw: 0.3}
-  - {shape: box, center: [1.05, -0.5], size: [0.6, 0.1], yaw: 0.0}
+  - {shape: box, center: [-0.4, 0.1], size: [0.2, 0.6], yaw: 0.0}
+  - {shape: cylinder, center: [0.2, -0.45], radius: 0.12}
+  - {shape: box, center: [0.65, 0.35], size: [0.2, 0.5], yaw: 0.3}
+  - {shape: box, center: [0.85, -0.45], size: [0.4, 0.08], yaw: 0.0}
   - shape: cylinder                # the moving obstacle, crossing the team's way
-    radius: 0.06
-    motion: {waypoints: [[0.35, 1.0], [0.35, -1.0]], speed_mps: 0.06, mode: pingpong}
+    radius: 0.05
+    motion: {waypoints: [[0.15, 0.8], [0.15, -0.8]], speed_mps: 0.06, mode: pingpong}
 robots:
-  - {name: r1, role: member, pose: [-1.5, 0.0, 0.0]}
-  - {name: r2, role: member, pose: [-1.7, 0.15, 0.0]}
-  - {name: r3, role: member, pose: [-1.7, -0.15, 0.0]}
-  - {name: r4, role: member, pose: [-1.9, 0.0, 0.0]}
+  - {name: r1, role: member, pose: [-1.05, 0.0, 0.0]}
+  - {name: r2, role: member, pose: [-1.25, 0.15, 0.0]}
+  - {name: r3, role: member, pose: [-1.25, -0.15, 0.0]}
+  - {name: r4, role: member, pose: [-1.45, 0.0, 0.0]}
 formation:
   offsets: {r1: [0.0, 0.0], r2: [-0.2, 0.15], r3: [-0.2, -0.15], r4: [-0.4, 0.0]}
 agents:

@@ -55,9 +55,9 @@ class HybridParams:
     strategy: Strategy = spec_field(
         "hybrid", doc="hybrid, leader_following (law only) or potential_field (field only)"
     )
-    speed_mps: float = spec_field(0.07, doc="the leader's cruise speed", unit="m/s", gt=0.0)
+    speed_mps: float = spec_field(0.08, doc="the leader's cruise speed", unit="m/s", gt=0.0)
     follower_speed_mps: float = spec_field(
-        0.1, doc="followers' speed limit in the open", unit="m/s", gt=0.0
+        0.11, doc="followers' speed limit in the open", unit="m/s", gt=0.0
     )
     speedup: float = spec_field(
         0.25,
@@ -242,7 +242,8 @@ class HybridFormation(Agent):
                 math.hypot(*(np.asarray(_slot_of(pose, self.slot, m.slot)) - m.pose.xy))
                 for m in self.team.alive().values()
             ]
-            wait = 1.0 / (1.0 + self.params.wait_gain * (float(np.mean(lags)) if lags else 0.0))
+            lag = float(np.mean(lags)) if lags else 0.0
+            wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
         return self._field(pose, goal, wait)
 
     def _follow(self, pose: Pose2D, ref: Reference) -> Twist:

@@ -51,9 +51,7 @@ def test_saturated_repulsion_is_the_piecewise_law():
     got = saturated_magnitude(np.array([0.01, 0.05, 0.1, 0.2, 0.3]), p)
     expected = [0.5 * (20 - 5), 0.5 * (20 - 5), 0.5 * (10 - 5), 0.0, 0.0]
     np.testing.assert_allclose(got, expected)
-    force, gap = repulsion_from_points(
-        np.array([[0.0, 0.0]]), np.array([[0.0, 0.15]]), 0.05, p
-    )
+    force, gap = repulsion_from_points(np.array([[0.0, 0.0]]), np.array([[0.0, 0.15]]), 0.05, p)
     np.testing.assert_allclose(force[0], [0.0, -0.5 * (10 - 5)])  # straight away from it
     assert gap[0] == pytest.approx(0.1)
 
@@ -123,3 +121,37 @@ def test_a_leader_the_team_counts_failed_stands_down():
     view.hear((_message("b", 0.1, (0.5, 0.0), leader="b", failed=["a"]),), 0.15)
     view.update(0.15)
     assert view.leader == "b"
+
+
+def test_shape_error_ignores_rigid_motion_and_measures_a_displaced_robot():
+    from lfbullet.studies.hybrid_metrics import shape_error
+
+    slots = np.array([[0.0, 0.0], [-0.2, 0.15], [-0.2, -0.15], [-0.4, 0.0]])
+    c, s = math.cos(1.1), math.sin(1.1)
+    placed = slots @ np.array([[c, s], [-s, c]]) + np.array([3.0, -1.0])
+    working = np.ones((2, 4), dtype=bool)
+    moved = placed.copy()
+    moved[3] += [0.0, 0.1]
+    xy = np.stack([placed, moved])
+    error = shape_error(xy, slots, working)
+    assert error[0] == pytest.approx(0.0, abs=1e-12)
+    # Against the best fit (which itself moves by the displacement) the RMS is bounded by it.
+    assert 0.0 < error[1] < 0.1 / 2.0
+    # A robot that no longer works does not count.
+    assert shape_error(xy[1:], slots, np.array([[True, True, True, False]]))[0] == pytest.approx(
+        0.0, abs=1e-12
+    )
+
+
+def test_recovery_time_is_when_the_error_is_back_and_stays():
+    from lfbullet.studies.hybrid_metrics import recovery_time
+
+    dt = 0.05
+    t = np.arange(0.0, 40.0, dt)
+    error = np.full_like(t, 0.02)
+    error[(t >= 20.0) & (t < 26.0)] = 0.2  # disturbed for 6 s after a fault at 20 s
+    recovery, before = recovery_time(t, error, 20.0, dt)
+    assert before == pytest.approx(0.02)
+    assert recovery == pytest.approx(6.0 + 1.0, abs=0.1)  # plus the 1 s mean's memory
+    error[t >= 26.0] = 0.2  # never recovers
+    assert recovery_time(t, error, 20.0, dt)[0] == math.inf

@@ -1,0 +1,25 @@
+"""Regenerate the hybrid-formation study under runs/study_hybrid/ (slow: tens of minutes).
+
+nice python scripts/study_hybrid.py [--seeds 20] [--backend process|ray] [--workers 2] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from lfbullet.parallel import add_parallel_arguments  # noqa: E402
+from lfbullet.studies.hybrid import VARIANTS, WORLDS, main  # noqa: E402
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=int, default=20)
+    p.add_argument("--worlds", nargs="+", choices=WORLDS, default=list(WORLDS))
+    p.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
+    p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
+    add_parallel_arguments(p, workers=2)
+    a = p.parse_args()
+    main(a.out, a.seeds, a.backend, a.workers, tuple(a.worlds), tuple(a.variants))

@@ -1,0 +1,71 @@
+"""The hybrid formation closed loop: a failed leader is replaced from the followers' own radio
+(virtual leader within 1 s, then a newly elected leader who reaches the goal); plain
+leader-following does not get past a stopped leader; an obstacle in the way is passed cleanly."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from lfbullet.world import WorldSpec
+from tests.helpers import run_world, world
+
+FAULT_S = 2.0
+
+
+def _team(fault: str, strategy: str = "hybrid", obstacle: str = "", pso: bool = False) -> WorldSpec:
+    return world(f"""
+name: hybrid_test
+sim: {{duration_s: 25, stop: any_at_goal}}
+arena: {{size: [3.0, 1.6]}}
+goal: {{position: [0.3, 0.0], tolerance: 0.1}}
+obstacles: [{obstacle}]
+robots:
+  - {{name: r1, role: member, pose: [-0.6, 0.0, 0.0]}}
+  - {{name: r2, role: member, pose: [-0.8, 0.15, 0.0]}}
+  - {{name: r3, role: member, pose: [-0.8, -0.15, 0.0]}}
+formation: {{offsets: {{r1: [0.0, 0.0], r2: [-0.2, 0.15], r3: [-0.2, -0.15]}}}}
+agents:
+  member: {{stack: hybrid_formation, strategy: {strategy}, speed_mps: 0.1,
+            pso: {{enabled: {str(pso).lower()}}}}}
+sensors: {{member: {{ring: {{rays: 16, range_m: 0.3}}}}}}
+faults: [{fault}]
+""")
+
+
+@pytest.mark.parametrize(
+    "fault",
+    [
+        "{kind: motor_failure, robot: r1, start_s: 2.0}",
+        "{kind: robot_removed, robot: r1, start_s: 2.0}",
+        "{kind: radio_blackout, robot: r1, start_s: 2.0}",
+    ],
+)
+def test_a_failed_leader_gives_way_to_a_virtual_then_an_elected_leader(fault):
+    result = run_world(_team(fault))
+    traj = result.trajectory
+    modes = np.array(traj.modes)
+    assert set(modes[5]) == {"lead", "follow"} and modes[5][0] == "lead"  # r1 nearest the goal
+    virtual = np.flatnonzero(np.any(modes == "virtual", axis=1))
+    assert len(virtual) and traj.t[virtual[0]] - FAULT_S <= 1.0
+    later = modes[virtual[-1] + 1 :]
+    assert np.any(later[:, 1:] == "lead")  # r2 or r3 took over
+    assert result.stop_reason == "any_at_goal"
+
+
+def test_plain_leader_following_does_not_get_past_a_stopped_leader():
+    spec = _team("{kind: motor_failure, robot: r1, start_s: 2.0}", "leader_following")
+    result = run_world(dataclasses.replace(spec, sim=dataclasses.replace(spec.sim, duration_s=15)))
+    assert result.stop_reason == "duration"  # nobody reached the goal
+    assert not np.any(np.array(result.trajectory.modes) == "virtual")
+
+
+@pytest.mark.parametrize("pso", [False, True])
+def test_the_team_passes_an_obstacle_in_its_way_without_touching_it(pso):
+    box = "{shape: box, center: [-0.15, 0.0], size: [0.1, 0.3]}"
+    result = run_world(_team("", obstacle=box, pso=pso))
+    assert result.stop_reason == "any_at_goal"
+    kinds = [c.kind for c in result.trajectory.contacts]
+    assert "obstacle" not in kinds and "wall" not in kinds
