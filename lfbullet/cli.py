@@ -168,11 +168,13 @@ def write_pictures(
     Returns the line to print and whether Ctrl-C / SIGTERM cut the video short (the frames
     rendered so far are kept)."""
     from lfbullet.render.replay import export_video
+    from lfbullet.render.swarm_plots import save_swarm_plots
     from lfbullet.render.topdown import topdown
     from lfbullet.render.video import save_png
     from lfbullet.results import atomic_write, json_text
 
     save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
+    save_swarm_plots(out_dir, world, trajectory)
     if video is None:
         return "", False
     report = export_video(world, trajectory, video, settings, workers)

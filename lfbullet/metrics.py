@@ -16,6 +16,7 @@ import numpy as np
 
 from lfbullet.control.wheels import EPUCK
 from lfbullet.recorder import Trajectory
+from lfbullet.swarm_metrics import swarm_metrics
 from lfbullet.types import wrap_angles
 from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import WorldSpec
@@ -120,7 +121,7 @@ def team_metrics(
     collisions = dict.fromkeys(COLLISION_KINDS, 0)
     for contact in traj.contacts:
         collisions[contact.kind] += 1
-    team: dict[str, Any] = {"collisions": collisions}
+    team: dict[str, Any] = {"collisions": collisions, **swarm_metrics(world, traj)}
     if world.goal is None:
         team["success"] = None  # no goal, no mission to succeed at: always present, null here
         return team

@@ -24,6 +24,7 @@ from lfbullet.sim.interface import Engine
 from lfbullet.sim.sensors import Sensors
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
+from lfbullet.world.teams import team_view
 
 # Stop reason of a run whose true pose became NaN or infinite (the run failed; exit 1).
 NON_FINITE = "non_finite_pose"
@@ -69,6 +70,7 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
             goal=world.goal.position if world.goal else None,
             goal_tolerance=world.goal.tolerance if world.goal else 0.05,
             formation_offset=offsets.get(robot.name),
+            team=team_view(world, robot.name),
             leader_name=leader,
             ticks_per_rev=suite.encoders.ticks_per_rev,
             ring=suite.ring,
@@ -139,6 +141,7 @@ class Simulation:
                 ring=frame.ring[i],
                 inbox=inboxes[i],
                 goal=goal,
+                range_bearing=frame.range_bearing[i],
             )
             seen = self.faults.observation(i, obs)
             if seen is None:  # removed: no firmware runs

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -125,13 +125,44 @@ class Message:
     payload: dict[str, Any]
 
 
+class RangeBearing(NamedTuple):
+    """One radio ping heard by the range-and-bearing sensor: who sent it, how far (m) and at
+    which bearing (rad, robot frame, in (-pi, pi], positive = left of the robot's heading)."""
+
+    id: str
+    range_m: float
+    bearing: float
+
+
+@dataclass(frozen=True, slots=True)
+class TeamView:
+    """What a robot's firmware is told about its team when it is built (world-file facts).
+
+    ``slot`` is this robot's place relative to its leader in the world frame (the formation
+    metric's target; ``None`` for the leader and for flock members); ``neighbours`` lists the
+    robots whose pings the Laplacian law uses, each with its desired range (m); ``friend`` is the
+    Mataric (friend, range m, bearing rad) target; ``goal`` the team's migration goal;
+    ``other_leaders`` the leaders of the other teams (for the crossing give-way rule).
+    """
+
+    name: str
+    leader: str | None
+    members: tuple[str, ...]
+    goal: tuple[float, float] | None = None
+    slot: tuple[float, float] | None = None
+    neighbours: tuple[tuple[str, float], ...] = ()
+    friend: tuple[str, float, float] | None = None
+    other_leaders: tuple[str, ...] = ()
+
+
 @dataclass(frozen=True, slots=True)
 class Observation:
     """Everything one robot's firmware may read in one control tick: on-board data only.
 
     It holds no ground truth by construction. ``goal`` is the mission target the robot was
     given (a world-file fact, not a measurement); ``gps`` is None between fixes; sensors the
-    world does not fit to this robot are None.
+    world does not fit to this robot are None. ``range_bearing`` holds the pings the robot's
+    range-and-bearing sensor heard this tick (ids, ranges and bearings — never positions).
     """
 
     t: float
@@ -145,6 +176,7 @@ class Observation:
     ring: RangeScan | None = None
     inbox: tuple[Message, ...] = ()
     goal: tuple[float, float] | None = None
+    range_bearing: tuple[RangeBearing, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

@@ -15,7 +15,7 @@ import numpy as np
 
 from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
-from lfbullet.types import AgentOutput, Observation, Pose2D
+from lfbullet.types import AgentOutput, Observation, Pose2D, TeamView
 
 if TYPE_CHECKING:  # world.spec imports the agent registry, which imports this module
     from lfbullet.world.spec import ArenaSpec, ObstacleSpec, RingSpec
@@ -57,6 +57,8 @@ class AgentContext:
     known_map: KnownMap | None = None
     ring: RingSpec | None = None
     """The ranging ring fitted to this robot (its firmware knows its own hardware)."""
+    team: TeamView | None = None
+    """This robot's swarm team (its leader, graph neighbours, friend, slot and goal), if any."""
 
     def new_estimator(self) -> Estimator:
         """A fresh instance of the role's estimator, reset at the start pose."""

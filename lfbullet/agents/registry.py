@@ -25,6 +25,9 @@ _STACK_MODULES = (
     "lfbullet.agents.step_probe",
     "lfbullet.agents.torque_tracker",
     "lfbullet.agents.hybrid",
+    "lfbullet.agents.swarm_leader",
+    "lfbullet.agents.swarm_followers",
+    "lfbullet.agents.flocker",
 )
 
 # The stack a role runs when the world's agents block does not name one.

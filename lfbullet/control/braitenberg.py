@@ -42,15 +42,20 @@ def ir_intensity(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
     return np.where(scan.hits, intensity, 0.0)
 
 
+def braitenberg_response(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
+    """The sensed part of the Braitenberg command, (left, right) in rad/s, without the bias:
+    zero with nothing in range (the obstacle-avoidance schema of a motor-schema sum)."""
+    s = ir_intensity(scan, params)
+    w = np.asarray(params.weights, dtype=float)
+    return np.array([w[8:] @ s, w[:8] @ s]) * (params.unit_rad_s / params.divisor)
+
+
 def braitenberg_wheels(
     scan: RangeScan, params: BraitenbergParams, max_wheel_speed: float
 ) -> WheelCommand:
     """Wheel speeds (rad/s) directly from the eight IR sensors, clipped to the motor limit."""
-    s = ir_intensity(scan, params)
-    w = np.asarray(params.weights, dtype=float)
-    right = params.bias[1] + float(w[:8] @ s) / params.divisor
-    left = params.bias[0] + float(w[8:] @ s) / params.divisor
     scale = params.unit_rad_s
+    left, right = braitenberg_response(scan, params) / scale + np.asarray(params.bias)
     clip = max_wheel_speed
     return WheelCommand(
         left=float(np.clip(left * scale, -clip, clip)),

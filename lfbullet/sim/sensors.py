@@ -22,7 +22,8 @@ import numpy as np
 from lfbullet.rng import NormalBlocks, RngBank
 from lfbullet.sim.epuck import BODY_RADIUS_M, IR_YAWS_RAD
 from lfbullet.sim.interface import Engine, TruthState
-from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeScan
+from lfbullet.sim.range_bearing import RangeBearingSensor
+from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeBearing, RangeScan
 from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
 SENSOR_HEIGHT_M = 0.033
@@ -38,6 +39,7 @@ class SensorFrame:
     gps: list[GpsFix | None]
     ir: list[RangeScan | None]
     ring: list[RangeScan | None]
+    range_bearing: list[tuple[RangeBearing, ...]]
 
 
 class _RayGroup:
@@ -118,6 +120,7 @@ class Sensors:
         self._prev_t = 0.0
         self._slip = _SlipTable(suites)
         self._tick = 0
+        self._range_bearing = RangeBearingSensor(world, rngs)
 
     def read(self, truth: TruthState, t: float) -> SensorFrame:
         """All robots' readings for the tick at sim time ``t``."""
@@ -128,6 +131,7 @@ class Sensors:
             gps=self._gps(truth, t),
             ir=ir,
             ring=ring,
+            range_bearing=self._range_bearing.read(truth),
         )
         self._tick += 1
         self._prev_t = t

@@ -28,6 +28,7 @@ from lfbullet.world.spec import (
     SimSpec,
     WorldSpec,
 )
+from lfbullet.world.team_checks import check_teams
 
 ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (DESIGN §4)
 MAX_DURATION_S = 1e5
@@ -302,6 +303,9 @@ def _check_goal(world: WorldSpec) -> None:
 def _check_formation(world: WorldSpec) -> None:
     formation = world.formation
     if formation is None:
+        return
+    check_teams(world)
+    if formation.teams and not formation.offsets:
         return
     leaders = [r.name for r in world.robots if r.role == "leader"]
     if len(leaders) > 1:

@@ -151,6 +151,53 @@ class RobotSpec:
 
 
 @dataclass(frozen=True)
+class FriendSpec:
+    """A Mataric follower's target: keep ``friend`` at this range and bearing (own frame)."""
+
+    friend: str = spec_field(doc="the team mate this robot positions itself relative to")
+    range_m: float = spec_field(doc="desired range to the friend", unit="m", gt=0.0)
+    bearing: float = spec_field(
+        doc="desired bearing of the friend in this robot's frame, in (-pi, pi] (left positive)",
+        unit="rad",
+    )
+
+
+@dataclass(frozen=True)
+class TeamSpec:
+    """One team: a formation (a leader and followers) or, without a leader, a flock."""
+
+    name: str = spec_field(doc="team name (results.json reports the team's metrics under it)")
+    leader: str | None = spec_field(None, doc="the team's leader (null: a flock, no leader)")
+    members: tuple[str, ...] = spec_field(
+        (), doc="the team's other robots (default: the robots named in slots)"
+    )
+    goal: Vec2 | None = spec_field(
+        None, doc="the team's migration goal (default: the world's goal)", unit="m"
+    )
+    slots: dict[str, Vec2] = spec_field(
+        factory=dict,
+        doc="per follower: place relative to the leader in the world frame (formation metric "
+        "target; the Laplacian ranges are the distances between slots)",
+        unit="m",
+    )
+    edges: tuple[tuple[str, str], ...] = spec_field(
+        (),
+        doc="Laplacian neighbour graph: [a, b] pairs; an edge with the leader is heard by the "
+        "follower only (the leader never takes part)",
+    )
+    friends: dict[str, FriendSpec] = spec_field(
+        factory=dict, doc="Mataric friend graph: per follower, its friend and target"
+    )
+    flock_spacing_m: float = spec_field(
+        0.2,
+        doc="flocking metric: target distance between flock mates (below 1 m)",
+        unit="m",
+        gt=0.0,
+        le=0.99,
+    )
+
+
+@dataclass(frozen=True)
 class FormationSpec:
     type: Literal["leader_follower"] = spec_field("leader_follower", doc="formation law family")
     offsets: dict[str, Vec2] = spec_field(
@@ -158,6 +205,9 @@ class FormationSpec:
         doc="per follower: desired position in the leader's frame; with no robot of role "
         "leader, per robot: its slot in the formation's frame (the team elects its leader)",
         unit="m",
+    )
+    teams: tuple[TeamSpec, ...] = spec_field(
+        (), doc="swarm teams: formations with neighbour graphs and targets, or flocks"
     )
 
 
@@ -178,6 +228,21 @@ class IrSpec:
     preset: Literal["epuck"] = spec_field("epuck", doc="the e-puck's 8 IR sensors ps0..ps7")
     range_m: float = spec_field(0.07, doc="maximum range", unit="m")
     noise_std: float = spec_field(0.002, doc="Gaussian range noise", unit="m")
+
+
+@dataclass(frozen=True)
+class RangeBearingSpec:
+    """Radio relative positioning (Pugh et al. 2009): every robot pings each control tick and
+    hears the others' pings, not occluded by obstacles, with range and bearing noise."""
+
+    range_m: float = spec_field(
+        2.0, doc="pings from farther than this are not heard", unit="m", gt=0.0
+    )
+    range_noise: float = spec_field(
+        0.05, doc="relative range noise: standard deviation as a share of the range", ge=0.0
+    )
+    bearing_noise_std: float = spec_field(0.05, doc="Gaussian bearing noise", unit="rad", ge=0.0)
+    drop_prob: float = spec_field(0.0, doc="probability a ping is not heard", ge=0.0, le=1.0)
 
 
 @dataclass(frozen=True)
@@ -229,6 +294,9 @@ class SensorSuiteSpec:
     encoders: EncoderSpec = spec_field(factory=EncoderSpec, doc="wheel encoders")
     accelerometer: AccelSpec | None = spec_field(factory=AccelSpec, doc="accelerometer")
     gps: GpsSpec | None = spec_field(factory=GpsSpec, doc="GPS (null: none fitted)")
+    range_bearing: RangeBearingSpec | None = spec_field(
+        None, doc="range-and-bearing radio sensor (null: none fitted)"
+    )
 
 
 @dataclass(frozen=True)
@@ -317,7 +385,7 @@ class WorldSpec:
     sim: SimSpec = spec_field(factory=SimSpec, doc="rates, duration and stop condition")
     goal: GoalSpec | None = spec_field(None, doc="mission goal (null: none)")
     obstacles: tuple[ObstacleSpec, ...] = spec_field((), doc="static and moving obstacles")
-    formation: FormationSpec | None = spec_field(None, doc="formation offsets")
+    formation: FormationSpec | None = spec_field(None, doc="formation offsets and swarm teams")
     agents: dict[str, AgentSpec] = spec_field(
         factory=dict,
         doc="per role: {stack: NAME, estimator: NAME, ...stack parameters}; omitted roles get "

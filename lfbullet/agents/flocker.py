@@ -1,0 +1,98 @@
+"""``flocking``: Reynolds flocking with a migration urge, plus Braitenberg avoidance (motor schema).
+
+Each robot hears its flock mates' pings (range and bearing; team members only), forms the
+cohesion + separation (+ optional alignment) velocity of :mod:`lfbullet.control.flocking` and
+adds the migration urge towards the team's goal from its own pose estimate. As in the seed
+group's controller the behaviours are combined by Arkin's motor schema
+(:func:`~lfbullet.control.arbitration.motor_schema`): the wheel command is
+``flock_weight`` × (flocking wheels) + ``avoid_weight`` × (the sensed Braitenberg response),
+saturated at the motors with the turn kept. Alignment needs the mates' relative velocities; they
+are differenced from successive pings in the world frame of the robot's own heading estimate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.registry import register_stack
+from lfbullet.control.arbitration import motor_schema
+from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_response
+from lfbullet.control.flocking import (
+    FlockingParams,
+    migration_velocity,
+    relative_positions,
+    reynolds_velocity,
+    to_robot_frame,
+    velocity_to_twist,
+)
+from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.schema import spec_field
+from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+
+
+@dataclass(frozen=True)
+class FlockerParams(FlockingParams):
+    heading_gain: float = spec_field(
+        3.14, doc="turn rate per radian of bearing", unit="1/s", gt=0.0
+    )
+    max_speed_mps: float = spec_field(0.08, doc="forward speed limit", unit="m/s", gt=0.0)
+    flock_weight: float = spec_field(1.0, doc="motor-schema gain of flocking", ge=0.0)
+    avoid_weight: float = spec_field(1.0, doc="motor-schema gain of IR avoidance", ge=0.0)
+    avoidance: BraitenbergParams = spec_field(
+        factory=BraitenbergParams, doc="Braitenberg obstacle avoidance (the course weights)"
+    )
+
+
+@register_stack(
+    "flocking",
+    FlockerParams,
+    doc="Reynolds flocking + migration, Braitenberg avoidance by motor schema",
+)
+class Flocker(Agent):
+    def __init__(self, context: AgentContext, params: FlockerParams) -> None:
+        super().__init__(context, params)
+        self.estimator = context.new_estimator()
+        team = context.team
+        self.mates = set(team.members) - {context.name} if team is not None else set()
+        self.goal = team.goal if team is not None and team.goal else context.goal
+        self._last_world: dict[str, np.ndarray] = {}
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        p = self.params
+        pose = self.estimator.update(obs)
+        pings = [ping for ping in obs.range_bearing if ping.id in self.mates]
+        rel = relative_positions(
+            np.array([ping.range_m for ping in pings]), np.array([ping.bearing for ping in pings])
+        ).reshape(len(pings), 2)
+        velocity = reynolds_velocity(rel, p, self._relative_velocity(pings, rel, pose.yaw, obs.dt))
+        if self.goal is not None:
+            velocity = velocity + migration_velocity(pose, self.goal, p.migration_weight)
+        twist = velocity_to_twist(velocity, p.heading_gain)
+        flock = twist_to_wheels(Twist(min(twist.v, p.max_speed_mps), twist.omega))
+        schemas = [[flock.left, flock.right]]
+        gains = [p.flock_weight]
+        if obs.ir is not None:
+            schemas.append(list(braitenberg_response(obs.ir, p.avoidance)))
+            gains.append(p.avoid_weight)
+        left, right = motor_schema(np.array(schemas), np.array(gains))
+        command = twist_to_wheels(wheels_to_twist(WheelCommand(float(left), float(right))))
+        return AgentOutput(command, mode="flock", estimate=pose)
+
+    def _relative_velocity(
+        self, pings: list, rel: np.ndarray, yaw: float, dt: float
+    ) -> np.ndarray | None:
+        """Mates' velocities relative to this robot (robot frame), from successive pings."""
+        if self.params.alignment_weight <= 0.0:
+            return None
+        c, s = np.cos(yaw), np.sin(yaw)
+        world = rel @ np.array([[c, s], [-s, c]])  # robot frame -> world-aligned offsets
+        out = []
+        for ping, offset in zip(pings, world, strict=True):
+            last = self._last_world.get(ping.id)
+            if last is not None:
+                out.append(to_robot_frame((offset - last) / dt, yaw))
+            self._last_world[ping.id] = offset
+        return np.array(out) if out else None

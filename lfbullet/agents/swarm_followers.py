@@ -1,0 +1,83 @@
+"""``laplacian_follower`` and ``mataric_follower``: formation followers on range and bearing.
+
+Both are two-level subsumption stacks (:mod:`lfbullet.agents.swarm_base`) whose formation layer
+reads only the range-and-bearing pings of its team mates (the leader only pings; it never takes
+part). The Laplacian follower uses every graph neighbour the world's ``edges`` give it, with the
+desired ranges between slots (:mod:`lfbullet.control.consensus`); the Mataric follower keeps its
+friend at the world's target range and bearing with a P, PI or NPI forward command
+(:mod:`lfbullet.control.mataric`). A follower that hears none of its references stands still.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.agents.base import AgentContext
+from lfbullet.agents.registry import register_stack
+from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
+from lfbullet.control.consensus import LaplacianGains, laplacian_command
+from lfbullet.control.mataric import FriendLaw, MataricGains
+from lfbullet.schema import spec_field
+from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+
+
+@dataclass(frozen=True)
+class LaplacianFollowerParams(SubsumedParams):
+    gains: LaplacianGains = spec_field(factory=LaplacianGains, doc="Laplacian law gains")
+
+
+@dataclass(frozen=True)
+class MataricFollowerParams(SubsumedParams):
+    gains: MataricGains = spec_field(factory=MataricGains, doc="friend law and its controller")
+
+
+def _lost() -> AgentOutput:
+    return AgentOutput(WheelCommand(0.0, 0.0), mode="lost")
+
+
+@register_stack(
+    "laplacian_follower",
+    LaplacianFollowerParams,
+    doc="formation follower: Laplacian consensus on range and bearing; Braitenberg subsumption",
+)
+class LaplacianFollower(SubsumedAgent):
+    def __init__(self, context: AgentContext, params: LaplacianFollowerParams) -> None:
+        super().__init__(context, params)
+        team = context.team
+        self.neighbours = team.neighbours if team is not None else ()
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        pings = heard(obs)
+        known = [(pings[name], desired) for name, desired in self.neighbours if name in pings]
+        if not known:
+            return _lost()
+        ranges = np.array([ping.range_m for ping, _ in known])
+        bearings = np.array([ping.bearing for ping, _ in known])
+        desired = np.array([d for _, d in known])
+        u, omega = laplacian_command(ranges, bearings, desired, self.params.gains)
+        return self.arbitrate(obs, Twist(float(u), float(omega)), "formation")
+
+
+@register_stack(
+    "mataric_follower",
+    MataricFollowerParams,
+    doc="formation follower: Mataric friend law (P, PI, NPI); Braitenberg subsumption",
+)
+class MataricFollower(SubsumedAgent):
+    def __init__(self, context: AgentContext, params: MataricFollowerParams) -> None:
+        super().__init__(context, params)
+        team = context.team
+        self.friend = team.friend if team is not None else None
+        self.law = FriendLaw(params.gains)
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        if self.friend is None:
+            return _lost()
+        name, target_range, target_bearing = self.friend
+        ping = heard(obs).get(name)
+        if ping is None:
+            return _lost()
+        u, omega = self.law.step(ping.range_m, ping.bearing, target_range, target_bearing, obs.dt)
+        return self.arbitrate(obs, Twist(float(u), float(omega)), "formation")

@@ -1,0 +1,90 @@
+"""``swarm_leader``: a formation leader that migrates to its team's goal on its own estimate.
+
+Seed-group leader (subsumption, :mod:`lfbullet.agents.swarm_base`): the migration layer steers
+along the urge v* = w(d) (g − p̂) with p̂ from the role's estimator (the encoder + 1 Hz GPS EKF by
+default) and the unicycle mapping of :func:`~lfbullet.control.flocking.velocity_to_twist`; the
+weight grows near the goal so the leader does not crawl in (course: w doubles within 2 m and
+again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops inside the
+goal tolerance.
+
+Crossing rule (two teams head-on): while another team's leader is heard closer than
+``detour_range_m``, the goal's y is shifted by ``detour_m`` (0: off), then restored.
+The paper's MW = 0.03 through the course's leader mapping (u = 0.2 · 6.28 · ||v*||) is
+w = 0.0377 1/s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from lfbullet.agents.base import AgentContext
+from lfbullet.agents.registry import register_stack
+from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
+from lfbullet.control.flocking import migration_velocity, velocity_to_twist
+from lfbullet.schema import spec_field
+from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+
+
+@dataclass(frozen=True)
+class SwarmLeaderParams(SubsumedParams):
+    migration_weight: float = spec_field(
+        0.0377, doc="migration urge per metre to the goal", unit="1/s", gt=0.0
+    )
+    boost_radius_m: float = spec_field(
+        2.0,
+        doc="the weight doubles within this distance of the goal and doubles again within half",
+        unit="m",
+        ge=0.0,
+    )
+    heading_gain: float = spec_field(
+        3.14, doc="turn rate per radian of bearing", unit="1/s", gt=0.0
+    )
+    max_speed_mps: float = spec_field(0.06, doc="forward speed limit", unit="m/s", gt=0.0)
+    detour_m: float = spec_field(
+        0.0, doc="crossing rule: goal y shift while another leader is close (0: off)", unit="m"
+    )
+    detour_range_m: float = spec_field(
+        0.6, doc="crossing rule: another leader closer than this is close", unit="m", ge=0.0
+    )
+
+
+def boosted_weight(weight: float, distance: float, radius: float) -> float:
+    """w, 2w within ``radius`` of the goal, 4w within half of it (the course's schedule)."""
+    if distance <= 0.5 * radius:
+        return 4.0 * weight
+    return 2.0 * weight if distance <= radius else weight
+
+
+@register_stack(
+    "swarm_leader",
+    SwarmLeaderParams,
+    doc="formation leader: migrates to the team goal on its estimate; Braitenberg subsumption",
+)
+class SwarmLeader(SubsumedAgent):
+    def __init__(self, context: AgentContext, params: SwarmLeaderParams) -> None:
+        super().__init__(context, params)
+        self.estimator = context.new_estimator()
+        team = context.team
+        self.goal = team.goal if team is not None and team.goal else context.goal
+        self.rivals = team.other_leaders if team is not None else ()
+
+    def tick(self, obs: Observation) -> AgentOutput:
+        p = self.params
+        pose = self.estimator.update(obs)
+        if self.goal is None:
+            return AgentOutput(WheelCommand(0.0, 0.0), mode="idle", estimate=pose)
+        goal = self.goal
+        pings = heard(obs)
+        if p.detour_m and any(
+            r in pings and pings[r].range_m < p.detour_range_m for r in self.rivals
+        ):
+            goal = (goal[0], goal[1] + p.detour_m)
+        distance = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
+        if distance <= self.context.goal_tolerance:
+            return self.arbitrate(obs, Twist(0.0, 0.0), "at_goal", pose)
+        weight = boosted_weight(p.migration_weight, distance, p.boost_radius_m)
+        twist = velocity_to_twist(migration_velocity(pose, goal, weight), p.heading_gain)
+        return self.arbitrate(
+            obs, Twist(min(twist.v, p.max_speed_mps), twist.omega), "migrate", pose
+        )

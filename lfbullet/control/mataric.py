@@ -1,0 +1,85 @@
+"""Mataric "friend" formation law with P, PI and NPI forward commands (pure numpy).
+
+Fredslund & Matarić, "A general algorithm for robot formations using local sensing and minimal
+communication", IEEE TRA 18(5), 2002: each follower keeps one designated team mate, its friend,
+at a target range r* and bearing θ* in its own frame. With Δr = r − r*, Δθ = wrap(θ − θ*):
+
+    ω = K_ω Δθ
+    P  : u = K_u Δr cos Δθ
+    PI : u = u_P + K_I ∫ Δr dt
+    NPI: u = u_P + K_I ∫ Δr f(Δθ) dt,   f(Δθ) = 1 − β / (1 + exp(−s(|Δθ| − γ)))
+
+NPI is the nonlinear PI of Falconi, Gowal & Martinoli (ICRA 2010): γ = α₀ + ln(β − 1)/s puts
+f(α₀) = 0 exactly, f(0) ≈ 1, and f → 1 − β < 0 for large bearing errors, so the integrator
+discharges while the robot is misaligned. Integrals use Tustin's rule
+I += Δt/2 (g_prev + g), as the course code does; the integral term is clipped to ±``i_limit_mps``
+(anti-windup). Course gains K_u = 0.1, K_ω = 0.4 in its units (SI: 0.78 and 3.14 1/s through its
+7.84 m/s-per-unit wheel mapping); s = 10, β = 5, α₀ = π/4. The course integrates Δθ with
+K_I = 0.001; integrating Δr as the paper writes needs a larger K_I to matter within a run
+(default 0.1 1/s²).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from lfbullet.schema import spec_field
+from lfbullet.types import wrap_angles
+
+
+@dataclass(frozen=True)
+class MataricGains:
+    controller: Literal["P", "PI", "NPI"] = spec_field("PI", doc="forward command: P, PI or NPI")
+    k_u: float = spec_field(0.78, doc="forward gain K_u on the range error", unit="1/s", ge=0.0)
+    k_omega: float = spec_field(3.14, doc="turn gain K_ω on the bearing error", unit="1/s", ge=0.0)
+    k_i: float = spec_field(0.1, doc="integral gain K_I (PI, NPI)", unit="1/s²", ge=0.0)
+    i_limit_mps: float = spec_field(
+        0.1, doc="the integral term is clipped to ± this", unit="m/s", ge=0.0
+    )
+    slope: float = spec_field(10.0, doc="NPI sigmoid slope s", unit="1/rad", gt=0.0)
+    beta: float = spec_field(5.0, doc="NPI sigmoid weight β (above 1)", gt=1.0)
+    alpha0: float = spec_field(
+        math.pi / 4, doc="NPI: bearing error where the integrand changes sign", unit="rad", gt=0.0
+    )
+
+
+def npi_weight(delta_theta: np.ndarray, gains: MataricGains) -> np.ndarray:
+    """f(Δθ) = 1 − β / (1 + exp(−s(|Δθ| − γ))), γ = α₀ + ln(β − 1)/s."""
+    gamma = gains.alpha0 + math.log(gains.beta - 1.0) / gains.slope
+    return 1.0 - gains.beta / (1.0 + np.exp(-gains.slope * (np.abs(delta_theta) - gamma)))
+
+
+class FriendLaw:
+    """The friend law's state (one integrator per robot of a batch) and its step."""
+
+    def __init__(self, gains: MataricGains, shape: tuple[int, ...] = ()) -> None:
+        self.gains = gains
+        self.integral = np.zeros(shape)
+        self._prev = np.zeros(shape)
+
+    def step(
+        self,
+        range_m: np.ndarray,
+        bearing: np.ndarray,
+        target_range: np.ndarray,
+        target_bearing: np.ndarray,
+        dt: float,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(u m/s, ω rad/s) from the friend's measured range and bearing."""
+        g = self.gains
+        delta_r = np.asarray(range_m) - target_range
+        delta_theta = wrap_angles(np.asarray(bearing) - target_bearing)
+        u = g.k_u * delta_r * np.cos(delta_theta)
+        if g.controller != "P":
+            integrand = delta_r if g.controller == "PI" else delta_r * npi_weight(delta_theta, g)
+            self.integral = self.integral + 0.5 * dt * (self._prev + integrand)
+            self._prev = integrand
+            if g.k_i > 0.0:
+                bound = g.i_limit_mps / g.k_i
+                self.integral = np.clip(self.integral, -bound, bound)
+            u = u + g.k_i * self.integral
+        return u, g.k_omega * delta_theta

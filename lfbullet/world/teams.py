@@ -1,0 +1,70 @@
+"""Swarm teams of a world: who belongs to which team and what each robot is told about it.
+
+A team (``formation.teams[k]``) is a leader with followers or, without a leader, a flock. Each
+robot's firmware gets a :class:`~lfbullet.types.TeamView` when it is built: its leader, the
+graph neighbours whose pings the Laplacian law uses (with the desired ranges B_ij = ||g_i − g_j||
+between their slots, the leader's slot being the origin), its Mataric friend target, its slot and
+the team's migration goal. The leader never takes part in the Laplacian consensus: an edge that
+touches it is heard by the follower only.
+"""
+
+from __future__ import annotations
+
+import math
+
+from lfbullet.types import TeamView
+from lfbullet.world.spec import TeamSpec, WorldSpec
+
+
+def team_members(team: TeamSpec) -> tuple[str, ...]:
+    """Every robot of the team, leader first, then ``members``, then any other slot names."""
+    names = ([team.leader] if team.leader else []) + list(team.members) + list(team.slots)
+    return tuple(dict.fromkeys(names))
+
+
+def team_slot(team: TeamSpec, name: str) -> tuple[float, float] | None:
+    """Place of ``name`` relative to the leader (world frame); the leader's is the origin."""
+    if name == team.leader:
+        return (0.0, 0.0)
+    return team.slots.get(name)
+
+
+def listened_neighbours(team: TeamSpec, name: str) -> tuple[str, ...]:
+    """The robots whose pings ``name`` uses in the Laplacian law (none for the leader)."""
+    if name == team.leader:
+        return ()
+    out = [b if a == name else a for a, b in team.edges if name in (a, b)]
+    return tuple(dict.fromkeys(out))
+
+
+def team_of(world: WorldSpec, name: str) -> TeamSpec | None:
+    """The team ``name`` belongs to, or None."""
+    teams = world.formation.teams if world.formation else ()
+    return next((t for t in teams if name in team_members(t)), None)
+
+
+def team_view(world: WorldSpec, name: str) -> TeamView | None:
+    """What robot ``name``'s firmware is told about its team (None when it is in none)."""
+    team = team_of(world, name)
+    if team is None:
+        return None
+    assert world.formation is not None
+    slot = team_slot(team, name)
+    neighbours = []
+    for other in listened_neighbours(team, name):
+        a, b = team_slot(team, name), team_slot(team, other)
+        desired = math.dist(a, b) if a is not None and b is not None else 0.0
+        neighbours.append((other, desired))
+    friend = team.friends.get(name)
+    goal = team.goal or (world.goal.position if world.goal else None)
+    rivals = tuple(t.leader for t in world.formation.teams if t.leader and t is not team)
+    return TeamView(
+        name=team.name,
+        leader=team.leader,
+        members=team_members(team),
+        goal=goal,
+        slot=None if name == team.leader else slot,
+        neighbours=tuple(neighbours),
+        friend=(friend.friend, friend.range_m, friend.bearing) if friend else None,
+        other_leaders=rivals,
+    )
