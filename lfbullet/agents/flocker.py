@@ -22,6 +22,7 @@ from lfbullet.control.arbitration import motor_schema
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_response
 from lfbullet.control.flocking import (
     FlockingParams,
+    boosted_weight,
     migration_velocity,
     relative_positions,
     reynolds_velocity,
@@ -39,6 +40,13 @@ class FlockerParams(FlockingParams):
         3.14, doc="turn rate per radian of bearing", unit="1/s", gt=0.0
     )
     max_speed_mps: float = spec_field(0.08, doc="forward speed limit", unit="m/s", gt=0.0)
+    boost_radius_m: float = spec_field(
+        0.0,
+        doc="migration weight doubles within this distance of the goal, again within half "
+        "(0: constant, as in the course)",
+        unit="m",
+        ge=0.0,
+    )
     flock_weight: float = spec_field(1.0, doc="motor-schema gain of flocking", ge=0.0)
     avoid_weight: float = spec_field(1.0, doc="motor-schema gain of IR avoidance", ge=0.0)
     avoidance: BraitenbergParams = spec_field(
@@ -69,7 +77,9 @@ class Flocker(Agent):
         ).reshape(len(pings), 2)
         velocity = reynolds_velocity(rel, p, self._relative_velocity(pings, rel, pose.yaw, obs.dt))
         if self.goal is not None:
-            velocity = velocity + migration_velocity(pose, self.goal, p.migration_weight)
+            distance = float(np.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y))
+            weight = boosted_weight(p.migration_weight, distance, p.boost_radius_m)
+            velocity = velocity + migration_velocity(pose, self.goal, weight)
         twist = velocity_to_twist(velocity, p.heading_gain)
         flock = twist_to_wheels(Twist(min(twist.v, p.max_speed_mps), twist.omega))
         schemas = [[flock.left, flock.right]]

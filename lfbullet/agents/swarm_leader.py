@@ -4,8 +4,8 @@ Seed-group leader (subsumption, :mod:`lfbullet.agents.swarm_base`): the migratio
 along the urge v* = w(d) (g − p̂) with p̂ from the role's estimator (the encoder + 1 Hz GPS EKF by
 default) and the unicycle mapping of :func:`~lfbullet.control.flocking.velocity_to_twist`; the
 weight grows near the goal so the leader does not crawl in (course: w doubles within 2 m and
-again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops inside the
-goal tolerance.
+again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops within
+half the goal tolerance of the goal on its estimate (a margin for the estimate's error).
 
 Crossing rule (two teams head-on): while another team's leader is heard closer than
 ``detour_range_m``, the goal's y is shifted by ``detour_m`` (0: off), then restored.
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.registry import register_stack
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
-from lfbullet.control.flocking import migration_velocity, velocity_to_twist
+from lfbullet.control.flocking import boosted_weight, migration_velocity, velocity_to_twist
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
 
@@ -49,13 +49,6 @@ class SwarmLeaderParams(SubsumedParams):
     )
 
 
-def boosted_weight(weight: float, distance: float, radius: float) -> float:
-    """w, 2w within ``radius`` of the goal, 4w within half of it (the course's schedule)."""
-    if distance <= 0.5 * radius:
-        return 4.0 * weight
-    return 2.0 * weight if distance <= radius else weight
-
-
 @register_stack(
     "swarm_leader",
     SwarmLeaderParams,
@@ -81,7 +74,7 @@ class SwarmLeader(SubsumedAgent):
         ):
             goal = (goal[0], goal[1] + p.detour_m)
         distance = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
-        if distance <= self.context.goal_tolerance:
+        if distance <= 0.5 * self.context.goal_tolerance:  # on its estimate: keep a margin
             return self.arbitrate(obs, Twist(0.0, 0.0), "at_goal", pose)
         weight = boosted_weight(p.migration_weight, distance, p.boost_radius_m)
         twist = velocity_to_twist(migration_velocity(pose, goal, weight), p.heading_gain)

@@ -9,6 +9,7 @@ x_k = r_k [cos β_k, sin β_k]) and, for alignment, their relative velocities �
     separation  s = −Σ_{||x_k|| < T_s} x_k / ||x_k||²          (magnitude 1/r, away from the mate)
     alignment   a = mean_k ẋ_k                                 (off by default, as in the paper)
     migration   m = w_m (g − p̂)                                (goal g, own estimate p̂)
+                (w_m doubles within ``boost_radius`` of g and again within half of it)
     v* = w_c c + w_s s + w_a a + m          (desired velocity, m/s, robot frame)
 
 The course code's separation subtracts 1/x per component; the vector form above has the same
@@ -93,6 +94,14 @@ def migration_velocity(pose: Pose2D, goal: tuple[float, float], weight: float) -
     """Migration urge w_m (g − p̂) in the robot frame (m/s), from the robot's own estimate."""
     offset = np.array([goal[0] - pose.x, goal[1] - pose.y])
     return weight * to_robot_frame(offset, pose.yaw)
+
+
+def boosted_weight(weight: float, distance: float, radius: float) -> float:
+    """w, 2w within ``radius`` of the goal, 4w within half of it (the course leader's schedule,
+    so the urge does not fade as the goal nears; ``radius`` 0 keeps w)."""
+    if distance <= 0.5 * radius:
+        return 4.0 * weight
+    return 2.0 * weight if distance <= radius else weight
 
 
 def velocity_to_twist(velocity: np.ndarray, heading_gain: float) -> Twist:

@@ -10,16 +10,19 @@ direction in its own frame:
     r̃ = r (1 + σ_r n₁),   β̃ = wrap(β + σ_β n₂),   n₁, n₂ ~ N(0, 1)
 
 (range noise proportional to the range, as an RSSI-derived range errs). A ping is lost with
-probability ``drop_prob``. Each robot draws from its own stream ``sensors/<robot>/range_bearing``
-and draws the same numbers every tick whoever is in range, so adding a robot or moving one away
-never changes another robot's noise.
+probability ``drop_prob``. Each receiver draws from its own stream
+``sensors/<robot>/range_bearing`` the same count every tick whoever is in range, so moving a
+robot away never changes another robot's noise.
 """
 
 from __future__ import annotations
 
+import math
+from statistics import NormalDist
+
 import numpy as np
 
-from lfbullet.rng import RngBank
+from lfbullet.rng import NormalBlocks, RngBank
 from lfbullet.sim.interface import TruthState
 from lfbullet.types import RangeBearing, wrap_angles
 from lfbullet.world.spec import WorldSpec
@@ -31,48 +34,57 @@ class RangeBearingSensor:
     def __init__(self, world: WorldSpec, rngs: RngBank) -> None:
         specs = [world.sensors_for(r.role).range_bearing for r in world.robots]
         self.names = [r.name for r in world.robots]
+        n = len(specs)
         self.fitted = np.array([s is not None for s in specs])
         self.max_range = np.array([s.range_m if s else 0.0 for s in specs])
         self.range_noise = np.array([s.range_noise if s else 0.0 for s in specs])
         self.bearing_noise = np.array([s.bearing_noise_std if s else 0.0 for s in specs])
-        self.drop = np.array([s.drop_prob if s else 0.0 for s in specs])
-        self._rngs = [
-            rngs.get(f"sensors/{name}/range_bearing") if fitted else None
-            for name, fitted in zip(self.names, self.fitted, strict=True)
-        ]
+        # A ping is lost when a standard normal draw falls below the drop probability's quantile.
+        self.drop_below = np.array([_quantile(s.drop_prob) if s else -np.inf for s in specs])
+        receivers = np.flatnonzero(self.fitted)
+        self.receivers = receivers
+        self._noise = NormalBlocks(
+            [rngs.get(f"sensors/{self.names[i]}/range_bearing") for i in receivers],
+            [3 * n] * len(receivers),
+        )
 
     def read(self, truth: TruthState) -> list[tuple[RangeBearing, ...]]:
         """Per robot (world order), the pings it heard: (sender, range m, bearing rad)."""
         n = len(self.names)
-        if not self.fitted.any():
-            return [()] * n
-        # noise[i, j] = receiver i's draws for sender j: (range, bearing, drop)
-        noise = np.zeros((n, n, 3))
-        for i, rng in enumerate(self._rngs):
-            if rng is not None:
-                noise[i] = np.column_stack([rng.normal(0.0, 1.0, (n, 2)), rng.random(n)])
-        delta = truth.xy[None, :, :] - truth.xy[:, None, :]  # (receiver, sender, 2)
+        out: list[tuple[RangeBearing, ...]] = [()] * n
+        rx = self.receivers
+        if not len(rx):
+            return out
+        noise = self._noise.next().reshape(len(rx), n, 3)  # per receiver, per sender
+        delta = truth.xy[None, :, :] - truth.xy[rx, None, :]  # (receiver, sender, 2)
         distance = np.hypot(delta[..., 0], delta[..., 1])
-        bearing = np.arctan2(delta[..., 1], delta[..., 0]) - truth.yaw[:, None]
+        bearing = np.arctan2(delta[..., 1], delta[..., 0]) - truth.yaw[rx, None]
         heard = (
-            self.fitted[:, None]
-            & (distance <= self.max_range[:, None])
-            & (noise[..., 2] >= self.drop[:, None])
-            & ~np.eye(n, dtype=bool)
+            (distance <= self.max_range[rx, None])
+            & (noise[..., 2] >= self.drop_below[rx, None])
+            & (np.arange(n)[None, :] != rx[:, None])
         )
-        measured_range = np.maximum(
-            0.0, distance * (1.0 + self.range_noise[:, None] * noise[..., 0])
-        )
-        measured_bearing = wrap_angles(bearing + self.bearing_noise[:, None] * noise[..., 1])
-        out: list[tuple[RangeBearing, ...]] = []
-        for i in range(n):
-            senders = np.flatnonzero(heard[i])
-            out.append(
-                tuple(
-                    RangeBearing(
-                        self.names[j], float(measured_range[i, j]), float(measured_bearing[i, j])
-                    )
-                    for j in senders
+        scale = 1.0 + self.range_noise[rx, None] * noise[..., 0]
+        measured_range = np.maximum(0.0, distance * scale)
+        measured_bearing = wrap_angles(bearing + self.bearing_noise[rx, None] * noise[..., 1])
+        for row, i in enumerate(rx):
+            senders = np.flatnonzero(heard[row])
+            out[i] = tuple(
+                RangeBearing(self.names[j], float(r), float(b))
+                for j, r, b in zip(
+                    senders,
+                    measured_range[row, senders],
+                    measured_bearing[row, senders],
+                    strict=True,
                 )
             )
         return out
+
+
+def _quantile(p: float) -> float:
+    """The standard normal quantile of ``p`` (−inf at 0, +inf at 1)."""
+    if p <= 0.0:
+        return -math.inf
+    if p >= 1.0:
+        return math.inf
+    return NormalDist().inv_cdf(p)
