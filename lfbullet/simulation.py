@@ -24,7 +24,7 @@ from lfbullet.sim.interface import Engine
 from lfbullet.sim.sensors import Sensors
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
-from lfbullet.world.teams import team_view
+from lfbullet.world.teams import leader_goals, team_view
 
 # Stop reason of a run whose true pose became NaN or infinite (the run failed; exit 1).
 NON_FINITE = "non_finite_pose"
@@ -114,6 +114,10 @@ class Simulation:
         self._leader = next(
             (i for i, r in enumerate(self.world.robots) if r.role == "leader"), None
         )
+        index = {name: i for i, name in enumerate(self.names)}
+        self._team_goals = [
+            (index[n], np.asarray(g), tol) for n, g, tol in leader_goals(self.world)
+        ]
         self._truth = self.engine.truth()
 
     def step(self) -> list[AgentOutput]:
@@ -178,10 +182,13 @@ class Simulation:
             return "duration"
         if any(s == "failed" for s in self.status.values()):
             return "agent_failed"
+        xy = self._truth.xy
+        if self.world.sim.stop == "leader_at_goal" and self._team_goals:
+            there = [np.hypot(*(xy[i] - goal)) <= tol for i, goal, tol in self._team_goals]
+            return "leader_at_goal" if all(there) else None
         goal = self.world.goal
         if goal is None or self.world.sim.stop == "duration":
             return None
-        xy = self._truth.xy
         at_goal = np.hypot(*(xy - np.asarray(goal.position)).T) <= goal.tolerance
         if self.world.sim.stop == "leader_at_goal" and self._leader is not None:
             return "leader_at_goal" if at_goal[self._leader] else None

@@ -34,7 +34,7 @@ from lfbullet.control.wheels import EPUCK
 from lfbullet.recorder import Trajectory
 from lfbullet.types import wrap_angles
 from lfbullet.world.spec import TeamSpec, WorldSpec
-from lfbullet.world.teams import team_members, team_slot
+from lfbullet.world.teams import team_goal, team_members, team_slot
 
 V_MAX_MPS = EPUCK.max_speed_mps
 
@@ -113,9 +113,8 @@ def _formation_outcome(world: WorldSpec, traj: Trajectory, team: TeamSpec) -> di
     slots = {m: np.array(team_slot(team, m), dtype=float) for m in names}
     final = {m: traj.pose[-1, index[m], :2] for m in names}
     out: dict[str, Any] = {}
-    goal = team.goal or (world.goal.position if world.goal else None)
+    goal, tolerance = team_goal(world, team)
     if goal is not None:
-        tolerance = world.goal.tolerance if world.goal else 0.05
         lead = traj.pose[:, index[names[0]], :2]
         out["leader_reached_goal"] = bool(np.any(np.hypot(*(lead - goal).T) <= tolerance))
     errors, behind = {}, []

@@ -149,6 +149,7 @@ class TeamView:
     leader: str | None
     members: tuple[str, ...]
     goal: tuple[float, float] | None = None
+    goal_tolerance: float = 0.05
     slot: tuple[float, float] | None = None
     neighbours: tuple[tuple[str, float], ...] = ()
     friend: tuple[str, float, float] | None = None

@@ -3,8 +3,8 @@
 The seed group's leader and follower controllers are two-level subsumption architectures
 (:class:`~lfbullet.control.arbitration.Subsumption`): Braitenberg IR avoidance (Braitenberg,
 "Vehicles: experiments in synthetic psychology", 1984; the e-puck course weights) suppresses the
-task (migration or formation) when a front IR reading exceeds ``avoid_enter`` and hands back
-once every reading is below ``avoid_leave``.
+task (migration or formation) when one of the ``avoid_sensors`` IR readings exceeds
+``avoid_enter`` and hands back once every reading is below ``avoid_leave``.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.control.arbitration import Subsumption
+from lfbullet.control.arbitration import FRONT_IR, Subsumption
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_wheels, ir_intensity
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.schema import spec_field
@@ -27,11 +27,17 @@ class SubsumedParams:
     avoid_leave: float = spec_field(
         70.0, doc="the task resumes once every IR reading is below this", ge=0.0
     )
+    avoid_sensors: tuple[int, ...] = spec_field(
+        FRONT_IR,
+        doc="IR sensors (0..7 = ps0..ps7) whose reading can start avoidance (course: the front)",
+    )
     avoidance: BraitenbergParams = spec_field(
         factory=BraitenbergParams, doc="Braitenberg obstacle avoidance (the course weights)"
     )
 
     def __post_init__(self) -> None:
+        if not self.avoid_sensors or not all(0 <= k < 8 for k in self.avoid_sensors):
+            raise ValueError(f"avoid_sensors must name IR sensors 0..7, got {self.avoid_sensors}")
         if self.avoid_leave > self.avoid_enter:
             raise ValueError(
                 f"avoid_leave ({self.avoid_leave:g}) must not exceed avoid_enter "
@@ -49,7 +55,7 @@ class SubsumedAgent(Agent):
 
     def __init__(self, context: AgentContext, params: SubsumedParams) -> None:
         super().__init__(context, params)
-        self.arbiter = Subsumption(params.avoid_enter, params.avoid_leave)
+        self.arbiter = Subsumption(params.avoid_enter, params.avoid_leave, params.avoid_sensors)
 
     def arbitrate(
         self, obs: Observation, task: Twist, mode: str, pose: Pose2D | None = None

@@ -7,8 +7,9 @@ weight grows near the goal so the leader does not crawl in (course: w doubles wi
 again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops within
 half the goal tolerance of the goal on its estimate (a margin for the estimate's error).
 
-Crossing rule (two teams head-on): while another team's leader is heard closer than
-``detour_range_m``, the goal's y is shifted by ``detour_m`` (0: off), then restored.
+Crossing rule (two teams head-on): while another team's leader is heard ahead (|bearing| < π/2)
+closer than ``detour_range_m``, the goal's y is shifted by ``detour_m`` (0: off); once it is
+behind or far, the goal is restored.
 The paper's MW = 0.03 through the course's leader mapping (u = 0.2 · 6.28 · ||v*||) is
 w = 0.0377 1/s.
 """
@@ -23,7 +24,7 @@ from lfbullet.agents.registry import register_stack
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
 from lfbullet.control.flocking import boosted_weight, migration_velocity, velocity_to_twist
 from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+from lfbullet.types import AgentOutput, Observation, RangeBearing, Twist, WheelCommand
 
 
 @dataclass(frozen=True)
@@ -42,11 +43,18 @@ class SwarmLeaderParams(SubsumedParams):
     )
     max_speed_mps: float = spec_field(0.06, doc="forward speed limit", unit="m/s", gt=0.0)
     detour_m: float = spec_field(
-        0.0, doc="crossing rule: goal y shift while another leader is close (0: off)", unit="m"
+        0.0,
+        doc="crossing rule: goal y shift while another leader is close ahead (0: off)",
+        unit="m",
     )
     detour_range_m: float = spec_field(
         0.6, doc="crossing rule: another leader closer than this is close", unit="m", ge=0.0
     )
+
+
+def _oncoming(ping: RangeBearing | None, within: float) -> bool:
+    """Another leader heard ahead of this one (|bearing| < π/2) and closer than ``within``."""
+    return ping is not None and ping.range_m < within and abs(ping.bearing) < 0.5 * math.pi
 
 
 @register_stack(
@@ -60,6 +68,7 @@ class SwarmLeader(SubsumedAgent):
         self.estimator = context.new_estimator()
         team = context.team
         self.goal = team.goal if team is not None and team.goal else context.goal
+        self.tolerance = team.goal_tolerance if team is not None else context.goal_tolerance
         self.rivals = team.other_leaders if team is not None else ()
 
     def tick(self, obs: Observation) -> AgentOutput:
@@ -69,12 +78,10 @@ class SwarmLeader(SubsumedAgent):
             return AgentOutput(WheelCommand(0.0, 0.0), mode="idle", estimate=pose)
         goal = self.goal
         pings = heard(obs)
-        if p.detour_m and any(
-            r in pings and pings[r].range_m < p.detour_range_m for r in self.rivals
-        ):
+        if p.detour_m and any(_oncoming(pings.get(r), p.detour_range_m) for r in self.rivals):
             goal = (goal[0], goal[1] + p.detour_m)
         distance = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
-        if distance <= 0.5 * self.context.goal_tolerance:  # on its estimate: keep a margin
+        if distance <= 0.5 * self.tolerance:  # on its estimate: keep a margin
             return self.arbitrate(obs, Twist(0.0, 0.0), "at_goal", pose)
         weight = boosted_weight(p.migration_weight, distance, p.boost_radius_m)
         twist = velocity_to_twist(migration_velocity(pose, goal, weight), p.heading_gain)

@@ -28,8 +28,9 @@ class SimSpec:
     duration_s: float = spec_field(60.0, doc="longest a run may last (sim time)", unit="s")
     stop: Literal["leader_at_goal", "all_at_goal", "any_at_goal", "duration"] = spec_field(
         "leader_at_goal",
-        doc="when a run ends before duration_s: leader_at_goal, all_at_goal, any_at_goal (the "
-        "first robot there: for teams that elect their leader on board) or duration",
+        doc="when a run ends before duration_s: leader_at_goal (with formation teams: every team "
+        "leader at its team's goal), all_at_goal, any_at_goal (the first robot there: for teams "
+        "that elect their leader on board) or duration",
     )
     engine: Literal["dynamic", "kinematic"] = spec_field(
         "dynamic",
@@ -173,6 +174,12 @@ class TeamSpec:
     )
     goal: Vec2 | None = spec_field(
         None, doc="the team's migration goal (default: the world's goal)", unit="m"
+    )
+    tolerance: float | None = spec_field(
+        None,
+        doc="the leader is at the team goal this close (default: the world goal's, else 0.05)",
+        unit="m",
+        gt=0.0,
     )
     slots: dict[str, Vec2] = spec_field(
         factory=dict,

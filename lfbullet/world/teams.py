@@ -15,6 +15,8 @@ import math
 from lfbullet.types import TeamView
 from lfbullet.world.spec import TeamSpec, WorldSpec
 
+DEFAULT_TOLERANCE_M = 0.05
+
 
 def team_members(team: TeamSpec) -> tuple[str, ...]:
     """Every robot of the team, leader first, then ``members``, then any other slot names."""
@@ -37,6 +39,24 @@ def listened_neighbours(team: TeamSpec, name: str) -> tuple[str, ...]:
     return tuple(dict.fromkeys(out))
 
 
+def team_goal(world: WorldSpec, team: TeamSpec) -> tuple[tuple[float, float] | None, float]:
+    """The team's migration goal and tolerance (the world goal's where the team gives none)."""
+    goal = team.goal or (world.goal.position if world.goal else None)
+    tolerance = team.tolerance or (world.goal.tolerance if world.goal else DEFAULT_TOLERANCE_M)
+    return goal, tolerance
+
+
+def leader_goals(world: WorldSpec) -> list[tuple[str, tuple[float, float], float]]:
+    """(leader, goal, tolerance) of every formation team that has a goal."""
+    teams = world.formation.teams if world.formation else ()
+    out = []
+    for team in teams:
+        goal, tolerance = team_goal(world, team)
+        if team.leader is not None and goal is not None:
+            out.append((team.leader, goal, tolerance))
+    return out
+
+
 def team_of(world: WorldSpec, name: str) -> TeamSpec | None:
     """The team ``name`` belongs to, or None."""
     teams = world.formation.teams if world.formation else ()
@@ -56,13 +76,14 @@ def team_view(world: WorldSpec, name: str) -> TeamView | None:
         desired = math.dist(a, b) if a is not None and b is not None else 0.0
         neighbours.append((other, desired))
     friend = team.friends.get(name)
-    goal = team.goal or (world.goal.position if world.goal else None)
+    goal, tolerance = team_goal(world, team)
     rivals = tuple(t.leader for t in world.formation.teams if t.leader and t is not team)
     return TeamView(
         name=team.name,
         leader=team.leader,
         members=team_members(team),
         goal=goal,
+        goal_tolerance=tolerance,
         slot=None if name == team.leader else slot,
         neighbours=tuple(neighbours),
         friend=(friend.friend, friend.range_m, friend.bearing) if friend else None,
