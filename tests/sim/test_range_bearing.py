@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from lfbullet.rng import RngBank
-from lfbullet.sim.engine import TruthState
+from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
 from tests.helpers import world
 
