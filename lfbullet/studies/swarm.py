@@ -1,0 +1,289 @@
+"""The e-puck swarm study (Cosson, Mermoud, Portela & Schlyter 2021, section VI-2) and the
+acceptance checks of every bundled swarm world.
+
+Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
+
+- Fig. 4a: Mataric follower, P / PI / NPI, five robots, corridor world, 45 s;
+- Fig. 4b: Laplacian follower, E = 4 / 8 / 10, five robots, same world, 45 s;
+- Table I: Mataric PI with N = 3 / 5 / 7, 45 s, the paper's 0.3687 / 0.2508 / 0.1872 beside ours;
+- Mataric against Laplacian on the crossing and the corridor worlds (each world's own stop rule);
+- acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
+  goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
+
+Every run goes through :func:`lfbullet.parallel.evaluate` (``backend``, ``workers``, a progress
+line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
+``table1.csv`` / ``compare.csv`` / ``acceptance.csv`` (summaries), ``fig4a.png`` / ``fig4b.png``
+(metric over time, mean over seeds) and ``table1.png``, and prints the tables.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy import stats
+
+from lfbullet.agents.swarm_base import SubsumedParams
+from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
+from lfbullet.parallel import evaluate
+from lfbullet.results import build_results, write_csv
+from lfbullet.simulation import Simulation
+from lfbullet.swarm_metrics import team_series
+from lfbullet.world import load_world
+from lfbullet.world.spec import AgentSpec, WorldSpec
+
+REPO = Path(__file__).resolve().parents[2]
+WORLDS = REPO / "worlds"
+PAPER_TABLE_I = {3: 0.3687, 5: 0.2508, 7: 0.1872}
+PAPER_DURATION_S = 45.0
+FOLLOWER_PARAMS = {
+    "laplacian_follower": LaplacianFollowerParams,
+    "mataric_follower": MataricFollowerParams,
+}
+FLOCK_GOAL_M = 0.3
+
+
+@dataclass(frozen=True)
+class SwarmRun:
+    """One run of the study: a world file, a seed and what the experiment changes in it."""
+
+    world: str  # path relative to worlds/, without .yaml
+    seed: int
+    follower: str | None = None  # swap the follower role's stack (keeps its avoidance settings)
+    controller: str | None = None  # Mataric forward command: P, PI or NPI
+    duration_s: float | None = None  # run exactly this long (stop: duration)
+
+
+def configured(task: SwarmRun) -> WorldSpec:
+    """The task's world with its follower stack, controller and duration applied."""
+    world = load_world(WORLDS / f"{task.world}.yaml", seed_override=task.seed)
+    agents = dict(world.agents)
+    follower = agents.get("follower")
+    if follower is not None and task.follower and task.follower != follower.stack:
+        shared = {
+            f.name: getattr(follower.params, f.name) for f in dataclasses.fields(SubsumedParams)
+        }
+        agents["follower"] = AgentSpec(task.follower, FOLLOWER_PARAMS[task.follower](**shared))
+    if task.controller:
+        spec = agents["follower"]
+        gains = dataclasses.replace(spec.params.gains, controller=task.controller)
+        agents["follower"] = dataclasses.replace(
+            spec, params=dataclasses.replace(spec.params, gains=gains)
+        )
+    world = dataclasses.replace(world, agents=agents)
+    if task.duration_s is not None:
+        sim = dataclasses.replace(world.sim, duration_s=task.duration_s, stop="duration")
+        world = dataclasses.replace(world, sim=sim)
+    return world
+
+
+def run_one(task: SwarmRun) -> list[dict[str, Any]]:
+    """One run: a row per team with its metric, outcome and its metric over time (1 Hz)."""
+    world = configured(task)
+    sim = Simulation(world)
+    try:
+        result = sim.run()
+    finally:
+        sim.close()
+    doc = build_results(result, {})
+    rows = []
+    assert world.formation is not None
+    for team in world.formation.teams:
+        kind = "flocking" if team.leader is None else "formation"
+        entry = doc["team"][kind][team.name]
+        series = team_series(world, result.trajectory, team)
+        every = max(1, world.sim.control_hz)
+        row = {
+            "world": task.world,
+            "follower": world.agents["follower"].stack if "follower" in world.agents else "",
+            "controller": task.controller or "",
+            "seed": task.seed,
+            "team": team.name,
+            "kind": kind,
+            "metric": entry["mean"],
+            **{f"term_{k}": v for k, v in entry["terms_mean"].items()},
+            "robot_contacts": entry["robot_contacts"],
+            "sim_time_s": round(result.sim_time_s, 3),
+            "leader_reached_goal": entry.get("leader_reached_goal", ""),
+            "left_behind": " ".join(entry.get("left_behind", [])),
+            "max_place_error_m": max(entry.get("final_place_error_m", {"": 0.0}).values()),
+            "curve_t": series.t[::every].round(3).tolist(),
+            "curve": series.value[::every].round(5).tolist(),
+        }
+        if kind == "flocking":
+            goal = team.goal or (world.goal.position if world.goal else None)
+            centroid = result.trajectory.pose[-1, :, :2].mean(axis=0)
+            row["flock_goal_distance_m"] = (
+                round(float(np.hypot(*(centroid - goal))), 4) if goal else ""
+            )
+        rows.append(row)
+    return rows
+
+
+def mean_interval(values: list[float]) -> tuple[float, float]:
+    """Mean and the half-width of its 95 % Student-t interval (0 for one value)."""
+    x = np.asarray(values, dtype=float)
+    if len(x) < 2:
+        return float(x.mean()), 0.0
+    half = stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
+    return float(x.mean()), float(half)
+
+
+def experiments(seeds: int) -> dict[str, list[SwarmRun]]:
+    """Every experiment's runs (a run shared by two experiments is listed in both)."""
+    s = range(seeds)
+    d = PAPER_DURATION_S
+    bundled = sorted(
+        [p.stem for p in WORLDS.glob("swarm_*.yaml")]
+        + [f"swarm/{p.stem}" for p in (WORLDS / "swarm").glob("*.yaml")]
+    )
+    return {
+        "fig4a": [SwarmRun("swarm/mataric_n5", k, controller=c, duration_s=d)
+                  for c in ("P", "PI", "NPI") for k in s],
+        "fig4b": [SwarmRun(w, k, duration_s=d)
+                  for w in ("swarm/laplacian_e4", "swarm/laplacian_e8", "swarm_obstacles")
+                  for k in s],
+        "table1": [SwarmRun(f"swarm/mataric_n{n}", k, controller="PI", duration_s=d)
+                   for n in (3, 5, 7) for k in s],
+        "compare": [SwarmRun(w, k, follower=f)
+                    for w in ("swarm_crossing", "swarm_obstacles")
+                    for f in ("mataric_follower", "laplacian_follower") for k in s],
+        "acceptance": [SwarmRun(w, k) for w in bundled for k in s],
+    }  # fmt: skip
+
+
+def _label(task: SwarmRun) -> str:
+    return task.controller or task.follower or task.world
+
+
+def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[dict]:
+    """Mean and 95 % interval of the metric per variant of an experiment (teams pooled)."""
+    groups: dict[tuple[str, str], list[float]] = {}
+    for task in runs:
+        for row in rows[task]:
+            groups.setdefault((task.world, _label(task)), []).append(row["metric"])
+    out = []
+    for (world, label), values in groups.items():
+        mean, half = mean_interval(values)
+        entry = {"experiment": name, "world": world, "variant": label, "runs": len(values),
+                 "mean": round(mean, 4), "ci95": round(half, 4)}  # fmt: skip
+        if name == "table1":
+            n = int(world.rsplit("n", 1)[1])
+            entry["paper"] = PAPER_TABLE_I[n]
+        out.append(entry)
+    return out
+
+
+def acceptance(runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[dict]:
+    """Per bundled world: runs, contacts, leaders at goal, followers left behind, flock at goal."""
+    per_world: dict[str, dict[str, Any]] = {}
+    for task in runs:
+        entry = per_world.setdefault(
+            task.world, {"world": task.world, "runs": 0, "robot_contacts": 0,
+                         "leader_missed_goal": 0, "left_behind": 0, "flock_far": 0},
+        )  # fmt: skip
+        entry["runs"] += 1
+        for row in rows[task]:
+            entry["robot_contacts"] += row["robot_contacts"]
+            if row["kind"] == "formation":
+                entry["leader_missed_goal"] += 0 if row["leader_reached_goal"] else 1
+                entry["left_behind"] += len(row["left_behind"].split())
+            elif (row.get("flock_goal_distance_m") or 0.0) > FLOCK_GOAL_M:
+                entry["flock_far"] += 1
+    for entry in per_world.values():
+        entry["passed"] = not (
+            entry["robot_contacts"] or entry["leader_missed_goal"] or entry["left_behind"]
+            or entry["flock_far"]
+        )  # fmt: skip
+    return list(per_world.values())
+
+
+def _table(rows: list[dict], columns: list[str]) -> str:
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(str(r.get(c, "")) for c in columns) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> None:
+    """Metric over time, mean over seeds, one curve per variant."""
+    from lfbullet.render.plots import Series, save_plot
+
+    by_label: dict[str, list[list[float]]] = {}
+    times: dict[str, list[float]] = {}
+    for task in runs:
+        for row in rows[task]:
+            by_label.setdefault(_label(task), []).append(row["curve"])
+            times[_label(task)] = row["curve_t"]
+    series = []
+    for label, curves in by_label.items():
+        length = min(len(c) for c in curves)
+        mean = np.mean([c[:length] for c in curves], axis=0)
+        series.append(Series(label.replace("swarm/", ""), np.array(times[label][:length]), mean))
+    save_plot(path, series, title=f"{name}: formation metric, mean over seeds",
+              xlabel="t [s]", ylabel="formation metric", ylim=(0.0, 1.0))  # fmt: skip
+
+
+def _table1_png(path: Path, summary: list[dict]) -> None:
+    from lfbullet.render.plots import Series, save_plot
+
+    n = np.array([int(r["world"].rsplit("n", 1)[1]) for r in summary], dtype=float)
+    ours = np.array([r["mean"] for r in summary])
+    half = np.array([r["ci95"] for r in summary])
+    paper = np.array([r["paper"] for r in summary])
+    save_plot(
+        path,
+        [Series("ours", n, ours, kind="line+markers"),
+         Series("ours - 95 %", n, ours - half, kind="markers"),
+         Series("ours + 95 %", n, ours + half, kind="markers"),
+         Series("paper", n, paper, kind="line+markers")],
+        title="Table I: Mataric PI, 45 s", xlabel="N robots", ylabel="formation metric",
+        ylim=(0.0, 0.6),
+    )  # fmt: skip
+
+
+SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "paper"]
+ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "leader_missed_goal", "left_behind",
+                  "flock_far", "passed"]  # fmt: skip
+RUN_COLUMNS = ["world", "follower", "controller", "seed", "team", "kind", "metric",
+               "term_distance", "term_velocity", "term_orientation", "robot_contacts",
+               "sim_time_s", "leader_reached_goal", "left_behind", "max_place_error_m",
+               "flock_goal_distance_m"]  # fmt: skip
+
+
+def run(
+    out: Path,
+    seeds: int = 10,
+    backend: str = "process",
+    workers: int | None = 2,
+    only: tuple[str, ...] = (),
+) -> dict[str, list[dict]]:
+    """Run the study (``only``: a subset of the experiments) and write its files under ``out``."""
+    plan = {k: v for k, v in experiments(seeds).items() if not only or k in only}
+    unique = list(dict.fromkeys(task for runs in plan.values() for task in runs))
+    results = evaluate(run_one, unique, backend=backend, workers=workers, progress="swarm study")
+    rows = dict(zip(unique, results, strict=True))
+    out.mkdir(parents=True, exist_ok=True)
+    flat = [row for task in unique for row in rows[task]]
+    write_csv(out / "runs.csv", RUN_COLUMNS, ([r.get(c, "") for c in RUN_COLUMNS] for r in flat))
+    report: dict[str, list[dict]] = {}
+    text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
+    for name, runs in plan.items():
+        if name == "acceptance":
+            table = acceptance(runs, rows)
+            columns = ACCEPT_COLUMNS
+        else:
+            table = summarise(name, runs, rows)
+            columns = SUMMARY_COLUMNS
+        report[name] = table
+        write_csv(out / f"{name}.csv", columns, ([r.get(c, "") for c in columns] for r in table))
+        text += [f"## {name}", "", _table(table, columns), ""]
+        if name in ("fig4a", "fig4b"):
+            _curves_png(out / f"{name}.png", name, runs, rows)
+        if name == "table1":
+            _table1_png(out / "table1.png", table)
+    (out / "summary.md").write_text("\n".join(text))
+    print("\n".join(text))
+    return report
