@@ -13,6 +13,8 @@ kinematic tracker, the point ``lookahead_m`` ahead of the axle for the torque tr
 controller's own reference point p_d at that tick; the on-board error uses the estimated pose
 instead (what the controller sees: the two differ by the odometry's drift). Torque effort is
 the RMS commanded wheel torque (the velocity motors' torques are internal to them: n/a).
+``cpu_ms_per_tick`` is the leader's mean on-board time per tick, its first-tick PSO plan
+included.
 
 Output (``runs/study_tracking/``): ``runs.csv`` (one row per run), ``table.md`` (means ± std
 over seeds, then the acceptance checks seed by seed), ``series.csv`` (per controller, condition
@@ -50,7 +52,7 @@ RATIO_LIMIT = 1.5  # acceptance: loaded NN error within 1.5 × its nominal error
 COLUMNS = (
     "controller", "condition", "seed", "reached_goal", "time_to_goal_s", "collisions",
     "rms_mm", "max_mm", "rms_onboard_mm", "max_onboard_mm", "torque_rms_mnm",
-    "w_norm_final", "v_norm_final", "w_norm_max",
+    "w_norm_final", "v_norm_final", "w_norm_max", "cpu_ms_per_tick",
 )  # fmt: skip
 
 
@@ -106,6 +108,7 @@ def run_task(task: TrackingTask) -> dict[str, Any]:
             rows.append((st["ref_x"], st["ref_y"], st["error_m"], *tau,
                          st.get("w_norm", np.nan), st.get("v_norm", np.nan)))  # fmt: skip
         trajectory = sim.recorder.trajectory()
+        cpu_ms = sim.budget.per_agent[world.robots[index].name].summary()["cpu_ms_per_tick"]
     finally:
         sim.close()
     log = np.array(rows)
@@ -127,7 +130,7 @@ def run_task(task: TrackingTask) -> dict[str, Any]:
         "max_onboard_mm": 1e3 * float(onboard.max()),
         "torque_rms_mnm": 1e3 * float(np.sqrt(np.mean(tau**2))),
         "w_norm_final": float(w[-1]), "v_norm_final": float(series[-1, 6]),
-        "w_norm_max": float(np.max(w)), "series": series,
+        "w_norm_max": float(np.max(w)), "cpu_ms_per_tick": cpu_ms, "series": series,
     }  # fmt: skip
 
 
