@@ -10,26 +10,38 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
 
 from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import tracking  # noqa: E402
+from lfbullet.world import WorldError  # noqa: E402
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("world", nargs="?", default="worlds/li_chen_2005_torque.yaml")
+    ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "li_chen_2005_torque.yaml"))
     ap.add_argument("--seeds", type=int, default=10, help="seeds per controller and condition")
     ap.add_argument("--out", default="runs/study_tracking", help="output directory")
     ap.add_argument("--controllers", nargs="+", choices=tuple(tracking.CONTROLLERS),
                     default=tuple(tracking.CONTROLLERS))  # fmt: skip
     ap.add_argument("--conditions", nargs="+", choices=tracking.CONDITIONS,
                     default=tracking.CONDITIONS)  # fmt: skip
+    quick = "smoke run: one seed, nominal and payload+disturbance, a 100-iteration plan"
+    ap.add_argument("--quick", action="store_true", help=quick)
     add_parallel_arguments(ap, workers=2)
     a = ap.parse_args()
-    tracking.run(a.world, a.seeds, a.out, a.backend, a.workers, tuple(a.controllers),
-                 tuple(a.conditions))  # fmt: skip
+    seeds, conditions, iterations = a.seeds, tuple(a.conditions), None
+    if a.quick:
+        seeds, conditions, iterations = 1, ("nominal", "payload+disturbance"), 100
+    try:
+        tracking.run(a.world, seeds, a.out, a.backend, a.workers, tuple(a.controllers),
+                     conditions, iterations)  # fmt: skip
+    except WorldError as error:
+        print(error, file=sys.stderr)
+        return 2
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

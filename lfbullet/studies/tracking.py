@@ -37,6 +37,7 @@ from lfbullet.simulation import Simulation
 from lfbullet.world import load_world
 from lfbullet.world.spec import PayloadSpec, WorldSpec
 
+REPO = Path(__file__).resolve().parents[2]
 CONTROLLERS = {
     "kinematic": ("path_follower", "velocity"),
     "pd": ("path_follower_pd", "torque"),
@@ -235,16 +236,27 @@ def _plots(
 
 
 def run(
-    world_path: str | Path = "worlds/li_chen_2005_torque.yaml",
+    world_path: str | Path = REPO / "worlds" / "li_chen_2005_torque.yaml",
     seeds: int = 10,
     out_dir: str | Path = "runs/study_tracking",
     backend: str = "process",
     workers: int | None = 2,
     controllers: tuple[str, ...] = tuple(CONTROLLERS),
     conditions: tuple[str, ...] = CONDITIONS,
+    iterations: int | None = None,
 ) -> list[dict[str, Any]]:
-    """Every controller × condition × seed; writes the CSVs, the table and the plots."""
+    """Every controller × condition × seed; writes the CSVs, the table and the plots.
+
+    ``iterations`` overrides the leader's PSO iterations (a smoke run's shortcut).
+    """
     base = load_world(world_path)
+    if iterations is not None:
+        role = next(r.role for r in base.robots if r.role == "leader")
+        agent = base.agents[role]
+        agent = dataclasses.replace(
+            agent, params=dataclasses.replace(agent.params, iterations=iterations)
+        )
+        base = dataclasses.replace(base, agents={**base.agents, role: agent})
     tasks = [
         TrackingTask(variant(base, c, k), c, k, seed)
         for c in controllers
