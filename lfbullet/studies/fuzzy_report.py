@@ -249,7 +249,8 @@ def study_main(argv: list[str] | None = None) -> int:
         report[target] = {"summary": summary, "acceptance": accept}
     if not args.no_fig10:
         seeds10 = list(range(args.fig10_seeds))
-        rows = fig10(tuple(args.fig10_worlds), seeds10, args.out, **parallel)
+        cut = 3.0 if args.quick else None
+        rows = fig10(tuple(args.fig10_worlds), seeds10, args.out, **parallel, duration_s=cut)
         report["fig10"] = rows
         print(
             "Fig. 10: world, mode, seed: success, time to goal, collisions, min clearance (team /"

@@ -218,14 +218,19 @@ def fig10(
     out: Path,
     backend: Backend = "process",
     workers: int | None = None,
+    duration_s: float | None = None,
 ) -> list[dict[str, Any]]:
-    """DPSO only vs Fuzzy-DPSO on route-planner worlds: one row per world, mode and seed."""
+    """DPSO only vs Fuzzy-DPSO on route-planner worlds: one row per world, mode and seed;
+    ``duration_s`` cuts every run short (None: the worlds' own)."""
     from lfbullet.world import load_world
 
     tasks = []
     for name in worlds:
         for seed in seeds:
             base = load_world(ROOT / "worlds" / f"{name}.yaml", seed_override=seed)
+            if duration_s is not None:
+                sim = dataclasses.replace(base.sim, duration_s=duration_s)
+                base = dataclasses.replace(base, sim=sim)
             for mode, world in (("DPSO", base), ("Fuzzy-DPSO", fuzzy_dpso_world(base))):
                 png = out / f"fig10_{name}_{mode}_s{seed}.png"
                 tasks.append((world, mode, str(png)))

@@ -179,10 +179,14 @@ def run(
     quick: bool = False,
 ) -> dict[str, Any]:
     """The whole study: record, compare, grid search, write files, print the tables;
-    ``quick``: a two-point grid per parameter (a smoke run of the whole pipeline)."""
+    ``quick``: 10 s of the course and a smaller grid (a smoke run of the whole pipeline)."""
     world = load_world(world_path, seed_override=seed)
     if clean:
         world = without_faults(world)
+    if quick:  # the first 10 s of the course are enough to exercise every filter
+        world = dataclasses.replace(
+            world, sim=dataclasses.replace(world.sim, duration_s=min(10.0, world.sim.duration_s))
+        )
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     log = record(world)
