@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.sim.interface import ContactEvent, TruthState
-from lfbullet.types import AgentOutput
+from lfbullet.types import AgentOutput, RangeScan
 
 
 @dataclass(frozen=True)
@@ -34,11 +34,19 @@ class Trajectory:
     modes: list[list[str]]  # T lists of N mode names
     moving: np.ndarray  # (T, M, 2) moving obstacle centres
     contacts: tuple[Contact, ...]
+    ring: np.ndarray | None = None
+    """(T, N, R) ranging-ring ranges (m) of the scan taken at each tick, NaN where a robot has
+    no ring, took no scan that tick or has fewer than R rays; None when not logged."""
 
 
 class Recorder:
-    def __init__(self, n_robots: int) -> None:
+    """Collects a run's ticks; ``ring_rays`` (rays per robot, 0 without a ring) turns on the
+    ring log that the videos' ray overlay draws."""
+
+    def __init__(self, n_robots: int, ring_rays: list[int] | None = None) -> None:
         self.n = n_robots
+        self._ring_width = max(ring_rays) if ring_rays else 0
+        self._ring: list[np.ndarray] | None = [] if self._ring_width else None
         self._t: list[float] = []
         self._pose: list[np.ndarray] = []
         self._est: list[np.ndarray] = []
@@ -61,6 +69,16 @@ class Recorder:
         self._modes.append([o.mode for o in outputs])
         self._moving.append(moving)
 
+    def scans(self, scans: list[RangeScan | None]) -> None:
+        """This tick's ring scans (call once per tick, before :meth:`record`)."""
+        if self._ring is None:
+            return
+        row = np.full((self.n, self._ring_width), np.nan, np.float32)
+        for i, scan in enumerate(scans):
+            if scan is not None:
+                row[i, : len(scan.ranges)] = scan.ranges
+        self._ring.append(row)
+
     def contacts(self, t: float, events: list[ContactEvent], truth: TruthState) -> None:
         for e in events:
             xy = (float(truth.xy[e.robot, 0]), float(truth.xy[e.robot, 1]))
@@ -76,4 +94,13 @@ class Recorder:
             modes=self._modes,
             moving=np.array(self._moving).reshape(ticks, m, 2),
             contacts=tuple(self._contacts),
+            ring=self._ring_log(ticks),
         )
+
+    def _ring_log(self, ticks: int) -> np.ndarray | None:
+        if self._ring is None:
+            return None
+        rows = self._ring + [np.full((self.n, self._ring_width), np.nan, np.float32)] * (
+            ticks - len(self._ring)
+        )  # the final state's row took no scan
+        return np.array(rows[:ticks])

@@ -98,7 +98,9 @@ def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) 
 
 
 def trajectory_csv(result: RunResult) -> str:
-    """One row per control tick and robot: t, true pose, estimated pose, command, mode."""
+    """One row per control tick and robot: t, true pose, estimated pose, command, mode, and
+    (when the world logs rays) ``ring_m``: the ranges of the ring scan taken that tick,
+    space-separated in ray order (empty when none was taken)."""
     traj = result.trajectory
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
@@ -115,6 +117,7 @@ def trajectory_csv(result: RunResult) -> str:
             "wheel_left",
             "wheel_right",
             "mode",
+            *(["ring_m"] if traj.ring is not None else []),
         ]
     )
     names = [r.name for r in result.world.robots]
@@ -122,8 +125,13 @@ def trajectory_csv(result: RunResult) -> str:
         for i, name in enumerate(names):
             values = np.concatenate([traj.pose[k, i], traj.estimate[k, i], traj.wheels[k, i]])
             cells = ["" if np.isnan(v) else f"{v:.6f}" for v in values]
-            writer.writerow([f"{t:.4f}", name, *cells, traj.modes[k][i]])
+            ring = [] if traj.ring is None else [_ranges(traj.ring[k, i])]
+            writer.writerow([f"{t:.4f}", name, *cells, traj.modes[k][i], *ring])
     return buffer.getvalue()
+
+
+def _ranges(row: np.ndarray) -> str:
+    return " ".join(f"{r:.4f}" for r in row[~np.isnan(row)])
 
 
 def write_run(out_dir: Path, result: RunResult, parameters: dict[str, Any]) -> dict[str, Any]:

@@ -21,7 +21,7 @@ from lfbullet.recorder import Recorder, Trajectory
 from lfbullet.rng import RngBank
 from lfbullet.sim.engines import make_engine
 from lfbullet.sim.interface import Engine
-from lfbullet.sim.sensors import Sensors
+from lfbullet.sim.sensors import Sensors, ring_yaws
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.teams import leader_goals, team_view
@@ -107,7 +107,7 @@ class Simulation:
         self.faults = FaultLayer(self.world)
         self.agents = build_agents(self.world, rngs)
         self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
-        self.recorder = Recorder(len(self.names))
+        self.recorder = Recorder(len(self.names), self._ring_rays())
         self.tick = 0
         self.t = 0.0
         self.status = {name: "ok" for name in self.names}
@@ -166,6 +166,7 @@ class Simulation:
             self.status[self.names[i]] = out.status
             if out.broadcast is not None and self.faults.can_send(i):
                 self.radio.send(self.tick, self.t, i, out.broadcast, truth.xy)
+        self.recorder.scans(frame.ring)
         self.recorder.record(self.t, truth, outputs, engine.moving_obstacle_positions())
         engine.step_control_period()
         self.tick += 1
@@ -173,6 +174,13 @@ class Simulation:
         self._truth = engine.truth()  # read once per tick: this tick's end, the next's start
         self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
         return outputs
+
+    def _ring_rays(self) -> list[int] | None:
+        """Rays per robot for the recorder's ring log, or None when the world logs no rays."""
+        if not self.world.render.records_rays(len(self.world.robots)):
+            return None
+        suites = [self.world.sensors_for(r.role) for r in self.world.robots]
+        return [0 if s.ring is None else len(ring_yaws(s.ring)) for s in suites]
 
     def stop_reason(self) -> str | None:
         """Why the run should end now, or None to go on."""

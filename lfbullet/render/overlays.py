@@ -15,6 +15,7 @@ import numpy as np
 from lfbullet.recorder import Trajectory
 from lfbullet.render import style
 from lfbullet.render.camera import project
+from lfbullet.sim.sensors import RAY_ORIGIN_M, ring_yaws
 from lfbullet.world.spec import WorldSpec
 
 FLASH_S = 0.5  # how long a collision flash lasts
@@ -30,21 +31,30 @@ class OverlayData:
     colors: tuple[style.Color, ...]
     t: np.ndarray  # (T,) tick times
     xy: np.ndarray  # (T, N, 2) true positions
+    yaw: np.ndarray  # (T, N) true headings
     estimate_xy: np.ndarray  # (T, N, 2) estimated positions, NaN where none
     modes: tuple[tuple[str, ...], ...]  # T ticks of N modes
     goal: tuple[float, float, float] | None  # x, y, tolerance
     contact_t: np.ndarray  # (C,)
     contact_xy: np.ndarray  # (C, 2)
     playback_rate: float  # sim seconds per second of video
+    ring: np.ndarray | None  # (T, N, R) logged ring ranges (Trajectory.ring), or None
+    ring_yaws: tuple[np.ndarray, ...]  # each robot's ray yaws in its own frame (empty: no ring)
+    ring_max_m: tuple[float, ...]  # each robot's ring range (0: no ring)
 
     @classmethod
     def of(cls, world: WorldSpec, traj: Trajectory, playback_rate: float = 1.0) -> OverlayData:
         goal = world.goal
+        rings = [world.sensors_for(r.role).ring for r in world.robots]
         return cls(
+            ring=traj.ring,
+            ring_yaws=tuple(np.zeros(0) if s is None else ring_yaws(s) for s in rings),
+            ring_max_m=tuple(0.0 if s is None else s.range_m for s in rings),
             names=tuple(r.name for r in world.robots),
             colors=tuple(style.robot_color(i) for i in range(len(world.robots))),
             t=traj.t,
             xy=traj.pose[:, :, :2],
+            yaw=traj.pose[:, :, 2],
             estimate_xy=traj.estimate[:, :, :2],
             modes=tuple(tuple(m) for m in traj.modes),
             goal=(*goal.position, goal.tolerance) if goal else None,
@@ -66,12 +76,13 @@ def draw(
     projection: np.ndarray,
     camera_robot: int = -1,
     bodies: np.ndarray | None = None,
+    rays_robot: int = -1,
 ) -> None:
     """Draw every overlay for sim time ``t`` onto ``image`` (H, W, 3) in place.
 
-    Floor overlays (goal, trails, collision rings) go under the robots: the pixels of
-    ``bodies`` (an (H, W) mask of robot pixels) are restored after drawing them. Names, the
-    collision border and the HUD go on top.
+    Floor overlays (goal, trails, collision rings, the rays of ``rays_robot``'s latest ring
+    scan) go under the robots: the pixels of ``bodies`` (an (H, W) mask of robot pixels) are
+    restored after drawing them. Names, the collision border and the HUD go on top.
     """
     size = (image.shape[1], image.shape[0])
     rendered = image.copy() if bodies is not None else None
@@ -100,6 +111,8 @@ def draw(
             style.polyline(image, px, ok, style.lighter(data.colors[i], 0.55), 1)
         px, ok = proj(_on_floor(data.xy[:k, i], TRAIL_Z_M))
         style.polyline(image, px, ok, data.colors[i], 2)
+    if rays_robot >= 0:
+        _rays(image, data, k, rays_robot, proj)
     recent = (data.contact_t <= t + 1e-9) & (data.contact_t > t - FLASH_S)
     px, ok = proj(_on_floor(data.contact_xy[recent], TRAIL_Z_M))
     for p in np.round(px[ok]).astype(int):
@@ -116,6 +129,40 @@ def draw(
             w, _ = style.text_size(data.names[i], 0.4)
             style.outlined_text(image, data.names[i], (x - w // 2, y - 8), 0.4, data.colors[i])
     _hud(image, data, t, k)
+
+
+RAY_Z_M = 0.033  # the ring's height above the floor
+
+
+def _rays(image: np.ndarray, data: OverlayData, k: int, i: int, proj) -> None:  # noqa: ANN001
+    """Robot i's latest ring scan up to tick k - 1: each ray from the rim to its reading, a dot
+    where it hit something. Nothing when the run logged no rays or robot i has no ring."""
+    yaws = data.ring_yaws[i]
+    if data.ring is None or not len(yaws):
+        return
+    scanned = np.flatnonzero(np.isfinite(data.ring[:k, i, 0]))
+    if not len(scanned):
+        return
+    tick = scanned[-1]
+    ranges = data.ring[tick, i, : len(yaws)].astype(float)
+    x, y = data.xy[k - 1, i]
+    heading = data.yaw[k - 1, i] + yaws
+    direction = np.column_stack([np.cos(heading), np.sin(heading)])
+    start = np.array([x, y]) + RAY_ORIGIN_M * direction
+    end = start + ranges[:, None] * direction
+    color = style.lighter(data.colors[i], 0.3)
+    for a, b in zip(_on_floor(start, RAY_Z_M), _on_floor(end, RAY_Z_M), strict=True):
+        (pa, pb), ok = proj(np.array([a, b]))
+        if ok.all():
+            cv2.line(image, _px(pa), _px(pb), color, 1, cv2.LINE_AA)
+    hit = ranges < data.ring_max_m[i] - 1e-6
+    px, ok = proj(_on_floor(end[hit], RAY_Z_M))
+    for p in px[ok]:
+        cv2.circle(image, _px(p), 3, style.COLLISION, -1, cv2.LINE_AA)
+
+
+def _px(p: np.ndarray) -> tuple[int, int]:
+    return int(round(p[0])), int(round(p[1]))
 
 
 def _hud(image: np.ndarray, data: OverlayData, t: float, k: int) -> None:

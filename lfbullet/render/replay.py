@@ -109,7 +109,8 @@ class _Job:
     frames: Timeline
     track: CameraTrack
     overlay: overlays.OverlayData
-    camera_robot: int
+    camera_robot: int  # the on-board camera's robot (its name label is hidden), or -1
+    rays_robot: int  # the chase or on-board camera's robot (its ring rays are drawn), or -1
     renderer: str
 
 
@@ -137,6 +138,7 @@ class _Worker:
                 job.track.projection,
                 job.camera_robot,
                 bodies,
+                job.rays_robot,
             )
             out.append(image)
         return self.scene.renderer, np.stack(out)
@@ -215,6 +217,7 @@ def export_video(
         track=track(settings.camera, world, frames.t, frames.poses, settings.size),
         overlay=overlays.OverlayData.of(world, traj),
         camera_robot=settings.camera.robot if settings.camera.kind == "robot" else -1,
+        rays_robot=settings.camera.robot,
         renderer=settings.renderer,
     )
     chunks = [

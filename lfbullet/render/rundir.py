@@ -51,6 +51,7 @@ def read_trajectory(path: Path, world: WorldSpec, contacts: list[dict[str, Any]]
     paths = obstacle_paths(world.obstacles)
     moving = np.array([[p.position(float(s)) for p in paths] for s in t]).reshape(len(t), -1, 2)
     return Trajectory(
+        ring=_ring_log(rows, n) if "ring_m" in rows[0] else None,
         t=t,
         pose=values[:, :, 0:3],
         estimate=values[:, :, 3:6],
@@ -62,6 +63,16 @@ def read_trajectory(path: Path, world: WorldSpec, contacts: list[dict[str, Any]]
             for c in contacts
         ),
     )
+
+
+def _ring_log(rows: list[dict[str, str]], n: int) -> np.ndarray:
+    """(T, N, R) ranges from the ``ring_m`` cells, NaN-padded (see results.trajectory_csv)."""
+    scans = [np.array(row["ring_m"].split(), dtype=np.float32) for row in rows]
+    width = max((len(s) for s in scans), default=0)
+    log = np.full((len(rows), width), np.nan, np.float32)
+    for k, scan in enumerate(scans):
+        log[k, : len(scan)] = scan
+    return log.reshape(-1, n, width)
 
 
 def load_run(run_dir: str | Path) -> RecordedRun:

@@ -27,7 +27,7 @@ from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeBearing, R
 from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
 SENSOR_HEIGHT_M = 0.033
-_RIM_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it
+RAY_ORIGIN_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it
 
 
 @dataclass(frozen=True)
@@ -73,7 +73,7 @@ class _RayGroup:
         """Plan-view starts (on the rim) and unit directions of every ray of the group."""
         heading = truth.yaw[self.owner] + self.ray_yaw
         direction = np.column_stack([np.cos(heading), np.sin(heading)])
-        return truth.xy[self.owner] + _RIM_M * direction, direction
+        return truth.xy[self.owner] + RAY_ORIGIN_M * direction, direction
 
 
 class Sensors:
@@ -94,7 +94,7 @@ class Sensors:
         ring_robots = [i for i, s in enumerate(suites) if s.ring is not None]
         self.ring = _RayGroup(
             ring_robots,
-            [_ring_yaws(suites[i].ring) for i in ring_robots],
+            [ring_yaws(suites[i].ring) for i in ring_robots],
             [suites[i].ring.range_m for i in ring_robots],
             [suites[i].ring.noise_std for i in ring_robots],
             [max(1, round(control_hz / suites[i].ring.rate_hz)) for i in ring_robots],
@@ -176,7 +176,7 @@ class Sensors:
             )
             for robot_index, is_due, r, h, yaws, max_range in per_robot:
                 if is_due:
-                    scans[robot_index] = RangeScan(yaws, r, h, max_range, _RIM_M)
+                    scans[robot_index] = RangeScan(yaws, r, h, max_range, RAY_ORIGIN_M)
         return out[0], out[1]
 
     def _encoders(self, truth: TruthState) -> list[EncoderReading]:
@@ -255,7 +255,7 @@ class _SlipTable:
         return out
 
 
-def _ring_yaws(spec) -> np.ndarray:
+def ring_yaws(spec) -> np.ndarray:
     """Ray yaws of a ranging ring: explicit angles, or ``rays`` spread evenly over ``fov``."""
     if spec.angles is not None:
         return np.asarray(spec.angles, dtype=float)

@@ -313,6 +313,9 @@ class RadioSpec:
     latency_s: float = spec_field(0.0, doc="delivery delay (rounded up to control ticks)", unit="s")
 
 
+RAYS_AUTO_MAX_ROBOTS = 32  # beyond this the ray log would dominate a swarm run's trajectory
+
+
 @dataclass(frozen=True)
 class RenderSpec:
     camera: str = spec_field(
@@ -325,6 +328,16 @@ class RenderSpec:
     renderer: Literal["auto", "tiny", "egl"] = spec_field(
         "auto", doc="tiny (CPU TinyRenderer), egl (pybullet EGL plugin), auto (egl if a GPU)"
     )
+    rays: Literal["auto", "on", "off"] = spec_field(
+        "auto",
+        doc="log every robot's ranging-ring readings in trajectory.csv (ring_m), so chase and "
+        f"robot videos draw the camera robot's rays and hits; auto: on for at most "
+        f"{RAYS_AUTO_MAX_ROBOTS} robots",
+    )
+
+    def records_rays(self, robots: int) -> bool:
+        """Whether a run of ``robots`` robots logs its ring readings."""
+        return self.rays == "on" or (self.rays == "auto" and robots <= RAYS_AUTO_MAX_ROBOTS)
 
 
 FaultKind = Literal[

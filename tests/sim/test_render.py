@@ -17,6 +17,7 @@ from lfbullet.render.topdown import run_layout, topdown
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
 from lfbullet.sim.camera import LID_Z_M, SceneRenderer
 from lfbullet.sim.epuck import BODY_RADIUS_M
+from lfbullet.sim.sensors import RAY_ORIGIN_M
 from lfbullet.simulation import Simulation
 from lfbullet.world import parse_world
 
@@ -202,3 +203,37 @@ def test_panels_and_plot_helpers():
     assert rows.size and rows.max() - rows.min() <= 4  # one horizontal line in the plot area
     ticks = nice_ticks(0.0, 0.93)
     assert ticks[0] == 0.0 and ticks[-1] <= 0.93 and np.allclose(np.diff(ticks), 0.2)
+
+
+def test_ring_log_round_trips_through_trajectory_csv_and_is_drawn_for_the_chased_robot(
+    world, result, tmp_path
+):
+    from lfbullet.render.overlays import OverlayData, draw
+    from lfbullet.render.rundir import read_trajectory
+    from lfbullet.results import trajectory_csv
+
+    ring = result.trajectory.ring
+    assert ring is not None and np.isfinite(ring[0, 0]).all()  # logged: a small team
+    path = tmp_path / "trajectory.csv"
+    path.write_text(trajectory_csv(result))
+    back = read_trajectory(path, world, [])
+    assert back.ring.shape == ring.shape
+    assert np.allclose(back.ring, ring, atol=1e-4, equal_nan=True)
+
+    # One synthetic scan: every ray free but the one straight ahead, which hits at 0.2 m.
+    suite = world.sensors_for("leader").ring
+    data = OverlayData.of(world, back)
+    ahead = int(np.argmin(np.abs(data.ring_yaws[0])))
+    log = np.full_like(back.ring, suite.range_m)
+    log[:, 0, ahead] = 0.2
+    data = OverlayData.of(world, dataclasses.replace(back, ring=log))
+    cam = track(parse_camera("overhead", world), world, np.zeros(1), back.pose[:1], (640, 480))
+    image = np.full((480, 640, 3), 255, np.uint8)
+    draw(image, data, 0.0, cam.views[0], cam.projection, rays_robot=0)
+    x, y, yaw = back.pose[0, 0]
+    tip = np.array([x, y]) + (RAY_ORIGIN_M + 0.2) * np.array([np.cos(yaw), np.sin(yaw)])
+    ((u, v),), _ = project(np.array([[*tip, 0.033]]), cam.views[0], cam.projection, cam.size)
+    assert _close(image[int(round(v)), int(round(u))], style.COLLISION)  # the hit, in red
+    none = np.full((480, 640, 3), 255, np.uint8)
+    draw(none, data, 0.0, cam.views[0], cam.projection, rays_robot=-1)
+    assert _close(none[int(round(v)), int(round(u))], style.WHITE, 5)  # no rays when not asked
