@@ -9,14 +9,14 @@ import pytest
 
 from lfbullet.rng import NormalBlocks, RngBank
 from lfbullet.sim.engine import TruthState
-from lfbullet.sim.sensors import _RIM_M, Sensors
+from lfbullet.sim.sensors import RAY_ORIGIN_M, Sensors
 from lfbullet.simulation import Simulation
 from tests.helpers import run_ticks, world
 
 
 def _wall_world(gap_m: float, left: float = 0.0, right: float = 0.0, noise: float = 0.005) -> str:
     # Arena 1 m wide: the east wall's inner face is at x = 0.5. Robot faces east.
-    x = 0.5 - gap_m - _RIM_M
+    x = 0.5 - gap_m - RAY_ORIGIN_M
     return f"""
 name: wall_test
 sim: {{duration_s: 10, stop: duration}}
@@ -51,7 +51,7 @@ def test_ir_front_sensors_see_close_wall_and_back_sensors_do_not():
     # ps0 (-17.2°) and ps7 (+17.1°) face the wall from the rim, slanted by their yaw.
     for k in (0, 7):
         slant = math.cos(ir.angles[k])
-        expected = (0.03 + _RIM_M * (1.0 - slant)) / slant
+        expected = (0.03 + RAY_ORIGIN_M * (1.0 - slant)) / slant
         assert ir.hits[k]
         assert ir.ranges[k] == pytest.approx(expected, abs=0.006)  # IR noise σ = 2 mm
     for k in (2, 3, 4, 5):
@@ -84,7 +84,7 @@ def test_gps_arrives_once_a_second_with_its_noise():
     seen = sim.agents[0].seen
     fixes = [o.gps for o in seen if o.gps is not None]
     assert [round(f.t, 6) for f in fixes] == [float(k) for k in range(10)]
-    truth_x = 0.5 - 0.3 - _RIM_M
+    truth_x = 0.5 - 0.3 - RAY_ORIGIN_M
     errors = np.array([f.x - truth_x for f in fixes])
     assert np.all(np.abs(errors) < 0.04)
     assert np.std(errors) > 0.002
