@@ -1,3 +1,31 @@
-"""lfbullet: leader-follower and swarm robotics in pybullet with on-board-style controllers."""
+"""lfbullet: leader-follower and swarm robotics in pybullet with on-board-style controllers.
 
-__version__ = "0.1.0"
+The public API: :func:`load_world` (a world file -> a validated WorldSpec), :class:`Simulation`
+(the steppable loop: ``observe()`` / ``act()`` / ``step()`` / ``run()``, a context manager) and
+:func:`run` (one world, one seed -> the results document, written to ``out`` when given).
+``import lfbullet`` registers the bundled stacks but does not load pybullet: ``Simulation`` and
+``run`` are imported on first use.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lfbullet import agents  # registers the bundled stacks with lfbullet.registry
+from lfbullet.version import __version__
+from lfbullet.world import load_world
+
+__all__ = ["Simulation", "__version__", "agents", "load_world", "run"]
+
+
+def __getattr__(name: str) -> Any:
+    """``Simulation`` and ``run`` load pybullet, so they are imported when first used."""
+    if name == "Simulation":
+        from lfbullet.simulation import Simulation
+
+        return Simulation
+    if name == "run":
+        from lfbullet.runner import run
+
+        return run
+    raise AttributeError(f"module 'lfbullet' has no attribute {name!r}")

@@ -259,13 +259,12 @@ def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN
     from lfbullet.results import atomic_write, write_run
     from lfbullet.simulation import NON_FINITE, RunOptions, Simulation
 
-    sim = Simulation(world, RunOptions(gui=args.gui, trace_memory=args.profile_memory))
     progress = _Progress(world.sim.duration_s, sys.stderr.isatty() and not args.quiet)
     started = time.perf_counter()
     try:
-        result = sim.run(progress)
+        with Simulation(world, RunOptions(gui=args.gui, trace_memory=args.profile_memory)) as sim:
+            result = sim.run(progress)
     finally:
-        sim.close()
         progress.done()
     parameters = {
         "world_file": _shown_path(world_file),

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.robot_model import EPUCK
 from lfbullet.types import EncoderReading, Observation
 from lfbullet.world.spec import FaultSpec, WorldSpec
 

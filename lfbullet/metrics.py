@@ -14,11 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.layout import signed_distance
 from lfbullet.recorder import Trajectory
+from lfbullet.robot_model import EPUCK
 from lfbullet.swarm_metrics import swarm_metrics
 from lfbullet.types import wrap_angles
-from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import WorldSpec
 
 COLLISION_KINDS = ("obstacle", "wall", "robot", "moving_obstacle")

@@ -14,10 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet import __version__, metrics
+from lfbullet import metrics
 from lfbullet.faults import fault_log
 from lfbullet.files import write_text_atomic
 from lfbullet.simulation import RunResult
+from lfbullet.version import __version__
 
 TIMING_KEYS = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick")
 

@@ -1,23 +1,29 @@
-"""The steppable control loop: sense everything, then act everything (DESIGN §1).
+"""The steppable control loop: sense everything, then act everything (docs/architecture.md).
 
-``Simulation(world).run()`` loops :meth:`Simulation.step` (one control tick) until the stop
-condition; tests, the GUI and gym-style wrappers can drive ``step()`` themselves.
+One control tick is :meth:`Simulation.observe` (every robot's on-board Observation), the agents
+(:meth:`Simulation.decide`) and :meth:`Simulation.act` (apply the commands, send the radio
+messages, record, step physics); :meth:`Simulation.step` does all three and
+:meth:`Simulation.run` loops it until the stop condition. A program can drive some robots
+itself by calling observe / decide (with its own outputs for those robots) / act, as the
+Gymnasium and PettingZoo environments in :mod:`lfbullet.envs` do. A Simulation holds a physics
+client: use it as a context manager (``with Simulation(world) as sim: ...``) to release it.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from types import TracebackType
 
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext, KnownMap
 from lfbullet.agents.budget import Budget
-from lfbullet.agents.registry import stacks
 from lfbullet.comms import Radio
 from lfbullet.faults import FaultLayer
 from lfbullet.recorder import Recorder, Trajectory
+from lfbullet.registry import stacks
 from lfbullet.rng import RngBank
 from lfbullet.sim.engines import make_engine
 from lfbullet.sim.interface import Engine
@@ -64,7 +70,7 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
         context = AgentContext(
             name=robot.name,
             role=robot.role,
-            control_dt=1.0 / world.sim.control_hz,
+            control_dt=world.sim.control_dt,
             start_pose=robot.pose,
             rng=rngs.get(f"agents/{robot.name}"),
             goal=world.goal.position if world.goal else None,
@@ -90,7 +96,7 @@ class Simulation:
     def __init__(self, world: WorldSpec, options: RunOptions = RunOptions()) -> None:
         self.world = world
         self.options = options
-        self.control_dt = 1.0 / world.sim.control_hz
+        self.control_dt = world.sim.control_dt
         self.names = [r.name for r in world.robots]
         self.engine: Engine | None = None
         self.reset(world.seed)
@@ -119,39 +125,76 @@ class Simulation:
             (index[n], np.asarray(g), tol) for n, g, tol in leader_goals(self.world)
         ]
         self._truth = self.engine.truth()
+        self._observed: list[Observation | None] | None = None
 
-    def step(self) -> list[AgentOutput]:
-        """One control tick: sense all robots, let all agents think, act, step physics."""
+    def observe(self) -> list[Observation | None]:
+        """Every robot's Observation for this tick (in world order): its sensors read at the
+        tick's start state and the radio messages delivered to it, as the world's faults let
+        its firmware see them (None for a removed robot). Calling it again in the same tick
+        returns the same observations (sensors are read once per tick)."""
+        if self._observed is not None:
+            return self._observed
         engine = self.engine
         assert engine is not None
         self.faults.begin_tick(self.t)
         for index in self.faults.removals():
             engine.remove_robot(index)
-        truth = self._truth
-        frame = self.sensors.read(truth, self.t)
+        frame = self.sensors.read(self._truth, self.t)
+        self.recorder.scans(frame.ring)  # logged with this tick's record in act()
         inboxes = self.radio.deliver(self.tick)
         goal = self.world.goal.position if self.world.goal else None
-        outputs = []
-        for i, (robot, agent) in enumerate(zip(self.world.robots, self.agents, strict=True)):
-            obs = Observation(
-                t=self.t,
-                dt=self.control_dt,
-                name=robot.name,
-                role=robot.role,
-                encoders=frame.encoders[i],
-                accel=frame.accel[i],
-                gps=frame.gps[i],
-                ir=frame.ir[i],
-                ring=frame.ring[i],
-                inbox=inboxes[i],
-                goal=goal,
-                range_bearing=frame.range_bearing[i],
+        self._observed = [
+            self.faults.observation(
+                i,
+                Observation(
+                    t=self.t,
+                    dt=self.control_dt,
+                    name=robot.name,
+                    role=robot.role,
+                    encoders=frame.encoders[i],
+                    accel=frame.accel[i],
+                    gps=frame.gps[i],
+                    ir=frame.ir[i],
+                    ring=frame.ring[i],
+                    inbox=inboxes[i],
+                    goal=goal,
+                    range_bearing=frame.range_bearing[i],
+                ),
             )
-            seen = self.faults.observation(i, obs)
-            if seen is None:  # removed: no firmware runs
+            for i, robot in enumerate(self.world.robots)
+        ]
+        return self._observed
+
+    def decide(
+        self,
+        observations: Sequence[Observation | None],
+        external: Mapping[str, AgentOutput] | None = None,
+    ) -> list[AgentOutput]:
+        """Every robot's output for these observations (world order): its agent's tick, timed
+        by the budget, or for a robot named in ``external`` the output given there (its own
+        agent does not tick); a removed robot (observation None) outputs nothing."""
+        external = external or {}
+        outputs = []
+        for name, agent, obs in zip(self.names, self.agents, observations, strict=True):
+            if obs is None:  # removed: no firmware runs
                 outputs.append(_REMOVED)
-                continue
-            outputs.append(self.budget.measure(robot.name, _bind(agent, seen)))
+            elif name in external:
+                outputs.append(external[name])
+            else:
+                outputs.append(self.budget.measure(name, _bind(agent, obs)))
+        return outputs
+
+    def act(self, outputs: Sequence[AgentOutput]) -> None:
+        """Apply one output per robot (world order): wheel commands (through the world's
+        faults), radio broadcasts, status; record the tick, then step physics one control
+        period. Observes first if the program has not (sensors keep their once-per-tick
+        rhythm)."""
+        engine = self.engine
+        assert engine is not None
+        if len(outputs) != len(self.names):
+            raise ValueError(f"act() needs {len(self.names)} outputs, got {len(outputs)}")
+        self.observe()
+        truth = self._truth
         left, right = self.faults.wheels(
             np.array([o.command.left for o in outputs]),
             np.array([o.command.right for o in outputs]),
@@ -166,13 +209,18 @@ class Simulation:
             self.status[self.names[i]] = out.status
             if out.broadcast is not None and self.faults.can_send(i):
                 self.radio.send(self.tick, self.t, i, out.broadcast, truth.xy)
-        self.recorder.scans(frame.ring)
-        self.recorder.record(self.t, truth, outputs, engine.moving_obstacle_positions())
+        self.recorder.record(self.t, truth, list(outputs), engine.moving_obstacle_positions())
         engine.step_control_period()
         self.tick += 1
         self.t = self.tick * self.control_dt
+        self._observed = None
         self._truth = engine.truth()  # read once per tick: this tick's end, the next's start
         self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
+
+    def step(self) -> list[AgentOutput]:
+        """One control tick: observe all robots, let all agents think, act (step physics)."""
+        outputs = self.decide(self.observe())
+        self.act(outputs)
         return outputs
 
     def _ring_rays(self) -> list[int] | None:
@@ -239,9 +287,21 @@ class Simulation:
         )
 
     def close(self) -> None:
+        """Release the physics client (idempotent)."""
         if self.engine is not None:
             self.engine.close()
             self.engine = None
+
+    def __enter__(self) -> Simulation:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.close()
 
 
 _REMOVED = AgentOutput(WheelCommand(0.0, 0.0), mode="removed", status="removed")

@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.robot_model import EPUCK
 from lfbullet.recorder import Trajectory
 from lfbullet.types import wrap_angles
 from lfbullet.world.spec import TeamSpec, WorldSpec

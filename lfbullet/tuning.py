@@ -149,11 +149,8 @@ class TuningResult:
 def simulate_cost(task: tuple[WorldSpec, Callable[[RunResult], float]]) -> float:
     """One task of the pool: run the world, score the run."""
     world, cost = task
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         return float(cost(sim.run()))
-    finally:
-        sim.close()
 
 
 def evaluate_vectors(

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lfbullet.agents.base import Agent
-from lfbullet.agents.registry import register_stack
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.simulation import RunResult, Simulation
 from lfbullet.types import AgentOutput, Observation, WheelCommand
@@ -60,8 +60,5 @@ def run_ticks(sim: Simulation, ticks: int) -> None:
 
 def run_world(spec: WorldSpec) -> RunResult:
     """Run ``spec`` to its stop condition and release the physics client."""
-    sim = Simulation(spec)
-    try:
+    with Simulation(spec) as sim:
         return sim.run()
-    finally:
-        sim.close()

@@ -1,1 +1,35 @@
-"""On-board stacks that world files name in their ``agents`` block."""
+"""On-board stacks that world files name in their ``agents`` block.
+
+Importing this package registers every bundled stack in :mod:`lfbullet.registry` (each stack
+module registers itself with ``@register_stack``); add a new stack module to the list below.
+"""
+
+from lfbullet.agents import (
+    braitenberg,
+    flocker,
+    formation_follower,
+    go_to_goal,
+    hybrid,
+    path_follower,
+    route_driver,
+    route_planner,
+    step_probe,
+    swarm_followers,
+    swarm_leader,
+    torque_tracker,
+)
+
+__all__ = [
+    "braitenberg",
+    "flocker",
+    "formation_follower",
+    "go_to_goal",
+    "hybrid",
+    "path_follower",
+    "route_driver",
+    "route_planner",
+    "step_probe",
+    "swarm_followers",
+    "swarm_leader",
+    "torque_tracker",
+]

@@ -8,17 +8,15 @@ pybullet or ground truth.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
+from lfbullet.layout import ArenaSpec, ObstacleSpec
+from lfbullet.robot_model import EPUCK, DiffDriveGeometry, RingSpec
 from lfbullet.types import AgentOutput, Observation, Pose2D, TeamView
-
-if TYPE_CHECKING:  # world.spec imports the agent registry, which imports this module
-    from lfbullet.world.spec import ArenaSpec, ObstacleSpec, RingSpec
 
 
 @dataclass(frozen=True)
@@ -53,7 +51,6 @@ class AgentContext:
     ticks_per_rev: int = 1000
     estimator: str = DEFAULT_ESTIMATOR
     estimator_params: Any = None
-    extras: dict[str, Any] = field(default_factory=dict)
     known_map: KnownMap | None = None
     ring: RingSpec | None = None
     """The ranging ring fitted to this robot (its firmware knows its own hardware)."""

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from lfbullet.agents.base import Agent
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_wheels
+from lfbullet.registry import register_stack
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 
 

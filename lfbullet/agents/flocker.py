@@ -17,7 +17,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.arbitration import motor_schema
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_response
 from lfbullet.control.flocking import (
@@ -30,6 +29,7 @@ from lfbullet.control.flocking import (
     velocity_to_twist,
 )
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
 

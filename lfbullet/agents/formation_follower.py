@@ -28,7 +28,6 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_planner import front_range
 from lfbullet.control.drive import (
     TUNED_FILE_DOC,
@@ -38,8 +37,10 @@ from lfbullet.control.drive import (
 )
 from lfbullet.control.formation import CartesianLaw, ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import EPUCK, twist_to_wheels
+from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, repulsion
+from lfbullet.registry import register_stack
+from lfbullet.robot_model import EPUCK
 from lfbullet.schema import spec_field
 from lfbullet.types import (
     AgentOutput,

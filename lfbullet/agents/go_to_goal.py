@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.potential import PotentialParams, attraction, repulsion, with_vortex
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand, wrap_angle
 

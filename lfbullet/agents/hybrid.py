@@ -32,7 +32,6 @@ import numpy as np
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.formation_follower import _without_mates
 from lfbullet.agents.hybrid_tuning import OnlinePsoParams, OnlineTuner, TunedGains
-from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_planner import front_range
 from lfbullet.agents.team import Reference, TeamParams, TeamView
 from lfbullet.control.offset_point import OffsetPointLaw, offset_point_rates, slot_target
@@ -44,6 +43,7 @@ from lfbullet.planning.potential import (
     saturated_repulsion,
     with_vortex,
 )
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Pose2D, Twist, wrap_angle
 

@@ -23,11 +23,11 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.tracking import KanayamaGains, PathTracker
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
 from lfbullet.planning.polynomial import LiChenProblem, PolynomialPath, plan, to_path_frame
 from lfbullet.planning.polynomial import waypoints as path_waypoints
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 

@@ -20,7 +20,6 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.drive import (
     TUNED_FILE_DOC,
     TunedFile,
@@ -31,8 +30,10 @@ from lfbullet.control.drive import (
 )
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import EPUCK, twist_to_wheels
+from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.registry import register_stack
+from lfbullet.robot_model import EPUCK
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
 

@@ -17,7 +17,6 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.agents.route_driver import RouteLeg
 from lfbullet.control.drive import (
     TUNED_FILE_DOC,
@@ -30,6 +29,7 @@ from lfbullet.control.drive import (
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist
 

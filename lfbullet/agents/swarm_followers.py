@@ -15,10 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.agents.base import AgentContext
-from lfbullet.agents.registry import register_stack
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
 from lfbullet.control.consensus import LaplacianGains, laplacian_command
 from lfbullet.control.mataric import FriendLaw, MataricGains
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
 

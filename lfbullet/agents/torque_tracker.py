@@ -26,11 +26,11 @@ import numpy as np
 
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.path_follower import PathFollower, PathPlanParams
-from lfbullet.agents.registry import register_stack
 from lfbullet.control.nn_tracking import NNParams, TorqueGains, TorqueTracker
 from lfbullet.control.reference import MovingReference
 from lfbullet.control.tracking import Polyline
 from lfbullet.estimation.base import WheelArcs
+from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
 from lfbullet.types import AgentOutput, Observation, TorqueCommand
 

@@ -44,11 +44,10 @@ def bench_world(n: int, duration_s: float) -> WorldSpec:
 def measure(n: int, duration_s: float) -> tuple[float, float]:
     """(full-loop RTF, bare-stepping RTF) for N robots over ``duration_s`` of sim time."""
     world = bench_world(n, duration_s)
-    sim = Simulation(world)
-    start = time.perf_counter()
-    result = sim.run()
-    full = duration_s / (time.perf_counter() - start)
-    sim.close()
+    with Simulation(world) as sim:
+        start = time.perf_counter()
+        result = sim.run()
+        full = duration_s / (time.perf_counter() - start)
     wheels = result.trajectory.wheels[:-1]  # the last row is the end state, not a command
     engine = PhysicsEngine(world)
     start = time.perf_counter()

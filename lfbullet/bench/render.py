@@ -61,11 +61,8 @@ def run(quick: bool) -> str:
     world = dataclasses.replace(
         world, sim=dataclasses.replace(world.sim, duration_s=duration, stop="duration")
     )
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     renderers = ["tiny"] + (["egl"] if _egl_available(world) else [])
     workers = default_workers()
     rows = [

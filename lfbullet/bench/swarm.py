@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.agents.registry import stacks
+from lfbullet.registry import stacks
 from lfbullet.rng import RngBank
 from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor

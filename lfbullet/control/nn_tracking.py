@@ -43,7 +43,7 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.control.reference import ReferenceState
-from lfbullet.control.wheels import DiffDriveGeometry
+from lfbullet.robot_model import DiffDriveGeometry
 from lfbullet.schema import spec_field
 
 N_INPUTS = 7  # X = [1, T ṗ_r (2), T p̈_r (2), v, ω]

@@ -2,32 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.types import Twist, WheelCommand
-
-
-@dataclass(frozen=True, slots=True)
-class DiffDriveGeometry:
-    """Differential-drive geometry the firmware knows about its own robot (DESIGN §4)."""
-
-    wheel_radius_m: float = 0.0205
-    axle_m: float = 0.052
-    max_wheel_speed: float = 6.28  # rad/s
-    body_radius_m: float = 0.037  # the shell (diameter 0.074 m)
-    max_wheel_torque_nm: float = 0.005  # motor torque bound per wheel (N m)
-
-    @property
-    def max_speed_mps(self) -> float:
-        return self.wheel_radius_m * self.max_wheel_speed
-
-    @property
-    def max_turn_rate(self) -> float:
-        """Turn rate (rad/s) when spinning in place with both wheels at full speed."""
-        return 2.0 * self.max_speed_mps / self.axle_m
-
-
-EPUCK = DiffDriveGeometry()
 
 
 def twist_to_wheels(twist: Twist, geometry: DiffDriveGeometry = EPUCK) -> WheelCommand:

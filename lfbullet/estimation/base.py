@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-from lfbullet.control.wheels import DiffDriveGeometry
 from lfbullet.estimation.models import arc_step, ticks_to_arc
+from lfbullet.robot_model import DiffDriveGeometry
 from lfbullet.types import AccelReading, EncoderReading, Observation, Pose2D, wrap_angle
 
 

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter, KalmanFilter
 
-from lfbullet.control.wheels import DiffDriveGeometry
 from lfbullet.estimation.base import (
     AccelDeadReckoning,
     WheelArcs,
@@ -25,6 +24,7 @@ from lfbullet.estimation.base import (
     require_accel,
 )
 from lfbullet.estimation.models import accel_kf_matrices, actuator_noise, arc_jacobians, arc_step
+from lfbullet.robot_model import DiffDriveGeometry
 from lfbullet.types import GpsFix, Observation, Pose2D, wrap_angle
 
 # GPS observes x and y of either state vector.

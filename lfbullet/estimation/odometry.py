@@ -5,13 +5,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lfbullet.control.wheels import DiffDriveGeometry
 from lfbullet.estimation.base import (
     AccelDeadReckoning,
     EncoderPose,
     WheelModel,
     require_accel,
 )
+from lfbullet.robot_model import DiffDriveGeometry
 from lfbullet.types import Observation, Pose2D, wrap_angle
 
 

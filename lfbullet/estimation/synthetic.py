@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation.base import Estimator
+from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.types import AccelReading, EncoderReading, GpsFix, Observation, Pose2D
 
 

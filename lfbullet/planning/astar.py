@@ -16,9 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
-from lfbullet.world.geometry import signed_distance
-from lfbullet.world.spec import WorldSpec
+from lfbullet.layout import ArenaSpec, ObstacleSpec, signed_distance
+from lfbullet.robot_model import EPUCK
 
 _MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
@@ -56,21 +55,25 @@ class FreeMap:
 
 
 def free_map(
-    world: WorldSpec, cell_m: float = 0.01, inflate_m: float = EPUCK.body_radius_m
+    arena: ArenaSpec,
+    obstacles: tuple[ObstacleSpec, ...],
+    cell_m: float = 0.01,
+    inflate_m: float = EPUCK.body_radius_m,
 ) -> FreeMap:
-    """The world's static free space for the robot centre (obstacles and walls inflated)."""
-    half = 0.5 * np.asarray(world.arena.size, dtype=float)
+    """The static free space for the robot centre (static obstacles and walls inflated);
+    moving obstacles (those with ``motion``) are left out."""
+    half = 0.5 * np.asarray(arena.size, dtype=float)
     n_c, n_r = (int(math.ceil(2.0 * h / cell_m)) for h in half)
     xs = -half[0] + (np.arange(n_c) + 0.5) * cell_m
     ys = -half[1] + (np.arange(n_r) + 0.5) * cell_m
     gx, gy = np.meshgrid(xs, ys)
     points = np.column_stack([gx.ravel(), gy.ravel()])
     gap = np.full(len(points), np.inf)
-    for obstacle in world.obstacles:
+    for obstacle in obstacles:
         if obstacle.motion is None:
             assert obstacle.center is not None
             np.minimum(gap, signed_distance(points, obstacle, np.asarray(obstacle.center)), out=gap)
-    if world.arena.walls:
+    if arena.walls:
         np.minimum(gap, np.min(half - np.abs(points), axis=1), out=gap)
     return FreeMap(gap.reshape(n_r, n_c) > inflate_m, (-half[0], -half[1]), cell_m)
 
@@ -143,13 +146,17 @@ def path_length(points: list[tuple[float, float]]) -> float:
     return float(sum(math.dist(a, b) for a, b in zip(points[:-1], points[1:], strict=True)))
 
 
-def shortest_path_length(world: WorldSpec, cell_m: float = 0.01) -> float | None:
-    """Length (m) of the shortest collision-free path from the leader's start into the goal
-    disc (to its centre minus the tolerance), or None if there is none."""
-    if world.goal is None:
-        return None
-    leader = next((r for r in world.robots if r.role == "leader"), world.robots[0])
-    path = astar(free_map(world, cell_m), (leader.pose.x, leader.pose.y), world.goal.position)
+def shortest_path_length(
+    arena: ArenaSpec,
+    obstacles: tuple[ObstacleSpec, ...],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+    tolerance: float,
+    cell_m: float = 0.01,
+) -> float | None:
+    """Length (m) of the shortest collision-free path from ``start`` into the goal disc (to its
+    centre minus ``tolerance``), or None if there is none."""
+    path = astar(free_map(arena, obstacles, cell_m), start, goal)
     if path is None:
         return None
-    return max(0.0, path_length(path) - world.goal.tolerance)
+    return max(0.0, path_length(path) - tolerance)

@@ -49,12 +49,13 @@ from typing import Literal
 
 import numpy as np
 
+from lfbullet.layout import ArenaSpec, ObstacleSpec
 from lfbullet.planning.grid import GridParams, SensedGrid
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import VARIANTS
+from lfbullet.robot_model import RingSpec
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, RangeScan
-from lfbullet.world.spec import ArenaSpec, ObstacleSpec, RingSpec
 
 PlannerName = Literal["opso", "gpso", "dpso"]
 _SAMPLES = 4  # points checked along the straight move to a candidate waypoint

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.robot_model import EPUCK
 
 BODY_RADIUS_M = EPUCK.body_radius_m
 WHEEL_RADIUS_M = EPUCK.wheel_radius_m

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.robot_model import EPUCK
 from lfbullet.sim.epuck import MAX_WHEEL_SPEED, WHEEL_RADIUS_M
 from lfbullet.sim.pybullet_quiet import pb
 

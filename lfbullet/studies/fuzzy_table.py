@@ -74,11 +74,8 @@ def scenario(target: str, seed: int) -> WorldSpec:
 
 def _step_task(task: tuple[WorldSpec, str]) -> dict[str, Any]:
     world, robot = task
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     out: dict[str, Any] = {"collisions": len(result.trajectory.contacts)}
     for axis, (t, y, target) in step_responses(result, robot).items():
         out[axis] = step_metrics(t, y, target).as_dict()
@@ -176,11 +173,8 @@ def plot_responses(
 
 def _fig10_task(task: tuple[WorldSpec, str, str]) -> dict[str, Any]:
     world, mode, png = task
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     traj = result.trajectory
     robots = {r.name: robot_metrics(world, traj, i) for i, r in enumerate(world.robots)}
     team = team_metrics(world, traj, robots)

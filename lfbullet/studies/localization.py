@@ -22,7 +22,6 @@ from typing import Any
 import numpy as np
 
 from lfbullet.agents.route_driver import LocalizationProbe
-from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import (
     ESTIMATORS,
     EkfEncoderGpsParams,
@@ -31,6 +30,7 @@ from lfbullet.estimation import (
 )
 from lfbullet.progress import RunCounter
 from lfbullet.results import write_csv
+from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.simulation import Simulation
 from lfbullet.types import Observation, Pose2D
 from lfbullet.world import load_world
@@ -72,11 +72,8 @@ def without_faults(world: WorldSpec) -> WorldSpec:
 
 def record(world: WorldSpec) -> ProbeLog:
     """Run ``world`` once; the log of its (first) localization_probe robot."""
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     index = next((i for i, a in enumerate(sim.agents) if isinstance(a, LocalizationProbe)), None)
     if index is None:
         raise ValueError(f"world {world.name!r} has no robot running the localization_probe stack")
@@ -88,7 +85,7 @@ def record(world: WorldSpec) -> ProbeLog:
         truth=traj.pose[:ticks, index].copy(),
         observations=observations,
         start=world.robots[index].pose,
-        control_dt=1.0 / world.sim.control_hz,
+        control_dt=world.sim.control_dt,
     )
 
 

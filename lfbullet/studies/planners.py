@@ -98,17 +98,25 @@ def configured(world: WorldSpec, planner: str, particles: int | None = None) -> 
     return dataclasses.replace(world, agents=agents)
 
 
+def leader_shortest_path(world: WorldSpec) -> float | None:
+    """The A* yardstick from the leader's start into the goal disc (None: no goal or no path)."""
+    if world.goal is None:
+        return None
+    leader = next((r for r in world.robots if r.role == "leader"), world.robots[0])
+    start = (leader.pose.x, leader.pose.y)
+    return shortest_path_length(
+        world.arena, world.obstacles, start, world.goal.position, world.goal.tolerance
+    )
+
+
 def run_one(task: tuple[str, str, int, int | None, bool]) -> list[dict[str, Any]]:
     """One run: rows of COLUMNS, one per robot (planner columns taken from the leader)."""
     name, planner, seed, particles, trace = task
     world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, particles)
-    sim = Simulation(world, RunOptions(trace_memory=trace))
-    try:
+    with Simulation(world, RunOptions(trace_memory=trace)) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     doc = build_results(result, {"planner": planner})
-    shortest = shortest_path_length(world)
+    shortest = leader_shortest_path(world)
     leader_entry = next(e for e in doc["robots"].values() if e["role"] == "leader")
     iterations = leader_entry.get("planner", {}).get("iterations", 0)
     rows = []
@@ -265,11 +273,8 @@ def panels(out: Path, seed: int) -> None:
         images = []
         for planner in PLANNERS:
             world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner)
-            sim = Simulation(world)
-            try:
+            with Simulation(world) as sim:
                 result = sim.run()
-            finally:
-                sim.close()
             images.append(topdown(world, result.trajectory, planner, long_side_px=600))
         save_png(
             out / "panels" / f"{name}.png",

@@ -30,8 +30,8 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.agents.registry import stacks
 from lfbullet.parallel import evaluate
+from lfbullet.registry import stacks
 from lfbullet.results import write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.world import load_world

@@ -22,8 +22,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from lfbullet.control.wheels import EPUCK
 from lfbullet.metrics import clearance
+from lfbullet.robot_model import EPUCK
 
 if TYPE_CHECKING:
     from lfbullet.simulation import RunResult

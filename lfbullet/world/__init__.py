@@ -1,7 +1,7 @@
-"""World files: the frozen :class:`WorldSpec` and its loader (DESIGN §5)."""
+"""World files: the frozen :class:`WorldSpec` and its loader (docs/world_format.md)."""
 
 from lfbullet.world.errors import WorldError
-from lfbullet.world.load import load_world, parse_world
+from lfbullet.world.load import as_world, load_world, parse_world
 from lfbullet.world.spec import (
     AccelSpec,
     AgentSpec,
@@ -39,6 +39,7 @@ __all__ = [
     "SimSpec",
     "WorldError",
     "WorldSpec",
+    "as_world",
     "load_world",
     "parse_world",
 ]

@@ -11,13 +11,13 @@ import re
 
 import numpy as np
 
-from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
-from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
+from lfbullet.layout import signed_distance
+from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.robot_model import EPUCK
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults
-from lfbullet.world.geometry import signed_distance
 from lfbullet.world.spec import (
     MAX_WHEEL_TORQUE_NM,
     AgentSpec,

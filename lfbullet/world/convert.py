@@ -18,9 +18,9 @@ import typing
 from collections.abc import Iterable
 from typing import Any, Literal, TypeVar, Union
 
-from lfbullet.agents.registry import stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.files import resolve_data_path
+from lfbullet.registry import stacks
 from lfbullet.types import Pose2D, wrap_angle
 from lfbullet.world.errors import WorldError
 from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text

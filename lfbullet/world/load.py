@@ -10,7 +10,7 @@ import dataclasses
 import os
 from typing import Any
 
-from lfbullet.agents.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError
@@ -27,6 +27,14 @@ def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -
     """
     source = os.fspath(path)
     return parse_world(read_yaml_text(source, source), source, seed_override)
+
+
+def as_world(world: WorldSpec | str | os.PathLike[str], seed: int | None = None) -> WorldSpec:
+    """``world`` itself (a WorldSpec, with its seed replaced by ``seed`` if given) or the world
+    file at that path loaded with :func:`load_world`."""
+    if isinstance(world, WorldSpec):
+        return world if seed is None else dataclasses.replace(world, seed=seed)
+    return load_world(world, seed)
 
 
 def parse_world(text: str, source: str = "<memory>", seed_override: int | None = None) -> WorldSpec:

@@ -11,12 +11,40 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from lfbullet.control.wheels import EPUCK
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
+from lfbullet.layout import ArenaSpec, MotionSpec, ObstacleSpec, Vec2
+from lfbullet.robot_model import EPUCK, RingSpec
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
 
-Vec2 = tuple[float, float]
+# The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.layout,
+# lfbullet.robot_model) so that on-board planners can take them; re-exported here as part of
+# the world's schema.
+__all__ = [
+    "AccelSpec",
+    "AgentSpec",
+    "ArenaSpec",
+    "DisturbanceSpec",
+    "EncoderSlipSpec",
+    "EncoderSpec",
+    "FaultSpec",
+    "FormationSpec",
+    "GoalSpec",
+    "GpsSpec",
+    "IrSpec",
+    "MAX_WHEEL_TORQUE_NM",
+    "MotionSpec",
+    "ObstacleSpec",
+    "PayloadSpec",
+    "RadioSpec",
+    "RenderSpec",
+    "RingSpec",
+    "RobotSpec",
+    "SensorSuiteSpec",
+    "SimSpec",
+    "Vec2",
+    "WorldSpec",
+]
 
 
 @dataclass(frozen=True)
@@ -39,13 +67,15 @@ class SimSpec:
         "(docs/kinematic.md)",
     )
 
+    @property
+    def control_dt(self) -> float:
+        """The control period (s): 1 / control_hz."""
+        return 1.0 / self.control_hz
 
-@dataclass(frozen=True)
-class ArenaSpec:
-    size: Vec2 = spec_field(doc="arena width (x) and depth (y), centred on the origin", unit="m")
-    walls: bool = spec_field(True, doc="surround the arena with walls")
-    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m")
-    wall_height: float = spec_field(0.1, doc="height of walls", unit="m")
+    @property
+    def physics_dt(self) -> float:
+        """The physics step (s): 1 / physics_hz."""
+        return 1.0 / self.physics_hz
 
 
 @dataclass(frozen=True)
@@ -54,32 +84,6 @@ class GoalSpec:
     tolerance: float = spec_field(
         0.05, doc="a robot is at the goal when its centre is this close", unit="m"
     )
-
-
-@dataclass(frozen=True)
-class MotionSpec:
-    waypoints: tuple[Vec2, ...] = spec_field(
-        doc="points the obstacle's centre moves through (at least two)", unit="m"
-    )
-    speed_mps: float = spec_field(doc="constant speed along the waypoints", unit="m/s")
-    mode: Literal["loop", "pingpong"] = spec_field(
-        "pingpong", doc="loop: back to the first waypoint; pingpong: reverse at the ends"
-    )
-
-
-@dataclass(frozen=True)
-class ObstacleSpec:
-    shape: Literal["box", "cylinder"] = spec_field(doc="box or cylinder")
-    center: Vec2 | None = spec_field(
-        None,
-        doc="centre (required unless motion is given; then it starts at waypoints[0])",
-        unit="m",
-    )
-    size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m")
-    radius: float | None = spec_field(None, doc="cylinder: radius", unit="m")
-    yaw: float = spec_field(0.0, doc="box: rotation about z", unit="rad")
-    height: float = spec_field(0.1, doc="height", unit="m")
-    motion: MotionSpec | None = spec_field(None, doc="makes the obstacle move along waypoints")
 
 
 MAX_WHEEL_TORQUE_NM = EPUCK.max_wheel_torque_nm  # N m, the bound of a disturbance too
@@ -216,18 +220,6 @@ class FormationSpec:
     teams: tuple[TeamSpec, ...] = spec_field(
         (), doc="swarm teams: formations with neighbour graphs and targets, or flocks"
     )
-
-
-@dataclass(frozen=True)
-class RingSpec:
-    rays: int = spec_field(16, doc="number of rays, evenly spread over fov")
-    fov: float = spec_field(6.283185307179586, doc="angular spread of the rays", unit="rad")
-    angles: tuple[float, ...] | None = spec_field(
-        None, doc="explicit ray yaws in the robot frame (overrides rays and fov)", unit="rad"
-    )
-    range_m: float = spec_field(0.5, doc="maximum range", unit="m")
-    noise_std: float = spec_field(0.005, doc="Gaussian range noise", unit="m")
-    rate_hz: float = spec_field(20.0, doc="scan rate (at most control_hz)", unit="Hz")
 
 
 @dataclass(frozen=True)

@@ -20,13 +20,10 @@ WORLD = Path(__file__).resolve().parents[2] / "worlds" / "li_chen_2005.yaml"
 @pytest.fixture(scope="module")
 def run():
     world = load_world(WORLD)
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
         leader = sim.agents[0]
         return world, result, leader
-    finally:
-        sim.close()
 
 
 def test_pair_reaches_goal_without_collision(run):

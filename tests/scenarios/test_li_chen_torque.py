@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lfbullet.agents.registry import stacks
 from lfbullet.metrics import clearance
+from lfbullet.registry import stacks
 from lfbullet.simulation import Simulation
 from lfbullet.world.load import load_world
 

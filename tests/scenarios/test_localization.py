@@ -8,8 +8,8 @@ import typing
 import numpy as np
 import pytest
 
-from lfbullet.agents.registry import stacks
 from lfbullet.estimation import ESTIMATORS, EkfEncoderGps, GpsOnly
+from lfbullet.registry import stacks
 from lfbullet.sim.interface import TruthState
 from lfbullet.simulation import Simulation
 from lfbullet.studies import localization

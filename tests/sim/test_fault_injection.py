@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 
 from lfbullet.agents.base import Agent
-from lfbullet.agents.registry import register_stack
 from lfbullet.cli import main
-from lfbullet.control.wheels import EPUCK
+from lfbullet.registry import register_stack
 from lfbullet.render import style
 from lfbullet.render.topdown import Layout, topdown
 from lfbullet.rng import RngBank
+from lfbullet.robot_model import EPUCK
 from lfbullet.simulation import Simulation, build_agents
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world import WorldError

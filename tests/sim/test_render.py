@@ -46,11 +46,8 @@ def world():
 
 @pytest.fixture(scope="module")
 def result(world):
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         return sim.run()
-    finally:
-        sim.close()
 
 
 def _frames(path) -> tuple[int, int, int]:

@@ -15,7 +15,7 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from lfbullet.control.wheels import EPUCK
+from lfbullet.robot_model import EPUCK
 from lfbullet.sim import epuck, robot
 from lfbullet.types import wrap_angles
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.control.wheels import EPUCK
 from lfbullet.rng import RngBank
+from lfbullet.robot_model import EPUCK
 from lfbullet.sim.disturbance import TorqueDisturbance
 from lfbullet.sim.engine import PhysicsEngine
 from lfbullet.types import TorqueCommand, WheelCommand

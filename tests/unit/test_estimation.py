@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.control.wheels import EPUCK, DiffDriveGeometry
 from lfbullet.estimation import (
     ESTIMATORS,
     PAPER_PRESETS,
@@ -21,6 +20,7 @@ from lfbullet.estimation.synthetic import (
     run_estimator,
     synthesize,
 )
+from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.types import Observation, Pose2D, wrap_angles
 
 DT = 0.05

@@ -7,12 +7,12 @@ from dataclasses import replace
 
 import numpy as np
 
+from lfbullet.layout import ArenaSpec, ObstacleSpec
 from lfbullet.planning.route import RouteParams, RoutePlanner
 from lfbullet.rng import RngBank
 from lfbullet.simulation import build_agents
 from lfbullet.types import Pose2D
 from lfbullet.world.load import load_world
-from lfbullet.world.spec import ArenaSpec, ObstacleSpec
 
 WALL = ObstacleSpec(shape="box", center=(0.0, 0.0), size=(0.04, 0.8))
 ARENA = ArenaSpec(size=(2.0, 1.2))

@@ -102,11 +102,8 @@ def test_overshoot_hinge_per_axis_charges_each_axis_its_own_slope():
     from lfbullet.simulation import Simulation
     from lfbullet.tuning import StepCost
 
-    sim = Simulation(short(step_world("leader"), 1.0))
-    try:
+    with Simulation(short(step_world("leader"), 1.0)) as sim:
         result = sim.run()
-    finally:
-        sim.close()
 
     def cost(slope):
         return StepCost("leader", free_pct=-10.0, excess_s_per_pct=slope)(result)

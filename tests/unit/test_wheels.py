@@ -7,7 +7,8 @@ import math
 from hypothesis import given
 from hypothesis import strategies as st
 
-from lfbullet.control.wheels import EPUCK, twist_to_wheels, wheels_to_twist
+from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.robot_model import EPUCK
 from lfbullet.types import Twist, wrap_angle
 
 

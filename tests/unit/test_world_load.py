@@ -8,7 +8,7 @@ from typing import Literal
 
 import pytest
 
-from lfbullet.agents.registry import stacks
+from lfbullet.registry import stacks
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
 from lfbullet.world import (

@@ -1,0 +1,64 @@
+"""The stack registry: the names a world's ``agents`` block may use, their params and builders.
+
+It lives in the lowest layer and imports nothing of ours, so the world loader (which checks a
+role's parameters against the stack's params dataclass) and the stacks themselves (which
+register here when their module is imported) both depend on it and never on each other.
+The bundled stacks register when :mod:`lfbullet.agents` is imported, which ``import lfbullet``
+does; a user's own stack registers when the user imports its module (docs/extending.md).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, TypeVar
+
+# The stack a role runs when the world's agents block does not name one.
+DEFAULT_STACK_FOR_ROLE: dict[str, str] = {
+    "leader": "route_planner",
+    "follower": "formation_follower",
+    "solo": "go_to_goal",
+    "wanderer": "braitenberg",
+}
+
+AgentClass = TypeVar("AgentClass", bound=type)
+
+
+@dataclass(frozen=True)
+class StackInfo:
+    """One stack: ``build(context, params)`` makes its Agent (an ``lfbullet.agents.Agent``)."""
+
+    name: str
+    params: type
+    build: Callable[[Any, Any], Any]
+    doc: str
+    drive: str = "velocity"  # the robots[i].drive its commands are for: velocity or torque
+
+
+_STACKS: dict[str, StackInfo] = {}
+
+
+def register_stack(
+    name: str, params: type, doc: str, drive: str = "velocity"
+) -> Callable[[AgentClass], AgentClass]:
+    """Class decorator: make an Agent subclass available to world files as ``stack: name``.
+
+    ``drive`` says which wheel commands the stack sends: ``velocity`` (WheelCommand) or
+    ``torque`` (TorqueCommand); a world must give its robots the matching ``drive``.
+    """
+
+    def decorate(cls: AgentClass) -> AgentClass:
+        _STACKS[name] = StackInfo(name=name, params=params, build=cls, doc=doc, drive=drive)
+        return cls
+
+    return decorate
+
+
+def stacks() -> dict[str, StackInfo]:
+    """Every registered stack by name."""
+    return _STACKS
+
+
+def bundled_stacks() -> dict[str, StackInfo]:
+    """The package's own stacks (not ones that tests or users register at run time)."""
+    return {n: i for n, i in _STACKS.items() if i.build.__module__.startswith("lfbullet.")}
