@@ -18,15 +18,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from lfbullet.metrics import clearance
 from lfbullet.robot_model import EPUCK
-
-if TYPE_CHECKING:
-    from lfbullet.simulation import RunResult
+from lfbullet.simulation import RunResult
 
 IR_FALLOFF_M = 0.012  # e-folding distance of the e-puck IR response (control/braitenberg.py)
 
