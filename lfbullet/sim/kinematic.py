@@ -58,7 +58,7 @@ class KinematicEngine:
 
     def __init__(self, world: WorldSpec) -> None:
         self.world = world
-        self.control_dt = 1.0 / world.sim.control_hz
+        self.control_dt = world.sim.control_dt
         self.time_s = 0.0
         poses = np.array([[r.pose.x, r.pose.y, r.pose.yaw] for r in world.robots]).reshape(-1, 3)
         self._xy = poses[:, :2].copy()

@@ -1,7 +1,7 @@
 """The e-puck model in pybullet: spawn it, drive its wheels, read its wheel angles (DESIGN §4).
 
 The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
-:data:`lfbullet.control.wheels.EPUCK` (a test checks it). This module adds what a URDF cannot
+:data:`lfbullet.robot_model.EPUCK` (a test checks it). This module adds what a URDF cannot
 say: friction per link (grippy wheels, frictionless casters and shell), no velocity damping, and
 a velocity-controlled motor with bounded torque and the e-puck's speed limit — or, for a robot
 with ``drive: torque``, free wheels driven by the torques its firmware commands, and a payload.

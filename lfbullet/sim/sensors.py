@@ -81,7 +81,7 @@ class Sensors:
 
     def __init__(self, world: WorldSpec, engine: Engine, rngs: RngBank) -> None:
         self.engine = engine
-        self.control_dt = 1.0 / world.sim.control_hz
+        self.control_dt = world.sim.control_dt
         suites = [world.sensors_for(r.role) for r in world.robots]
         self.suites = suites
         self.ticks_per_rev = np.array([s.encoders.ticks_per_rev for s in suites])

@@ -52,6 +52,9 @@ LAYERS: dict[int, tuple[str, ...]] = {
     8: ("lfbullet.tuning", "lfbullet.tuner", "lfbullet.studies", "lfbullet.bench", "lfbullet.cli"),
     9: ("lfbullet",),  # the public API (lfbullet/__init__.py) sits on top of everything
 }
+# Modules that must not import the pybullet engine (the recorder takes its types from the engine
+# interface, so metrics and results load without pybullet).
+ENGINE_FREE = ("lfbullet.recorder", "lfbullet.metrics", "lfbullet.results")
 ON_BOARD = ("lfbullet.agents", "lfbullet.control", "lfbullet.estimation", "lfbullet.planning")
 ONLY_IN = {"pybullet": "lfbullet.sim", "pybullet_data": "lfbullet.sim", "cv2": "lfbullet.render"}
 # numpy.random names that hold no global state (a Generator must still be given a seed).
@@ -216,6 +219,8 @@ def violations(root: Path) -> list[str]:
             "lfbullet.simulation",
         ):
             bad.append(f"{where}: on-board code imports the simulator ({imp.target})")
+        if imp.module in ENGINE_FREE and imp.target.startswith("lfbullet.sim.engine"):
+            bad.append(f"{where}: imports the pybullet engine ({imp.target})")
         if theirs > own:
             bad.append(f"{where}: imports {imp.target} from a higher layer ({theirs} > {own})")
         if unit(imp.module) != unit(imp.target):
@@ -233,15 +238,12 @@ def test_every_module_is_in_the_layer_table():
     assert [m for m in modules if layer_of(m) is None] == []
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="pending issue 14: TruthState/ContactEvent move out of sim/engine.py",
-)
 def test_recorder_and_metrics_load_without_the_engine():
+    """The recorder takes its truth and contact types from the engine interface, so metrics,
+    results and their unit tests never load pybullet."""
     found, _ = imports(PACKAGE)
-    assert [
-        i for i in found if i.module == "lfbullet.recorder" and i.target.startswith("lfbullet.sim")
-    ] == []
+    recorder = {i.target for i in found if i.module == "lfbullet.recorder"}
+    assert "lfbullet.sim.engine" not in recorder
     code = "import sys, lfbullet.metrics, lfbullet.recorder; print('pybullet' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
@@ -306,6 +308,11 @@ BYPASSES = {
         "world/load.py",
         "import importlib\n\n_M = importlib.import_module('lfbullet.' + 'agents')\n",
         "computed",
+    ),
+    "the recorder importing the engine": (
+        "recorder.py",
+        "from lfbullet.sim.engine import PhysicsEngine\n",
+        "pybullet engine",
     ),
     "global numpy random": ("control/fuzzy.py", "_X = np.random.normal()\n", "numpy.random"),
     "a cycle inside one layer": (
