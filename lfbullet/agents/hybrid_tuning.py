@@ -23,21 +23,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 
+from lfbullet.agents.base import AgentContext
+from lfbullet.agents.team import Reference, TeamView
 from lfbullet.control.offset_point import offset_point_rates, slot_target
 from lfbullet.planning.potential import repulsion_from_points, with_vortex
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import Constriction
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, wrap_angles
-
-if TYPE_CHECKING:  # the stack module imports this one
-    from lfbullet.agents.base import AgentContext
-    from lfbullet.agents.hybrid import HybridParams
-    from lfbullet.agents.team import Reference, TeamView
 
 
 @dataclass(frozen=True)
@@ -78,7 +75,9 @@ class TunedGains:
 class OnlineTuner:
     """Two small swarms (leading: speed, D; following: a1, a2) driven one budget per tick."""
 
-    def __init__(self, stack: HybridParams, context: AgentContext, gains: TunedGains) -> None:
+    def __init__(self, stack: Any, context: AgentContext, gains: TunedGains) -> None:
+        """``stack``: the hybrid stack's HybridParams (lfbullet.agents.hybrid, which imports
+        this module, so the type is not named here)."""
         self.params, self.stack, self.context, self.gains = stack.pso, stack, context, gains
         start = {
             "lead": np.array([gains.speed_mps, gains.repulsion_gain]),

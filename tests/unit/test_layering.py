@@ -35,6 +35,7 @@ LAYERS: dict[int, tuple[str, ...]] = {
         "lfbullet.parallel",
         "lfbullet.progress",
         "lfbullet.quiet",
+        "lfbullet.files",
     ),
     2: ("lfbullet.estimation", "lfbullet.control", "lfbullet.planning"),
     3: ("lfbullet.world",),
@@ -49,7 +50,14 @@ LAYERS: dict[int, tuple[str, ...]] = {
         "lfbullet.envs",
         "lfbullet.runner",
     ),
-    8: ("lfbullet.tuning", "lfbullet.tuner", "lfbullet.studies", "lfbullet.bench", "lfbullet.cli"),
+    8: (
+        "lfbullet.tuning",
+        "lfbullet.tuner",
+        "lfbullet.studies",
+        "lfbullet.bench",
+        "lfbullet.cli",
+        "lfbullet.run_lock",
+    ),
     9: ("lfbullet",),  # the public API (lfbullet/__init__.py) sits on top of everything
 }
 # Modules that must not import the pybullet engine (the recorder takes its types from the engine
@@ -71,7 +79,9 @@ class Import:
 def unit(module: str) -> str:
     """The layer-table entry a module belongs to (its longest matching prefix)."""
     entries = [e for layer in LAYERS.values() for e in layer]
-    matches = [e for e in entries if module == e or module.startswith(e + ".")]
+    matches = [
+        e for e in entries if module == e or (e != "lfbullet" and module.startswith(e + "."))
+    ]
     return max(matches, key=len) if matches else ""
 
 
