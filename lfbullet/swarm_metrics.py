@@ -30,8 +30,8 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.robot_model import EPUCK
 from lfbullet.recorder import Trajectory
+from lfbullet.robot_model import EPUCK
 from lfbullet.types import wrap_angles
 from lfbullet.world.spec import TeamSpec, WorldSpec
 from lfbullet.world.teams import team_goal, team_members, team_slot

@@ -44,6 +44,7 @@ LAYERS: dict[int, tuple[str, ...]] = {
     6: ("lfbullet.simulation", "lfbullet.recorder"),
     7: (
         "lfbullet.metrics",
+        "lfbullet.swarm_metrics",
         "lfbullet.step_response",
         "lfbullet.results",
         "lfbullet.render",
@@ -220,7 +221,7 @@ def violations(root: Path) -> list[str]:
             continue
         own, theirs = layer_of(imp.module), layer_of(imp.target)
         if own is None:
-            bad.append(f"{where}: {imp.module} is not in the layer table")
+            bad.append(f"{imp.module} is not in the layer table")
             continue
         if theirs is None:
             continue  # reported for the module itself
@@ -236,7 +237,7 @@ def violations(root: Path) -> list[str]:
         if unit(imp.module) != unit(imp.target):
             edges.add((unit(imp.module), unit(imp.target)))
     bad += [f"import cycle between {c}" for c in _cycles(edges)]
-    return bad + random_state(root)
+    return list(dict.fromkeys(bad + random_state(root)))
 
 
 def test_the_package_keeps_the_house_rules():
