@@ -80,10 +80,10 @@ class NNParams:
     )
     y_m: float = spec_field(1.0, doc="Y_M: assumed bound on the ideal weights' norm", ge=0.0)
     j: float = spec_field(
-        0.02, doc="J: switching gain against τ̄d and the approximation error", unit="N", ge=0.0
+        0.08, doc="J: switching gain against τ̄d and the approximation error", unit="N", ge=0.0
     )
     j_width: float = spec_field(
-        0.02, doc="ε: boundary layer of the switching term", unit="m/s", gt=0.0
+        0.04, doc="ε: boundary layer of the switching term", unit="m/s", gt=0.0
     )
     init_scale: float = spec_field(
         1.0, doc="hidden weights V̂ start uniform in ±init_scale (Ŵ starts at 0)", ge=0.0
