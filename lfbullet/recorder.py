@@ -30,7 +30,7 @@ class Trajectory:
     t: np.ndarray  # (T,)
     pose: np.ndarray  # (T, N, 3) true x, y, yaw
     estimate: np.ndarray  # (T, N, 3) agent's belief (NaN where the agent keeps none)
-    wheels: np.ndarray  # (T, N, 2) commanded wheel speeds, rad/s
+    wheels: np.ndarray  # (T, N, 2) commanded wheel speeds, rad/s (torque drive: N m)
     modes: list[list[str]]  # T lists of N mode names
     moving: np.ndarray  # (T, M, 2) moving obstacle centres
     contacts: tuple[Contact, ...]
