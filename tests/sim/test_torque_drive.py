@@ -14,8 +14,9 @@ from lfbullet.rng import RngBank
 from lfbullet.robot_model import EPUCK
 from lfbullet.sim.disturbance import TorqueDisturbance
 from lfbullet.sim.engine import PhysicsEngine
+from lfbullet.simulation import Simulation
 from lfbullet.types import TorqueCommand, WheelCommand
-from tests.helpers import world
+from tests.helpers import run_ticks, world
 
 R = EPUCK.wheel_radius_m
 MASS, WHEEL_SPIN_INERTIA = 0.15, 2.10e-6  # urdf/epuck.urdf: total mass, wheel iyy
@@ -152,3 +153,24 @@ def test_sinusoidal_disturbance_is_the_closed_form():
     disturbance = TorqueDisturbance(term, np.random.default_rng(0))
     for t in (0.0, 0.1, 0.125, 0.3):
         assert disturbance.at(t) == pytest.approx(np.array([0.001, -0.002]) * np.sin(4 * np.pi * t))
+
+
+def test_a_torque_robot_can_fail_by_motor_and_by_removal():
+    """Faults meet torque drive: a motor failure zeroes the torques, a removed robot is skipped."""
+    text = torque_world(", disturbance: [{kind: constant, left_nm: 0.0005, right_nm: 0.0005}]")
+    text += """faults:
+  - {kind: motor_failure, robot: a, start_s: 0.0, end_s: 1.0}
+  - {kind: robot_removed, robot: a, start_s: 1.5}
+sim: {duration_s: 2.0, stop: duration}
+"""
+    spec = world(text)
+    sim = Simulation(spec)
+    try:
+        run_ticks(sim, 20)  # 1 s: motors dead, only τ̄d acts: the robot rolls backwards
+        assert sim.engine.truth().velocity[0, 0] == pytest.approx(
+            -2 * 0.0005 / (R * m_eff(MASS)), rel=0.05
+        )
+        run_ticks(sim, 20)  # the robot is taken out at 1.5 s; nothing breaks
+        assert sim.engine.removed[0]
+    finally:
+        sim.close()
