@@ -36,6 +36,7 @@ from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import one_line
 from lfbullet.world.safe_yaml import MAX_FILE_BYTES
 from lfbullet.world.spec import WorldSpec
+from lfbullet.world.stack_checks import world_warnings
 
 DEFAULT_WORLD = WORLDS_DIR / "default.yaml"
 MAX_DURATION_S = 1e5
@@ -238,6 +239,8 @@ def run_world(args: argparse.Namespace) -> int:
     world_file = resolve_world(args.world)
     world = load_world(world_file, seed_override=args.seed)
     world = apply_overrides(world, args)
+    for warning in world_warnings(world):
+        print(f"lfbullet: warning: {world.source}: {one_line(warning)}", file=sys.stderr)
     if args.gui and world.sim.engine == "kinematic":
         raise UsageError(f"--gui: {args.world} runs sim.engine kinematic; the GUI needs dynamic")
     check_video_target(args.video)

@@ -21,8 +21,8 @@ Vec2 = tuple[float, float]
 class ArenaSpec:
     size: Vec2 = spec_field(doc="arena width (x) and depth (y), centred on the origin", unit="m")
     walls: bool = spec_field(True, doc="surround the arena with walls")
-    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m")
-    wall_height: float = spec_field(0.1, doc="height of walls", unit="m")
+    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m", le=1.0)
+    wall_height: float = spec_field(0.1, doc="height of walls", unit="m", le=10.0)
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ class ObstacleSpec:
     size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m")
     radius: float | None = spec_field(None, doc="cylinder: radius", unit="m")
     yaw: float = spec_field(0.0, doc="box: rotation about z", unit="rad")
-    height: float = spec_field(0.1, doc="height", unit="m")
+    height: float = spec_field(0.1, doc="height", unit="m", le=10.0)
     motion: MotionSpec | None = spec_field(None, doc="makes the obstacle move along waypoints")
 
 

@@ -19,6 +19,7 @@ from lfbullet.faults import fault_log
 from lfbullet.files import write_text_atomic
 from lfbullet.simulation import RunResult
 from lfbullet.version import __version__
+from lfbullet.world.stack_checks import world_warnings
 
 TIMING_KEYS = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick")
 
@@ -66,6 +67,7 @@ def build_results(result: RunResult, parameters: dict[str, Any]) -> dict[str, An
         "radio": result.radio,
         "contacts": [asdict(c) for c in traj.contacts],
         "faults": fault_log(world.faults),
+        "warnings": list(world_warnings(world)),  # set-ups that load but are likely slips
     }
 
 

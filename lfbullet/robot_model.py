@@ -39,13 +39,14 @@ EPUCK = DiffDriveGeometry()
 # Height of the IR ring and of the ranging ring's rays above the floor (m): obstacles lower than
 # this are invisible to them.
 SENSOR_HEIGHT_M = 0.033
+MAX_RAYS = 4096  # rays of one ranging ring (a lidar has a few thousand)
 
 
 # A ranging ring, as a world's ``sensors.<role>.ring`` fits it (its docs are generated from the
 # fields, so the class has no docstring of its own).
 @dataclass(frozen=True)
 class RingSpec:
-    rays: int = spec_field(16, doc="number of rays, evenly spread over fov")
+    rays: int = spec_field(16, doc="number of rays, evenly spread over fov", le=MAX_RAYS)
     fov: float = spec_field(6.283185307179586, doc="angular spread of the rays", unit="rad")
     angles: tuple[float, ...] | None = spec_field(
         None, doc="explicit ray yaws in the robot frame (overrides rays and fov)", unit="rad"

@@ -10,6 +10,8 @@ from lfbullet.types import AgentOutput, Observation, WheelCommand
 
 @register_stack("braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance")
 class Braitenberg(Agent):
+    needs = ("ir",)  # steers by its IR ring alone
+
     def tick(self, obs: Observation) -> AgentOutput:
         if obs.ir is None:
             return AgentOutput(WheelCommand(0.0, 0.0), mode="no_ir")

@@ -87,7 +87,7 @@ class FormationFollowerParams:
     )
     trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s", ge=0.0)
     trail_spacing_m: float = spec_field(
-        0.01, doc="spacing of the remembered leader positions", unit="m", gt=0.0
+        0.01, doc="spacing of the remembered leader positions", unit="m", ge=1e-4
     )
     leader_gap_m: float = spec_field(
         0.05,
@@ -157,6 +157,8 @@ class Trail:
     doc="follower: §5.2 leader–follower law on the radioed leader state, ring avoidance",
 )
 class FormationFollower(Agent):
+    needs = ("leader",)  # keeps its slot relative to the one leader
+
     def __init__(self, context: AgentContext, params: FormationFollowerParams) -> None:
         super().__init__(context, params)
         self.estimator = context.new_estimator()

@@ -53,15 +53,15 @@ class PathPlanParams:
     crosspoints: Literal["foot", "particle"] = spec_field(
         "foot", doc="cross points solved as perpendicular feet, or searched (paper's layout)"
     )
-    particles: int = spec_field(20, doc="PSO swarm size (paper: 20)")
+    particles: int = spec_field(20, doc="PSO swarm size (paper: 20)", ge=2, le=10_000)
     iterations: int = spec_field(
-        1200, doc="PSO iterations of the one plan at start (paper: 1200)", ge=1
+        1200, doc="PSO iterations of the one plan at start (paper: 1200)", ge=1, le=1_000_000
     )
     speed_mps: float = spec_field(
         0.06, doc="speed of the reference point along the path", unit="m/s", gt=0.0
     )
     spacing_m: float = spec_field(
-        0.002, doc="waypoint spacing of the tracked polyline", unit="m", gt=0.0
+        0.002, doc="waypoint spacing of the tracked polyline", unit="m", ge=1e-4
     )
 
     def __post_init__(self) -> None:
@@ -106,6 +106,8 @@ def plan_path(
     doc="plan a Li-Chen PSO polynomial path at start, track it (Kanayama), broadcast pose",
 )
 class PathFollower(Agent):
+    needs = ("goal",)  # plans one path to the goal at start
+
     def __init__(self, context: AgentContext, params: PathFollowerParams) -> None:
         super().__init__(context, params)
         if context.goal is None:

@@ -85,6 +85,8 @@ def front_range(scan: RangeScan, half_width: float = 0.8) -> float:
     "route_planner", RoutePlannerParams, doc="leader: on-board OPSO/GPSO/DPSO route planning"
 )
 class RoutePlannerAgent(Agent):
+    needs = ("goal", "ring")  # plans to the goal around what its ring has seen
+
     def __init__(self, context: AgentContext, params: RoutePlannerParams) -> None:
         super().__init__(context, params)
         if context.goal is None:

@@ -153,7 +153,9 @@ class FuzzyConfig:
     d_scale_m: float = spec_field(
         0.1, doc="position error at which e_d is fully N or P (untuned layout)", unit="m", gt=0.0
     )
-    grid_points: int = spec_field(201, doc="samples of each output universe for the centroid", ge=2)
+    grid_points: int = spec_field(
+        201, doc="samples of each output universe for the centroid", ge=2, le=100_001
+    )
     rules: Literal["standard", "slow_forward", "decoupled"] = spec_field(
         "standard",
         doc="rule base: standard, slow_forward (v = P whenever far ahead) or decoupled"

@@ -8,17 +8,19 @@ estimator meets them exactly as firmware would.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
 from lfbullet.estimation.models import arc_step, ticks_to_arc
 from lfbullet.robot_model import DiffDriveGeometry
+from lfbullet.schema import spec_field
 from lfbullet.types import AccelReading, EncoderReading, Observation, Pose2D, wrap_angle
 
 
-def param(default: Any, doc: str, unit: str = "") -> Any:
-    """A params field documented the way world-file fields are (docs/world_format.md)."""
-    return field(default=default, metadata={"doc": doc, "unit": unit})
+def param(default: Any, doc: str, unit: str = "", **bounds: float) -> Any:
+    """A params field documented (and bounded: ``gt``, ``ge``, ``le``) the way world-file fields
+    are (docs/world_format.md)."""
+    return spec_field(default, doc=doc, unit=unit, **bounds)
 
 
 @runtime_checkable
@@ -44,9 +46,9 @@ class WheelModel:
     """
 
     wheel_radius_m: float | None = param(
-        None, "wheel radius R assumed (null: the robot's own)", "m"
+        None, "wheel radius R assumed (null: the robot's own)", "m", gt=0.0
     )
-    axle_m: float | None = param(None, "axle length b assumed (null: the robot's own)", "m")
+    axle_m: float | None = param(None, "axle length b assumed (null: the robot's own)", "m", gt=0.0)
 
     def resolve(self, geometry: DiffDriveGeometry) -> tuple[float, float]:
         """(R, b) in metres: the explicit values, else the robot's own."""

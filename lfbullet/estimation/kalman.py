@@ -43,10 +43,12 @@ class KfAccelGpsParams(WheelModel):
     GPS; see PAPER_PRESETS). ``initial_var`` is Σ0 = initial_var·I (the paper's 0.001).
     """
 
-    k1: float = param(0.05, "actuator-noise rate of x, y (R = diag(k1, k1, k2, k2)·dt)", "m^2/s")
-    k2: float = param(0.05, "actuator-noise rate of vx, vy", "m^2/s^3")
-    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m")
-    initial_var: float = param(0.001, "initial covariance Σ0 = initial_var·I")
+    k1: float = param(
+        0.05, "actuator-noise rate of x, y (R = diag(k1, k1, k2, k2)·dt)", "m^2/s", ge=0.0
+    )
+    k2: float = param(0.05, "actuator-noise rate of vx, vy", "m^2/s^3", ge=0.0)
+    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m", gt=0.0)
+    initial_var: float = param(0.001, "initial covariance Σ0 = initial_var·I", ge=0.0)
 
 
 @dataclass(frozen=True)
@@ -62,10 +64,10 @@ class EkfEncoderGpsParams(WheelModel):
     is Σ0 (the paper's diag(1, 1, 0.01)).
     """
 
-    k: float = param(1e-4, "actuator noise R_t = diag(k|Δs_r|, k|Δs_l|)", "m")
-    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m")
+    k: float = param(1e-4, "actuator noise R_t = diag(k|Δs_r|, k|Δs_l|)", "m", ge=0.0)
+    gps_std_m: float = param(0.01, "GPS noise the filter assumes (Q = σ²·I)", "m", gt=0.0)
     initial_var: tuple[float, float, float] = param(
-        (1.0, 1.0, 0.01), "initial covariance Σ0 = diag(x, y, θ)", "m^2, m^2, rad^2"
+        (1.0, 1.0, 0.01), "initial covariance Σ0 = diag(x, y, θ)", "m^2, m^2, rad^2", ge=0.0
     )
 
 

@@ -38,7 +38,11 @@ _SHIFTS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 class GridParams:
     cell_m: float = spec_field(0.04, doc="grid cell size of the obstacle memory", unit="m", gt=0.0)
     size_m: float = spec_field(
-        4.0, doc="side of the square memory, centred between start and goal", unit="m", gt=0.0
+        4.0,
+        doc="side of the square memory, centred between start and goal",
+        unit="m",
+        gt=0.0,
+        le=1000.0,
     )
     block_m: float = spec_field(
         0.067,
@@ -56,9 +60,9 @@ class GridParams:
     evidence_max: int = spec_field(
         20, doc="evidence saturates here (one byte per cell)", ge=1, le=255
     )
-    occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied", ge=1)
+    occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied", ge=1, le=255)
     relax_iters: int = spec_field(
-        40, doc="most geodesic relaxation sweeps per tick (continued next tick)", ge=1
+        40, doc="most geodesic relaxation sweeps per tick (continued next tick)", ge=1, le=10_000
     )
 
     def __post_init__(self) -> None:

@@ -65,10 +65,15 @@ _UNREACHABLE_M = 1.0  # cost-to-goal excess given to candidates the geodesic can
 @dataclass(frozen=True)
 class RouteParams:
     planner: PlannerName = spec_field("dpso", doc="swarm variant: opso, gpso or dpso")
-    particles: int = spec_field(30, doc="swarm size", ge=2)
-    iterations_per_tick: int = spec_field(5, doc="swarm iterations run every control tick", ge=1)
+    particles: int = spec_field(30, doc="swarm size", ge=2, le=10_000)
+    iterations_per_tick: int = spec_field(
+        5, doc="swarm iterations run every control tick", ge=1, le=10_000
+    )
     schedule_iterations: int = spec_field(
-        1000, doc="T of the variant's schedule (DPSO's w and c1, c2 run over T iterations)", ge=1
+        1000,
+        doc="T of the variant's schedule (DPSO's w and c1, c2 run over T iterations)",
+        ge=1,
+        le=10_000_000,
     )
     step_radius_m: float = spec_field(
         0.15, doc="waypoints lie within this distance", unit="m", gt=0.0

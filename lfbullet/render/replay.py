@@ -180,7 +180,14 @@ def _stream(job: _Job, chunks: list[tuple[int, int]], workers: int, recorder) ->
     # spawn, not fork: the parent may hold native threads (OpenCV, an EGL driver) whose locks a
     # forked child would inherit held. Callers' scripts therefore need an __main__ guard.
     context = multiprocessing.get_context("spawn")
-    with context.Pool(workers, initializer=_init_worker, initargs=(job,)) as pool:
+    # Workers start with SIGINT ignored (an ignored signal stays ignored across exec), so a
+    # Ctrl-C while they import and build their scene cannot print their tracebacks.
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        pool = context.Pool(workers, initializer=_init_worker, initargs=(job,))
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    with pool:
         todo = iter(chunks)
         pending = collections.deque(
             pool.apply_async(_render_chunk, (bounds,))
@@ -232,6 +239,8 @@ def export_video(
                 renderer = _stream(job, chunks, workers, recorder)
         except KeyboardInterrupt:
             interrupted = True
+    if interrupted and recorder.active and recorder.frames == 0 and path is not None:
+        Path(path).unlink(missing_ok=True)  # stopped before a frame: no placeholder video
     return VideoReport(
         path=str(Path(path)) if path is not None else "",
         codec=recorder.codec,

@@ -121,7 +121,8 @@ class VideoRecorder:
         self.fps = float(fps)
         self.size = (width, height)
         self.frames = 0
-        self._tmp = self.path.with_name(f".{self.path.stem}.part{self.path.suffix}")
+        # Beside the target, unique to this process: two writers never share a temp file.
+        self._tmp = self.path.with_name(f".{self.path.stem}.{os.getpid()}.part{self.path.suffix}")
         self._writer: _Encoder | None = None
 
     def __enter__(self) -> VideoRecorder:
@@ -192,7 +193,7 @@ def save_png(path: str | os.PathLike[str], image: np.ndarray) -> Path:
     ok, data = cv2.imencode(".png", cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
     if not ok:
         raise OSError(f"cannot encode {target} as PNG")
-    tmp = target.with_name(f".{target.name}.tmp")
+    tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")  # unique to this writer
     tmp.write_bytes(data.tobytes())
     os.replace(tmp, target)
     return target

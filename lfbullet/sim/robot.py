@@ -25,11 +25,12 @@ from pathlib import Path
 
 import numpy as np
 
+from lfbullet.files import URDF_DIR
 from lfbullet.robot_model import EPUCK
 from lfbullet.sim.epuck import MAX_WHEEL_SPEED, WHEEL_RADIUS_M
 from lfbullet.sim.pybullet_quiet import pb
 
-URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "epuck.urdf"
+URDF_PATH: Path = URDF_DIR / "epuck.urdf"  # urdf/ of the checkout, or of the installed package
 
 # pybullet's base position is the centre of mass, 8 mm below the axle (see the URDF header).
 BASE_COM_HEIGHT_M = WHEEL_RADIUS_M - 0.008

@@ -28,13 +28,14 @@ import numpy as np
 from lfbullet.control.drive import save_tuned
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig, repair
+from lfbullet.files import DATA_ROOT
 from lfbullet.parallel import Backend
 from lfbullet.tuning import RoleOverride, StepCost, TuningProblem, TuningResult, tune
 from lfbullet.types import Pose2D
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = DATA_ROOT  # the checkout (or the installed package) holding worlds/
 # target -> (world file, tuned role, robot whose response is scored)
 TARGETS = {
     "follower": ("step_follower.yaml", "follower", "f1"),

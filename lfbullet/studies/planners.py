@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from lfbullet.files import DATA_ROOT
 from lfbullet.parallel import evaluate
 from lfbullet.planning.astar import shortest_path_length
 from lfbullet.results import build_results, write_csv
@@ -23,7 +24,7 @@ from lfbullet.simulation import RunOptions, Simulation
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = DATA_ROOT  # the checkout (or the installed package) holding worlds/
 WORLDS = (
     "static_simple",
     "rectangular_room",

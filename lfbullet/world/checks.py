@@ -14,7 +14,7 @@ import numpy as np
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.layout import signed_distance
 from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
-from lfbullet.robot_model import EPUCK
+from lfbullet.robot_model import EPUCK, MAX_RAYS
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults
@@ -341,6 +341,8 @@ def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:
                 raise WorldError(f"{p}.fov", f"{ring.fov:g} rad is more than a full turn")
         elif not ring.angles:
             raise WorldError(f"{p}.angles", "needs at least one angle (or omit it)")
+        elif len(ring.angles) > MAX_RAYS:
+            raise WorldError(f"{p}.angles", f"{len(ring.angles)} rays: at most {MAX_RAYS}")
         _positive(ring.range_m, f"{p}.range_m")
         _non_negative(ring.noise_std, f"{p}.noise_std")
         _rate(ring.rate_hz, control_hz, f"{p}.rate_hz")

@@ -150,7 +150,12 @@ def load_referenced(name: str, schema: type[T], path: str) -> T:
 
 
 def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
-    """The field's own bounds (``spec_field(gt=..., ge=...)``) on a number from the file."""
+    """The field's own bounds (``spec_field(gt=..., ge=...)``) on a number from the file, or on
+    each number of a tuple of them (``initial_var: [1, 1, 0.01]``)."""
+    if isinstance(value, tuple):
+        for i, item in enumerate(value):
+            _check_bounds(f, item, f"{path}[{i}]")
+        return
     if not isinstance(value, int | float) or isinstance(value, bool):
         return
     gt, ge, le = (f.metadata.get(key) for key in ("gt", "ge", "le"))

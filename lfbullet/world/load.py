@@ -14,8 +14,10 @@ from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError
+from lfbullet.world.estimate import check_estimate
 from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec, WorldSpec
+from lfbullet.world.stack_checks import check_stacks
 
 __all__ = ["WorldError", "load_world", "parse_world", "world_from_data"]
 
@@ -76,7 +78,10 @@ def _build(data: Any, source: str, seed_override: int | None) -> WorldSpec:
             )
         world = dataclasses.replace(world, seed=seed_override)
     check_world(world)
-    return dataclasses.replace(world, agents=_with_default_agents(world), source=source)
+    world = dataclasses.replace(world, agents=_with_default_agents(world), source=source)
+    check_stacks(world)  # what each stack needs, once every role has its stack
+    check_estimate(world)
+    return world
 
 
 def _with_default_agents(world: WorldSpec) -> dict[str, AgentSpec]:

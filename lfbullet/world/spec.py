@@ -17,6 +17,8 @@ from lfbullet.robot_model import EPUCK, RingSpec
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D
 
+MAX_TICKS_PER_REV = 1_000_000  # encoder resolution (real ones: up to ~10^5); more overflows
+
 # The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.layout,
 # lfbullet.robot_model) so that on-board planners can take them; re-exported here as part of
 # the world's schema.
@@ -258,7 +260,9 @@ class EncoderSlipSpec:
 
 @dataclass(frozen=True)
 class EncoderSpec:
-    ticks_per_rev: int = spec_field(1000, doc="encoder steps per wheel revolution")
+    ticks_per_rev: int = spec_field(
+        1000, doc="encoder steps per wheel revolution", le=MAX_TICKS_PER_REV
+    )
     slip: tuple[EncoderSlipSpec, ...] = spec_field(
         (), doc="encoder slip faults: a wheel's ticks scaled during a time window"
     )

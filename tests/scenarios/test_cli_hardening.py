@@ -20,12 +20,17 @@ REPO = Path(__file__).resolve().parents[2]
 SHORT = ["--duration", "0.5", "--quiet"]
 
 
-def test_sigterm_ends_the_run_like_ctrl_c(tmp_path):
-    out, world = tmp_path / "run", tmp_path / "long.yaml"
+def _long_world(tmp_path: Path, seconds: float) -> Path:
+    world = tmp_path / "long.yaml"
     text = (REPO / "worlds/empty.yaml").read_text(encoding="utf-8")
     world.write_text(
-        text.replace("sim: {duration_s: 30}", "sim: {duration_s: 500, stop: duration}")
+        text.replace("sim: {duration_s: 30}", f"sim: {{duration_s: {seconds}, stop: duration}}")
     )
+    return world
+
+
+def test_sigterm_ends_the_run_like_ctrl_c(tmp_path):
+    out, world = tmp_path / "run", _long_world(tmp_path, 500)
     proc = subprocess.Popen(
         [sys.executable, str(REPO / "scripts/run_world.py"), str(world), "--out", str(out)]
         + ["--quiet"],
@@ -87,3 +92,29 @@ def test_bundled_worlds_run_by_name_from_any_directory(tmp_path, monkeypatch, ca
     capsys.readouterr()
     assert main(["u_trp", *SHORT]) == 2
     assert "did you mean 'u_trap'" in capsys.readouterr().err
+
+
+def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
+    run = tmp_path / "run"
+    assert main([str(_long_world(tmp_path, 120)), "--out", str(run), "--quiet"]) == 0
+    video = run / "v.webm"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "lfbullet.cli", "render", str(run), "--video", str(video)]
+        + ["--workers", "2", "--size", "320x240", "--fps", "30"],
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not any(
+        p.stat().st_size > 0 for p in run.glob(".v.*.part.webm")
+    ):
+        time.sleep(0.05)  # until the first frames are encoded
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err.decode()
+    assert b"Traceback" not in err and b"KeyboardInterrupt" not in err, err.decode()
+    assert not list(run.glob(".*.part*")), "a stale temp file was left"
+    report = json.loads((run / "video.json").read_text())
+    assert report["interrupted"] is True and 0 < report["frames"] < 3600
+    assert video.stat().st_size > 0

@@ -125,11 +125,11 @@ def test_anchors_and_merge_keys_are_allowed() -> None:
     text = GOOD.replace(
         "sensors:\n  leader: {ring: {rays: 8, range_m: 1e0, rate_hz: 10}, gps: null}",
         "sensors:\n  leader: &suite {ring: {rays: 8}, gps: null}\n"
-        "  follower: {<<: *suite, ir: null}\n  wanderer: *suite",
+        "  follower: {<<: *suite, ring: null}\n  wanderer: *suite",
     )
     world = parse_world(text)
     assert world.sensors["wanderer"] == world.sensors["leader"]
-    assert world.sensors["follower"] == dataclasses.replace(world.sensors["leader"], ir=None)
+    assert world.sensors["follower"] == dataclasses.replace(world.sensors["leader"], ring=None)
 
 
 @dataclasses.dataclass(frozen=True)

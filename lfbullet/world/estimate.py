@@ -1,0 +1,163 @@
+"""Load-time estimate of a run's memory and time per control tick; absurd runs are refused.
+
+Every parameter that sizes memory or work has its own upper bound (``spec_field(le=...)``), but
+bounded parameters still multiply: 1000 robots × 10^5 s, or a 1000 m obstacle memory with 1 mm
+cells. This adds up what each part of a run costs — the recorded trajectory, the physics, the
+ray casts, each stack's planner, obstacle memory and fuzzy grid — from rough per-item figures
+measured on the reference machine (a laptop core; they are order-of-magnitude figures, not a
+benchmark), and refuses a run whose total memory or time per tick is beyond any sensible use,
+naming the field that contributes most. The limits sit far above every bundled world and study
+(the largest needs well under 1 GB and 0.1 s per tick), so only a mistake reaches them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from lfbullet.world.errors import WorldError
+from lfbullet.world.spec import WorldSpec
+
+MAX_MEMORY_BYTES = 8e9  # a third of the 24 GB machine the project is built for
+MAX_SECONDS_PER_TICK = 10.0  # wall time of one control tick, all robots (firmware: milliseconds)
+MAX_RUN_SECONDS = 7 * 86400.0  # a week of wall time for the whole run
+
+# Rough costs on the reference machine.
+TRAJECTORY_BYTES = 200.0  # per robot and tick: poses, estimates, commands, modes (and CSV text)
+PHYSICS_S = 2e-5  # per robot and physics step
+RAY_S = 1e-6  # per ray cast
+EVALUATION_S = 2e-6  # per swarm fitness evaluation (one particle, one iteration)
+CELL_SWEEP_S = 2e-9  # per grid cell and relaxation sweep
+CELL_BYTES = 40.0  # per obstacle-memory cell (evidence, clearance, cost, distance, scratch)
+FUZZY_POINT_S = 5e-8  # per output-grid sample of one fuzzy evaluation
+POINT_BYTES = 64.0  # per point of a stored path or trail
+
+
+@dataclass(frozen=True)
+class Cost:
+    """What one part of the run costs: memory (bytes) and wall time per control tick (s)."""
+
+    field: str
+    what: str
+    bytes: float = 0.0
+    seconds: float = 0.0
+
+
+def estimate(world: WorldSpec) -> list[Cost]:
+    """Every part's cost; the total is what :func:`check_estimate` bounds."""
+    sim = world.sim
+    n = len(world.robots)
+    ticks = sim.duration_s * sim.control_hz
+    steps = sim.physics_hz / sim.control_hz
+    costs = [
+        Cost(
+            "sim.duration_s",
+            f"trajectory of {n} robots × {ticks:.3g} ticks",
+            ticks * n * TRAJECTORY_BYTES,
+        ),
+        Cost(
+            "sim.physics_hz",
+            f"{steps:g} physics steps per tick × {n} robots",
+            0.0,
+            steps * n * PHYSICS_S,
+        ),
+    ]
+    span = math.hypot(*world.arena.size)
+    for role in {r.role for r in world.robots}:
+        count = sum(r.role == role for r in world.robots)
+        suite = world.sensors_for(role)
+        if suite.ring is not None:
+            rays = len(suite.ring.angles) if suite.ring.angles is not None else suite.ring.rays
+            costs.append(
+                Cost(
+                    f"sensors.{role}.ring.rays",
+                    f"{rays} rays × {count} robots",
+                    0.0,
+                    rays * count * RAY_S,
+                )
+            )
+        agent = world.agents.get(role)
+        if agent is not None:
+            costs += _stack_costs(agent.params, f"agents.{role}", count, span)
+    return costs
+
+
+def _stack_costs(params: Any, path: str, count: int, span: float) -> list[Cost]:
+    """A stack's planner, obstacle memory, fuzzy grid and stored paths, found by field name."""
+    costs = []
+    particles = getattr(params, "particles", None)
+    per_tick = getattr(params, "iterations_per_tick", None)
+    if particles and per_tick:
+        evaluations = particles * per_tick * count
+        costs.append(
+            Cost(
+                f"{path}.iterations_per_tick",
+                f"{particles} particles × {per_tick} iterations per tick × {count} robots",
+                0.0,
+                evaluations * EVALUATION_S,
+            )
+        )
+    grid = getattr(params, "grid", None)
+    if grid is not None:
+        cells = (grid.size_m / grid.cell_m) ** 2
+        costs.append(
+            Cost(
+                f"{path}.grid.cell_m",
+                f"obstacle memory of {cells:.3g} cells × {count} robots",
+                cells * count * CELL_BYTES,
+                cells * grid.relax_iters * count * CELL_SWEEP_S,
+            )
+        )
+    fuzzy = getattr(params, "fuzzy", None)
+    if fuzzy is not None and getattr(params, "controller", "fuzzy") == "fuzzy":
+        costs.append(
+            Cost(
+                f"{path}.fuzzy.grid_points",
+                f"fuzzy centroid over {fuzzy.grid_points} points × {count} robots",
+                0.0,
+                2 * fuzzy.grid_points * count * FUZZY_POINT_S,
+            )
+        )
+    for name, length in (
+        ("spacing_m", 4.0 * span),
+        ("trail_spacing_m", 0.2 * getattr(params, "trail_hold_s", 0.0)),
+    ):
+        spacing = getattr(params, name, None)
+        if spacing:
+            points = length / spacing
+            costs.append(
+                Cost(
+                    f"{path}.{name}",
+                    f"{points:.3g} path points × {count} robots",
+                    points * count * POINT_BYTES,
+                )
+            )
+    return costs
+
+
+def check_estimate(world: WorldSpec) -> None:
+    """Refuse a run whose estimated memory or time is absurd, naming the costliest field."""
+    costs = estimate(world)
+    memory = sum(c.bytes for c in costs)
+    if memory > MAX_MEMORY_BYTES:
+        worst = max(costs, key=lambda c: c.bytes)
+        raise WorldError(
+            worst.field,
+            f"the run would need about {_size(memory)} of memory, mostly for the {worst.what}; "
+            f"at most {_size(MAX_MEMORY_BYTES)}",
+        )
+    per_tick = sum(c.seconds for c in costs)
+    run = per_tick * world.sim.duration_s * world.sim.control_hz
+    if per_tick > MAX_SECONDS_PER_TICK or run > MAX_RUN_SECONDS:
+        worst = max(costs, key=lambda c: c.seconds)
+        raise WorldError(
+            worst.field,
+            f"the run would take about {per_tick:.3g} s of wall time per control tick "
+            f"({run / 3600:.3g} h in all), mostly for the {worst.what}; at most "
+            f"{MAX_SECONDS_PER_TICK:g} s per tick and {MAX_RUN_SECONDS / 86400:g} days per run",
+        )
+
+
+def _size(n: float) -> str:
+    return f"{n / 1e9:.3g} GB" if n >= 1e8 else f"{n / 1e6:.3g} MB"
