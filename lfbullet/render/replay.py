@@ -180,14 +180,17 @@ def _stream(job: _Job, chunks: list[tuple[int, int]], workers: int, recorder) ->
     # spawn, not fork: the parent may hold native threads (OpenCV, an EGL driver) whose locks a
     # forked child would inherit held. Callers' scripts therefore need an __main__ guard.
     context = multiprocessing.get_context("spawn")
-    # Workers start with SIGINT ignored (an ignored signal stays ignored across exec), so a
-    # Ctrl-C while they import and build their scene cannot print their tracebacks.
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # Workers start with SIGINT blocked (the mask is inherited across exec; their initializer
+    # then ignores it), so a Ctrl-C while they start cannot print their tracebacks; the parent
+    # takes it once the pool is up, where leaving the with-block stops the workers.
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         pool = context.Pool(workers, initializer=_init_worker, initargs=(job,))
-    finally:
-        signal.signal(signal.SIGINT, previous)
+    except BaseException:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        raise
     with pool:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
         todo = iter(chunks)
         pending = collections.deque(
             pool.apply_async(_render_chunk, (bounds,))

@@ -96,18 +96,18 @@ def test_bundled_worlds_run_by_name_from_any_directory(tmp_path, monkeypatch, ca
 
 def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
     run = tmp_path / "run"
-    assert main([str(_long_world(tmp_path, 120)), "--out", str(run), "--quiet"]) == 0
-    video = run / "v.webm"
+    assert main([str(_long_world(tmp_path, 40)), "--out", str(run), "--quiet"]) == 0
+    video = run / "v.mp4"
     proc = subprocess.Popen(
         [sys.executable, "-m", "lfbullet.cli", "render", str(run), "--video", str(video)]
-        + ["--workers", "2", "--size", "320x240", "--fps", "30"],
+        + ["--workers", "2", "--size", "160x120", "--fps", "30"],
         env={**os.environ, "PYTHONPATH": str(REPO)},
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not any(
-        p.stat().st_size > 0 for p in run.glob(".v.*.part.webm")
+        p.stat().st_size > 0 for p in run.glob(".v.*.part.mp4")
     ):
         time.sleep(0.05)  # until the first frames are encoded
     proc.send_signal(signal.SIGINT)
@@ -116,5 +116,5 @@ def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
     assert b"Traceback" not in err and b"KeyboardInterrupt" not in err, err.decode()
     assert not list(run.glob(".*.part*")), "a stale temp file was left"
     report = json.loads((run / "video.json").read_text())
-    assert report["interrupted"] is True and 0 < report["frames"] < 3600
+    assert report["interrupted"] is True and 0 < report["frames"] < 1200
     assert video.stat().st_size > 0
