@@ -6,8 +6,9 @@ cells. This adds up what each part of a run costs — the recorded trajectory, t
 ray casts, each stack's planner, obstacle memory and fuzzy grid — from rough per-item figures
 measured on the reference machine (a laptop core; they are order-of-magnitude figures, not a
 benchmark), and refuses a run whose total memory or time per tick is beyond any sensible use,
-naming the field that contributes most. The limits sit far above every bundled world and study
-(the largest needs well under 1 GB and 0.1 s per tick), so only a mistake reaches them.
+naming the field that contributes most. The limits sit far above every bundled world (by this
+estimate the largest, swarm_crossing, needs about 3 MB and 2.4 ms per tick), so only a mistake
+reaches them.
 """
 
 from __future__ import annotations
