@@ -65,7 +65,7 @@ def estimate(world: WorldSpec) -> list[Cost]:
         ),
     ]
     span = math.hypot(*world.arena.size)
-    for role in {r.role for r in world.robots}:
+    for role in sorted({r.role for r in world.robots}):
         count = sum(r.role == role for r in world.robots)
         suite = world.sensors_for(role)
         if suite.ring is not None:
