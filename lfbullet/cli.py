@@ -57,7 +57,9 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--list-worlds", action="store_true", help="list the bundled worlds and exit")
     p.add_argument("--seed", type=int, help="root seed (overrides the world's)")
-    p.add_argument("--planner", choices=("opso", "gpso", "dpso"), help="leader's swarm variant")
+    p.add_argument(
+        "--planner", choices=("opso", "gpso", "gpso_inertia", "dpso"), help="leader's swarm variant"
+    )
     p.add_argument("--duration", type=float, help="longest run, sim seconds")
     p.add_argument("--out", type=Path, help="run directory (default runs/<world>-<seed>/)")
     p.add_argument("--gui", action="store_true", help="open the pybullet GUI")

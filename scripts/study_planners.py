@@ -1,6 +1,8 @@
 """Regenerate the seed-000 OPSO/GPSO/DPSO comparison under runs/study_planners/ (slow: minutes).
 
-nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--out DIR]
+nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend process|ray]
+    [--sweep-seeds 3]
+    [--probe-seeds 2] [--no-panels] [--out DIR]
 """
 
 from __future__ import annotations
@@ -18,6 +20,17 @@ if __name__ == "__main__":
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--sweep-seeds", type=int, default=3)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
+    p.add_argument("--probe-seeds", type=int, default=2, help="runs probed for convergence")
+    p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
     p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
     a = p.parse_args()
-    main(a.out, seeds=a.seeds, workers=a.workers, sweep_seeds=a.sweep_seeds)
+    main(
+        a.out,
+        seeds=a.seeds,
+        workers=a.workers,
+        sweep_seeds=a.sweep_seeds,
+        probe_seeds=a.probe_seeds,
+        with_panels=not a.no_panels,
+        backend=a.backend,
+    )

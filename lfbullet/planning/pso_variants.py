@@ -132,6 +132,29 @@ class DPSO:
         return w, c1, c2
 
 
+@dataclass(frozen=True, slots=True)
+class GaussianInertia:
+    """Gaussian PSO with inertia: v ← w(s)·v + |N(0,1)|(p − x) + |N(0,1)|(g − x), |v| ≤ vmax.
+
+    Shi & Eberhart's (1998, 1999) inertia-weight update with w falling linearly from ``w_max``
+    to ``w_min`` over the schedule, and Krohling's (2004) absolute standard-normal draws in place
+    of c·U(0, 1) (no c1, c2). This is the Gaussian variant seed 000 describes ("the inertial
+    functions adjust the cognition and social components"); unlike Krohling's inertia-free
+    form its velocity memory keeps a swarm moving when p = g = x. Not Secrest & Lamont's (2003)
+    Gaussian PSO, whose exact step distribution we could not check.
+    """
+
+    w_max: float = 0.9
+    w_min: float = 0.4
+    vmax_frac: float | None = 0.2
+    gaussian: bool = True
+    reinit: Reinit | None = None
+    time_varying: ClassVar[bool] = True
+
+    def coefficients(self, s: float) -> tuple[float, float, float]:
+        return inertia_weight(s, self.w_max, self.w_min), 1.0, 1.0
+
+
 def constriction_factor(c1: float, c2: float, kappa: float = 1.0) -> float:
     """Clerc & Kennedy 2002: χ = 2κ / |2 − φ − sqrt(φ² − 4φ)|, φ = c1 + c2 > 4."""
     phi = c1 + c2
@@ -172,6 +195,7 @@ class Constriction:
 VARIANTS: dict[str, type] = {
     "opso": OPSO,
     "gpso": GPSO,
+    "gpso_inertia": GaussianInertia,
     "dpso": DPSO,
     "constriction": Constriction,
 }

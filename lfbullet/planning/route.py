@@ -21,6 +21,11 @@ Each control tick the planner
    inside the inflation radius;
 4. returns the projected best position as the waypoint.
 
+With ``cost: paper`` step 1 keeps only the latest scan's hits and step 3 minimises seed 000's
+kind of fitness instead (:mod:`lfbullet.planning.scan_cost`): Euclidean distance to the goal
+plus an obstacle penalty, no memory, no geodesic. It reproduces the paper's experiment, local
+minima included; the geodesic cost (default) is the product planner.
+
 The warm start keeps the swarm in world coordinates and clips it into the moved box; particles
 the box leaves behind land on its trailing edge, which keeps some spread for OPSO (w = 1) and
 DPSO (re-initialisation). Keeping the swarm in robot coordinates instead (moving it with the
@@ -53,18 +58,28 @@ from lfbullet.layout import ArenaSpec, ObstacleSpec
 from lfbullet.planning.grid import GridParams, SensedGrid
 from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import VARIANTS
+from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
 from lfbullet.robot_model import RingSpec
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, RangeScan
 
-PlannerName = Literal["opso", "gpso", "dpso"]
+PlannerName = Literal["opso", "gpso", "gpso_inertia", "dpso"]
+CostName = Literal["geodesic", "paper"]
 _SAMPLES = 4  # points checked along the straight move to a candidate waypoint
 _UNREACHABLE_M = 1.0  # cost-to-goal excess given to candidates the geodesic cannot reach
 
 
 @dataclass(frozen=True)
 class RouteParams:
-    planner: PlannerName = spec_field("dpso", doc="swarm variant: opso, gpso or dpso")
+    planner: PlannerName = spec_field(
+        "dpso",
+        doc="swarm variant: opso, gpso (Krohling), gpso_inertia (Gaussian with inertia) or dpso",
+    )
+    cost: CostName = spec_field(
+        "geodesic",
+        doc="waypoint cost: geodesic (obstacle memory, cost-to-goal) or paper (distance to the"
+        " goal plus a penalty from the latest scan, no memory: seed 000's experiment)",
+    )
     particles: int = spec_field(30, doc="swarm size", ge=2, le=10_000)
     iterations_per_tick: int = spec_field(
         5, doc="swarm iterations run every control tick", ge=1, le=10_000
@@ -93,7 +108,10 @@ class RouteParams:
     stuck_m: float = spec_field(
         0.1, doc="report failure after stall_s within this distance of one point", unit="m", ge=0.0
     )
-    grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory")
+    grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory (cost: geodesic)")
+    paper: ScanCostParams = spec_field(
+        factory=ScanCostParams, doc="per-step fitness of cost: paper"
+    )
     map_known: bool = spec_field(
         False, doc="start with the world's static obstacles and walls in the obstacle memory"
     )
@@ -127,12 +145,18 @@ class RoutePlanner:
         self.params = p = params
         self.goal = goal
         self.control_dt = control_dt
-        centre = (0.5 * (start.x + goal[0]), 0.5 * (start.y + goal[1]))
-        self.grid = SensedGrid(p.grid, centre, goal)
-        if known is not None:
-            self.grid.preload(*known)
-        if ring is not None:
-            self.grid.reserve_scan(len(ring.angles) if ring.angles else ring.rays, ring.range_m)
+        rays = (len(ring.angles) if ring.angles else ring.rays) if ring is not None else 0
+        self.grid: SensedGrid | None = None
+        self.scan_cost: ScanCost | None = None
+        if p.cost == "paper":
+            self.scan_cost = ScanCost(p.paper, rays)
+        else:
+            centre = (0.5 * (start.x + goal[0]), 0.5 * (start.y + goal[1]))
+            self.grid = SensedGrid(p.grid, centre, goal)
+            if known is not None:
+                self.grid.preload(*known)
+            if ring is not None:
+                self.grid.reserve_scan(rays, ring.range_m)
         self._lo, self._hi = np.empty(2), np.empty(2)
         self._set_box(start)
         variant = VARIANTS[p.planner]()
@@ -156,6 +180,11 @@ class RoutePlanner:
         self._lo[:] = pose.x - r, pose.y - r
         self._hi[:] = pose.x + r, pose.y + r
 
+    @property
+    def box(self) -> tuple[np.ndarray, np.ndarray]:
+        """The swarm's current search box (lower, upper corners; world frame, read-only use)."""
+        return self._lo, self._hi
+
     def _project(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Candidate rows pulled into the step disc around the pose: (dx, dy) offsets."""
         dx = x[:, 0] - self._pose.x
@@ -165,8 +194,11 @@ class RoutePlanner:
         return dx * scale, dy * scale
 
     def cost(self, x: np.ndarray) -> np.ndarray:
-        """J of candidate waypoints (rows of x), see the module docstring."""
+        """J (or the paper's f) of candidate waypoints (rows of x), see the module docstring."""
+        if self.scan_cost is not None:
+            return self.scan_cost(x, self._pose, self.goal, self._radius)
         p, pose, grid = self.params, self._pose, self.grid
+        assert grid is not None
         dx, dy = self._project(x)
         wx, wy = pose.x + dx, pose.y + dy
         d = grid.distance_at(wx, wy)
@@ -192,10 +224,15 @@ class RoutePlanner:
     ) -> RouteStep:
         """One control tick (see the module docstring); ``ignore`` as in SensedGrid.integrate."""
         p, grid, swarm = self.params, self.grid, self.swarm
-        changed = scan is not None and grid.integrate(pose, scan, ignore)
-        grid.relax()
         self._pose = pose
-        self._d_here = float(grid.distance_at(np.array([pose.x]), np.array([pose.y]))[0])
+        if grid is None:  # cost: paper — this scan only, Euclidean progress
+            assert self.scan_cost is not None
+            changed = scan is not None and self.scan_cost.update(pose, scan, ignore)
+            self._d_here = math.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y)
+        else:
+            changed = scan is not None and grid.integrate(pose, scan, ignore)
+            grid.relax()
+            self._d_here = float(grid.distance_at(np.array([pose.x]), np.array([pose.y]))[0])
         if math.isfinite(self._d_here):
             self._ref = self._d_here
         self._set_box(pose)

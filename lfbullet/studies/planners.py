@@ -1,11 +1,14 @@
 """Seed 000's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
 
-Every bundled seed-000 world × {opso, gpso, dpso} × seeds runs through
-:func:`lfbullet.parallel.evaluate`; the first seed of each cell is run with tracemalloc to
-measure the planner's peak memory per tick. Output (``runs/study_planners/``): ``runs.csv``
-(one row per run and robot), ``table.md`` (aggregates in the layout of the paper's Table I
-with its figures beside ours, then one row per world and planner), ``sweep.csv`` / the sweep
-table (swarm sizes 10–50, §IV-C) and ``panels/<world>.png`` (OPSO | GPSO | DPSO top-down).
+Every bundled seed-000 world × {opso, gpso, gpso_inertia, dpso} × {geodesic, paper} cost ×
+seeds runs through :func:`lfbullet.parallel.evaluate`; the first seed of each cell is run with
+tracemalloc to measure the planner's peak memory per tick. GPSO appears twice: Krohling's
+(2004) inertia-free Gaussian swarm and the Gaussian swarm with inertia the paper describes.
+Output (``runs/study_planners/``): ``runs.csv`` (one row per run and robot), ``table.md`` (one
+block in the layout of the paper's Table I per cost mode, its figures beside ours, the paper's
+other claims (:mod:`lfbullet.studies.planner_claims`), then one row per world, planner and
+mode), ``sweep.csv`` / the sweep table (swarm sizes 10–50, §IV-C, geodesic cost) and
+``panels/<cost>_<world>.png`` (the variants side by side, top-down).
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from lfbullet.files import DATA_ROOT
-from lfbullet.parallel import evaluate
+from lfbullet.parallel import Backend, evaluate
 from lfbullet.planning.astar import shortest_path_length
 from lfbullet.results import build_results, write_csv
 from lfbullet.simulation import RunOptions, Simulation
@@ -38,7 +41,8 @@ WORLDS = (
     "static_and_moving",
 )
 STATIC = WORLDS[:5]
-PLANNERS = ("opso", "gpso", "dpso")
+PLANNERS = ("opso", "gpso", "gpso_inertia", "dpso")
+COSTS = ("geodesic", "paper")
 SWEEP_SIZES = (10, 20, 30, 40, 50)
 SWEEP_WORLDS = ("cluttered_2", "u_trap")
 
@@ -55,6 +59,7 @@ PAPER_TABLE_I = {
     ("static_and_moving", "gpso"): {"kb": (22.0, 21.2), "time": (74.0, 74.0), "iters": (760, 771)},
     ("static_and_moving", "dpso"): {"kb": (20.1, 21.1), "time": (20.6, 20.6), "iters": (718, 718)},
 }
+PAPER_COLUMN = {"gpso_inertia": "gpso"}  # both Gaussian variants are set beside the paper's GPSO
 BLOCKS = {
     "moving": ("moving_1", "moving_2", "moving_3", "moving_4"),
     "static_and_moving": ("static_and_moving",),
@@ -62,6 +67,7 @@ BLOCKS = {
 
 COLUMNS = (
     "world",
+    "cost",
     "planner",
     "particles",
     "seed",
@@ -85,12 +91,14 @@ COLUMNS = (
 )
 
 
-def configured(world: WorldSpec, planner: str, particles: int | None = None) -> WorldSpec:
-    """The world with the leader's planner variant (and swarm size) set."""
+def configured(
+    world: WorldSpec, planner: str, cost: str = "geodesic", particles: int | None = None
+) -> WorldSpec:
+    """The world with the leader's planner variant, cost mode (and swarm size) set."""
     agents = dict(world.agents)
     for role, spec in agents.items():
         if hasattr(spec.params, "planner"):
-            changes: dict[str, Any] = {"planner": planner}
+            changes: dict[str, Any] = {"planner": planner, "cost": cost}
             if particles is not None:
                 changes["particles"] = particles
             agents[role] = dataclasses.replace(
@@ -110,10 +118,14 @@ def leader_shortest_path(world: WorldSpec) -> float | None:
     )
 
 
-def run_one(task: tuple[str, str, int, int | None, bool]) -> list[dict[str, Any]]:
+Task = tuple[str, str, str, int, int | None, bool]
+"""(world, planner, cost, seed, particles or None, trace memory)."""
+
+
+def run_one(task: Task) -> list[dict[str, Any]]:
     """One run: rows of COLUMNS, one per robot (planner columns taken from the leader)."""
-    name, planner, seed, particles, trace = task
-    world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, particles)
+    name, planner, cost, seed, particles, trace = task
+    world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, cost, particles)
     with Simulation(world, RunOptions(trace_memory=trace)) as sim:
         result = sim.run()
     doc = build_results(result, {"planner": planner})
@@ -127,6 +139,7 @@ def run_one(task: tuple[str, str, int, int | None, bool]) -> list[dict[str, Any]
         rows.append(
             {
                 "world": name,
+                "cost": cost,
                 "planner": planner,
                 "particles": particles or world.agents["leader"].params.particles,
                 "seed": seed,
@@ -178,9 +191,21 @@ def _f(x: float, digits: int = 2) -> str:
     return "–" if x != x else f"{x:.{digits}f}"
 
 
-def table_i(rows: list[dict[str, Any]]) -> str:
-    """Markdown in the layout of seed 000 Table I, ours beside the paper's."""
-    out = ["## Table I layout: ours (paper)", ""]
+def _select(rows: list[dict[str, Any]], **match: Any) -> list[dict[str, Any]]:
+    """Rows whose columns equal ``match`` (``world`` may be a tuple of worlds)."""
+    out = []
+    for r in rows:
+        ok = True
+        for key, value in match.items():
+            ok &= r[key] in value if isinstance(value, tuple) else r[key] == value
+        if ok:
+            out.append(r)
+    return out
+
+
+def table_i(rows: list[dict[str, Any]], cost: str) -> str:
+    """Markdown in the layout of seed 000 Table I for one cost mode, ours beside the paper's."""
+    out = [f"## Table I layout, cost: {cost} — ours (paper)", ""]
     for block, worlds in BLOCKS.items():
         out += [
             f"### {block.replace('_', ' ')} obstacles ({', '.join(worlds)})",
@@ -188,16 +213,10 @@ def table_i(rows: list[dict[str, Any]]) -> str:
             "| | "
             + " | ".join(f"{p.upper()} leader | {p.upper()} follower" for p in PLANNERS)
             + " |",
-            "|---|" + "---:|" * 6,
+            "|---|" + "---:|" * (2 * len(PLANNERS)),
         ]
         cells = {
-            (p, role): _cell(
-                [
-                    r
-                    for r in rows
-                    if r["world"] in worlds and r["planner"] == p and r["role"] == role
-                ]
-            )
+            (p, role): _cell(_select(rows, world=worlds, cost=cost, planner=p, role=role))
             for p in PLANNERS
             for role in ("leader", "follower")
         }
@@ -206,41 +225,46 @@ def table_i(rows: list[dict[str, Any]]) -> str:
             ("Time (s)", "time", 2),
             ("Data (iterations)", "iters", 0),
             ("Success rate", "success", 2),
+            ("Static hits", "static_hits", 0),
+            ("Moving-obstacle hits", "moving_hits", 0),
         ):
             line = f"| {label} |"
             for p in PLANNERS:
+                paper = PAPER_TABLE_I[(block, PAPER_COLUMN.get(p, p))].get(key)
                 for i, role in enumerate(("leader", "follower")):
                     ours = _f(cells[(p, role)][key], digits)
-                    paper = PAPER_TABLE_I[(block, p)].get(key)
                     line += f" {ours} ({paper[i]}) |" if paper else f" {ours} |"
             out.append(line)
         out.append("")
     return "\n".join(out)
 
 
-def per_world(rows: list[dict[str, Any]]) -> str:
+def per_world(rows: list[dict[str, Any]], worlds: tuple[str, ...] = WORLDS) -> str:
     head = (
-        "| world | planner | role | success | time (s) | iterations | path (m) | path/shortest "
-        "| smoothness (rad/m) | static hits | moving hits | robot hits | peak kB/tick | ms/tick |"
+        "| world | cost | planner | role | success | time (s) | iterations | path (m) "
+        "| path/shortest | smoothness (rad/m) | static hits | moving hits | robot hits "
+        "| peak kB/tick | ms/tick |"
     )
-    out = ["## Per world", "", head, "|---|---|---|" + "---:|" * 11]
-    for w in WORLDS:
-        for p in PLANNERS:
-            for role in ("leader", "follower"):
-                c = _cell(
-                    [r for r in rows if r["world"] == w and r["planner"] == p and r["role"] == role]
-                )
-                values = [w, p, role, _f(c["success"]), _f(c["time"]), _f(c["iters"], 0)]
-                values += [_f(c["length"]), _f(c["ratio"], 3), _f(c["smooth"])]
-                values += [f"{c[k]:.0f}" for k in ("static_hits", "moving_hits", "robot_hits")]
-                values += [_f(c["kb"], 1), _f(c["cpu"])]
-                out.append("| " + " | ".join(values) + " |")
+    out = ["## Per world", "", head, "|---|---|---|---|" + "---:|" * 11]
+    for w in worlds:
+        for cost in COSTS:
+            for p in PLANNERS:
+                for role in ("leader", "follower"):
+                    c = _cell(_select(rows, world=w, cost=cost, planner=p, role=role))
+                    if c["success"] != c["success"]:
+                        continue
+                    values = [w, cost, p, role, _f(c["success"]), _f(c["time"])]
+                    values += [_f(c["iters"], 0), _f(c["length"]), _f(c["ratio"], 3)]
+                    values += [_f(c["smooth"])]
+                    values += [f"{c[k]:.0f}" for k in ("static_hits", "moving_hits", "robot_hits")]
+                    values += [_f(c["kb"], 1), _f(c["cpu"])]
+                    out.append("| " + " | ".join(values) + " |")
     return "\n".join(out) + "\n"
 
 
 def sweep_table(rows: list[dict[str, Any]]) -> str:
     out = [
-        "## Swarm size sweep (§IV-C), leader",
+        "## Swarm size sweep (§IV-C), leader, cost: geodesic",
         "",
         "| world | planner | particles | success | time (s) | iterations | path/shortest |",
         "|---|---|---:|---:|---:|---:|---:|",
@@ -248,67 +272,86 @@ def sweep_table(rows: list[dict[str, Any]]) -> str:
     for w in SWEEP_WORLDS:
         for p in PLANNERS:
             for n in SWEEP_SIZES:
-                c = _cell(
-                    [
-                        r
-                        for r in rows
-                        if r["world"] == w
-                        and r["planner"] == p
-                        and r["particles"] == n
-                        and r["role"] == "leader"
-                    ]
-                )
+                c = _cell(_select(rows, world=w, planner=p, particles=n, role="leader"))
                 values = [w, p, str(n), _f(c["success"]), _f(c["time"]), _f(c["iters"], 0)]
                 out.append("| " + " | ".join([*values, _f(c["ratio"], 3)]) + " |")
     return "\n".join(out) + "\n"
 
 
-def panels(out: Path, seed: int) -> None:
-    """OPSO | GPSO | DPSO top-down pictures of one seed per world (re-run, cheap)."""
+def panels(out: Path, seed: int, costs: tuple[str, ...] = COSTS) -> None:
+    """The variants side by side, top-down, one seed per world and cost mode (re-run, cheap)."""
     from lfbullet.render.panels import side_by_side
     from lfbullet.render.topdown import topdown
     from lfbullet.render.video import save_png
 
     (out / "panels").mkdir(parents=True, exist_ok=True)
-    for name in WORLDS:
-        images = []
-        for planner in PLANNERS:
-            world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner)
-            with Simulation(world) as sim:
-                result = sim.run()
-            images.append(topdown(world, result.trajectory, planner, long_side_px=600))
-        save_png(
-            out / "panels" / f"{name}.png",
-            side_by_side(images, [p.upper() for p in PLANNERS], title=f"{name}, seed {seed}"),
-        )
+    for cost in costs:
+        for name in WORLDS:
+            images = []
+            for planner in PLANNERS:
+                world = configured(
+                    load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, cost
+                )
+                with Simulation(world) as sim:
+                    result = sim.run()
+                images.append(topdown(world, result.trajectory, planner, long_side_px=600))
+            save_png(
+                out / "panels" / f"{cost}_{name}.png",
+                side_by_side(
+                    images, [p.upper() for p in PLANNERS], title=f"{name}, {cost}, seed {seed}"
+                ),
+            )
 
 
-def main(out: Path, seeds: int = 10, workers: int = 2, sweep_seeds: int = 3) -> None:
+def main(
+    out: Path,
+    seeds: int = 10,
+    workers: int = 2,
+    sweep_seeds: int = 3,
+    probe_seeds: int = 2,
+    with_panels: bool = True,
+    backend: Backend = "process",
+) -> None:
+    from lfbullet.studies import planner_claims as claims  # it builds on this module
+
     out.mkdir(parents=True, exist_ok=True)
-    tasks = [(w, p, s, None, s == 0) for w in WORLDS for p in PLANNERS for s in range(seeds)]
-    rows = [row for result in evaluate(run_one, tasks, workers=workers) for row in result]
+    tasks: list[Task] = [
+        (w, p, c, s, None, s == 0)
+        for w in WORLDS
+        for c in COSTS
+        for p in PLANNERS
+        for s in range(seeds)
+    ]
+    runs = evaluate(run_one, tasks, backend, workers, progress="study_planners runs")
+    rows = [row for result in runs for row in result]
     write_csv(out / "runs.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in rows))
-    sweep = [
-        (w, p, s, n, False)
+    sweep: list[Task] = [
+        (w, p, "geodesic", s, n, False)
         for w in SWEEP_WORLDS
         for p in PLANNERS
         for n in SWEEP_SIZES
         for s in range(sweep_seeds)
     ]
-    sweep_rows = [row for result in evaluate(run_one, sweep, workers=workers) for row in result]
+    swept = evaluate(run_one, sweep, backend, workers, progress="study_planners sweep")
+    sweep_rows = [row for result in swept for row in result]
     write_csv(out / "sweep.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in sweep_rows))
+    probes = claims.probe_all(WORLDS, COSTS, probe_seeds, workers, backend)
     text = "\n".join(
         [
             "# OPSO / GPSO / DPSO route planning for a leader–follower pair (seed 000)",
             "",
-            f"{seeds} seeds per world and planner; memory measured with tracemalloc on seed 0 "
-            "of each; paper figures in parentheses.",
+            f"{seeds} seeds per world, planner and cost mode; memory measured with tracemalloc "
+            "on seed 0 of each; paper figures in parentheses. GPSO is Krohling's (2004) "
+            "inertia-free Gaussian swarm, GPSO_INERTIA the Gaussian swarm with inertia the "
+            "paper describes; both are set beside the paper's GPSO column.",
             "",
-            table_i(rows),
+            *(table_i(rows, cost) for cost in COSTS),
+            claims.claims_table(rows, probes, STATIC),
             per_world(rows),
-            sweep_table(sweep_rows),
+            sweep_table(sweep_rows) if sweep_rows else "",
         ]
     )
     (out / "table.md").write_text(text)
     print(text)
-    panels(out, 0)
+    if with_panels:
+        panels(out, 0)

@@ -13,6 +13,7 @@ from lfbullet.planning.pso_variants import (
     GPSO,
     OPSO,
     Constriction,
+    GaussianInertia,
     Reinit,
     constriction_factor,
     inertia_weight,
@@ -34,6 +35,7 @@ def make(variant, d=10, n=40, seed=0, **kw) -> Swarm:
 # 1e-5 and 0.2, whatever the budget), so GPSO is tested on the ring.
 CONVERGING = [
     ("gpso-ring", GPSO(), "ring", 500),
+    ("gpso-inertia", GaussianInertia(), "global", 700),
     ("dpso", DPSO(), "global", 700),
     ("dpso-ring", DPSO(), "ring", 900),
     ("constriction", Constriction(), "global", 300),
@@ -208,3 +210,27 @@ def test_bad_tell_shape_rejected():
     swarm.ask()
     with pytest.raises(ValueError):
         swarm.tell(np.zeros(4))
+
+
+def test_gaussian_inertia_keeps_moving_where_krohling_stalls():
+    """With every particle on its personal and global best (p = g = x) Krohling's update is
+    exactly zero; the inertia term of the Gaussian swarm with inertia carries the particles on."""
+    moved = {}
+    for name, variant in (("krohling", GPSO()), ("inertia", GaussianInertia())):
+        swarm = make(variant, d=2, n=5, budget=100)
+        swarm.step(1, lambda x: np.zeros(len(x)))  # a flat landscape: bests stay put
+        swarm.pbest[:] = swarm.x
+        swarm.gbest[:] = swarm.x[0]
+        swarm._attractor[:] = swarm.x
+        before = swarm.x.copy()
+        swarm.ask()
+        moved[name] = float(np.abs(swarm.x - before).max())
+    assert moved["krohling"] == 0.0
+    assert moved["inertia"] > 0.0
+
+
+def test_gaussian_inertia_weight_falls_linearly():
+    v = GaussianInertia()
+    assert v.coefficients(0.0) == pytest.approx((0.9, 1.0, 1.0))
+    assert v.coefficients(0.5) == pytest.approx((0.65, 1.0, 1.0))
+    assert v.coefficients(1.0) == pytest.approx((0.4, 1.0, 1.0))

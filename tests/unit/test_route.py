@@ -10,6 +10,7 @@ import pytest
 
 from lfbullet.planning.grid import GridParams
 from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
 from lfbullet.types import Pose2D, RangeScan
 
 RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
@@ -123,3 +124,50 @@ def test_a_moving_robot_is_not_reported_stuck():
     p = planner(stall_s=2.0)
     for tick in range(200):  # drives 4 mm per tick along an open line
         assert not p.step(Pose2D(-0.8 + 0.004 * tick, 0.0, 0.0), None).failed
+
+
+def test_paper_cost_is_distance_gain_plus_scan_penalty():
+    """Closed form of the per-step fitness at hand-placed candidates (one obstacle point)."""
+    params = ScanCostParams(obstacle_weight=50.0, safe_m=0.1, step_weight=10.0)
+    cost = ScanCost(params, rays=1)
+    pose = Pose2D(0.0, 0.0, 0.0)
+    # One ray straight ahead hitting at 0.3 m from the centre (origin radius 0.05).
+    scan = RangeScan(np.array([0.0]), np.array([0.25]), np.array([True]), 0.6, 0.05)
+    assert cost.update(pose, scan)
+    x = np.array([[0.25, 0.0], [0.0, 0.2], [0.1, 0.0]])
+    f = cost(x, pose, (1.0, 0.0), 0.15)
+    expected = [
+        (0.75 - 1.0) + 50.0 * 0.05**2 + 10.0 * 0.1**2,  # 5 cm inside r_safe, 10 cm past the step
+        (np.hypot(1.0, 0.2) - 1.0) + 10.0 * 0.05**2,  # clear of the point, 5 cm past the step
+        -0.1,
+    ]
+    assert f == pytest.approx(expected)
+    # No memory: a scan without hits removes the penalty.
+    empty = RangeScan(np.array([0.0]), np.array([0.6]), np.array([False]), 0.6, 0.05)
+    assert cost.update(pose, empty)
+    assert cost(x[:1], pose, (1.0, 0.0), 0.15)[0] == pytest.approx(-0.25 + 10.0 * 0.1**2)
+
+
+def test_paper_cost_drives_into_a_wall_across_the_way_and_reports_failure():
+    """Without memory a wall across the straight line is a local minimum: the robot stops in
+    front of it (it neither goes round nor through it) and the stall test reports failure; the
+    geodesic planner on the same scans gets round the wall's end."""
+    rng = np.random.default_rng(0)
+    outcome = {}
+    for cost in ("paper", "geodesic"):
+        p = planner(cost=cost, stall_s=5.0)
+        pose, failed, xs = Pose2D(-0.4, 0.0, 0.0), False, []
+        for _ in range(600):
+            step = p.step(pose, wall_scan(pose, 0.0, rng))
+            failed |= step.failed
+            if failed or math.dist((pose.x, pose.y), (0.8, 0.0)) < 0.05:
+                break
+            wx, wy = step.waypoint
+            heading = math.atan2(wy - pose.y, wx - pose.x)
+            pose = Pose2D(pose.x + 0.3 * (wx - pose.x), pose.y + 0.3 * (wy - pose.y), heading)
+            xs.append(pose.x)
+        outcome[cost] = (failed, max(xs), abs(pose.y))
+    failed, furthest, side = outcome["paper"]
+    assert failed and -0.2 < furthest < 0.0 and side < 0.4
+    failed, furthest, _ = outcome["geodesic"]
+    assert not failed and furthest > 0.1

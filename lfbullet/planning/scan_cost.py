@@ -1,0 +1,86 @@
+"""The seed-000 style per-step route fitness: distance to the goal plus a penalty from this scan.
+
+Each particle is a candidate next position w of the robot at p. Tutuko et al. (2019, "Route
+optimization of non-holonomic leader-follower control using dynamic particle swarm optimization")
+optimise the leader's next move but do not print their fitness; this is our reconstruction in
+the usual per-step form of PSO robot navigation:
+
+    f(w) = ||w − g|| − ||p − g||                              progress towards the goal g
+         + λ_obs · Σ_k max(0, r_safe − ||w − o_k||)²           obstacle points o_k of this scan
+         + λ_step · max(0, ||w − p|| − r_step)²                the move must fit one step
+
+The obstacle points are the ring hits of the latest scan in the world frame (from the robot's own
+pose estimate), team mates excluded. There is no memory of earlier scans and no geodesic, so a
+concave obstacle between the robot and the goal is a local minimum the robot drives into: the
+premature convergence seed 000 reports for OPSO. The points live in a buffer allocated once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfbullet.schema import spec_field
+from lfbullet.types import Pose2D, RangeScan
+
+
+@dataclass(frozen=True)
+class ScanCostParams:
+    obstacle_weight: float = spec_field(
+        100.0, doc="λ_obs: weight of the squared intrusion into r_safe", unit="1/m", ge=0.0
+    )
+    safe_m: float = spec_field(
+        0.12, doc="r_safe: obstacle points closer than this to a candidate cost", unit="m", gt=0.0
+    )
+    step_weight: float = spec_field(
+        100.0, doc="λ_step: weight of the squared overshoot of the step radius", unit="1/m", ge=0.0
+    )
+
+
+class ScanCost:
+    """f(w) over the latest scan's obstacle points; see the module docstring."""
+
+    def __init__(self, params: ScanCostParams, rays: int) -> None:
+        self.params = params
+        self._points = np.empty((max(rays, 1), 2))
+        self.points = self._points[:0]
+        self._hit_rays = np.zeros(max(rays, 1), dtype=bool)
+
+    def update(self, pose: Pose2D, scan: RangeScan, ignore: np.ndarray | None = None) -> bool:
+        """Take this scan's hits as the obstacle points; True if the set of hit rays changed."""
+        heading = scan.angles + pose.yaw
+        reach = scan.origin_radius_m + scan.ranges
+        hx, hy = pose.x + reach * np.cos(heading), pose.y + reach * np.sin(heading)
+        keep = scan.hits.copy()
+        if ignore is not None and len(ignore):
+            near = np.hypot(hx[:, None] - ignore[None, :, 0], hy[:, None] - ignore[None, :, 1])
+            keep &= ~np.any(near < ignore[None, :, 2], axis=1)
+        if len(keep) > len(self._points):
+            self._points = np.empty((len(keep), 2))
+            self._hit_rays = np.zeros(len(keep), dtype=bool)
+        k = int(keep.sum())
+        self._points[:k, 0] = hx[keep]
+        self._points[:k, 1] = hy[keep]
+        self.points = self._points[:k]
+        rays = self._hit_rays[: len(keep)]
+        changed = bool(np.any(rays != keep))
+        rays[:] = keep
+        return changed
+
+    def __call__(
+        self, x: np.ndarray, pose: Pose2D, goal: tuple[float, float], step_m: float
+    ) -> np.ndarray:
+        """f of the candidate rows of x (world frame), vectorised over particles and points."""
+        p = self.params
+        gx, gy = goal
+        f = np.hypot(x[:, 0] - gx, x[:, 1] - gy) - np.hypot(pose.x - gx, pose.y - gy)
+        overshoot = np.maximum(np.hypot(x[:, 0] - pose.x, x[:, 1] - pose.y) - step_m, 0.0)
+        f += p.step_weight * overshoot * overshoot
+        if len(self.points):
+            d = np.hypot(
+                x[:, 0, None] - self.points[None, :, 0], x[:, 1, None] - self.points[None, :, 1]
+            )
+            intrusion = np.maximum(p.safe_m - d, 0.0)
+            f += p.obstacle_weight * (intrusion * intrusion).sum(axis=1)
+        return f
