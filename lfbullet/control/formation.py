@@ -1,5 +1,5 @@
-"""Leader–follower formation laws (ALGORITHMS §5.1, §5.2): a follower's Twist from its pose
-estimate, the leader's pose and twist as received over the radio, and its slot.
+"""The leader–follower formation law (docs/algorithms.md, "Formation keeping"): a follower's
+Twist from its pose estimate, the leader's pose and twist as received over the radio, and its slot.
 
 A law turns the geometry into a position error e_d and an orientation error e_θ; an *error
 controller* turns those into two rates — :class:`ProportionalController` or the Mamdani
@@ -8,19 +8,17 @@ adding what the leader's motion requires. Laws never saturate (``control/wheels.
 no state, so a saturated command only slows convergence: there is nothing to wind up.
 
 Everything is numpy over followers: poses (..., 3) as (x, y, yaw), offsets (..., 2) in the
-leader's frame; :meth:`FormationLaw.command` is the one-follower form returning a Twist.
+leader's frame; :meth:`CartesianLaw.command` is the one-follower form returning a Twist.
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
-from lfbullet.control.fuzzy import FuzzyConfig, FuzzyController
 from lfbullet.schema import spec_field
 from lfbullet.types import Pose2D, Twist, wrap_angles
 
@@ -76,10 +74,25 @@ def slot_reference(
     )
 
 
-class FormationLaw(ABC):
-    """A leader–follower law; subclasses are frozen dataclasses of their parameters."""
+@dataclass(frozen=True)
+class CartesianLaw:
+    """Kanayama-style tracking of the slot in the follower's frame (Kanayama et al. 1990).
 
-    @abstractmethod
+    e_d is the slot's position ahead of the follower along the follower's heading (negative:
+    overshot). e_θ is the heading error to θ_slot - atan(e_lat / lookahead), with e_lat the
+    follower's offset to the left of the slot's path: steer for a point one lookahead down that
+    path. The target heading does not depend on the follower's own heading, so turning always
+    reduces |e_θ| (a robot-frame lateral error would flip sign as the robot turns with the slot
+    behind it, and chatter). Command: v = v_slot cos(θ_slot - θ) + u_d, ω = ω_L + u_θ, with
+    (u_d, u_θ) the controller's rates. Linearised, e_lat obeys ë + k ė + k v_slot e / lookahead
+    = 0 for a proportional k = k_θ: stable whenever the slot moves forward; at rest the follower
+    still closes e_d but may keep a pure lateral offset.
+    """
+
+    lookahead_m: float = spec_field(
+        0.1, doc="distance down the slot's path that the follower steers for", unit="m", gt=0.0
+    )
+
     def rates(
         self,
         follower: np.ndarray,
@@ -89,6 +102,15 @@ class FormationLaw(ABC):
         controller: ErrorController,
     ) -> tuple[np.ndarray, np.ndarray]:
         """(v, ω) arrays for follower poses (..., 3) with slots ``offset`` (..., 2)."""
+        ref = slot_reference(leader, *leader_twist, offset)
+        x, y, yaw = np.moveaxis(np.asarray(follower, dtype=float), -1, 0)
+        dx, dy = ref.x - x, ref.y - y
+        e_x = np.cos(yaw) * dx + np.sin(yaw) * dy
+        e_lat = np.sin(ref.heading) * dx - np.cos(ref.heading) * dy
+        heading_error = wrap_angles(ref.heading - yaw)
+        e_theta = wrap_angles(heading_error - np.arctan2(e_lat, self.lookahead_m))
+        u_d, u_theta = controller(e_x, e_theta)
+        return ref.speed * np.cos(heading_error) + u_d, ref.omega + u_theta
 
     def command(
         self,
@@ -107,103 +129,3 @@ class FormationLaw(ABC):
             controller,
         )
         return Twist(v=float(v), omega=float(omega))
-
-
-@dataclass(frozen=True)
-class CartesianLaw(FormationLaw):
-    """Kanayama-style tracking of the slot in the follower's frame (ALGORITHMS §5.2).
-
-    e_d is the slot's position ahead of the follower along the follower's heading (negative:
-    overshot). e_θ is the heading error to θ_slot - atan(e_lat / lookahead), with e_lat the
-    follower's offset to the left of the slot's path: steer for a point one lookahead down that
-    path. The target heading does not depend on the follower's own heading, so turning always
-    reduces |e_θ| (a robot-frame lateral error would flip sign as the robot turns with the slot
-    behind it, and chatter). Command: v = v_slot cos(θ_slot - θ) + u_d, ω = ω_L + u_θ, with
-    (u_d, u_θ) the controller's rates. Linearised, e_lat obeys ë + k ė + k v_slot e / lookahead
-    = 0 for a proportional k = k_θ: stable whenever the slot moves forward; at rest the follower
-    still closes e_d but may keep a pure lateral offset.
-    """
-
-    lookahead_m: float = spec_field(
-        0.1, doc="distance down the slot's path that the follower steers for", unit="m", gt=0.0
-    )
-
-    def rates(self, follower, leader, leader_twist, offset, controller):
-        ref = slot_reference(leader, *leader_twist, offset)
-        x, y, yaw = np.moveaxis(np.asarray(follower, dtype=float), -1, 0)
-        dx, dy = ref.x - x, ref.y - y
-        e_x = np.cos(yaw) * dx + np.sin(yaw) * dy
-        e_lat = np.sin(ref.heading) * dx - np.cos(ref.heading) * dy
-        heading_error = wrap_angles(ref.heading - yaw)
-        e_theta = wrap_angles(heading_error - np.arctan2(e_lat, self.lookahead_m))
-        u_d, u_theta = controller(e_x, e_theta)
-        return ref.speed * np.cos(heading_error) + u_d, ref.omega + u_theta
-
-
-@dataclass(frozen=True)
-class SeparationBearingLaw(FormationLaw):
-    """Desai's l–ψ law on an offset point d ahead of the follower's axle (ALGORITHMS §5.1).
-
-    e_d = l_d - l and e_θ = ψ_d - ψ (wrapped); the controller's rates are the wanted l̇ and ψ̇
-    (a proportional controller gives Desai's a1 = k_d, a2 = k_θ). (l_d, ψ_d) are the polar
-    coordinates, in the leader's frame, of the slot pushed d along the slot's path, so the axle
-    itself settles on the slot on lines and circles alike. With A = l̇ + v_L cos ψ and
-    B = l ψ̇ - v_L sin ψ + l ω_L the kinematics give [v; dω] = Rot(γ) [A; B]: Desai's
-    ρ = A / cos γ, v = ρ - d ω tan γ is the same expression with its removable singularity at
-    cos γ = 0 divided out, so no guard is needed there (the matrix has determinant d > 0).
-    """
-
-    offset_point_m: float = spec_field(
-        0.05, doc="d: how far ahead of the axle the controlled point is (> 0)", unit="m"
-    )
-
-    def __post_init__(self) -> None:
-        if not self.offset_point_m > 0.0:
-            raise ValueError("offset_point_m must be > 0")
-
-    def rates(self, follower, leader, leader_twist, offset, controller):
-        d = self.offset_point_m
-        v_l, omega_l = leader_twist
-        ref = slot_reference(leader, v_l, omega_l, offset)
-        along = ref.heading - leader[2]  # slot path heading in the leader frame
-        ox, oy = np.moveaxis(np.asarray(offset, dtype=float), -1, 0)
-        l_d = np.hypot(ox + d * np.cos(along), oy + d * np.sin(along))
-        psi_d = np.arctan2(oy + d * np.sin(along), ox + d * np.cos(along))
-        x, y, yaw = np.moveaxis(np.asarray(follower, dtype=float), -1, 0)
-        px, py = x + d * np.cos(yaw) - leader[0], y + d * np.sin(yaw) - leader[1]
-        sep = np.hypot(px, py)
-        psi = wrap_angles(np.arctan2(py, px) - leader[2])
-        gamma = leader[2] + psi - yaw
-        sep_rate, bearing_rate = controller(l_d - sep, wrap_angles(psi_d - psi))
-        a = sep_rate + v_l * np.cos(psi)
-        b = sep * bearing_rate - v_l * np.sin(psi) + sep * omega_l
-        cg, sg = np.cos(gamma), np.sin(gamma)
-        return a * cg - b * sg, (a * sg + b * cg) / d
-
-
-LAWS: dict[str, type[FormationLaw]] = {
-    "cartesian": CartesianLaw,
-    "l_psi": SeparationBearingLaw,
-}
-
-CONTROLLERS: dict[str, type] = {
-    "proportional": ProportionalController,
-    "fuzzy": FuzzyConfig,
-}
-
-
-def make_law(name: str, params: dict[str, Any] | None = None) -> FormationLaw:
-    """A formation law by its world-file name, with keyword parameters."""
-    if name not in LAWS:
-        raise ValueError(f"unknown formation law {name!r}; choose from {', '.join(LAWS)}")
-    return LAWS[name](**(params or {}))
-
-
-def make_controller(name: str, params: Any = None) -> ErrorController:
-    """An error controller by name; ``params`` is its dataclass, a dict of its fields or None."""
-    if name not in CONTROLLERS:
-        raise ValueError(f"unknown controller {name!r}; choose from {', '.join(CONTROLLERS)}")
-    config = (
-        params if isinstance(params, CONTROLLERS[name]) else CONTROLLERS[name](**(params or {}))
-    )
-    return FuzzyController(config) if isinstance(config, FuzzyConfig) else config
