@@ -26,7 +26,7 @@ from lfbullet.recorder import Recorder, Trajectory
 from lfbullet.registry import stacks
 from lfbullet.rng import RngBank
 from lfbullet.sim.engines import make_engine
-from lfbullet.sim.interface import Engine
+from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.sensors import Sensors, ring_yaws
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world.spec import WorldSpec
@@ -126,6 +126,12 @@ class Simulation:
         ]
         self._truth = self.engine.truth()
         self._observed: list[Observation | None] | None = None
+
+    @property
+    def truth(self) -> TruthState:
+        """Ground truth at the start of the current tick (for rewards, metrics and rendering
+        only: agents never see it)."""
+        return self._truth
 
     def observe(self) -> list[Observation | None]:
         """Every robot's Observation for this tick (in world order): its sensors read at the
