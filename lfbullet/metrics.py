@@ -1,4 +1,5 @@
-"""Run metrics from a recorded trajectory (DESIGN §6): paths, goal, collisions, clearance,
+"""Run metrics from a recorded trajectory (docs/architecture.md §6): paths, goal, collisions,
+clearance,
 formation and localization error. Pure numpy over the whole run; no simulator needed.
 
 Definitions (also in docs/world_format.md):

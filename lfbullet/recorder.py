@@ -1,4 +1,5 @@
-"""Per-tick log of a run: ground truth, estimates, commands, modes, contacts (DESIGN §1 step 6).
+"""Per-tick log of a run: ground truth, estimates, commands, modes, contacts (docs/architecture.md
+§1 step 6).
 
 Rows are appended as small arrays and stacked once at the end, so recording costs a few list
 appends per tick whatever the run's length.

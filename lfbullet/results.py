@@ -1,4 +1,4 @@
-"""Write a run's results.json and trajectory.csv atomically (DESIGN §6, contract)."""
+"""Write a run's results.json and trajectory.csv atomically (docs/architecture.md §6, contract)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""One root seed -> one numpy Generator per component (DESIGN §8).
+"""One root seed -> one numpy Generator per component (docs/architecture.md §8).
 
 Components ask for their generator by a stable name, e.g. ``"sensors/leader/ring"``. The stream a
 name receives depends only on the root seed and the name, so adding a component never changes

@@ -1,4 +1,5 @@
-"""Step-response metrics of a sampled response (seed 000 Table III): rise, overshoot, settling.
+"""Step-response metrics of a sampled response (Tutuko et al. 2019 Table III): rise, overshoot,
+settling.
 
 A response y(t) moves from its initial value y0 = y(t0) towards a target y_f (the set point, or
 the response's own final value when no target is given). Everything is measured on the

@@ -1,4 +1,5 @@
-"""PSO tuning of controller parameters by simulation (seed 000 §IV-D, Fuzzy-DPSO; DESIGN §9).
+"""PSO tuning of controller parameters by simulation (Tutuko et al. 2019 §IV-D, Fuzzy-DPSO;
+docs/architecture.md §9).
 
 A :class:`TuningProblem` says how a parameter vector becomes a world (``encode``, e.g.
 :class:`RoleOverride`: the vector replaces one role's fuzzy membership vector or proportional

@@ -1,4 +1,4 @@
-"""Typed values that cross module boundaries (DESIGN §1, §3).
+"""Typed values that cross module boundaries (docs/architecture.md §1, §3).
 
 Everything here is frozen: a value handed from the simulation to an agent, or from an agent back
 to the loop, cannot be mutated on the way. Units are SI; angles are radians; the robot frame is

@@ -1,4 +1,4 @@
-"""Li & Chen 2005 polynomial path planning study (seed 002); see lfbullet/studies/li_chen.py."""
+"""Li & Chen 2005 polynomial path planning study; see lfbullet/studies/li_chen.py."""
 
 from __future__ import annotations
 

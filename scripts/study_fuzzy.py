@@ -1,4 +1,7 @@
-"""Seed 000 Table III, Fig. 9 and Fig. 10 (after scripts/tune_fuzzy.py): runs/study_fuzzy/."""
+"""Tutuko et al. 2019 Table III, Fig. 9 and Fig. 10 (after scripts/tune_fuzzy.py).
+
+Writes runs/study_fuzzy/.
+"""
 
 import sys
 from pathlib import Path

@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Seed 003 localization study: five techniques and the grid search (studies/localization.py)."""
+"""Cosson et al. 2021 localization study: five techniques and the grid search.
+
+See lfbullet/studies/localization.py.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Regenerate the seed-000 OPSO/GPSO/DPSO comparison under runs/study_planners/ (slow: minutes).
+"""Regenerate the Tutuko et al. 2019 OPSO/GPSO/DPSO comparison under runs/study_planners/ (slow:
+minutes).
 
 nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend process|ray]
     [--sweep-seeds 3]

@@ -1,4 +1,7 @@
-"""Fuzzy-DPSO tuning sweep (seed 000 Fig. 8, Table II): see lfbullet.studies.fuzzy_report."""
+"""Fuzzy-DPSO tuning sweep (Tutuko et al. 2019 Fig. 8, Table II).
+
+See lfbullet.studies.fuzzy_report.
+"""
 
 import sys
 from pathlib import Path

@@ -1,7 +1,7 @@
-# cluttered_1: seed 000 Fig. 3(a)-(c) — a cluttered field of static cylinders and boxes between
+# cluttered_1: Tutuko et al. 2019 Fig. 3(a)-(c) — a cluttered field of static cylinders and boxes between
 # the team and its target (OPSO | GPSO | DPSO in the paper).
 name: cluttered_1
-description: static clutter of cylinders and boxes (seed 000 Fig. 3a-c)
+description: static clutter of cylinders and boxes (Tutuko et al. 2019 Fig. 3a-c)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 120, stop: leader_at_goal}
 arena: {size: [2.0, 2.0], walls: true}

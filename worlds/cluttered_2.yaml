@@ -1,7 +1,7 @@
-# cluttered_2: seed 000 Fig. 3(d)-(f) — a denser complex environment: wall segments and
+# cluttered_2: Tutuko et al. 2019 Fig. 3(d)-(f) — a denser complex environment: wall segments and
 # obstacles leave a few gaps; the paper's OPSO stops in a local minimum here (Fig. 3d, 4a).
 name: cluttered_2
-description: wall segments and clutter with narrow gaps (seed 000 Fig. 3d-f, Fig. 4)
+description: wall segments and clutter with narrow gaps (Tutuko et al. 2019 Fig. 3d-f, Fig. 4)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.2, 2.0], walls: true}

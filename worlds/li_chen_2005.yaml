@@ -1,4 +1,4 @@
-# li_chen_2005: seed 002 (Li & Chen 2005), PSO polynomial path planning, scaled 0.25 to an e-puck
+# li_chen_2005: Li & Chen 2005, PSO polynomial path planning, scaled 0.25 to an e-puck
 # run: the paper's 4 m problem (obstacles at (1, 0.25), (2, 0.5), (3, -0.3), goal at x = 4) is
 # 1 m here, start (-0.5, 0) to goal (0.5, 0). The leader (path_follower) plans on board at its
 # first tick (PSO, N = 20, constriction with ring topology, 1200 iterations, in the paper's units
@@ -11,7 +11,7 @@
 # Both run on wheel odometry: with the default EKF the 1 Hz GPS corrections jump the estimate by
 # centimetres, which the tracker turns into a wobble that matters with 4 cm of clearance.
 name: li_chen_2005
-description: seed 002 leader plans a PSO quintic past three obstacles; a follower keeps its slot
+description: Li & Chen 2005 leader plans a PSO quintic past three obstacles; a follower keeps its slot
 seed: 2
 sim: {physics_hz: 240, control_hz: 20, duration_s: 40, stop: leader_at_goal}
 arena: {size: [1.6, 1.0], walls: true}

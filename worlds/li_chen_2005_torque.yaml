@@ -1,4 +1,4 @@
-# li_chen_2005_torque: seed 002 (Li & Chen 2005) with the paper's own tracking controller. Same
+# li_chen_2005_torque: Li & Chen 2005 with the paper's own tracking controller. Same
 # problem as li_chen_2005.yaml (the paper's 4 m run at scale 0.25: obstacles at (1, 0.25),
 # (2, 0.5), (3, -0.3), goal at x = 4), but the leader's wheels take torques (drive: torque,
 # velocity motors off) and it tracks the PSO quintic with the adaptive two-layer NN controller
@@ -8,7 +8,7 @@
 # behind on ordinary velocity motors. Both run on wheel odometry. Swap the leader's stack for
 # path_follower_pd to see the no-learning baseline lag behind its reference.
 name: li_chen_2005_torque
-description: seed 002 leader tracks the PSO quintic with the adaptive NN on torque-driven wheels
+description: Li & Chen 2005 leader tracks the PSO quintic with the adaptive NN on torque-driven wheels
 seed: 2
 sim: {physics_hz: 240, control_hz: 20, duration_s: 40, stop: leader_at_goal}
 arena: {size: [1.6, 1.0], walls: true}

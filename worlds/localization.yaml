@@ -1,4 +1,4 @@
-# localization: seed 003 §II (DIS localization world). One e-puck drives a fixed 60 s route of
+# localization: Cosson et al. 2021 §II (DIS localization world). One e-puck drives a fixed 60 s route of
 # straight runs, in-place turns and arcs with open-loop timed commands (route legs), so every
 # estimator sees the same motion. It rests for the first 2 s, where the accelerometer
 # estimators measure their bias. The localization_probe stack keeps its observations, so

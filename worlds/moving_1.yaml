@@ -1,7 +1,7 @@
-# moving_1: seed 000 Fig. 5(a)-(c), first scenario — a static wall cuts the path and an
+# moving_1: Tutuko et al. 2019 Fig. 5(a)-(c), first scenario — a static wall cuts the path and an
 # e-puck-sized robot crosses the route back and forth.
 name: moving_1
-description: a wall cutting the path plus a crossing robot (seed 000 Fig. 5a-c)
+description: a wall cutting the path plus a crossing robot (Tutuko et al. 2019 Fig. 5a-c)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 1.6], walls: true}

@@ -1,7 +1,7 @@
-# moving_2: seed 000 Fig. 5(d)-(f), first scenario — two walls cut the path from either
+# moving_2: Tutuko et al. 2019 Fig. 5(d)-(f), first scenario — two walls cut the path from either
 # side (an S-route) while a robot crosses between them.
 name: moving_2
-description: two walls cutting the path plus a crossing robot (seed 000 Fig. 5d-f)
+description: two walls cutting the path plus a crossing robot (Tutuko et al. 2019 Fig. 5d-f)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 1.6], walls: true}

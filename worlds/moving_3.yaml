@@ -1,7 +1,7 @@
-# moving_3: seed 000 Fig. 5(g)-(i), second scenario — moving obstacles only: two robots
+# moving_3: Tutuko et al. 2019 Fig. 5(g)-(i), second scenario — moving obstacles only: two robots
 # cross the route in opposite directions.
 name: moving_3
-description: two robots crossing the route, no static obstacles (seed 000 Fig. 5g-i)
+description: two robots crossing the route, no static obstacles (Tutuko et al. 2019 Fig. 5g-i)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 1.6], walls: true}

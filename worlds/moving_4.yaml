@@ -1,7 +1,7 @@
-# moving_4: seed 000 Table I (first block, moving obstacles) — moving obstacles only: three
+# moving_4: Tutuko et al. 2019 Table I (first block, moving obstacles) — moving obstacles only: three
 # robots cross, one of them on a diagonal loop against the team's direction.
 name: moving_4
-description: three crossing robots, no static obstacles (seed 000 Table I, moving)
+description: three crossing robots, no static obstacles (Tutuko et al. 2019 Table I, moving)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 1.6], walls: true}

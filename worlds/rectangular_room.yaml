@@ -1,7 +1,7 @@
-# rectangular_room: seed 000 Fig. 2(c)-(d) — a rectangular room whose two inner walls force an
+# rectangular_room: Tutuko et al. 2019 Fig. 2(c)-(d) — a rectangular room whose two inner walls force an
 # S-shaped route along the walls from one corner to the opposite one.
 name: rectangular_room
-description: S-shaped route between two inner walls of a rectangular room (seed 000 Fig. 2c-d)
+description: S-shaped route between two inner walls of a rectangular room (Tutuko et al. 2019 Fig. 2c-d)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 120, stop: leader_at_goal}
 arena: {size: [2.0, 1.6], walls: true}

@@ -1,7 +1,7 @@
-# static_and_moving: seed 000 Table I (second block, static and moving obstacles) — static
+# static_and_moving: Tutuko et al. 2019 Table I (second block, static and moving obstacles) — static
 # clutter and walls plus two robots crossing the route.
 name: static_and_moving
-description: static clutter plus two crossing robots (seed 000 Table I, static and moving)
+description: static clutter plus two crossing robots (Tutuko et al. 2019 Table I, static and moving)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 1.6], walls: true}

@@ -1,7 +1,7 @@
-# static_simple: seed 000 Fig. 2(a)-(b) — a leader and a follower reach a target past one static
+# static_simple: Tutuko et al. 2019 Fig. 2(a)-(b) — a leader and a follower reach a target past one static
 # obstacle that comes from the right of the straight line (OPSO | DPSO in the paper).
 name: static_simple
-description: leader-follower pair past one static obstacle (seed 000 Fig. 2a-b)
+description: leader-follower pair past one static obstacle (Tutuko et al. 2019 Fig. 2a-b)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 120, stop: leader_at_goal}
 arena: {size: [2.0, 1.4], walls: true}

@@ -1,11 +1,11 @@
-# u_trap: seed 000 Fig. 5(j)-(l) — a U-shaped obstacle opens towards the team with the target
+# u_trap: Tutuko et al. 2019 Fig. 5(j)-(l) — a U-shaped obstacle opens towards the team with the target
 # behind it: the local optimum the paper's OPSO cannot leave (GPSO and DPSO get out).
 # The leader's ring reaches 0.8 m (0.6 m in the other route worlds): a planner that takes unseen
 # space as free learns that the pocket is closed only once it sees the back wall, so with 0.6 m
 # it must drive to the mouth first and no such planner comes within about 1.14x of the shortest
 # path (about 1.06x at 0.8 m).
 name: u_trap
-description: U-shaped trap opening towards the start, target behind it (seed 000 Fig. 5j-l)
+description: U-shaped trap opening towards the start, target behind it (Tutuko et al. 2019 Fig. 5j-l)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [2.4, 2.0], walls: true}

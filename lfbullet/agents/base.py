@@ -1,4 +1,4 @@
-"""The Agent interface: the on-board firmware of one robot (DESIGN §1, §7).
+"""The Agent interface: the on-board firmware of one robot (docs/architecture.md §1, §7).
 
 An agent sees only its :class:`~lfbullet.types.Observation` and the static facts in its
 :class:`AgentContext` (its own geometry, control period, mission parameters). It never sees

@@ -1,4 +1,7 @@
-"""``braitenberg``: wander, avoiding obstacles with the eight IR sensors (ALGORITHMS §3.2)."""
+"""``braitenberg``: wander, avoiding obstacles with the eight IR sensors.
+
+The law and its weights: docs/algorithms.md §3.2.
+"""
 
 from __future__ import annotations
 

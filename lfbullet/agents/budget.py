@@ -1,4 +1,5 @@
-"""Per-agent compute accounting: iterations, CPU time and peak memory of each tick (DESIGN §7).
+"""Per-agent compute accounting: iterations, CPU time and peak memory of each tick
+(docs/architecture.md §7).
 
 The runner wraps every ``Agent.tick`` in :meth:`Budget.measure`. Peak memory uses tracemalloc,
 which slows Python down, so it is measured only when the run asks for it (``--profile-memory``).

@@ -3,7 +3,8 @@
 The leader's pose and twist arrive over the radio each tick (``{"pose", "twist"}``); the last
 message is carried forward to now with the unicycle model (latency, dropped messages). The slot
 is this robot's ``formation_offset`` in the leader's frame and the Cartesian leader–follower law
-of ALGORITHMS §5.2 (:class:`~lfbullet.control.formation.CartesianLaw`) gives the Twist from a
+of docs/algorithms.md §5.2 (:class:`~lfbullet.control.formation.CartesianLaw`) gives the Twist from
+a
 proportional or fuzzy error controller (``controller``, ``tuned_file``). Obstacles on the ring —
 team mates' broadcast positions excluded — add the potential-field repulsion as a turn away and
 slow the robot when they are straight ahead. The follower broadcasts its own pose so team mates

@@ -2,7 +2,8 @@
 
 Pose comes from the on-board estimator the world names for the role (via the context); the
 heading follows the sum of the goal's attraction and the sensed obstacles' repulsion
-(ALGORITHMS §8.1), forward speed drops with the heading error, and the robot stops inside the
+(docs/algorithms.md §8.1), forward speed drops with the heading error, and the robot stops inside
+the
 goal tolerance.
 """
 

@@ -1,6 +1,8 @@
-"""``path_follower``: the seed-002 leader (Li & Chen 2005), planning and tracking its own path.
+"""``path_follower``: the Li & Chen 2005 leader (Li & Chen 2005), planning and tracking its own
+path.
 
-``path_follower`` plans once, on board, at its first tick: a Li–Chen quintic (ALGORITHMS §6) from
+``path_follower`` plans once, on board, at its first tick: a Li–Chen quintic (docs/algorithms.md
+§6) from
 its start pose to the goal past the obstacle centres it is told (the paper assumes known
 obstacles; they are a stack parameter, the robot's map), optimised by the seed's PSO (N = 20,
 constriction with ring topology). It then tracks a reference point moving along that path with

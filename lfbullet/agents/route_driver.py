@@ -1,4 +1,5 @@
-"""``route_driver`` and ``localization_probe``: drive a fixed route open loop (seed 003 §II).
+"""``route_driver`` and ``localization_probe``: drive a fixed route open loop (Cosson et al. 2021
+§II).
 
 The route is a list of timed legs, each a constant (v, ω) held for its duration, as in the DIS
 localization world's scripted trajectory: the motion does not depend on any estimate, so every

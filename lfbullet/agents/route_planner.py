@@ -1,4 +1,5 @@
-"""``route_planner``: the seed-000 leader — on-board swarm route planning, heading control.
+"""``route_planner``: the Tutuko et al. 2019 leader — on-board swarm route planning, heading
+control.
 
 Pose from the role's estimator; each tick the :class:`~lfbullet.planning.route.RoutePlanner`
 runs its fixed swarm budget on the pose estimate, the goal and the ring hits it has remembered,

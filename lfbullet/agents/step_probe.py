@@ -1,4 +1,4 @@
-"""``step_probe``: the leader of the step-response worlds (seed 000 Table III, Fig. 9).
+"""``step_probe``: the leader of the step-response worlds (Tutuko et al. 2019 Table III, Fig. 9).
 
 Two uses, one stack:
 - ``waypoint`` set: drive to that fixed waypoint with the role's error controller

@@ -1,4 +1,4 @@
-"""``path_follower_nn`` / ``path_follower_pd``: the seed-002 leader on torque-driven wheels.
+"""``path_follower_nn`` / ``path_follower_pd``: the Li & Chen 2005 leader on torque-driven wheels.
 
 Li & Chen (2005) track their PSO path with an adaptive neural-network controller acting on the
 robot's dynamics. These stacks plan exactly as ``path_follower`` does (the Li–Chen quintic by

@@ -113,7 +113,8 @@ def run(quick: bool) -> str:
         "## Fuzzy controller vs scikit-fuzzy",
         "",
         f"Default untuned controller, {controller.grid.shape[1]}-point output grids, the 9 rules "
-        f"of ALGORITHMS §7; scikit-fuzzy ControlSystemSimulation(cache=False) on the same terms. "
+        f"of docs/algorithms.md §7; scikit-fuzzy ControlSystemSimulation(cache=False) on the same "
+        "terms. "
         f"Largest |difference| in v or ω on the 50×50 input grid: {error:.1e}.",
         "",
         "| case | lfbullet µs | scikit-fuzzy µs | speed-up |",

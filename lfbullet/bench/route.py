@@ -1,4 +1,5 @@
-"""Per-tick cost of the on-board route planner (seed 000), against one bare swarm iteration.
+"""Per-tick cost of the on-board route planner (Tutuko et al. 2019), against one bare swarm
+iteration.
 
 A planner is driven with synthetic ring scans of a wall (no pybullet) for each variant and swarm
 size; the table gives mean CPU time per control tick, split into the part with a fresh scan
@@ -74,7 +75,7 @@ def run(quick: bool) -> str:
     ticks = 200 if quick else 2000
     sizes = (30,) if quick else (10, 30, 50)
     rows = [
-        "## Route planner per control tick (seed 000)",
+        "## Route planner per control tick (Tutuko et al. 2019)",
         "",
         f"Synthetic 24-ray wall scans, 5 iterations per tick, {ticks} ticks (half with a scan).",
         "",

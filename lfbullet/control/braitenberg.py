@@ -1,4 +1,4 @@
-"""Braitenberg obstacle avoidance with the EPFL DIS course weights (ALGORITHMS §3.2).
+"""Braitenberg obstacle avoidance with the EPFL DIS course weights (docs/algorithms.md §3.2).
 
 The course code works on raw e-puck IR intensities (0..4095, large when close) and wheel speeds
 in its own units; :func:`ir_intensity` turns our ranges into intensities with an exponential

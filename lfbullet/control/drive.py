@@ -142,7 +142,7 @@ def make_error_controller(
 def waypoint_errors(
     pose: Pose2D, waypoint: tuple[float, float], reverse: bool = False
 ) -> tuple[float, float]:
-    """(e_d, e_θ) to a waypoint: distance and heading error to face it (ALGORITHMS §7).
+    """(e_d, e_θ) to a waypoint: distance and heading error to face it (docs/algorithms.md §7).
 
     With ``reverse`` a waypoint behind the robot (|e_θ| > π/2) gives e_d = -distance and e_θ
     folded into (-π/2, π/2]: the rule base then backs up (row N, column Z) instead of turning

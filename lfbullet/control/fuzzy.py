@@ -1,4 +1,5 @@
-"""Mamdani min–max fuzzy controller: (e_d, e_θ) -> (v, ω) (seed 000 §IV-D, ALGORITHMS §7).
+"""Mamdani min–max fuzzy controller: (e_d, e_θ) -> (v, ω) (Tutuko et al. 2019 §IV-D,
+docs/algorithms.md §7).
 
 Every variable has three terms N, Z, P — a left shoulder N(a, b), a triangle Z(c, d, e) and a right
 shoulder P(f, g) — so one variable is 7 numbers and the whole controller is a flat vector of 28
@@ -29,7 +30,8 @@ TERMS = ("N", "Z", "P")
 POINTS_PER_VARIABLE = 7
 VECTOR_SIZE = POINTS_PER_VARIABLE * len(VARIABLES)
 
-# Output term (0 = N, 1 = Z, 2 = P) of the rule "IF e_d is row AND e_θ is column" (ALGORITHMS §7):
+# Output term (0 = N, 1 = Z, 2 = P) of the rule "IF e_d is row AND e_θ is column"
+# (docs/algorithms.md §7):
 # ω follows the sign of e_θ; v is P only when far ahead and aligned, N when overshot and aligned.
 RULE_TABLES: dict[str, tuple[np.ndarray, np.ndarray]] = {
     "standard": (

@@ -1,4 +1,7 @@
-"""The one Twist -> wheel-speed mapping (DESIGN §3), with turn-preserving saturation."""
+"""The one Twist -> wheel-speed mapping, with turn-preserving saturation.
+
+The contract: docs/architecture.md §3.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""On-board localization (seed 003 §II): five estimators behind one interface.
+"""On-board localization (Cosson et al. 2021 §II): five estimators behind one interface.
 
 ``make_estimator(name, params, geometry, control_dt)`` builds one of :data:`ESTIMATORS`; every
 estimator is ``reset(start_pose)`` then ``update(obs) -> Pose2D`` once per control tick.

@@ -1,4 +1,4 @@
-"""GPS-fused estimators of seed 003 §II-B, on filterpy: accelerometer KF and encoder EKF.
+"""GPS-fused estimators of Cosson et al. 2021 §II-B, on filterpy: accelerometer KF and encoder EKF.
 
 Both predict every control tick and correct x, y whenever the observation carries a GPS fix.
 Heading is never measured from GPS (two fixes a second apart make a poor heading, the paper

@@ -1,4 +1,4 @@
-"""Pure motion and noise models of the seed-003 estimators (ALGORITHMS §4.6).
+"""Pure motion and noise models of the Cosson et al. 2021 estimators (docs/algorithms.md §4.6).
 
 Small functions with no state, so tests can check them against closed forms and finite
 differences. Naming follows the paper: ``R_t`` is the actuator (process) noise, ``Q`` the GPS

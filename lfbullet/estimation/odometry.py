@@ -1,4 +1,4 @@
-"""Single-sensor estimators of seed 003 §II: wheel odometry, accelerometer odometry, GPS only."""
+"""Single-sensor estimators (Cosson et al. 2021 §II): wheel and accelerometer odometry, GPS only."""
 
 from __future__ import annotations
 

@@ -34,7 +34,8 @@ ESTIMATORS: dict[str, type] = {
 
 DEFAULT_ESTIMATOR = "ekf_encoders_gps"
 
-# The paper's tuned model (seed 003 §II-B3): b = 0.05 m, R = 0.02 m, k = k1 = k2 = 0.05, and its
+# The paper's tuned model (Cosson et al. 2021 §II-B3): b = 0.05 m, R = 0.02 m, k = k1 = k2 = 0.05,
+# and its
 # GPS noise Q = 0.001 m² (σ ≈ 0.032 m). Our defaults use the robot's own b, R and our GPS's σ.
 _PAPER_WHEELS: dict[str, Any] = {"wheel_radius_m": 0.02, "axle_m": 0.05}
 _PAPER_GPS_STD_M = math.sqrt(0.001)

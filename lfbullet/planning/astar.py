@@ -1,4 +1,5 @@
-"""Shortest collision-free path on the true map, the yardstick of path-length ratios (seed 000).
+"""Shortest collision-free path on the true map, the yardstick of path-length ratios (Tutuko et al.
+2019).
 
 The static obstacles and walls are rasterised on a fine grid (1 cm by default) and inflated by the
 robot radius — a cell is free when the robot's centre may stand there — using vectorised signed

@@ -1,7 +1,7 @@
 """The leader's obstacle memory: a fixed-size evidence grid and its geodesic distance-to-goal.
 
 Everything is preallocated when the grid is built and updated in place, so memory does not grow
-over a run and a tick allocates only a few small index arrays (DESIGN §7):
+over a run and a tick allocates only a few small index arrays (docs/architecture.md §7):
 
 - ``evidence`` (uint8 per cell): a ring hit adds ``hit_gain``; a ray passing through a cell
   removes one (free-space clearing), so moving obstacles leave no permanent trail while walls,

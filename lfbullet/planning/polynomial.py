@@ -1,4 +1,5 @@
-"""Fifth-order polynomial path planning with PSO (seed 002, Li & Chen 2005; ALGORITHMS §6).
+"""Fifth-order polynomial path planning with PSO (Li & Chen 2005, Li & Chen 2005;
+docs/algorithms.md §6).
 
 The path lives in a frame whose x axis runs from the start (x = 0) to the goal (x = L):
 P(x) = a5 x⁵ + a4 x⁴ + a3 x³ + a2 x², and P(0) = P(L) = P'(0) = P'(L) = 0 leave a5 and a3 free
@@ -20,7 +21,7 @@ from lfbullet.planning.pso import Swarm
 from lfbullet.planning.pso_variants import Constriction, Variant
 
 PAPER_A5, PAPER_A3 = 0.0380, 1.2917
-"""Li & Chen's published coefficients (seed 002, Fig. 2)."""
+"""Li & Chen's published coefficients (Li & Chen 2005, Fig. 2)."""
 
 
 def _beta(a5: np.ndarray, a3: np.ndarray, length: float) -> np.ndarray:
@@ -79,7 +80,8 @@ class PolynomialPath:
 
 @dataclass(frozen=True)
 class LiChenProblem:
-    """Fitness F = L1·F_path + L2·F_crosspoint + L3·F_obstacle over particles (ALGORITHMS §6.2).
+    """Fitness F = L1·F_path + L2·F_crosspoint + L3·F_obstacle over particles (docs/algorithms.md
+    §6.2).
 
     ``obstacles`` are (M, 2) path-frame points. The cross-point residual vanishes when the
     obstacle–cross-point segment is normal to the path: ``product`` (o1 − c) + (o2 − P(c))P'(c)
@@ -198,7 +200,7 @@ class LiChenProblem:
 
 
 LI_CHEN_OBSTACLES = np.array([[1.0, 0.25], [2.0, 0.5], [3.0, -0.3]])
-"""Obstacle centres of seed 002 (m), in the path frame with the goal at x = 4."""
+"""Obstacle centres of Li & Chen 2005 (m), in the path frame with the goal at x = 4."""
 
 
 def make_swarm(
@@ -210,7 +212,7 @@ def make_swarm(
     variant: Variant | None = None,
     topology: Literal["global", "ring"] = "ring",
 ) -> Swarm:
-    """The seed-002 optimiser: N = 20, constriction (χ = 0.7298, c1 = c2 = 2.05), ring nb = 1."""
+    """Li & Chen 2005's optimiser: N = 20, constriction (χ = 0.7298, c1 = c2 = 2.05), ring."""
     return Swarm(
         variant if variant is not None else Constriction(),
         problem.lower,

@@ -1,4 +1,5 @@
-"""Artificial potential fields (Khatib 1986; seed 001's saturated repulsion, ALGORITHMS §8).
+"""Artificial potential fields (Khatib 1986; the hybrid-formation paper's saturated repulsion,
+docs/algorithms.md §8).
 
 Forces are computed in the robot frame from a range scan, so an agent can steer by them with no
 map: each ray that hits contributes a repulsion along the ray, away from the obstacle.
@@ -25,7 +26,9 @@ class PotentialParams:
         unit="m",
         gt=0.0,
     )
-    repulsion_gain: float = spec_field(0.001, doc="η (D in seed 001): repulsion strength", ge=0.0)
+    repulsion_gain: float = spec_field(
+        0.001, doc="η (D in the hybrid-formation paper): repulsion strength", ge=0.0
+    )
     influence_m: float = spec_field(
         0.15, doc="l_t: obstacles farther than this do not repel", unit="m", gt=0.0
     )

@@ -1,4 +1,4 @@
-"""The swarm core every optimisation in lfbullet uses (ALGORITHMS §1–3.1).
+"""The swarm core every optimisation in lfbullet uses (docs/algorithms.md §1–3.1).
 
 One :class:`Swarm` holds positions, velocities, personal bests and neighbourhood bests as
 preallocated (particles × dims) arrays and updates them with in-place numpy ufuncs only, so its
@@ -227,7 +227,7 @@ class Swarm:
         np.negative(self.v, out=self.v, where=m2)
 
     def _apply_reinit(self) -> None:
-        """Re-initialise a fraction of the particles, never the best one (ALGORITHMS §1.3)."""
+        """Re-initialise a fraction of the particles, never the best (docs/algorithms.md §1.3)."""
         spec = self.variant.reinit
         k = max(1, round(spec.fraction * (self.n - 1)))
         idx = self.rng.choice(self.n - 1, size=k, replace=False)
@@ -319,7 +319,7 @@ class Swarm:
         c += 1.0
 
     def _update_ring(self) -> None:
-        """nbest_i = pbest of argmin over {i−nb, …, i+nb} (seed 002 eq 7)."""
+        """nbest_i = pbest of argmin over {i−nb, …, i+nb} (Li & Chen 2005 eq 7)."""
         np.take(self.pbest_f, self._nbr, out=self._nbr_f)
         np.argmin(self._nbr_f, axis=1, out=self._nbr_k)
         np.add(self._nbr_k, self._nbr_row, out=self._nbr_k)

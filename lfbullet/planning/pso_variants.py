@@ -1,4 +1,4 @@
-"""PSO variants as small strategy objects over the one swarm core (ALGORITHMS §1–2).
+"""PSO variants as small strategy objects over the one swarm core (docs/algorithms.md §1–2).
 
 Every variant reduces to the same vectorised update
 
@@ -18,7 +18,8 @@ from typing import ClassVar, Literal, Protocol
 
 @dataclass(frozen=True, slots=True)
 class Reinit:
-    """Re-initialisation of a fraction of the swarm, never its best particle (ALGORITHMS §1.3).
+    """Re-initialisation of a fraction of the swarm, never its best particle (docs/algorithms.md
+    §1.3).
 
     Triggered when the best value has not improved by more than ``tol`` (relative) for
     ``stagnation_iters`` iterations (trigger 1), and, if ``on_change``, when re-evaluating the
@@ -88,7 +89,7 @@ def inertia_weight(
     schedule: Literal["linear", "nonlinear"] = "linear",
     exponent: float = 1.2,
 ) -> float:
-    """Dynamic inertia weight (ALGORITHMS §1.2 eq 21) at s = t/T: w_max at 0, w_min at 1.
+    """Dynamic inertia weight (docs/algorithms.md §1.2 eq 21) at s = t/T: w_max at 0, w_min at 1.
 
     ``linear`` is Shi & Eberhart 1999; ``nonlinear`` is Chatterjee & Siarry 2006,
     w_min + (w_max − w_min)(1 − s)^exponent.
@@ -102,7 +103,7 @@ def inertia_weight(
 
 @dataclass(frozen=True, slots=True)
 class DPSO:
-    """Dynamic PSO (seed 000 eqs 19–22 as reconstructed in ALGORITHMS §1.2–1.3).
+    """Dynamic PSO (Tutuko et al. 2019 eqs 19–22 as reconstructed in docs/algorithms.md §1.2–1.3).
 
     Inertia w_max → w_min, TVAC learning factors c1 c1i → c1f (cognitive decreasing) and
     c2 c2i → c2f (social increasing), velocity clamp, and re-initialisation on stagnation or a
@@ -138,7 +139,8 @@ class GaussianInertia:
 
     Shi & Eberhart's (1998, 1999) inertia-weight update with w falling linearly from ``w_max``
     to ``w_min`` over the schedule, and Krohling's (2004) absolute standard-normal draws in place
-    of c·U(0, 1) (no c1, c2). This is the Gaussian variant seed 000 describes ("the inertial
+    of c·U(0, 1) (no c1, c2). This is the Gaussian variant Tutuko et al. 2019 describes ("the
+    inertial
     functions adjust the cognition and social components"); unlike Krohling's inertia-free
     form its velocity memory keeps a swarm moving when p = g = x. Not Secrest & Lamont's (2003)
     Gaussian PSO, whose exact step distribution we could not check.
@@ -165,11 +167,12 @@ def constriction_factor(c1: float, c2: float, kappa: float = 1.0) -> float:
 
 @dataclass(frozen=True, slots=True)
 class Constriction:
-    """Clerc–Kennedy constriction, v ← χ[v + c1 r1 (p − x) + c2 r2 (g − x)] (ALGORITHMS §2.3).
+    """Clerc–Kennedy constriction, v ← χ[v + c1 r1 (p − x) + c2 r2 (g − x)] (docs/algorithms.md
+    §2.3).
 
-    ``k_on_old_velocity_only`` is the literal seed-002 reading v ← K·v + c1 r1 (p − x) + …,
+    ``k_on_old_velocity_only`` is the literal Li & Chen 2005 reading v ← K·v + c1 r1 (p − x) + …,
     which is not the stable Clerc setting; it is kept as an option to reproduce the paper.
-    Use it with ``topology="ring"`` on the swarm for seed 002.
+    Use it with ``topology="ring"`` on the swarm for Li & Chen 2005.
     """
 
     c1: float = 2.05

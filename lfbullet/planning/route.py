@@ -1,4 +1,5 @@
-"""On-board route planner of the leader (seed 000): a swarm picks the next waypoint each tick.
+"""On-board route planner of the leader (Tutuko et al. 2019): a swarm picks the next waypoint each
+tick.
 
 Each control tick the planner
 
@@ -9,7 +10,7 @@ Each control tick the planner
    the landscape changed (the robot moved; on a change of the sensed map the variant's schedule
    restarts too, so DPSO re-diversifies when an obstacle appears or moves);
 3. runs exactly ``iterations_per_tick`` ask/tell rounds of the configured variant (OPSO, GPSO or
-   DPSO, ALGORITHMS §1–2) on the cost of a candidate waypoint w (vectorised over particles):
+   DPSO, docs/algorithms.md §1–2) on the cost of a candidate waypoint w (vectorised over particles):
 
        J(w) = w_progress·(D(w) − D(p))             progress: geodesic cost-to-goal D, sensed map
             + w_block·(blocked samples on p→w)     clearance: the straight move must stay free
@@ -21,7 +22,8 @@ Each control tick the planner
    inside the inflation radius;
 4. returns the projected best position as the waypoint.
 
-With ``cost: paper`` step 1 keeps only the latest scan's hits and step 3 minimises seed 000's
+With ``cost: paper`` step 1 keeps only the latest scan's hits and step 3 minimises Tutuko et al.
+2019's
 kind of fitness instead (:mod:`lfbullet.planning.scan_cost`): Euclidean distance to the goal
 plus an obstacle penalty, no memory, no geodesic. It reproduces the paper's experiment, local
 minima included; the geodesic cost (default) is the product planner.
@@ -32,7 +34,7 @@ DPSO (re-initialisation). Keeping the swarm in robot coordinates instead (moving
 robot) was tried and made OPSO stall at walls on three of four worlds. Krohling's GPSO has no
 velocity memory, so its swarm collapses onto its best point within a few seconds (spread exactly
 zero); the robot then drives onto that point and stops, and the stall detector reports failure.
-That is the premature convergence seed 000 sets out to cure, shown here without a remedy.
+That is the premature convergence Tutuko et al. 2019 sets out to cure, shown here without a remedy.
 
 The memory starts empty (unknown cells are assumed free) unless ``map_known`` is set and the agent
 was handed the world's static layout, which then pre-fills it.
@@ -78,7 +80,7 @@ class RouteParams:
     cost: CostName = spec_field(
         "geodesic",
         doc="waypoint cost: geodesic (obstacle memory, cost-to-goal) or paper (distance to the"
-        " goal plus a penalty from the latest scan, no memory: seed 000's experiment)",
+        " goal plus a penalty from the latest scan, no memory: Tutuko et al. 2019's experiment)",
     )
     particles: int = spec_field(30, doc="swarm size", ge=2, le=10_000)
     iterations_per_tick: int = spec_field(

@@ -1,4 +1,4 @@
-"""The seed-000 style per-step route fitness: distance to the goal plus a penalty from this scan.
+"""Tutuko et al. 2019's per-step route fitness: distance to the goal plus a penalty from this scan.
 
 Each particle is a candidate next position w of the robot at p. Tutuko et al. (2019, "Route
 optimization of non-holonomic leader-follower control using dynamic particle swarm optimization")
@@ -12,7 +12,8 @@ the usual per-step form of PSO robot navigation:
 The obstacle points are the ring hits of the latest scan in the world frame (from the robot's own
 pose estimate), team mates excluded. There is no memory of earlier scans and no geodesic, so a
 concave obstacle between the robot and the goal is a local minimum the robot drives into: the
-premature convergence seed 000 reports for OPSO. The points live in a buffer allocated once.
+premature convergence Tutuko et al. 2019 reports for OPSO. The points live in a buffer allocated
+once.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
 """Read a finished run directory back: its world, trajectory and results (for re-rendering).
 
-A run directory (DESIGN §6) holds results.json, trajectory.csv and world.yaml. The CSV has no
+A run directory (docs/architecture.md §6) holds results.json, trajectory.csv and world.yaml. The
+CSV has no
 moving-obstacle columns: their centres are recomputed from the world's waypoint paths, which is
 exactly how the simulation moved them.
 """

@@ -1,4 +1,5 @@
-"""The e-puck model in pybullet: spawn it, drive its wheels, read its wheel angles (DESIGN §4).
+"""The e-puck model in pybullet: spawn it, drive its wheels, read its wheel angles
+(docs/architecture.md §4).
 
 The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
 :data:`lfbullet.robot_model.EPUCK` (a test checks it). This module adds what a URDF cannot

@@ -1,4 +1,4 @@
-"""Seed 000 §IV-D: Fuzzy-DPSO membership tuning (Fig. 8, Table II) and the controller
+"""Tutuko et al. 2019 §IV-D: Fuzzy-DPSO membership tuning (Fig. 8, Table II) and the controller
 comparison by step response (Table III, Fig. 9).
 
 Two step worlds (``worlds/step_follower.yaml``: a follower off its slot behind a straight-driving

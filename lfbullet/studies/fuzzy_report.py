@@ -1,4 +1,5 @@
-"""Command lines of seed 000 §IV-D: the Fuzzy-DPSO tuning sweep (tuned files, convergence CSV /
+"""Command lines of Tutuko et al. 2019 §IV-D: the Fuzzy-DPSO tuning sweep (tuned files, convergence
+CSV /
 PNG like Fig. 8, tuned input MFs like Table II) and the comparison (Table III, Fig. 9, Fig. 10)."""
 
 from __future__ import annotations
@@ -28,7 +29,8 @@ from lfbullet.studies.fuzzy_table import (
     table_iii,
 )
 
-# Table II of seed 000: the first particles' 7 input-MF numbers and their fitness (as printed).
+# Table II of Tutuko et al. 2019: the first particles' 7 input-MF numbers and their fitness (as
+# printed).
 PAPER_TABLE_II = (
     ("S1", "-1.5, -1, -1, 1.1, 1.3, 1.2, 1.5", 2.0),
     ("S13", "-1.3, -0.2, -0.6, 0.1, 1.7, 1.1, 1.7", 1.61),
@@ -117,7 +119,7 @@ def table_ii(entries: list[SweepEntry]) -> str:
 
 
 def tune_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Fuzzy-DPSO tuning sweep (seed 000 Fig. 8)")
+    ap = argparse.ArgumentParser(description="Fuzzy-DPSO tuning sweep (Tutuko et al. 2019 Fig. 8)")
     ap.add_argument("--targets", nargs="+", default=list(TARGETS), choices=list(TARGETS))
     ap.add_argument(
         "--kinds", nargs="+", default=["fuzzy", "proportional"], choices=["fuzzy", "proportional"]
@@ -198,7 +200,7 @@ def format_table_iii(
         lines.append(
             f"{name:22s} {cols[0]:24s} {cols[1]:24s} {cols[2]}   collisions {s['collisions']}"
         )
-    lines.append("Paper's Table III (seed 000; plant and units not stated):")
+    lines.append("Paper's Table III (Tutuko et al. 2019; plant and units not stated):")
     for name, (rise, over, settle) in PAPER_TABLE_III.items():
         st = " / ".join("osc" if v is None else f"{v}" for v in settle)
         lines.append(
@@ -208,7 +210,7 @@ def format_table_iii(
 
 
 def study_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Seed 000 Table III, Fig. 9 and Fig. 10")
+    ap = argparse.ArgumentParser(description="Tutuko et al. 2019 Table III, Fig. 9 and Fig. 10")
     ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
     ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
     ap.add_argument("--step-duration", type=float, default=None, help="Table III record length (s)")

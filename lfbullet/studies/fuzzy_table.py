@@ -1,4 +1,4 @@
-"""Seed 000 Table III / Fig. 9 / Fig. 10: the tuned controllers compared.
+"""Tutuko et al. 2019 Table III / Fig. 9 / Fig. 10: the tuned controllers compared.
 
 Table III: every controller's step responses (x, y, θ) in the two step worlds, over seeds that
 each draw a fresh start error (follower) or waypoint (leader), so the tuned controllers are
@@ -43,7 +43,7 @@ CONTROLLERS = {
     "Fuzzy-DPSO": ("fuzzy", "fuzzy"),
 }
 AXES = ("x", "y", "theta")
-# Seed 000 Table III (rise s, overshoot %, settling s) for x, y, θ; None: "Oscillation".
+# Tutuko et al. 2019 Table III (rise s, overshoot %, settling s) for x, y, θ; None: "Oscillation".
 PAPER_TABLE_III = {
     "No-Controller": ((0.37, 0.37, 0.37), (18, 10, 28), (None, None, None)),
     "DPSO": ((0.27, 0.27, 0.27), (2, 2, 4), (0.4, 0.4, 0.6)),

@@ -1,4 +1,4 @@
-"""Li & Chen 2005 (seed 002) path-planning study: coefficients and a Fig. 2b-like convergence.
+"""Li & Chen 2005 path-planning study: coefficients and a Fig. 2b-like convergence.
 
 Writes ``convergence.csv`` (per iteration: best a5, a3 and fitness, and the swarm's mean, min
 and max of a5 and a3, the paper's particle traces) and ``paths.csv`` (our polynomial and the
@@ -79,7 +79,7 @@ def run(
     out_dir: str | Path = "runs/li_chen",
     crosspoints: Literal["foot", "particle"] = "foot",
 ) -> dict:
-    """Plan with the seed-002 settings, write the CSVs and plots, print ours beside the paper's."""
+    """Plan with Li & Chen 2005's settings; write the CSVs and plots, print ours beside theirs."""
     problem = LiChenProblem(LI_CHEN_OBSTACLES, crosspoints=crosspoints)
     swarm = make_swarm(problem, np.random.default_rng(seed), budget=iterations)
     rows = []

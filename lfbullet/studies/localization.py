@@ -1,4 +1,5 @@
-"""Seed 003 §II localization study: five techniques on one physical run, and the grid search.
+"""Cosson et al. 2021 §II localization study: five techniques on one physical run, and the grid
+search.
 
 One pybullet run of a world whose robot runs the ``localization_probe`` stack records every
 observation the robot got and the ground truth beside it. The five estimators are then replayed
@@ -36,7 +37,7 @@ from lfbullet.types import Observation, Pose2D
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
-# The paper's tuned values (seed 003 §VI-1), printed beside ours.
+# The paper's tuned values (Cosson et al. 2021 §VI-1), printed beside ours.
 PAPER_EKF = {"b": 0.05, "R": 0.02, "k": 0.05}
 PAPER_KF = {"k1": 0.05, "k2": 0.05}
 GRID_B = (0.048, 0.050, 0.051, 0.052, 0.053, 0.054, 0.056)
@@ -160,7 +161,7 @@ def _plot(path: Path, t: np.ndarray, errors: dict[str, np.ndarray]) -> Path:
     return save_plot(
         path,
         series,
-        title="Localization error against time (seed 003 Fig. 3)",
+        title="Localization error against time (Cosson et al. 2021 Fig. 3)",
         xlabel="t [s]",
         ylabel="position error [m]",
         logy=True,

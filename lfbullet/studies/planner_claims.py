@@ -1,4 +1,4 @@
-"""Seed 000's claims beyond Table I, measured: iterations to converge, DPSO path against OPSO.
+"""Tutuko et al. 2019's claims beyond Table I, measured: iterations to converge, DPSO vs OPSO path.
 
 Tutuko et al. (2019) write that DPSO converges "with convergence of less than 150 iterations for
 static obstacles and 200 iterations for moving obstacles", with "4 % shorter traveled lengths,

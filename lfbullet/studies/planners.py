@@ -1,6 +1,6 @@
-"""Seed 000's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
+"""Tutuko et al. 2019's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
 
-Every bundled seed-000 world × {opso, gpso, gpso_inertia, dpso} × {geodesic, paper} cost ×
+Every bundled Tutuko et al. 2019 world × {opso, gpso, gpso_inertia, dpso} × {geodesic, paper} cost ×
 seeds runs through :func:`lfbullet.parallel.evaluate`; the first seed of each cell is run with
 tracemalloc to measure the planner's peak memory per tick. GPSO appears twice: Krohling's
 (2004) inertia-free Gaussian swarm and the Gaussian swarm with inertia the paper describes.
@@ -46,7 +46,8 @@ COSTS = ("geodesic", "paper")
 SWEEP_SIZES = (10, 20, 30, 40, 50)
 SWEEP_WORLDS = ("cluttered_2", "u_trap")
 
-# Seed 000 Table I: (block, planner) -> (leader, follower) for resource kB, time s, iterations.
+# Tutuko et al. 2019 Table I: (block, planner) -> (leader, follower) for resource kB, time s,
+# iterations.
 PAPER_TABLE_I = {
     ("moving", "opso"): {"kb": (28.6, 28.8), "time": (23.32, 23.32), "iters": (1032, 1032)},
     ("moving", "gpso"): {"kb": (21.7, 21.8), "time": (16.84, 16.84), "iters": (771, 771)},
@@ -204,7 +205,7 @@ def _select(rows: list[dict[str, Any]], **match: Any) -> list[dict[str, Any]]:
 
 
 def table_i(rows: list[dict[str, Any]], cost: str) -> str:
-    """Markdown in the layout of seed 000 Table I for one cost mode, ours beside the paper's."""
+    """Markdown in the layout of Tutuko et al. 2019 Table I for one cost mode, with theirs."""
     out = [f"## Table I layout, cost: {cost} — ours (paper)", ""]
     for block, worlds in BLOCKS.items():
         out += [
@@ -338,7 +339,7 @@ def main(
     probes = claims.probe_all(WORLDS, COSTS, probe_seeds, workers, backend)
     text = "\n".join(
         [
-            "# OPSO / GPSO / DPSO route planning for a leader–follower pair (seed 000)",
+            "# OPSO / GPSO / DPSO route planning for a leader–follower pair (Tutuko et al. 2019)",
             "",
             f"{seeds} seeds per world, planner and cost mode; memory measured with tracemalloc "
             "on seed 0 of each; paper figures in parentheses. GPSO is Krohling's (2004) "

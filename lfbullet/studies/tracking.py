@@ -1,4 +1,4 @@
-"""Li & Chen 2005 (seed 002) tracking study: kinematic tracker vs PD torque vs the adaptive NN.
+"""Li & Chen 2005 tracking study: kinematic tracker vs PD torque vs the adaptive NN.
 
 The leader of ``worlds/li_chen_2005_torque.yaml`` plans the paper's PSO quintic on board and
 tracks it with (a) the Kanayama kinematic tracker on velocity motors (``path_follower``), (b)

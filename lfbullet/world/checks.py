@@ -30,7 +30,7 @@ from lfbullet.world.spec import (
 )
 from lfbullet.world.team_checks import check_teams
 
-ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (DESIGN §4)
+ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (docs/architecture.md §4)
 MAX_DURATION_S = 1e5
 MAX_ROBOTS = 1000
 MAX_KINEMATIC_ROBOTS = 20_000  # sim.engine: kinematic is built for swarms

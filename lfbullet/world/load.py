@@ -1,4 +1,5 @@
-"""Loading a world file: YAML -> plain data -> WorldSpec -> semantic checks (DESIGN §5).
+"""Loading a world file: YAML -> plain data -> WorldSpec -> semantic checks (docs/architecture.md
+§5).
 
 Every problem raises :class:`~lfbullet.world.errors.WorldError` with a one-line message
 ``<file>: <field path>: <what is wrong>``; nothing downstream ever sees the YAML dicts.

@@ -1,4 +1,4 @@
-"""WorldSpec: the validated, frozen form of a world file (DESIGN §5, contract).
+"""WorldSpec: the validated, frozen form of a world file (docs/architecture.md §5, contract).
 
 Each field carries its documentation in ``metadata`` (``doc`` and ``unit``), so the loader can
 report "did you mean" for unknown keys and ``docs/world_format.md`` is generated from these very

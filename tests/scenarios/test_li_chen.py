@@ -1,4 +1,4 @@
-"""worlds/li_chen_2005.yaml closed loop (seed 002): the leader plans on board and drives the
+"""worlds/li_chen_2005.yaml closed loop (Li & Chen 2005): the leader plans on board and drives the
 planned path, the follower (formation_follower) keeps its slot, and the pair reaches the goal
 without a collision."""
 

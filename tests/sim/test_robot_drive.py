@@ -1,4 +1,5 @@
-"""The e-puck model drives true: straight lines, turn rates, encoders, sensor frames (DESIGN §4).
+"""The e-puck model drives true: straight lines, turn rates, encoders, sensor frames
+(docs/architecture.md §4).
 
 Run as a script to print the physics stepping cost for 5 and 100 robots:
 ``PYTHONPATH=. /tmp/venv/bin/python tests/sim/test_robot_drive.py``.

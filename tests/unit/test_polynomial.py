@@ -56,7 +56,7 @@ def test_path_energy_matches_quadrature():
 def test_fitness_terms_at_paper_solution():
     problem = LiChenProblem(LI_CHEN_OBSTACLES)
     fp, fc, fo = problem.terms(problem.particle(PAPER_A5, PAPER_A3))
-    assert fp[0] == pytest.approx(0.2557, abs=1e-4)  # ALGORITHMS §6.3, BC-consistent curve
+    assert fp[0] == pytest.approx(0.2557, abs=1e-4)  # docs/algorithms.md §6.3, BC-consistent curve
     assert fc[0] < 1e-9  # cross points on the normal feet
     assert 0.0 < fo[0] < 0.01  # obstacles 2 and 3 sit just inside rho_eff = 0.557
 
@@ -91,7 +91,7 @@ def test_paper_layout_agrees_on_the_feet():
 
 
 def test_li_chen_acceptance():
-    """Seed-002 settings (N = 20, constriction ring, 1200 iterations): every one of 5 seeds."""
+    """Li & Chen 2005's settings (N = 20, constriction ring, 1200 iterations): all of 5 seeds."""
     problem = LiChenProblem(LI_CHEN_OBSTACLES)
     paper = problem(problem.particle(PAPER_A5, PAPER_A3))[0]
     for seed in range(5):

@@ -32,7 +32,7 @@ from lfbullet.world.convert import from_mapping
 
 # A complete, valid world; test_world_errors.py breaks it one field at a time.
 GOOD = """\
-# test world: the DESIGN §5 example with stacks that exist
+# test world: the docs/architecture.md §5 example with stacks that exist
 name: u_trap
 description: one line
 seed: 7
