@@ -28,7 +28,7 @@ from lfbullet.rng import RngBank
 from lfbullet.sim.engines import make_engine
 from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.sensors import Sensors, ring_yaws
-from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.types import AgentOutput, Observation, RangeBearing, WheelCommand
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.teams import leader_goals, team_view
 
@@ -149,6 +149,7 @@ class Simulation:
         self.recorder.scans(frame.ring)  # logged with this tick's record in act()
         inboxes = self.radio.deliver(self.tick)
         goal = self.world.goal.position if self.world.goal else None
+        pings = self._pings_heard(frame.range_bearing)
         self._observed = [
             self.faults.observation(
                 i,
@@ -164,7 +165,7 @@ class Simulation:
                     ring=frame.ring[i],
                     inbox=inboxes[i],
                     goal=goal,
-                    range_bearing=frame.range_bearing[i],
+                    range_bearing=pings[i],
                 ),
             )
             for i, robot in enumerate(self.world.robots)
@@ -235,6 +236,17 @@ class Simulation:
             return None
         suites = [self.world.sensors_for(r.role) for r in self.world.robots]
         return [0 if s.ring is None else len(ring_yaws(s.ring)) for s in suites]
+
+    def _pings_heard(self, heard: list[tuple[RangeBearing, ...]]) -> list[tuple[RangeBearing, ...]]:
+        """Range-and-bearing pings less those of robots whose radio is off (blackout, removed),
+        which also hear nothing."""
+        silent = {self.names[i] for i in range(len(self.names)) if not self.faults.can_send(i)}
+        if not silent:
+            return heard
+        return [
+            () if self.names[i] in silent else tuple(p for p in pings if p.id not in silent)
+            for i, pings in enumerate(heard)
+        ]
 
     def stop_reason(self) -> str | None:
         """Why the run should end now, or None to go on."""

@@ -92,3 +92,21 @@ def test_seeded_per_robot_and_independent_of_where_others_are() -> None:
     assert moved[0] == first[0][0]  # a's readings of b and c do not depend on where d is
     other_seed = RangeBearingSensor(spec, RngBank(8)).read(near)
     assert other_seed[0] != first[0][0]
+
+
+def test_radio_blackout_silences_a_robot_and_deafens_it() -> None:
+    from lfbullet.simulation import Simulation
+    from tests.helpers import run_ticks
+
+    text = _world().replace("stack: braitenberg", "stack: test_constant_wheels")
+    text += "faults:\n  - {kind: radio_blackout, robot: b, start_s: 0.1, end_s: 0.3}\n"
+    sim = Simulation(world(text))
+    try:
+        run_ticks(sim, 8)
+    finally:
+        sim.close()
+    a, b = sim.agents[0].seen, sim.agents[1].seen
+    heard_by_a = [{p.id for p in obs.range_bearing} for obs in a]
+    assert heard_by_a[0] == {"b", "c"} and heard_by_a[7] == {"b", "c"}
+    assert all(ids == {"c"} for ids in heard_by_a[2:6])  # t = 0.1 .. 0.25 s
+    assert all(obs.range_bearing == () for obs in b[2:6]) and b[7].range_bearing != ()
