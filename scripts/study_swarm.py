@@ -23,8 +23,11 @@ if __name__ == "__main__":
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
     p.add_argument("--only", nargs="+", choices=EXPERIMENTS, default=(), help="experiments to run")
+    p.add_argument(
+        "--duration", type=float, help="run the figure and table runs exactly this long (s)"
+    )
     p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))
     a = p.parse_args()
     if a.seeds < 1 or a.workers < 1:
         p.error("--seeds and --workers must be at least 1")
-    swarm.run(a.out, seeds=a.seeds, backend=a.backend, workers=a.workers, only=tuple(a.only))
+    swarm.run(a.out, a.seeds, a.backend, a.workers, only=tuple(a.only), duration_s=a.duration)

@@ -3,9 +3,9 @@ acceptance checks of every bundled swarm world.
 
 Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 
-- Fig. 4a: Mataric follower, P / PI / NPI, five robots, corridor world, 45 s;
-- Fig. 4b: Laplacian follower, E = 4 / 8 / 10, five robots, same world, 45 s;
-- Table I: Mataric PI with N = 3 / 5 / 7, 45 s, the paper's 0.3687 / 0.2508 / 0.1872 beside ours;
+- Fig. 4a: Mataric follower, P / PI / NPI, five robots, corridor world;
+- Fig. 4b: Laplacian follower, E = 4 / 8 / 10, five robots, same world;
+- Table I: Mataric PI with N = 3 / 5 / 7, the paper's 0.3687 / 0.2508 / 0.1872 beside ours;
 - Mataric against Laplacian on the crossing and the corridor worlds (each world's own stop rule);
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
   goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
@@ -38,7 +38,6 @@ from lfbullet.world.spec import AgentSpec, WorldSpec
 REPO = Path(__file__).resolve().parents[2]
 WORLDS = REPO / "worlds"
 PAPER_TABLE_I = {3: 0.3687, 5: 0.2508, 7: 0.1872}
-PAPER_DURATION_S = 45.0
 FOLLOWER_PARAMS = {
     "laplacian_follower": LaplacianFollowerParams,
     "mataric_follower": MataricFollowerParams,
@@ -99,7 +98,7 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
         row = {
             "world": task.world,
             "follower": world.agents["follower"].stack if "follower" in world.agents else "",
-            "controller": task.controller or "",
+            "controller": _controller(world),
             "seed": task.seed,
             "team": team.name,
             "kind": kind,
@@ -123,6 +122,12 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
     return rows
 
 
+def _controller(world: WorldSpec) -> str:
+    follower = world.agents.get("follower")
+    gains = getattr(follower.params, "gains", None) if follower is not None else None
+    return getattr(gains, "controller", "")
+
+
 def mean_interval(values: list[float]) -> tuple[float, float]:
     """Mean and the half-width of its 95 % Student-t interval (0 for one value)."""
     x = np.asarray(values, dtype=float)
@@ -132,31 +137,41 @@ def mean_interval(values: list[float]) -> tuple[float, float]:
     return float(x.mean()), float(half)
 
 
-def experiments(seeds: int) -> dict[str, list[SwarmRun]]:
-    """Every experiment's runs (a run shared by two experiments is listed in both)."""
+def experiments(seeds: int, duration_s: float | None = None) -> dict[str, list[SwarmRun]]:
+    """Every experiment's runs; a run shared by two experiments is listed in both (and run once).
+
+    The figure and table runs last until the leader is at its goal (about 48 s here; the paper
+    averages over 45 s), so they are the acceptance runs of their worlds too; ``duration_s``
+    runs them for exactly that long instead.
+    """
     s = range(seeds)
-    d = PAPER_DURATION_S
+    d = duration_s
     bundled = sorted(
         [p.stem for p in WORLDS.glob("swarm_*.yaml")]
         + [f"swarm/{p.stem}" for p in (WORLDS / "swarm").glob("*.yaml")]
     )
     return {
-        "fig4a": [SwarmRun("swarm/mataric_n5", k, controller=c, duration_s=d)
-                  for c in ("P", "PI", "NPI") for k in s],
+        "fig4a": [SwarmRun("swarm/mataric_n5", k, controller=None if c == "PI" else c,
+                           duration_s=d) for c in ("P", "PI", "NPI") for k in s],
         "fig4b": [SwarmRun(w, k, duration_s=d)
                   for w in ("swarm/laplacian_e4", "swarm/laplacian_e8", "swarm_obstacles")
                   for k in s],
-        "table1": [SwarmRun(f"swarm/mataric_n{n}", k, controller="PI", duration_s=d)
-                   for n in (3, 5, 7) for k in s],
+        "table1": [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d) for n in (3, 5, 7) for k in s],
         "compare": [SwarmRun(w, k, follower=f)
-                    for w in ("swarm_crossing", "swarm_obstacles")
-                    for f in ("mataric_follower", "laplacian_follower") for k in s],
+                    for w, f in (("swarm_crossing", None), ("swarm_crossing", "laplacian_follower"),
+                                 ("swarm_obstacles", None), ("swarm_obstacles", "mataric_follower"))
+                    for k in s],
         "acceptance": [SwarmRun(w, k) for w in bundled for k in s],
     }  # fmt: skip
 
 
-def _label(task: SwarmRun) -> str:
-    return task.controller or task.follower or task.world
+def _label(name: str, row: dict[str, Any]) -> str:
+    """The variant a row belongs to within experiment ``name``."""
+    if name == "fig4a":
+        return row["controller"]
+    if name == "compare":
+        return row["follower"]
+    return row["world"].replace("swarm/", "")
 
 
 def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[dict]:
@@ -164,7 +179,7 @@ def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]])
     groups: dict[tuple[str, str], list[float]] = {}
     for task in runs:
         for row in rows[task]:
-            groups.setdefault((task.world, _label(task)), []).append(row["metric"])
+            groups.setdefault((task.world, _label(name, row)), []).append(row["metric"])
     out = []
     for (world, label), values in groups.items():
         mean, half = mean_interval(values)
@@ -215,13 +230,13 @@ def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> None
     times: dict[str, list[float]] = {}
     for task in runs:
         for row in rows[task]:
-            by_label.setdefault(_label(task), []).append(row["curve"])
-            times[_label(task)] = row["curve_t"]
+            by_label.setdefault(_label(name, row), []).append(row["curve"])
+            times[_label(name, row)] = row["curve_t"]
     series = []
     for label, curves in by_label.items():
         length = min(len(c) for c in curves)
         mean = np.mean([c[:length] for c in curves], axis=0)
-        series.append(Series(label.replace("swarm/", ""), np.array(times[label][:length]), mean))
+        series.append(Series(label, np.array(times[label][:length]), mean))
     save_plot(path, series, title=f"{name}: formation metric, mean over seeds",
               xlabel="t [s]", ylabel="formation metric", ylim=(0.0, 1.0))  # fmt: skip
 
@@ -239,7 +254,8 @@ def _table1_png(path: Path, summary: list[dict]) -> None:
          Series("ours - 95 %", n, ours - half, kind="markers"),
          Series("ours + 95 %", n, ours + half, kind="markers"),
          Series("paper", n, paper, kind="line+markers")],
-        title="Table I: Mataric PI, 45 s", xlabel="N robots", ylabel="formation metric",
+        title="Table I: Mataric PI, formation metric against N", xlabel="N robots",
+        ylabel="formation metric",
         ylim=(0.0, 0.6),
     )  # fmt: skip
 
@@ -259,9 +275,10 @@ def run(
     backend: str = "process",
     workers: int | None = 2,
     only: tuple[str, ...] = (),
+    duration_s: float | None = None,
 ) -> dict[str, list[dict]]:
     """Run the study (``only``: a subset of the experiments) and write its files under ``out``."""
-    plan = {k: v for k, v in experiments(seeds).items() if not only or k in only}
+    plan = {k: v for k, v in experiments(seeds, duration_s).items() if not only or k in only}
     unique = list(dict.fromkeys(task for runs in plan.values() for task in runs))
     results = evaluate(run_one, unique, backend=backend, workers=workers, progress="swarm study")
     rows = dict(zip(unique, results, strict=True))
