@@ -24,6 +24,9 @@ if __name__ == "__main__":
     p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
     p.add_argument("--only", nargs="+", choices=EXPERIMENTS, default=(), help="experiments to run")
     p.add_argument(
+        "--acceptance-seeds", type=int, help="seeds of the worlds no figure uses (default --seeds)"
+    )
+    p.add_argument(
         "--duration", type=float, help="run the figure and table runs exactly this long (s)"
     )
     p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))

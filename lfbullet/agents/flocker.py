@@ -72,9 +72,8 @@ class Flocker(Agent):
         p = self.params
         pose = self.estimator.update(obs)
         pings = [ping for ping in obs.range_bearing if ping.id in self.mates]
-        rel = relative_positions(
-            np.array([ping.range_m for ping in pings]), np.array([ping.bearing for ping in pings])
-        ).reshape(len(pings), 2)
+        range_bearing = np.array([(ping.range_m, ping.bearing) for ping in pings]).reshape(-1, 2)
+        rel = relative_positions(range_bearing[:, 0], range_bearing[:, 1])
         velocity = reynolds_velocity(rel, p, self._relative_velocity(pings, rel, pose.yaw, obs.dt))
         if self.goal is not None:
             distance = float(np.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y))

@@ -1,14 +1,16 @@
 """Per robot-tick cost of the swarm stacks and the range-and-bearing sensor, beside go_to_goal.
 
-Each stack runs the five-robot corridor world for a fixed sim time; the on-board cost is the
-agents' own tick time (the runner's per-agent budget), averaged over robots and ticks. The
-baseline is go_to_goal driving the same five robots with its 16-ray ring (its usual fit), in the
-same run. The range-and-bearing sensor's cost per robot and tick is timed on its own.
+Each stack runs a five-robot world for a fixed sim time while every observation is recorded;
+the same observations are then fed to fresh agents and the CPU time (``time.process_time``, so
+a loaded machine does not inflate it) of their ticks is averaged over robots and ticks. The
+baseline is go_to_goal on the same five robots with its 16-ray ring (its usual fit), measured the
+same way in the same run. The range-and-bearing sensor's cost per robot and tick is timed alone.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from pathlib import Path
 
@@ -18,10 +20,12 @@ from lfbullet.registry import stacks
 from lfbullet.rng import RngBank
 from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
-from lfbullet.simulation import Simulation
+from lfbullet.simulation import Simulation, build_agents
+from lfbullet.types import Observation
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, SensorSuiteSpec, WorldSpec
 
+REPEATS = 3
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"
 CASES = (
     ("laplacian_follower + swarm_leader", "swarm_obstacles"),
@@ -47,12 +51,35 @@ def go_to_goal_twin(world: WorldSpec) -> WorldSpec:
 
 
 def agent_us_per_robot_tick(world: WorldSpec) -> float:
+    """CPU time (µs) of one agent tick, mean over robots: the run's observations are recorded,
+    then fed to fresh agents under ``time.process_time`` (robust to a loaded machine), fastest of
+    ``REPEATS`` replays."""
     sim = Simulation(world)
+    seen: list[list[Observation]] = [[] for _ in sim.agents]
+    for agent, log in zip(sim.agents, seen, strict=True):
+        agent.tick = _recording(agent.tick, log)  # type: ignore[method-assign]
     try:
-        result = sim.run()
+        sim.run()
     finally:
         sim.close()
-    return 1e3 * float(np.mean([b["cpu_ms_per_tick"] for b in result.budgets.values()]))
+    ticks = min(len(log) for log in seen)
+    best = math.inf
+    for _ in range(REPEATS):  # the fastest replay: the least disturbed by other processes
+        agents = build_agents(world, RngBank(world.seed))
+        start = time.process_time()
+        for k in range(ticks):
+            for agent, log in zip(agents, seen, strict=True):
+                agent.tick(log[k])
+        best = min(best, time.process_time() - start)
+    return 1e6 * best / (ticks * len(agents))
+
+
+def _recording(tick, log: list[Observation]):  # noqa: ANN001, ANN202 - a bound Agent.tick
+    def record(obs: Observation):  # noqa: ANN202
+        log.append(obs)
+        return tick(obs)
+
+    return record
 
 
 def sensor_us_per_robot_tick(n: int, calls: int) -> float:
@@ -68,10 +95,10 @@ def sensor_us_per_robot_tick(n: int, calls: int) -> float:
         xy=rng.uniform(-1, 1, (n, 2)), yaw=rng.uniform(-3, 3, n), velocity=np.zeros((n, 2)),
         yaw_rate=np.zeros(n), wheel_angles=np.zeros((n, 2)),
     )  # fmt: skip
-    start = time.perf_counter()
+    start = time.process_time()
     for _ in range(calls):
         sensor.read(truth)
-    return 1e6 * (time.perf_counter() - start) / (calls * n)
+    return 1e6 * (time.process_time() - start) / (calls * n)
 
 
 def run(quick: bool) -> str:
@@ -79,8 +106,9 @@ def run(quick: bool) -> str:
     rows = [
         "## Swarm stacks: on-board cost per robot-tick",
         "",
-        f"Five robots, {duration:g} s sim, 20 Hz control; agent tick time from the runner's budget "
-        "(mean over robots). Baseline: go_to_goal on the same robots with a 16-ray ring.",
+        f"Five robots, {duration:g} s sim, 20 Hz control; CPU time of the agents' ticks replayed "
+        "on the run's observations (mean over robots). Baseline: go_to_goal on the same robots "
+        "with a 16-ray ring.",
         "",
         "| stack | world | µs per robot-tick | go_to_goal µs | added µs |",
         "|---|---|---:|---:|---:|",

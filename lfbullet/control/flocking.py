@@ -68,14 +68,15 @@ def reynolds_velocity(
 
     ``rel`` is (..., K, 2); K = 0 (no mate heard) gives zero. Batched over leading axes.
     """
-    if rel.shape[-2] == 0:
+    count = rel.shape[-2]
+    if count == 0:
         return np.zeros(rel.shape[:-2] + (2,))
-    centroid = rel.mean(axis=-2)
-    far = np.hypot(centroid[..., 0], centroid[..., 1]) > params.cohesion_threshold_m
-    cohesion = np.where(far[..., None], centroid, 0.0)
-    dist_sq = np.maximum(np.sum(rel**2, axis=-1, keepdims=True), 1e-6)
-    close = dist_sq < params.separation_threshold_m**2
-    separation = -np.sum(np.where(close, rel / dist_sq, 0.0), axis=-2)
+    centroid = rel.sum(axis=-2) / count
+    far = (centroid**2).sum(axis=-1) > params.cohesion_threshold_m**2
+    cohesion = centroid * far[..., None]
+    dist_sq = np.maximum((rel**2).sum(axis=-1), 1e-6)
+    push = (dist_sq < params.separation_threshold_m**2) / dist_sq  # 1/r² for close mates
+    separation = -(rel * push[..., None]).sum(axis=-2)
     out = params.cohesion_weight * cohesion + params.separation_weight * separation
     if params.alignment_weight > 0.0 and rel_velocity is not None:
         out = out + params.alignment_weight * rel_velocity.mean(axis=-2)

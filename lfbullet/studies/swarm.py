@@ -137,12 +137,15 @@ def mean_interval(values: list[float]) -> tuple[float, float]:
     return float(x.mean()), float(half)
 
 
-def experiments(seeds: int, duration_s: float | None = None) -> dict[str, list[SwarmRun]]:
+def experiments(
+    seeds: int, duration_s: float | None = None, acceptance_seeds: int | None = None
+) -> dict[str, list[SwarmRun]]:
     """Every experiment's runs; a run shared by two experiments is listed in both (and run once).
 
     The figure and table runs last until the leader is at its goal (about 48 s here; the paper
     averages over 45 s), so they are the acceptance runs of their worlds too; ``duration_s``
-    runs them for exactly that long instead.
+    runs them for exactly that long instead. ``acceptance_seeds`` (default ``seeds``) is the
+    number of seeds of the worlds no figure uses.
     """
     s = range(seeds)
     d = duration_s
@@ -161,7 +164,7 @@ def experiments(seeds: int, duration_s: float | None = None) -> dict[str, list[S
                     for w, f in (("swarm_crossing", None), ("swarm_crossing", "laplacian_follower"),
                                  ("swarm_obstacles", None), ("swarm_obstacles", "mataric_follower"))
                     for k in s],
-        "acceptance": [SwarmRun(w, k) for w in bundled for k in s],
+        "acceptance": [SwarmRun(w, k) for w in bundled for k in range(acceptance_seeds or seeds)],
     }  # fmt: skip
 
 
@@ -276,9 +279,15 @@ def run(
     workers: int | None = 2,
     only: tuple[str, ...] = (),
     duration_s: float | None = None,
+    acceptance_seeds: int | None = None,
 ) -> dict[str, list[dict]]:
-    """Run the study (``only``: a subset of the experiments) and write its files under ``out``."""
-    plan = {k: v for k, v in experiments(seeds, duration_s).items() if not only or k in only}
+    """Run the study (``only``: a subset of the experiments) and write its files under ``out``.
+
+    The acceptance table counts every run of the plan that is a world's own (no stack,
+    controller or duration changed): the figure runs of a world are acceptance runs too.
+    """
+    every = experiments(seeds, duration_s, acceptance_seeds)
+    plan = {k: v for k, v in every.items() if not only or k in only}
     unique = list(dict.fromkeys(task for runs in plan.values() for task in runs))
     results = evaluate(run_one, unique, backend=backend, workers=workers, progress="swarm study")
     rows = dict(zip(unique, results, strict=True))
@@ -289,7 +298,8 @@ def run(
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
         if name == "acceptance":
-            table = acceptance(runs, rows)
+            own = [t for t in unique if t == SwarmRun(t.world, t.seed)]
+            table = acceptance(own, rows)
             columns = ACCEPT_COLUMNS
         else:
             table = summarise(name, runs, rows)
