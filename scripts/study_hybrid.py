@@ -1,6 +1,7 @@
 """Regenerate the hybrid-formation study under runs/study_hybrid/ (slow: tens of minutes).
 
 nice python scripts/study_hybrid.py [--seeds 20] [--backend process|ray] [--workers 2] [--out DIR]
+[--quick]
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ if __name__ == "__main__":
     p.add_argument("--worlds", nargs="+", choices=WORLDS, default=list(WORLDS))
     p.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
     p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
+    p.add_argument("--quick", action="store_true", help="smoke run: one 20 s seed per cell")
     add_parallel_arguments(p, workers=2)
     a = p.parse_args()
-    main(a.out, a.seeds, a.backend, a.workers, tuple(a.worlds), tuple(a.variants))
+    main(a.out, a.seeds, a.backend, a.workers, tuple(a.worlds), tuple(a.variants), a.quick)

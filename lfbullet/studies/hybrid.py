@@ -189,10 +189,17 @@ def main(
     workers: int | None = 2,
     worlds: tuple[str, ...] = WORLDS,
     variants: tuple[str, ...] = VARIANTS,
+    quick: bool = False,
 ) -> list[dict[str, Any]]:
     """Run the study cell by cell, rewriting ``runs.csv`` and ``table.md`` under ``out`` after
-    each; print the table at the end."""
+    each; print the table at the end. ``quick``: one seed of 20 s per cell (a smoke run)."""
     specs = {w: load_world(REPO / "worlds" / f"{w}.yaml") for w in worlds}
+    if quick:
+        seeds = 1
+        specs = {
+            w: dataclasses.replace(spec, sim=dataclasses.replace(spec.sim, duration_s=20.0))
+            for w, spec in specs.items()
+        }
     rows: list[dict[str, Any]] = []
     for world, variant in [(w, v) for w, v in ORDER if w in worlds and v in variants]:
         tasks = [Task(specs[world], variant, s) for s in range(seeds)]
