@@ -122,6 +122,7 @@ COLUMNS = (
     *(f"collisions_{k}" for k in COLLISION_KINDS),
     "fitness",
     "pso_iterations",
+    "wall_s",
     "virtual_delay_s",
     "recovery_s",
     "formation_error_before_m",
@@ -135,11 +136,36 @@ def _cell(values: list[float], digits: int = 1) -> str:
     return f"{mean:.{digits}f}" + ("" if math.isnan(half) else f" ± {half:.{digits}f}")
 
 
+def _recovered(cell: list[dict[str, Any]], within_s: float = 10.0) -> str:
+    """How many runs' formation error was back (see recovery_time) within ``within_s``."""
+    times = [t for r in cell if isinstance(t := r.get("recovery_s"), float) and not math.isnan(t)]
+    if not times:
+        return "–"
+    back = sum(t <= within_s for t in times)
+    return f"{back}/{len(times)} within {within_s:g} s (median {np.median(times):.1f})"
+
+
+def load_rows(path: Path) -> list[dict[str, Any]]:
+    """The rows of a study's runs.csv, typed as :func:`run_task` returns them."""
+    import csv
+
+    def typed(key: str, text: str) -> Any:
+        if key in ("world", "variant") or text == "":
+            return text if text != "" else math.nan
+        if key == "success":
+            return text == "True"
+        return int(text) if key == "seed" or key.startswith("collisions_") else float(text)
+
+    with path.open(encoding="utf-8") as handle:
+        return [{k: typed(k, v) for k, v in row.items()} for row in csv.DictReader(handle)]
+
+
 def table(rows: list[dict[str, Any]]) -> str:
     """The study's markdown table: one line per world and variant, the paper's figures first."""
     head = (
         "| world | variant | runs | success % | time s | path m | formation error m | "
-        "collisions robot / obstacle / wall / moving | fitness | virtual delay s | recovery s |\n"
+        "collisions robot / obstacle / wall / moving | fitness | virtual delay s | "
+        "formation back |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n"
         f"| paper (Fig. 3) | hybrid + online PSO | – | {PAPER['success_pct']:.0f} | "
         f"{PAPER['time_s']:.0f} | {PAPER['path_length']:.0f} (units not given) "
@@ -163,7 +189,7 @@ def table(rows: list[dict[str, Any]]) -> str:
                 f"{_cell([r['formation_error_m'] for r in cell], 3)} | {collisions} | "
                 f"{_cell([r['fitness'] for r in cell], 0)} | "
                 f"{_cell([r.get('virtual_delay_s', math.nan) for r in cell], 2)} | "
-                f"{_cell([r.get('recovery_s', math.nan) for r in cell], 1)} |"
+                f"{_recovered(cell)} |"
             )
     return head + "\n".join(lines) + "\n"
 
