@@ -155,3 +155,36 @@ def test_recovery_time_is_when_the_error_is_back_and_stays():
     assert recovery == pytest.approx(6.0 + 1.0, abs=0.1)  # plus the 1 s mean's memory
     error[t >= 26.0] = 0.2  # never recovers
     assert recovery_time(t, error, 20.0, dt)[0] == math.inf
+
+
+def test_study_table_round_trips_through_its_csv(tmp_path):
+    from lfbullet.results import write_csv
+    from lfbullet.studies.hybrid import COLUMNS, load_rows, table
+
+    base = {c: 0 for c in COLUMNS if c.startswith("collisions_")}
+    rows = [
+        base
+        | {
+            "world": "hybrid_formation_leader_failure",
+            "variant": "hybrid",
+            "seed": s,
+            "success": ok,
+            "time_s": 50.0 + s,
+            "path_length_m": 3.0,
+            "formation_error_m": 0.1,
+            "fitness": 1000.0 + s,
+            "pso_iterations": 0,
+            "wall_s": 1.0,
+            "virtual_delay_s": 0.8,
+            "recovery_s": recovery,
+            "formation_error_before_m": 0.05,
+        }
+        for s, (ok, recovery) in enumerate([(True, 2.0), (False, math.inf)])
+    ]
+    write_csv(tmp_path / "runs.csv", COLUMNS, ([r[c] for c in COLUMNS] for r in rows))
+    loaded = load_rows(tmp_path / "runs.csv")
+    assert loaded == rows
+    text = table(loaded)
+    assert "| paper (Fig. 3) |" in text
+    line = next(x for x in text.splitlines() if "| hybrid_formation_leader_failure | hybrid |" in x)
+    assert "| 2 | 50 |" in line and "1/2 within 10 s" in line  # success % and recoveries
