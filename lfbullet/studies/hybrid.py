@@ -191,7 +191,32 @@ def table(rows: list[dict[str, Any]]) -> str:
                 f"{_cell([r.get('virtual_delay_s', math.nan) for r in cell], 2)} | "
                 f"{_recovered(cell)} |"
             )
-    return head + "\n".join(lines) + "\n"
+    return head + "\n".join(lines) + "\n" + pso_gain(rows)
+
+
+def pso_gain(rows: list[dict[str, Any]]) -> str:
+    """Per world: the fitness change online PSO brings over fixed parameters, seed by seed."""
+    out = []
+    for world in WORLDS:
+        fixed = {
+            r["seed"]: r["fitness"] for r in rows if (r["world"], r["variant"]) == (world, "hybrid")
+        }
+        tuned = {
+            r["seed"]: r["fitness"]
+            for r in rows
+            if (r["world"], r["variant"]) == (world, "hybrid_pso")
+        }
+        seeds = sorted(fixed.keys() & tuned.keys())
+        if len(seeds) < 2:
+            continue
+        change = [tuned[s] - fixed[s] for s in seeds]
+        mean, half = interval95(change)
+        lower = sum(c < 0 for c in change)
+        out.append(
+            f"\nOnline PSO against fixed parameters, {world}: fitness {mean:+.0f} ± {half:.0f} "
+            f"(paired over {len(seeds)} seeds, 95 % interval; lower in {lower})."
+        )
+    return "".join(out) + ("\n" if out else "")
 
 
 # Cells in the order they run: the acceptance comparisons first, so a study cut short still
