@@ -15,6 +15,7 @@ import numpy as np
 from lfbullet.recorder import Trajectory
 from lfbullet.render import style
 from lfbullet.render.camera import project
+from lfbullet.robot_model import SENSOR_HEIGHT_M
 from lfbullet.sim.sensors import RAY_ORIGIN_M, ring_yaws
 from lfbullet.world.spec import WorldSpec
 
@@ -131,7 +132,7 @@ def draw(
     _hud(image, data, t, k)
 
 
-RAY_Z_M = 0.033  # the ring's height above the floor
+RAY_Z_M = SENSOR_HEIGHT_M  # the ring's height above the floor
 
 
 def _rays(image: np.ndarray, data: OverlayData, k: int, i: int, proj) -> None:  # noqa: ANN001

@@ -19,9 +19,10 @@ import numpy as np
 
 from lfbullet.recorder import Trajectory
 from lfbullet.render import style
+from lfbullet.robot_model import EPUCK
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
-ROBOT_RADIUS_M = 0.037
+ROBOT_RADIUS_M = EPUCK.body_radius_m
 TITLE_PX = 64  # title and one subtitle line
 SUBTITLE_LINE_PX = 22
 FOOTER_PX = 56  # the scale bar and one legend row

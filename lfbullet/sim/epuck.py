@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from lfbullet.robot_model import EPUCK
+from lfbullet.robot_model import EPUCK, SENSOR_HEIGHT_M
 
 BODY_RADIUS_M = EPUCK.body_radius_m
 WHEEL_RADIUS_M = EPUCK.wheel_radius_m
@@ -20,7 +20,7 @@ MAX_WHEEL_SPEED = EPUCK.max_wheel_speed  # rad/s; the motor cannot turn faster
 # The wheel acceleration the dynamic robot's torque-limited motors reach (rad/s^2; 0 -> full
 # speed in ~42 ms: 0.62 rad/s per 1/240 s step, measured). The kinematic engine slews at it.
 MAX_WHEEL_ACCEL = 150.0
-IR_HEIGHT_M = 0.033  # above the floor
+IR_HEIGHT_M = SENSOR_HEIGHT_M  # the IR and ranging rings, above the floor
 CAMERA_HEIGHT_M = 0.028  # above the floor
 # e-puck IR sensor yaws, REP-103 (counter-clockwise from forward): ps0 front-right, ps7 front-left.
 IR_YAWS_DEG: tuple[float, ...] = (-17.2, -45.9, -90.0, -151.5, 151.2, 90.0, 45.8, 17.1)

@@ -26,7 +26,6 @@ from lfbullet.sim.range_bearing import RangeBearingSensor
 from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeBearing, RangeScan
 from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
-SENSOR_HEIGHT_M = 0.033
 RAY_ORIGIN_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it
 
 
