@@ -77,6 +77,7 @@ def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
             goal_tolerance=world.goal.tolerance if world.goal else 0.05,
             formation_offset=offsets.get(robot.name),
             team=team_view(world, robot.name),
+            formation_rank=list(offsets).index(robot.name) + 1 if robot.name in offsets else None,
             leader_name=leader,
             ticks_per_rev=suite.encoders.ticks_per_rev,
             ring=suite.ring,

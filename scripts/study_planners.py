@@ -3,7 +3,7 @@ minutes).
 
 nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend process|ray]
     [--sweep-seeds 3]
-    [--probe-seeds 2] [--no-panels] [--out DIR]
+    [--probe-seeds 2] [--no-panels] [--worlds a,b] [--out DIR]
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.studies.planners import main  # noqa: E402
+from lfbullet.studies.planners import WORLDS, main  # noqa: E402
 
 if __name__ == "__main__":
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -24,6 +24,7 @@ if __name__ == "__main__":
     p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
     p.add_argument("--probe-seeds", type=int, default=2, help="runs probed for convergence")
     p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
+    p.add_argument("--worlds", help="comma-separated subset of the study's worlds")
     p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
     a = p.parse_args()
     main(
@@ -34,4 +35,5 @@ if __name__ == "__main__":
         probe_seeds=a.probe_seeds,
         with_panels=not a.no_panels,
         backend=a.backend,
+        worlds=tuple(a.worlds.split(",")) if a.worlds else WORLDS,
     )

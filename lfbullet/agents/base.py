@@ -33,7 +33,9 @@ class AgentContext:
 
     ``start_pose`` is the pose the robot was placed at (robots are initialised with it, as a
     real robot is told where it starts); ``formation_offset`` is this robot's slot in the
-    leader's frame, if any; ``known_map`` is only set when the world says the map is known.
+    leader's frame, if any, and ``formation_rank`` its place (1, 2, …) in the order the formation
+    lists its slots (the order followers queue in); ``known_map`` is only set when the world
+    says the map is known.
     ``estimator`` / ``estimator_params`` are the pose source the world names for the role;
     stacks that need a pose get it from :meth:`new_estimator`, never from anywhere else.
     """
@@ -47,6 +49,7 @@ class AgentContext:
     goal: tuple[float, float] | None = None
     goal_tolerance: float = 0.05
     formation_offset: tuple[float, float] | None = None
+    formation_rank: int | None = None
     leader_name: str | None = None
     ticks_per_rev: int = 1000
     estimator: str = DEFAULT_ESTIMATOR

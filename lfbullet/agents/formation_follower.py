@@ -39,6 +39,7 @@ from lfbullet.control.drive import (
 from lfbullet.control.formation import CartesianLaw, ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.planning.movers import MoverParams, MoverTracker, safe_speed
 from lfbullet.planning.potential import PotentialParams, repulsion
 from lfbullet.registry import register_stack
 from lfbullet.robot_model import EPUCK
@@ -55,6 +56,7 @@ from lfbullet.types import (
 )
 
 _MATE_RADIUS_M = EPUCK.body_radius_m + 0.025
+_AHEAD_COS = 0.5  # a team mate within ±60° of the heading is in front
 
 
 @dataclass(frozen=True)
@@ -90,6 +92,12 @@ class FormationFollowerParams:
     trail_spacing_m: float = spec_field(
         0.01, doc="spacing of the remembered leader positions", unit="m", ge=1e-4
     )
+    queue_spacing_m: float = spec_field(
+        0.15,
+        doc="on the trail, follower k of the formation queues k times this far behind the leader",
+        unit="m",
+        gt=0.0,
+    )
     leader_gap_m: float = spec_field(
         0.05,
         doc="surface gap to the leader within which the follower does not close in",
@@ -101,6 +109,14 @@ class FormationFollowerParams:
         doc="reverse speed when the leader is closer than half leader_gap_m",
         unit="m/s",
         ge=0.0,
+    )
+
+    avoid_movers: bool = spec_field(
+        True, doc="give way to moving obstacles tracked on the ring (velocity obstacle)"
+    )
+    movers: MoverParams = spec_field(factory=MoverParams, doc="moving-obstacle tracking")
+    dodge_mps: float = spec_field(
+        0.08, doc="fastest forward speed the velocity-obstacle rule may pick", unit="m/s", ge=0.0
     )
 
     def __post_init__(self) -> None:
@@ -167,19 +183,24 @@ class FormationFollower(Agent):
             params.controller, params.gains, params.fuzzy, params.tuned_file
         )
         self.offset = context.formation_offset or (-0.15, 0.0)
+        self.rank = context.formation_rank or 1
+        self._ranks: dict[str, int] = {}
         self._leader: tuple[Pose2D, Twist, float] | None = None
-        self._mates: dict[str, tuple[float, float]] = {}
+        self._mates: dict[str, tuple[float, float, float]] = {}
         self._avoid = np.zeros(2)
         self._front = self._rear = math.inf
         self._near_until = -math.inf
         self._t = 0.0
+        self._tracker = MoverTracker(params.movers)
         self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
 
     def _read_inbox(self, obs: Observation) -> None:
         for message in obs.inbox:
             payload = message.payload
             if "pose" in payload:
-                self._mates[message.sender] = tuple(payload["pose"][:2])
+                self._mates[message.sender] = tuple(payload["pose"][:3])
+                leader = message.sender == self.context.leader_name
+                self._ranks[message.sender] = 0 if leader else int(payload.get("rank", 1))
             if message.sender == self.context.leader_name and "twist" in payload:
                 x, y, yaw = payload["pose"]
                 v, omega = payload["twist"]
@@ -203,9 +224,9 @@ class FormationFollower(Agent):
         p = self.params
         pose = self.estimator.update(obs)
         self._read_inbox(obs)
-        broadcast = {"pose": [pose.x, pose.y, pose.yaw]}
+        broadcast = {"pose": [pose.x, pose.y, pose.yaw], "rank": self.rank}
         if obs.ring is not None:
-            scan = _without_mates(obs.ring, pose, list(self._mates.values()))
+            scan = _without_mates(obs.ring, pose, [m[:2] for m in self._mates.values()])
             # Only what lies ahead turns the robot: a turn away from an obstacle behind it
             # would fight the law's turn towards the slot and can pin the robot in place.
             ahead = replace(scan, hits=scan.hits & (np.abs(scan.angles) < 0.5 * math.pi))
@@ -213,6 +234,8 @@ class FormationFollower(Agent):
             self._front = front_range(scan)
             behind = replace(scan, angles=wrap_angles(scan.angles + math.pi))
             self._rear = front_range(behind)
+            if p.avoid_movers:
+                self._tracker.update(pose, scan, obs.t)
             if np.any(scan.hits & (scan.ranges < p.trail_m)):
                 self._near_until = obs.t + p.trail_hold_s
         self._t = obs.t
@@ -222,28 +245,60 @@ class FormationFollower(Agent):
         twist = p.law.command(pose, *self._reference(leader, leader_twist), self.controller)
         omega = twist.omega + p.avoid_gain * float(self._avoid[1])
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
-        v = self._give_way(pose, leader, twist.v)
+        v = self._give_way(pose, twist.v)
+        mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
+        if p.avoid_movers:
+            positions, velocities = self._tracker.movers(obs.t)
+            candidates = np.array([0.5 * v, 0.0, -p.back_off_mps, p.dodge_mps])
+            safe = safe_speed(pose, v, candidates, positions, velocities, p.movers)
+            if safe != v:  # waiting for a mover: no turn away from it, face the reference
+                v, mode = safe, "give_way"
+                omega = max(-p.max_turn_rate, min(p.max_turn_rate, twist.omega))
         room = self._front if v > 0.0 else self._rear
         v *= max(0.0, min(1.0, (room - p.stop_m) / (p.slow_m - p.stop_m)))
-        mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
         command = twist_to_wheels(Twist(v, omega), self.context.geometry)
         return AgentOutput(command, broadcast, mode, pose)
 
     def _reference(self, leader: Pose2D, twist: Twist) -> tuple[Pose2D, Twist, tuple[float, float]]:
-        """(pose, twist, offset) the law tracks: the leader's, or its trail point behind it."""
+        """(pose, twist, offset) the law tracks: the leader's, or this robot's queue place on
+        the leader's trail (rank × queue_spacing_m behind it, at least the slot's own distance,
+        on the track itself: slots beside the track may not fit between obstacles)."""
         back = -self.offset[0]
         if self.params.trail and back > 0.0 and self._near_until > self._t:
-            point = self._trail.behind(leader, back)
+            place = max(back, self.rank * self.params.queue_spacing_m)
+            point = self._trail.behind(leader, place)
             if point is not None:
-                return point, Twist(twist.v, 0.0), (0.0, self.offset[1])
+                return point, Twist(twist.v, 0.0), (0.0, 0.0)
         return leader, twist, self.offset
 
-    def _give_way(self, pose: Pose2D, leader: Pose2D, v: float) -> float:
-        """Forward speed limited so as not to close in on a leader in front (backing off)."""
+    def _give_way(self, pose: Pose2D, v: float) -> float:
+        """Forward speed adjusted for team mates (radioed poses), two rules:
+
+        - a mate in front (within ±60° of the heading) closer than ``leader_gap_m`` (surface to
+          surface) stops forward motion, one behind stops reversing; a mate beside the robot
+          does not, so two followers never wait for each other;
+        - the robot makes room for a mate that has priority (the leader, then the followers in
+          formation order) when it stands in that mate's way — within ±60° of the mate's
+          heading and closer than ``leader_gap_m`` — or closer than half the gap in front:
+          it drives away along its own axis at ``back_off_mps``.
+        """
         p = self.params
-        dx, dy = leader.x - pose.x, leader.y - pose.y
-        gap = math.hypot(dx, dy) - 2.0 * EPUCK.body_radius_m
-        ahead = math.cos(pose.yaw) * dx + math.sin(pose.yaw) * dy > 0.0
-        if not ahead or gap >= p.leader_gap_m:
-            return v
-        return -p.back_off_mps if gap < 0.5 * p.leader_gap_m else min(v, 0.0)
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        for name, (x, y, yaw) in self._mates.items():
+            dx, dy = x - pose.x, y - pose.y
+            distance = math.hypot(dx, dy)
+            gap = distance - 2.0 * EPUCK.body_radius_m
+            if gap >= p.leader_gap_m:
+                continue
+            along = c * dx + s * dy  # > 0: the mate is in front of this robot
+            in_front = along > _AHEAD_COS * distance
+            if in_front:
+                v = min(v, 0.0)
+            elif along < -_AHEAD_COS * distance:  # behind: do not reverse into it either
+                v = max(v, 0.0)
+            if self._ranks.get(name, 0) >= self.rank:
+                continue
+            in_its_way = -(math.cos(yaw) * dx + math.sin(yaw) * dy) > _AHEAD_COS * distance
+            if in_its_way or (in_front and gap < 0.5 * p.leader_gap_m):
+                v = -p.back_off_mps if along > 0.0 else p.back_off_mps
+        return v

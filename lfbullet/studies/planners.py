@@ -39,8 +39,10 @@ WORLDS = (
     "moving_3",
     "moving_4",
     "static_and_moving",
+    "dense_clutter",
+    "deep_u",
 )
-STATIC = WORLDS[:5]
+STATIC = (*WORLDS[:5], "dense_clutter", "deep_u")
 PLANNERS = ("opso", "gpso", "gpso_inertia", "dpso")
 COSTS = ("geodesic", "paper")
 SWEEP_SIZES = (10, 20, 30, 40, 50)
@@ -279,7 +281,9 @@ def sweep_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(out) + "\n"
 
 
-def panels(out: Path, seed: int, costs: tuple[str, ...] = COSTS) -> None:
+def panels(
+    out: Path, seed: int, costs: tuple[str, ...] = COSTS, worlds: tuple[str, ...] = WORLDS
+) -> None:
     """The variants side by side, top-down, one seed per world and cost mode (re-run, cheap)."""
     from lfbullet.render.panels import side_by_side
     from lfbullet.render.topdown import topdown
@@ -287,7 +291,7 @@ def panels(out: Path, seed: int, costs: tuple[str, ...] = COSTS) -> None:
 
     (out / "panels").mkdir(parents=True, exist_ok=True)
     for cost in costs:
-        for name in WORLDS:
+        for name in worlds:
             images = []
             for planner in PLANNERS:
                 world = configured(
@@ -312,13 +316,14 @@ def main(
     probe_seeds: int = 2,
     with_panels: bool = True,
     backend: Backend = "process",
+    worlds: tuple[str, ...] = WORLDS,
 ) -> None:
     from lfbullet.studies import planner_claims as claims  # it builds on this module
 
     out.mkdir(parents=True, exist_ok=True)
     tasks: list[Task] = [
         (w, p, c, s, None, s == 0)
-        for w in WORLDS
+        for w in worlds
         for c in COSTS
         for p in PLANNERS
         for s in range(seeds)
@@ -336,7 +341,7 @@ def main(
     swept = evaluate(run_one, sweep, backend, workers, progress="study_planners sweep")
     sweep_rows = [row for result in swept for row in result]
     write_csv(out / "sweep.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in sweep_rows))
-    probes = claims.probe_all(WORLDS, COSTS, probe_seeds, workers, backend)
+    probes = claims.probe_all(worlds, COSTS, probe_seeds, workers, backend)
     text = "\n".join(
         [
             "# OPSO / GPSO / DPSO route planning for a leader–follower pair (Tutuko et al. 2019)",
@@ -348,11 +353,11 @@ def main(
             "",
             *(table_i(rows, cost) for cost in COSTS),
             claims.claims_table(rows, probes, STATIC),
-            per_world(rows),
+            per_world(rows, worlds),
             sweep_table(sweep_rows) if sweep_rows else "",
         ]
     )
     (out / "table.md").write_text(text)
     print(text)
     if with_panels:
-        panels(out, 0)
+        panels(out, 0, worlds=worlds)
