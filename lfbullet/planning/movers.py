@@ -47,7 +47,7 @@ class MoverParams:
         1.0, doc="velocity: least-squares slope over this much history", unit="s", gt=0.0
     )
     min_speed_mps: float = spec_field(
-        0.02, doc="tracks slower than this are static", unit="m/s", ge=0.0
+        0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
     )
     horizon_s: float = spec_field(1.5, doc="velocity-obstacle look-ahead", unit="s", gt=0.0)
     clearance_m: float = spec_field(
