@@ -121,10 +121,19 @@ def compare(
 
 
 def comparison_table(rows: list[Comparison]) -> str:
-    lines = [f"{'setup':12s} {'hand-tuned':>20s} {'PSO-tuned':>20s}  (mean ± 95 % interval)"]
+    """Mean ± 95 % interval of each, and of the paired difference (same seeds and spawns)."""
+    lines = [
+        f"{'setup':12s} {'hand-tuned':>18s} {'PSO-tuned':>18s} {'tuned − hand (paired)':>24s}"
+        "  (mean ± 95 % interval over held-back seeds)"
+    ]
     for row in rows:
-        cells = ["{:.4f} ± {:.4f}".format(*interval95(v)) for v in (row.hand, row.tuned)]
-        lines.append(f"{row.setup:12s} {cells[0]:>20s} {cells[1]:>20s}  n={row.hand.size}")
+        cells = [
+            "{:.4f} ± {:.4f}".format(*interval95(v))
+            for v in (row.hand, row.tuned, row.tuned - row.hand)
+        ]
+        lines.append(
+            f"{row.setup:12s} {cells[0]:>18s} {cells[1]:>18s} {cells[2]:>24s}  n={row.hand.size}"
+        )
     return "\n".join(lines)
 
 
@@ -237,64 +246,62 @@ PAPER_FIG5 = (
 )
 
 
-def _tuned(
-    name: str, path: str, out: Path, args: argparse.Namespace, **spec_changes
-) -> tuple[Tuning, TuningOutcome]:
-    tuning = load_tuning(path)
-    if spec_changes:
-        tuning = dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **spec_changes))
-    run_dir = out / "tune" / name
-    run_dir.mkdir(parents=True, exist_ok=True)
-    resume = (run_dir / "checkpoint.json").exists()
-    return tuning, run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
+def _with_budget(tuning: Tuning, iterations: int | None, particles: int | None) -> Tuning:
+    changes = {k: v for k, v in (("iterations", iterations), ("particles", particles)) if v}
+    if not changes:
+        return tuning
+    return dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **changes))
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
-    ap.add_argument("--setups", nargs="+", default=list(SETUPS), choices=list(SETUPS))
+    ap.add_argument(
+        "--setups",
+        nargs="*",
+        default=list(SETUPS),
+        choices=list(SETUPS),
+        help="setups for Fig. 5 (none: skip it)",
+    )
     ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
-    ap.add_argument("--noise", action="store_true", help="also run the noise-resistance study")
+    ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
+    ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
+    ap.add_argument("--noise-setup", default="avoidance", choices=list(SETUPS))
     ap.add_argument("--tuning-seeds", type=int, default=4, help="noise study: tuning seeds")
-    ap.add_argument("--iterations", type=int, help="override the tuning files' iterations")
-    ap.add_argument("--particles", type=int, help="override the tuning files' particles")
+    ap.add_argument("--noise-iterations", type=int, default=4, help="noise study budget")
+    ap.add_argument("--noise-particles", type=int, help="noise study swarm size")
     ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
     add_parallel_arguments(ap, workers=2)
     args = ap.parse_args(argv)
-    changes = {k: v for k in ("iterations", "particles") if (v := getattr(args, k)) is not None}
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = held_back_seeds(args.seeds)
+    text, wrote = [], []
     entries = []
     for name in args.setups:
         path, world_path = SETUPS[name]
-        tuning, outcome = _tuned(name, path, args.out, args, **changes)
+        tuning = _with_budget(load_tuning(path), args.iterations, None)
+        run_dir = args.out / "tune" / name
+        run_dir.mkdir(parents=True, exist_ok=True)
+        resume = (run_dir / "checkpoint.json").exists()
+        outcome = run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
         world = load_world(world_path) if world_path else None
         entries.append((name, tuning, outcome.vector, world))
-        print(
-            f"{name}: tuned to fitness {outcome.fitness:.4f} "
-            f"in {outcome.state.evaluations} evaluations"
-        )
-    rows = compare(entries, seeds, args.backend, args.workers)
-    text = comparison_table(rows) + "\n" + PAPER_FIG5
-    png = bar_chart(
-        args.out / "fig5.png", rows, f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
-    )
-    csv = write_comparison(args.out, rows)
+        print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
+    if entries:
+        rows = compare(entries, seeds, args.backend, args.workers)
+        text += [comparison_table(rows), PAPER_FIG5]
+        title = f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
+        wrote += [bar_chart(args.out / "fig5.png", rows, title), write_comparison(args.out, rows)]
     if args.noise:
-        tuning = load_tuning(SETUPS["avoidance"][0])
-        if changes:
-            tuning = dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **changes))
-        noise_rows = noise_study(
-            tuning,
-            list(range(args.tuning_seeds)),
-            seeds,
-            args.out / "noise",
-            args.backend,
-            args.workers,
-        )
-        text += "\n\nNoise resistance, avoidance setup, equal budgets:\n" + noise_table(
-            tuning, noise_rows
-        )
-    (args.out / "summary.txt").write_text(text + "\n", encoding="utf-8")
-    print(text)
-    print(f"wrote {png}, {csv} and {args.out / 'summary.txt'}")
+        base = load_tuning(SETUPS[args.noise_setup][0])
+        tuning = _with_budget(base, args.noise_iterations, args.noise_particles)
+        seeds_t = list(range(args.tuning_seeds))
+        rows_n = noise_study(tuning, seeds_t, seeds, args.out / "noise", args.backend, args.workers)
+        text += [
+            f"Noise resistance, {args.noise_setup} setup, equal budgets:",
+            noise_table(tuning, rows_n),
+        ]
+    summary = args.out / "summary.txt"
+    summary.write_text("\n".join(text) + "\n", encoding="utf-8")
+    print("\n".join(text))
+    print("wrote " + ", ".join(str(p) for p in [*wrote, summary]))
     return 0

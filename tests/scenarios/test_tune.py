@@ -5,6 +5,11 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -137,3 +142,36 @@ def test_tuned_file_loads_into_a_world_and_inline_keys_win(tmp_path):
     # a second start into the same directory is refused; --resume of a finished run is a no-op
     assert main([str(path), "--out", str(out)]) == 2
     assert main(["--resume", str(out), "--backend", "serial"]) == 0
+
+
+def test_ctrl_c_stops_after_the_iteration_and_the_run_resumes(tmp_path):
+    """SIGINT to the whole process group (a terminal's Ctrl-C, pool workers included) while
+    iteration 1 runs: the script checkpoints that iteration, exits 130, and --resume finishes."""
+    path = setup(tmp_path, TINY.replace("iterations: 2", "iterations: 3"), AVOID_WORLD, 1.0)
+    out = tmp_path / "out"
+    script = [sys.executable, str(ROOT / "scripts" / "tune.py")]
+    proc = subprocess.Popen(
+        [*script, str(path), "--out", str(out), "--workers", "2"],
+        cwd=ROOT,
+        start_new_session=True,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 120
+    while not (out / CHECKPOINT).exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and f"--resume {out}" in err
+    rounds = checkpoint(out)["state"]["round"]
+    assert 1 <= rounds < 4
+    resumed = subprocess.run(
+        [*script, "--resume", str(out), "--backend", "serial"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert resumed.returncode == 0, resumed.stderr
+    assert checkpoint(out)["state"]["round"] == 4 and (out / "tuned.yaml").exists()

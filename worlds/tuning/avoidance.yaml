@@ -10,10 +10,11 @@ parameters:
 fitness: floreano_mondada
 strategy: individual_heterogeneous
 particles: 8
-iterations: 10
+iterations: 25
 runs_per_evaluation: 1
 spawn: random
-initial: random
+initial: hand_tuned
+initial_spread: 0.2
 noise_resistant: true
-final_runs: 3
+final_runs: 5
 seed: 0
