@@ -253,6 +253,16 @@ def _with_budget(tuning: Tuning, iterations: int | None, particles: int | None) 
     return dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **changes))
 
 
+def _quick(tuning: Tuning) -> Tuning:
+    """A smoke-run version: 4 particles, 1 iteration, 1 final run, a 3 s world."""
+    spec = dataclasses.replace(tuning.spec, particles=4, iterations=1, final_runs=1)
+    return dataclasses.replace(tuning, spec=spec, world=_short(tuning.world))
+
+
+def _short(world: WorldSpec, seconds: float = 3.0) -> WorldSpec:
+    return dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=seconds))
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
     ap.add_argument(
@@ -270,8 +280,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--noise-iterations", type=int, default=4, help="noise study budget")
     ap.add_argument("--noise-particles", type=int, help="noise study swarm size")
     ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
+    ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
     add_parallel_arguments(ap, workers=2)
     args = ap.parse_args(argv)
+    if args.quick:
+        args.seeds, args.tuning_seeds = 3, 2
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = held_back_seeds(args.seeds)
     text, wrote = [], []
@@ -279,11 +292,13 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.setups:
         path, world_path = SETUPS[name]
         tuning = _with_budget(load_tuning(path), args.iterations, None)
+        tuning = _quick(tuning) if args.quick else tuning
         run_dir = args.out / "tune" / name
         run_dir.mkdir(parents=True, exist_ok=True)
         resume = (run_dir / "checkpoint.json").exists()
         outcome = run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
         world = load_world(world_path) if world_path else None
+        world = _short(world) if world is not None and args.quick else world
         entries.append((name, tuning, outcome.vector, world))
         print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
     if entries:
@@ -294,6 +309,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.noise:
         base = load_tuning(SETUPS[args.noise_setup][0])
         tuning = _with_budget(base, args.noise_iterations, args.noise_particles)
+        tuning = _quick(tuning) if args.quick else tuning
         seeds_t = list(range(args.tuning_seeds))
         rows_n = noise_study(tuning, seeds_t, seeds, args.out / "noise", args.backend, args.workers)
         text += [

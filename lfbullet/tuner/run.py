@@ -21,6 +21,7 @@ fresh start) from the tuner's one RNG, so the whole run depends only on the tuni
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import math
 import time
@@ -37,7 +38,7 @@ from lfbullet.progress import ProgressLine, clock
 from lfbullet.results import atomic_write
 from lfbullet.tuner.encode import Evaluation, random_spawn, run_evaluation, split_role
 from lfbullet.tuner.spec import Tuning
-from lfbullet.world import WorldSpec
+from lfbullet.world import WorldError, WorldSpec
 
 CHECKPOINT = "checkpoint.json"
 SEED_LIMIT = 2**30
@@ -198,16 +199,33 @@ def _show(vector: np.ndarray) -> str:
     return "[" + ", ".join(f"{v:.4g}" for v in vector) + "]"
 
 
-def save_checkpoint(out: Path, swarm: Swarm, state: TuningState) -> None:
+def fingerprint(tuning: Tuning) -> str:
+    """A digest of the tuning's settings and world: a checkpoint resumes only the same run."""
+    world = dataclasses.replace(tuning.world, source="")  # the file it came from does not matter
+    return hashlib.sha256(repr((tuning.spec, world)).encode()).hexdigest()[:16]
+
+
+def save_checkpoint(out: Path, tuning: Tuning, swarm: Swarm, state: TuningState) -> None:
     """Write ``checkpoint.json`` atomically (temporary file, then rename)."""
-    data = {"version": CHECKPOINT_VERSION, "swarm": swarm.state(), "state": state.__dict__}
+    data = {
+        "version": CHECKPOINT_VERSION,
+        "tuning": fingerprint(tuning),
+        "swarm": swarm.state(),
+        "state": state.__dict__,
+    }
     atomic_write(out / CHECKPOINT, json.dumps(data))
 
 
-def load_checkpoint(out: Path, swarm: Swarm) -> TuningState:
-    data = json.loads((out / CHECKPOINT).read_text(encoding="utf-8"))
-    if data.get("version") != CHECKPOINT_VERSION:
-        raise ValueError(f"{out / CHECKPOINT}: checkpoint version {data.get('version')!r}")
+def load_checkpoint(out: Path, tuning: Tuning, swarm: Swarm) -> TuningState:
+    """The state saved in ``out``; WorldError if it belongs to another tuning or version."""
+    path = out / CHECKPOINT
+    data = json.loads(path.read_text(encoding="utf-8"))
+    if data.get("version") != CHECKPOINT_VERSION or data.get("tuning") != fingerprint(tuning):
+        raise WorldError(
+            "",
+            "was written by a different tuning (settings or world changed): start anew",
+            str(path),
+        )
     swarm.restore(data["swarm"])
     return TuningState(**data["state"])
 
@@ -235,7 +253,7 @@ def run_tuning(
     spec = tuning.spec
     swarm = make_swarm(tuning)
     plan = make_plan(tuning)
-    state = load_checkpoint(out, swarm) if resume else TuningState()
+    state = load_checkpoint(out, tuning, swarm) if resume else TuningState()
     rounds = total_rounds(tuning)
     failures: list[TaskFailure] = []
     status = _Status(tuning, state, line or ProgressLine())
@@ -262,7 +280,7 @@ def run_tuning(
         state.failures += len(failures)
         _log_failures(out, failures)
         failures.clear()
-        save_checkpoint(out, swarm, state)
+        save_checkpoint(out, tuning, swarm, state)
         status.end()
         if state.round < rounds and stop():
             status.line.close()
@@ -272,7 +290,7 @@ def run_tuning(
         vector, value = _select(tuning, plan, swarm, backend, workers, failures)
         _log_failures(out, failures)
         state.final = {"vector": vector.tolist(), "fitness": value}
-        save_checkpoint(out, swarm, state)
+        save_checkpoint(out, tuning, swarm, state)
     return TuningOutcome(np.array(state.final["vector"]), state.final["fitness"], state, True)
 
 

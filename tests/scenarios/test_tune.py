@@ -3,6 +3,7 @@ failing candidates reported and survived, equal budgets, the tuned file loads in
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 import os
@@ -13,13 +14,14 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
 from lfbullet.progress import ProgressLine
 from lfbullet.tuner.cli import main
 from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
 from lfbullet.tuner.spec import load_tuning
-from lfbullet.world import parse_world
+from lfbullet.world import WorldError, parse_world
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -175,3 +177,11 @@ def test_ctrl_c_stops_after_the_iteration_and_the_run_resumes(tmp_path):
     )
     assert resumed.returncode == 0, resumed.stderr
     assert checkpoint(out)["state"]["round"] == 4 and (out / "tuned.yaml").exists()
+
+
+def test_resume_refuses_a_checkpoint_of_other_settings(tmp_path):
+    tuning = load_tuning(setup(tmp_path, TINY, AVOID_WORLD, 1.0))
+    run_tuning(tuning, tmp_path, backend="serial", stop=lambda: True)
+    other = dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, particles=6))
+    with pytest.raises(WorldError, match="written by a different tuning"):
+        run_tuning(other, tmp_path, backend="serial", resume=True)
