@@ -29,6 +29,7 @@ from lfbullet.parallel import Backend, add_parallel_arguments, evaluate
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results import write_csv
 from lfbullet.tuner.encode import Evaluation, random_spawn, run_evaluation
+from lfbullet.tuner.report import write_convergence, write_tuned_files
 from lfbullet.tuner.run import SEED_LIMIT, TuningOutcome, run_tuning
 from lfbullet.tuner.spec import Tuning, check_tuning, load_tuning
 from lfbullet.world import WorldSpec, load_world
@@ -297,6 +298,9 @@ def main(argv: list[str] | None = None) -> int:
         run_dir.mkdir(parents=True, exist_ok=True)
         resume = (run_dir / "checkpoint.json").exists()
         outcome = run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
+        info = {"fitness_final": outcome.fitness, "evaluations": outcome.state.evaluations}
+        wrote += write_tuned_files(tuning, run_dir, outcome.vector, info)
+        wrote += write_convergence(tuning, run_dir, outcome.state)
         world = load_world(world_path) if world_path else None
         world = _short(world) if world is not None and args.quick else world
         entries.append((name, tuning, outcome.vector, world))
