@@ -237,9 +237,12 @@ def write_comparison(out: Path, rows: list[Comparison]) -> Path:
     return path
 
 
-# name -> (tuning file, world Fig. 5 scores in: None = the tuning's own world)
+ROOT = Path(__file__).resolve().parents[2]
+# name -> (tuning file, world Fig. 5 scores in: None = the tuning's own world), from the repo root
 SETUPS: dict[str, tuple[str, str | None]] = {
     "avoidance": ("worlds/tuning/avoidance.yaml", None),
+    "formation": ("worlds/tuning/formation.yaml", "worlds/swarm_obstacles.yaml"),
+    "flocking": ("worlds/tuning/flocking.yaml", "worlds/swarm_flocking.yaml"),
 }
 PAPER_FIG5 = (
     "Paper (Fig. 5, bars not given numerically): with the PSO weights 'the performance of the "
@@ -275,6 +278,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
     ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
+    ap.add_argument("--particles", type=int, help="Fig. 5: override the files' swarm size")
     ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
     ap.add_argument("--noise-setup", default="avoidance", choices=list(SETUPS))
     ap.add_argument("--tuning-seeds", type=int, default=4, help="noise study: tuning seeds")
@@ -292,7 +296,7 @@ def main(argv: list[str] | None = None) -> int:
     entries = []
     for name in args.setups:
         path, world_path = SETUPS[name]
-        tuning = _with_budget(load_tuning(path), args.iterations, None)
+        tuning = _with_budget(load_tuning(ROOT / path), args.iterations, args.particles)
         tuning = _quick(tuning) if args.quick else tuning
         run_dir = args.out / "tune" / name
         run_dir.mkdir(parents=True, exist_ok=True)
@@ -301,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
         info = {"fitness_final": outcome.fitness, "evaluations": outcome.state.evaluations}
         wrote += write_tuned_files(tuning, run_dir, outcome.vector, info)
         wrote += write_convergence(tuning, run_dir, outcome.state)
-        world = load_world(world_path) if world_path else None
+        world = load_world(ROOT / world_path) if world_path else None
         world = _short(world) if world is not None and args.quick else world
         entries.append((name, tuning, outcome.vector, world))
         print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
@@ -311,7 +315,7 @@ def main(argv: list[str] | None = None) -> int:
         title = f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
         wrote += [bar_chart(args.out / "fig5.png", rows, title), write_comparison(args.out, rows)]
     if args.noise:
-        base = load_tuning(SETUPS[args.noise_setup][0])
+        base = load_tuning(ROOT / SETUPS[args.noise_setup][0])
         tuning = _with_budget(base, args.noise_iterations, args.noise_particles)
         tuning = _quick(tuning) if args.quick else tuning
         seeds_t = list(range(args.tuning_seeds))

@@ -12,6 +12,11 @@ with the commanded wheel speeds ω (rad/s) and ω_max the e-puck's 6.28 rad/s. T
 reads i from the true gap g between the robot's shell and the nearest body through the
 e-puck's exponential IR response, i = exp(−g / 0.012 m) within the IR range (0 beyond): the
 activation of the sensor facing that body.
+
+``formation`` and ``flocking`` are the course's performance metrics
+(:mod:`lfbullet.swarm_metrics`) averaged over the run and over the world's teams of that kind;
+``flocking_avoidance`` multiplies the flocking metric by the Floreano–Mondada fitness (the
+report's fourth setup, tuning both behaviours at once).
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ import numpy as np
 from lfbullet.metrics import clearance
 from lfbullet.robot_model import EPUCK
 from lfbullet.simulation import RunResult
+from lfbullet.swarm_metrics import team_series
 
 IR_FALLOFF_M = 0.012  # e-folding distance of the e-puck IR response (control/braitenberg.py)
 
@@ -52,6 +58,33 @@ def floreano_mondada(result: RunResult, robots: tuple[int, ...]) -> np.ndarray:
     return np.clip(speed, 0, 1) * (1.0 - np.sqrt(np.clip(turn, 0, 1))) * (1.0 - activation)
 
 
+def _team_mean(result: RunResult, kind: str) -> float:
+    """Mean over the run of the course's formation or flocking metric, averaged over the
+    world's teams of that kind (formation: teams with a leader; flocking: flocks)."""
+    world, traj = result.world, result.trajectory
+    teams = [
+        t
+        for t in (world.formation.teams if world.formation else ())
+        if (t.leader is None) == (kind == "flocking")
+    ]
+    if not teams or len(traj.t) < 2:
+        return 0.0
+    return float(np.mean([np.mean(team_series(world, traj, t).value) for t in teams]))
+
+
+def formation(result: RunResult, robots: tuple[int, ...]) -> float:
+    return _team_mean(result, "formation")
+
+
+def flocking(result: RunResult, robots: tuple[int, ...]) -> float:
+    return _team_mean(result, "flocking")
+
+
+def flocking_avoidance(result: RunResult, robots: tuple[int, ...]) -> float:
+    """The flocking metric times the tuned robots' mean Floreano–Mondada fitness."""
+    return flocking(result, robots) * float(np.mean(floreano_mondada(result, robots)))
+
+
 def _mean_of(per_robot: Callable[[RunResult, tuple[int, ...]], np.ndarray]):
     def team(result: RunResult, robots: tuple[int, ...]) -> float:
         return float(np.mean(per_robot(result, robots)))
@@ -64,6 +97,18 @@ FITNESSES: dict[str, FitnessInfo] = {
         doc="obstacle avoidance (Floreano & Mondada 1994): V (1 − √ΔV)(1 − i); team: the mean",
         team=_mean_of(floreano_mondada),
         per_robot=floreano_mondada,
+    ),
+    "formation": FitnessInfo(
+        doc="the course's formation metric, time average, mean over the world's formation teams",
+        team=formation,
+    ),
+    "flocking": FitnessInfo(
+        doc="the course's flocking metric, time average, mean over the world's flocks",
+        team=flocking,
+    ),
+    "flocking_avoidance": FitnessInfo(
+        doc="flocking metric × the tuned robots' mean Floreano–Mondada fitness",
+        team=flocking_avoidance,
     ),
 }
 """The fitnesses by the names tuning files use."""
