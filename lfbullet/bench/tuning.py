@@ -2,9 +2,10 @@
 
 The same tuning (the bundled avoidance setup with a shorter world and budget) runs serially
 (the baseline), on the process pool with 2 workers and on a local Ray instance with 2 CPUs
-(started before timing; its workers' first imports are inside the timing, as a user meets
-them). The three runs must end in the identical swarm state; the load average before and after
-is printed because the machine may be shared.
+(started before timing), twice: cold (the workers' first imports of lfbullet, pybullet and
+scipy inside the timing, as a user meets them once per worker) and warm. Every run must end in
+the identical swarm state; the load average before and after is printed because the machine
+may be shared.
 """
 
 from __future__ import annotations
@@ -52,7 +53,8 @@ def run(quick: bool) -> str:
     for label, backend, workers in (
         ("serial", "serial", 1),
         ("process pool, 2 workers", "process", 2),
-        ("Ray, local, 2 CPUs", "ray", 2),
+        ("Ray, local, 2 CPUs (cold: workers import lfbullet)", "ray", 2),
+        ("Ray, local, 2 CPUs (warm workers)", "ray", 2),
     ):
         if backend == "ray" and not ray.is_initialized():
             ray.init(num_cpus=2, log_to_driver=False, include_dashboard=False)
@@ -83,7 +85,7 @@ def run(quick: bool) -> str:
         )
     lines += [
         "",
-        f"Identical final swarm state on all three backends: {'yes' if identical else 'NO'}.",
+        f"Identical final swarm state on every backend: {'yes' if identical else 'NO'}.",
         "",
     ]
     return "\n".join(lines)
