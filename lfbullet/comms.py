@@ -12,9 +12,12 @@ from collections import deque
 from typing import Any
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from lfbullet.types import Message
 from lfbullet.world.spec import RadioSpec
+
+_DENSE_PAIRS = 20_000  # up to this many (sender, robot) pairs dense distances are faster
 
 
 class Radio:
@@ -33,18 +36,47 @@ class Radio:
         self, tick: int, t: float, sender: int, payload: dict[str, Any], positions: np.ndarray
     ) -> None:
         """Broadcast ``payload`` from robot ``sender`` (positions: (N, 2) true, for range)."""
-        distance = np.hypot(*(positions - positions[sender]).T)
-        receivers = np.flatnonzero(distance <= self.spec.range_m)
-        keep = self._rng.random(len(receivers)) >= self.spec.drop_prob
-        message = Message(sender=self.names[sender], sent_t=t, payload=payload)
-        for receiver, kept in zip(receivers, keep, strict=True):
-            if receiver == sender:
-                continue
-            self.sent += 1
-            if kept:
-                self._in_flight.append((tick + self.delay_ticks, int(receiver), message))
-            else:
-                self.dropped += 1
+        self.send_all(tick, t, [sender], [payload], positions)
+
+    def send_all(
+        self,
+        tick: int,
+        t: float,
+        senders: list[int],
+        payloads: list[dict[str, Any]],
+        positions: np.ndarray,
+    ) -> None:
+        """Broadcast every sender's payload at once (senders in increasing order).
+
+        The same as calling :meth:`send` for each sender in turn, drop draws included, but the
+        ranges of all senders are found together (a k-d tree once the team is large), so a
+        tick in which all N robots broadcast costs O(N log N + pairs in range), not O(N²).
+        """
+        if not senders:
+            return
+        sender_xy = positions[senders]
+        if len(senders) * len(positions) <= _DENSE_PAIRS:
+            gap = np.hypot(*(sender_xy[:, None, :] - positions[None, :, :]).transpose(2, 0, 1))
+            row, receiver = np.nonzero(gap <= self.spec.range_m)
+        else:
+            near = cKDTree(sender_xy).sparse_distance_matrix(
+                cKDTree(positions), self.spec.range_m, output_type="ndarray"
+            )
+            order = np.lexsort((near["j"], near["i"]))
+            row, receiver = near["i"][order], near["j"][order]
+        keep = self._rng.random(len(row)) >= self.spec.drop_prob
+        sender = np.asarray(senders)[row]
+        other = receiver != sender
+        self.sent += int(other.sum())
+        self.dropped += int((other & ~keep).sum())
+        messages = [
+            Message(sender=self.names[s], sent_t=t, payload=p)
+            for s, p in zip(senders, payloads, strict=True)
+        ]
+        due = tick + self.delay_ticks
+        delivered = other & keep
+        pairs = zip(row[delivered].tolist(), receiver[delivered].tolist(), strict=True)
+        self._in_flight.extend((due, r, messages[k]) for k, r in pairs)
 
     def deliver(self, tick: int) -> list[tuple[Message, ...]]:
         """Inboxes for tick ``tick``, one tuple per robot (oldest message first)."""

@@ -48,13 +48,25 @@ class FaultLayer:
         self._removed = np.zeros(n, dtype=bool)
         self._held: list[EncoderReading | None] = [None] * n
         self._now = np.zeros(f, dtype=bool)
+        self._masks: dict[tuple[str, str | None, Any], np.ndarray] = {}  # this tick's, by query
 
     def begin_tick(self, t: float) -> None:
         """Evaluate which faults are active during the control tick starting at ``t``."""
         self._now = (self._start - _EPS <= t) & (t < self._end - _EPS)
+        self._masks = {}
 
     def _robots(self, kind: str, option: str | None = None, value: Any = None) -> np.ndarray:
-        """(N,) robots under an active fault of ``kind`` (with ``option == value`` if given)."""
+        """(N,) robots under an active fault of ``kind`` (with ``option == value`` if given).
+
+        Computed once per tick and query: the loop asks for every robot, so recomputing would
+        cost O(N) per robot, O(N²) per tick.
+        """
+        key = (kind, option, value)
+        if key not in self._masks:
+            self._masks[key] = self._mask(kind, option, value)
+        return self._masks[key]
+
+    def _mask(self, kind: str, option: str | None, value: Any) -> np.ndarray:
         active = self._now & (self._kind == kind)
         if option is not None:
             active &= np.array([getattr(x, option) == value for x in self.faults], dtype=bool)
@@ -72,6 +84,8 @@ class FaultLayer:
 
     def observation(self, index: int, obs: Observation) -> Observation | None:
         """What robot ``index`` really observes this tick (None: it is gone and does not think)."""
+        if not self.faults:
+            return obs
         if self._removed[index]:
             return None
         changes: dict[str, Any] = {}

@@ -11,6 +11,7 @@ client: use it as a context manager (``with Simulation(world) as sim: ...``) to 
 
 from __future__ import annotations
 
+import gc
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -20,6 +21,7 @@ import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext, KnownMap
 from lfbullet.agents.budget import Budget
+from lfbullet.batches import build_batches, tick_batches
 from lfbullet.comms import Radio
 from lfbullet.faults import FaultLayer
 from lfbullet.recorder import Recorder, Trajectory
@@ -113,6 +115,8 @@ class Simulation:
         self.radio = Radio(self.world.radio, self.names, self.control_dt, rngs.get("radio"))
         self.faults = FaultLayer(self.world)
         self.agents = build_agents(self.world, rngs)
+        # Robots sharing a stack run as one batch (peak memory is measured per robot).
+        self.batches = [] if self.options.trace_memory else build_batches(self.world, self.agents)
         self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
         self.recorder = Recorder(len(self.names), self._ring_rays())
         self.tick = 0
@@ -180,14 +184,20 @@ class Simulation:
     ) -> list[AgentOutput]:
         """Every robot's output for these observations (world order): its agent's tick, timed
         by the budget, or for a robot named in ``external`` the output given there (its own
-        agent does not tick); a removed robot (observation None) outputs nothing."""
+        agent does not tick); a removed robot (observation None) outputs nothing. Robots that
+        run as one batch tick together (the same outputs as ticking one by one)."""
         external = external or {}
+        batched = tick_batches(self.batches, observations, external, self.budget)
         outputs = []
-        for name, agent, obs in zip(self.names, self.agents, observations, strict=True):
+        for i, (name, agent, obs) in enumerate(
+            zip(self.names, self.agents, observations, strict=True)
+        ):
             if obs is None:  # removed: no firmware runs
                 outputs.append(_REMOVED)
             elif name in external:
                 outputs.append(external[name])
+            elif i in batched:
+                outputs.append(batched[i])
             else:
                 outputs.append(self.budget.measure(name, _bind(agent, obs)))
         return outputs
@@ -215,8 +225,13 @@ class Simulation:
         )
         for i, out in enumerate(outputs):
             self.status[self.names[i]] = out.status
-            if out.broadcast is not None and self.faults.can_send(i):
-                self.radio.send(self.tick, self.t, i, out.broadcast, truth.xy)
+        senders = [
+            i
+            for i, out in enumerate(outputs)
+            if out.broadcast is not None and self.faults.can_send(i)
+        ]
+        payloads = [outputs[i].broadcast for i in senders]
+        self.radio.send_all(self.tick, self.t, senders, payloads, truth.xy)
         self.recorder.record(self.t, truth, list(outputs), engine.moving_obstacle_positions())
         engine.step_control_period()
         self.tick += 1
@@ -276,6 +291,9 @@ class Simulation:
         start = time.perf_counter()
         interrupted = False
         reason = None
+        # The world, agents and engine live for the whole run: keep the garbage collector off
+        # them (its full passes would otherwise walk every robot's objects again and again).
+        gc.freeze()
         try:
             while reason is None:
                 self.step()
@@ -285,6 +303,8 @@ class Simulation:
         except KeyboardInterrupt:
             interrupted = True
             reason = "interrupted"
+        finally:
+            gc.unfreeze()
         wall = time.perf_counter() - start
         self.budget.close()
         assert self.engine is not None

@@ -11,8 +11,11 @@ import time
 import tracemalloc
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeVar
 
 from lfbullet.types import AgentOutput
+
+T = TypeVar("T")
 
 
 @dataclass
@@ -55,6 +58,17 @@ class Budget:
         account.ticks += 1
         account.iterations += int(output.stats.get("iterations", 0))
         return output
+
+    def measure_batch(self, names: list[str], tick: Callable[[], T]) -> T:
+        """Account one tick of a batched batch: its CPU time shared equally by its robots."""
+        start = time.perf_counter()
+        result = tick()
+        share = (time.perf_counter() - start) / len(names)
+        for name in names:
+            account = self.per_agent[name]
+            account.cpu_s += share
+            account.ticks += 1
+        return result
 
     def close(self) -> None:
         if self.trace_memory and tracemalloc.is_tracing():

@@ -5,21 +5,36 @@ heading follows the sum of the goal's attraction and the sensed obstacles' repul
 (docs/algorithms.md §8.1), forward speed drops with the heading error, and the robot stops inside
 the
 goal tolerance.
+
+The firmware is written over rows of robots (:class:`GoToGoalBatch`, the batched batch path of
+:mod:`lfbullet.agents.batched`); one robot's agent is that code with one row.
 """
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.planning.potential import PotentialParams, attraction, repulsion, with_vortex
+from lfbullet.agents.batched import (
+    BatchEstimator,
+    BatchObservation,
+    BatchOutput,
+    BatchStack,
+    register_batch,
+)
+from lfbullet.control.wheels import twists_to_wheels
+from lfbullet.planning.potential import (
+    PotentialParams,
+    attraction_rows,
+    repulsion_rows,
+    with_vortex,
+)
 from lfbullet.registry import register_stack
 from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand, wrap_angle
+from lfbullet.types import AgentOutput, Observation, wrap_angles
 
 
 @dataclass(frozen=True)
@@ -43,29 +58,58 @@ class GoToGoalParams:
     )
 
 
+@register_batch("go_to_goal")
+class GoToGoalBatch(BatchStack):
+    """Every row: estimate the pose, add the goal's pull to the low-passed ring repulsion."""
+
+    def __init__(self, contexts: Sequence[AgentContext], params: GoToGoalParams) -> None:
+        super().__init__(contexts, params)
+        self.estimator = BatchEstimator(contexts)
+        self.geometry = contexts[0].geometry
+        self.tolerance = np.array([c.goal_tolerance for c in contexts])
+        self._avoid = np.zeros((len(contexts), 2))
+
+    def tick(self, obs: BatchObservation) -> BatchOutput:
+        p = self.params
+        pose = self.estimator.update(obs)
+        n = len(pose)
+        if obs.goal is None:
+            return BatchOutput(np.zeros((n, 2)), ["idle"] * n, pose)
+        dx, dy = obs.goal[0] - pose[:, 0], obs.goal[1] - pose[:, 1]
+        at_goal = np.hypot(dx, dy) <= 0.5 * self.tolerance
+        c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+        force = attraction_rows(np.column_stack([c * dx + s * dy, -s * dx + c * dy]), p.potential)
+        # A ring scan arrives at the ring's rate; hold the low-passed repulsion in between
+        # (ray-by-ray changes would otherwise make the heading chatter).
+        scanned = obs.ring_due & ~at_goal
+        if scanned.any():
+            fresh = repulsion_rows(
+                obs.ring_ranges[scanned], obs.ring_hits[scanned], obs.ring_angles, p.potential
+            )
+            self._avoid[scanned] += p.smoothing * (fresh - self._avoid[scanned])
+        force = force + with_vortex(self._avoid, force, p.vortex_share)
+        heading_error = wrap_angles(np.arctan2(force[:, 1], force[:, 0]))
+        speed = p.speed_mps * np.maximum(0.0, np.cos(heading_error))
+        wheels = twists_to_wheels(speed, p.heading_gain * heading_error, self.geometry)
+        wheels[at_goal] = 0.0
+        avoiding = np.hypot(self._avoid[:, 0], self._avoid[:, 1]) > 0.05
+        modes = np.where(at_goal, "at_goal", np.where(avoiding, "avoid", "goal")).tolist()
+        return BatchOutput(wheels, modes, pose)
+
+
 @register_stack("go_to_goal", GoToGoalParams, doc="drive to the goal, avoiding by potential field")
 class GoToGoal(Agent):
+    """One robot's go_to_goal: the batch firmware with one row."""
+
     def __init__(self, context: AgentContext, params: GoToGoalParams) -> None:
         super().__init__(context, params)
-        self.estimator = context.new_estimator()
-        self._avoid = np.zeros(2)
+        self._team = GoToGoalBatch([context], params)
+
+    @property
+    def estimator(self) -> BatchEstimator:
+        """The robot's pose source (the estimator its world names for the role)."""
+        return self._team.estimator
 
     def tick(self, obs: Observation) -> AgentOutput:
-        pose = self.estimator.update(obs)
-        if obs.goal is None:
-            return AgentOutput(WheelCommand(0.0, 0.0), mode="idle", estimate=pose)
-        dx, dy = obs.goal[0] - pose.x, obs.goal[1] - pose.y
-        if math.hypot(dx, dy) <= 0.5 * self.context.goal_tolerance:
-            return AgentOutput(WheelCommand(0.0, 0.0), mode="at_goal", estimate=pose)
-        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-        force = attraction(np.array([c * dx + s * dy, -s * dx + c * dy]), self.params.potential)
-        if obs.ring is not None:  # a ring scan arrives at the ring's rate; hold it in between
-            # Low-pass the repulsion: ray-by-ray changes would otherwise make the heading chatter.
-            fresh = repulsion(obs.ring, self.params.potential)
-            self._avoid += self.params.smoothing * (fresh - self._avoid)
-        force = force + with_vortex(self._avoid, force, self.params.vortex_share)
-        heading_error = wrap_angle(math.atan2(force[1], force[0]))
-        speed = self.params.speed_mps * max(0.0, math.cos(heading_error))
-        twist = Twist(v=speed, omega=self.params.heading_gain * heading_error)
-        mode = "avoid" if float(np.hypot(*self._avoid)) > 0.05 else "goal"
-        return AgentOutput(twist_to_wheels(twist, self.context.geometry), mode=mode, estimate=pose)
+        rays = len(obs.ring.angles) if obs.ring is not None else 0
+        return self._team.tick(BatchObservation.of([obs], rays)).rows()[0]

@@ -4,4 +4,14 @@ A benchmark returns a markdown section (tables with the machine-independent base
 compared against, measured in the same run) for BENCHMARKS.md.
 """
 
-SUITES: tuple[str, ...] = ("loop", "pso", "fuzzy", "render", "route", "swarm", "noise", "tuning")
+SUITES: tuple[str, ...] = (
+    "loop",
+    "scale",
+    "pso",
+    "fuzzy",
+    "render",
+    "route",
+    "swarm",
+    "noise",
+    "tuning",
+)

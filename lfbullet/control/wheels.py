@@ -5,6 +5,8 @@ The contract: docs/architecture.md §3.
 
 from __future__ import annotations
 
+import numpy as np
+
 from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.types import Twist, WheelCommand
 
@@ -34,3 +36,17 @@ def wheels_to_twist(command: WheelCommand, geometry: DiffDriveGeometry = EPUCK) 
         v=0.5 * r * (command.right + command.left),
         omega=r * (command.right - command.left) / geometry.axle_m,
     )
+
+
+def twists_to_wheels(
+    v: np.ndarray, omega: np.ndarray, geometry: DiffDriveGeometry = EPUCK
+) -> np.ndarray:
+    """:func:`twist_to_wheels` for arrays of commands: (G, 2) [left, right] wheel speeds."""
+    half_axle = 0.5 * geometry.axle_m
+    wheels = (
+        np.column_stack([v - half_axle * omega, v + half_axle * omega]) / geometry.wheel_radius_m
+    )
+    peak = np.abs(wheels).max(axis=1)
+    over = peak > geometry.max_wheel_speed
+    wheels[over] *= (geometry.max_wheel_speed / peak[over])[:, None]
+    return wheels

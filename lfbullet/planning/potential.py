@@ -107,3 +107,29 @@ def with_vortex(repulse: np.ndarray, toward: np.ndarray, share: float) -> np.nda
     tangent = np.stack([-repulse[..., 1], repulse[..., 0]], axis=-1)
     flip = np.sum(tangent * toward, axis=-1, keepdims=True) < 0.0
     return (1.0 - share) * repulse + share * np.where(flip, -tangent, tangent)
+
+
+def attraction_rows(to_goal: np.ndarray, params: PotentialParams) -> np.ndarray:
+    """:func:`attraction` for (G, 2) rows, one robot each."""
+    distance = np.hypot(to_goal[:, 0], to_goal[:, 1])
+    capped = params.attraction_cap_m / np.maximum(distance, params.attraction_cap_m)
+    return (
+        params.attraction_gain
+        * np.where(distance[:, None] <= params.attraction_cap_m, 1.0, capped[:, None])
+        * to_goal
+    )
+
+
+def repulsion_rows(
+    ranges: np.ndarray, hits: np.ndarray, angles: np.ndarray, params: PotentialParams
+) -> np.ndarray:
+    """:func:`repulsion` for (G, R) scans (ray yaws ``angles`` (R,)), robot frames, (G, 2)."""
+    distance = np.maximum(ranges, params.min_distance_m)
+    active = hits & (distance < params.influence_m)
+    magnitude = params.repulsion_gain * (1.0 / distance - 1.0 / params.influence_m) / distance**2
+    magnitude = np.where(active, magnitude, 0.0)
+    # Row sums, not a matrix product: BLAS would sum a row differently for one row than for
+    # many, and the batched path must compute each robot exactly as its own agent does.
+    return -np.column_stack(
+        [(magnitude * np.cos(angles)).sum(axis=1), (magnitude * np.sin(angles)).sum(axis=1)]
+    )

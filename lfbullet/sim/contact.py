@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lfbullet.sim.raycast import ray_boxes, ray_circles
+from lfbullet.sim.raycast import box_distances, ray_boxes, ray_circles
 
 SKIN_M = 1e-6  # a stopped disc rests this far from what it touched
 _CORNERS = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
@@ -41,10 +41,7 @@ def box_gaps(
     p: np.ndarray, r: float, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray
 ) -> np.ndarray:
     """Signed distance from discs at ``p`` (radius r) to boxes (negative: overlapping)."""
-    q = np.abs(to_box_frame(p, centre, yaw)) - half
-    outside = np.hypot(*np.maximum(q, 0.0).T)
-    inside = np.minimum(q.max(axis=1), 0.0)
-    return outside + inside - r
+    return box_distances(p, centre, half, yaw) - r
 
 
 def box_normals(p: np.ndarray, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray) -> np.ndarray:

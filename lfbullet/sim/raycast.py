@@ -78,24 +78,30 @@ def ray_boxes(
     return np.where((t_near <= t_far) & (t_near >= 0.0), t_near, _NO_HIT)
 
 
-def _candidates(
-    owners: np.ndarray,
-    owner_xy: np.ndarray,
-    reach: np.ndarray,
-    shape_xy: np.ndarray,
-    shape_r: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """(ray, shape) index pairs whose shape is within reach of the ray's robot.
+def box_distances(
+    p: np.ndarray, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray
+) -> np.ndarray:
+    """Signed distance from points ``p`` (K, 2) to boxes (negative inside), pair by pair:
+    sd(q) = |max(|q| - h, 0)| + min(max(|q_x| - h_x, |q_y| - h_y), 0), q in the box frame."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    rel = p - centre
+    q = np.abs(np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]]))
+    q -= half
+    return np.hypot(*np.maximum(q, 0.0).T) + np.minimum(q.max(axis=1), 0.0)
 
-    Small scenes test every (robot, shape) pair; large ones (many robots, so many robot
-    circles) ask k-d trees for the pairs within the largest reach, so the cost grows with the
-    pairs that are near rather than with robots x shapes.
+
+def _near_pairs(
+    owner_xy: np.ndarray, reach: np.ndarray, shape_xy: np.ndarray, shape_r: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(robot, shape) pairs whose bounding circles are within reach, sorted by robot.
+
+    Small scenes test every pair; large ones (many robots, so many robot circles) ask k-d
+    trees for the pairs within the largest reach, so the cost grows with the pairs that are
+    near rather than with robots x shapes.
     """
-    if len(shape_xy) == 0 or len(owners) == 0:
-        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
     if len(owner_xy) * len(shape_xy) <= _DENSE_PAIRS:
         gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
-        return np.nonzero((gap <= reach[:, None] + shape_r[None, :])[owners])
+        return np.nonzero(gap <= reach[:, None] + shape_r[None, :])
     near = cKDTree(owner_xy).sparse_distance_matrix(
         cKDTree(shape_xy), float(reach.max() + shape_r.max()), output_type="ndarray"
     )
@@ -103,11 +109,15 @@ def _candidates(
     keep = near["v"] <= reach[robot] + shape_r[shape]
     robot, shape = robot[keep], shape[keep]
     order = np.argsort(robot, kind="stable")
-    robot, shape = robot[order], shape[order]
-    # Expand (robot, shape) pairs to (ray, shape) pairs: every ray of a robot meets its shapes.
-    first = np.searchsorted(robot, np.arange(len(owner_xy)))
-    count = np.bincount(robot, minlength=len(owner_xy))
-    per_ray = count[owners]
+    return robot[order], shape[order]
+
+
+def _ray_pairs(
+    owners: np.ndarray, n_robots: int, robot: np.ndarray, shape: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(ray, shape) pairs from robot-sorted (robot, shape) pairs: each ray meets its robot's."""
+    first = np.searchsorted(robot, np.arange(n_robots))
+    per_ray = np.bincount(robot, minlength=n_robots)[owners]
     rays = np.repeat(np.arange(len(owners)), per_ray)
     within = np.arange(len(rays)) - np.repeat(np.cumsum(per_ray) - per_ray, per_ray)
     return rays, shape[np.repeat(first[owners], per_ray) + within]
@@ -132,12 +142,30 @@ def cast(
     reach = np.zeros(len(owner_xy))
     np.maximum.at(reach, owners, lengths)
     reach += 0.05  # rays start a little outside the robot's centre
-    rays, k = _candidates(owners, owner_xy, reach, circles.centres, circles.radii)
-    if len(rays):
+    n = len(owner_xy)
+    if len(circles.radii) and len(owners):
+        robot, k = _near_pairs(owner_xy, reach, circles.centres, circles.radii)
+        rays, pair = _ray_pairs(owners, n, robot, np.arange(len(robot)))
+        # A ray can only meet a circle it points at: the ray's line passes the centre c at
+        # d |sin Δ| (Δ: ray heading minus the bearing of c from the robot's centre, d: their
+        # distance) wherever on the ray's line it starts, so rays with |Δ| > asin(R / d) miss.
+        rel = circles.centres[k] - owner_xy[robot]
+        distance = np.hypot(rel[:, 0], rel[:, 1])
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        ratio = circles.radii[k] / np.maximum(distance, 1e-12)
+        window = np.where(ratio < 1.0, np.arcsin(np.minimum(ratio, 1.0)), np.pi) + 1e-9
+        heading = np.arctan2(directions[:, 1], directions[:, 0])
+        off = np.abs((heading[rays] - bearing[pair] + np.pi) % (2.0 * np.pi) - np.pi)
+        aimed = off <= window[pair]
+        rays, k = rays[aimed], k[pair[aimed]]
         t = ray_circles(origins[rays], directions[rays], circles.centres[k], circles.radii[k])
         np.minimum.at(best, rays, t)
-    rays, k = _candidates(owners, owner_xy, reach, boxes.centres, boxes.bounding_radii)
-    if len(rays):
+    if len(boxes.yaw) and len(owners):
+        robot, k = _near_pairs(owner_xy, reach, boxes.centres, boxes.bounding_radii)
+        # Bounding circles of walls span the arena: keep the boxes really within reach.
+        close = box_distances(owner_xy[robot], boxes.centres[k], boxes.half[k], boxes.yaw[k])
+        keep = close <= reach[robot]
+        rays, k = _ray_pairs(owners, n, robot[keep], k[keep])
         t = ray_boxes(
             origins[rays], directions[rays], boxes.centres[k], boxes.half[k], boxes.yaw[k]
         )

@@ -64,6 +64,12 @@ class _RayGroup:
         self.noise = np.repeat(np.array(noise, dtype=float), counts)
         self.split = np.cumsum(counts)[:-1]
 
+    def per_robot(self, values: np.ndarray) -> list[np.ndarray]:
+        """The group's flat per-ray ``values`` cut into one array per robot."""
+        if len(self.counts) and (self.counts == self.counts[0]).all():
+            return list(values.reshape(len(self.counts), -1))  # equal rings: rows, no copies
+        return np.split(values, self.split)
+
     def due_robots(self, tick: int) -> np.ndarray:
         """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
         return tick % self.every == 0
@@ -118,6 +124,14 @@ class Sensors:
         self._counted = np.zeros((n, 2))  # wheel rotation the encoders have counted (rad)
         self._prev_t = 0.0
         self._slip = _SlipTable(suites)
+        accel = [s.accelerometer for s in suites]
+        none = (0.0, 0.0)
+        self._accel_specs = (  # fitted?, bias, bias drift, noise: per robot, as arrays
+            [a is not None for a in accel],
+            np.array([a.bias if a else none for a in accel], dtype=float).reshape(-1, 2),
+            np.array([a.bias_drift if a else none for a in accel], dtype=float).reshape(-1, 2),
+            np.array([a.noise_std if a else 0.0 for a in accel], dtype=float),
+        )
         self._tick = 0
         self._range_bearing = RangeBearingSensor(world, rngs)
 
@@ -167,8 +181,8 @@ class Sensors:
             per_robot = zip(
                 group.robots,
                 robot_due,
-                np.split(ranges, group.split),
-                np.split(hits, group.split),
+                group.per_robot(ranges),
+                group.per_robot(hits),
                 group.yaws,
                 group.ranges,
                 strict=True,
@@ -201,21 +215,13 @@ class Sensors:
         forward = accel_world[:, 0] * c + accel_world[:, 1] * s
         lateral = -accel_world[:, 0] * s + accel_world[:, 1] * c
         noise = self._noise_accel.next().reshape(-1, 2)
-        readings: list[AccelReading | None] = []
-        for i, suite in enumerate(self.suites):
-            spec = suite.accelerometer
-            if spec is None:
-                readings.append(None)
-                continue
-            bias_f = spec.bias[0] + spec.bias_drift[0] * t
-            bias_l = spec.bias[1] + spec.bias_drift[1] * t
-            readings.append(
-                AccelReading(
-                    forward=float(forward[i] + bias_f + spec.noise_std * noise[i, 0]),
-                    lateral=float(lateral[i] + bias_l + spec.noise_std * noise[i, 1]),
-                )
-            )
-        return readings
+        fitted, bias, drift, std = self._accel_specs
+        reading = np.column_stack([forward, lateral]) + (bias + drift * t) + std[:, None] * noise
+        rows = reading.tolist()
+        return [
+            AccelReading(forward=f, lateral=l) if has else None
+            for (f, l), has in zip(rows, fitted, strict=True)
+        ]
 
     def _gps(self, truth: TruthState, t: float) -> list[GpsFix | None]:
         noise = self._noise_gps.next().reshape(-1, 2)

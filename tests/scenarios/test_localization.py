@@ -8,7 +8,7 @@ import typing
 import numpy as np
 import pytest
 
-from lfbullet.estimation import ESTIMATORS, EkfEncoderGps, GpsOnly
+from lfbullet.estimation import ESTIMATORS
 from lfbullet.registry import stacks
 from lfbullet.sim.interface import TruthState
 from lfbullet.simulation import Simulation
@@ -60,12 +60,12 @@ def test_observation_types_hold_no_truth():
 
 def test_each_role_gets_the_estimator_its_world_names():
     sim = Simulation(world(_goal_world("gps", "{rate_hz: 1.0}")))
-    assert isinstance(sim.agents[0].estimator, GpsOnly)
+    assert sim.agents[0].estimator.name == "gps"
     sim.close()
     default = world(_goal_world("gps", "{rate_hz: 1.0}").replace(", estimator: gps", ""))
     assert default.agents["leader"].estimator == "ekf_encoders_gps"
     sim = Simulation(default)
-    assert isinstance(sim.agents[0].estimator, EkfEncoderGps)
+    assert sim.agents[0].estimator.name == "ekf_encoders_gps"
     sim.close()
     with pytest.raises(WorldError, match="did you mean 'ekf_encoders_gps'"):
         world(_goal_world("ekf_encoder_gps", "{rate_hz: 1.0}"))

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
+from lfbullet import comms
 from lfbullet.comms import Radio
 from lfbullet.world.spec import RadioSpec
 
@@ -32,3 +34,23 @@ def test_drop_probability_is_respected():
     for tick in range(2000):
         radio.send(tick, 0.0, 0, {}, POSITIONS)
     assert abs(radio.dropped / radio.sent - 0.3) < 0.03
+
+
+@pytest.mark.parametrize("dense_pairs", [10**9, 0])  # dense distances, then the k-d tree
+def test_broadcasting_together_is_broadcasting_one_by_one(dense_pairs, monkeypatch):
+    rng = np.random.default_rng(2)
+    positions = rng.uniform(-2.0, 2.0, (200, 2))
+    positions[7] = positions[3]  # two robots on one spot still hear each other
+    names = [f"r{i}" for i in range(200)]
+    spec = RadioSpec(range_m=0.5, drop_prob=0.2)
+    together = Radio(spec, names, 0.05, np.random.default_rng(9))
+    one_by_one = Radio(spec, names, 0.05, np.random.default_rng(9))
+    senders = sorted(rng.choice(200, 120, replace=False).tolist())
+    payloads = [{"i": i} for i in senders]
+    for i, payload in zip(senders, payloads, strict=True):  # one sender: dense distances
+        one_by_one.send(0, 0.0, i, payload, positions)
+    monkeypatch.setattr(comms, "_DENSE_PAIRS", dense_pairs)
+    together.send_all(0, 0.0, senders, payloads, positions)
+    assert (together.sent, together.dropped) == (one_by_one.sent, one_by_one.dropped)
+    assert together.sent > 500
+    assert together.deliver(1) == one_by_one.deliver(1)

@@ -1,0 +1,155 @@
+"""The batched path: many robots running one stack, one vectorised call per tick.
+
+A :class:`BatchStack` is a stack's firmware written over rows: row k holds robot k's own state
+and is fed only robot k's own readings (:class:`BatchObservation`), so each robot still runs its
+own firmware on its own observation; the arithmetic of all rows is done at once in numpy. A
+stack with a batched form registers it with :func:`register_batch`; its per-robot :class:`Agent`
+is the same batch code run with one row, so both paths compute exactly the same thing (a test
+checks that their trajectories are identical).
+
+The loop runs robots as a batch when they run the same stack with the same parameters,
+estimator and sensors and the world has no faults (see :mod:`lfbullet.batches`).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from lfbullet.agents.base import AgentContext
+from lfbullet.estimation import ESTIMATORS
+from lfbullet.estimation.batch import BATCH_ESTIMATORS
+from lfbullet.types import AgentOutput, Observation, Pose2D, WheelCommand
+
+
+@dataclass(frozen=True)
+class BatchObservation:
+    """One tick's observations of a batch, one row per robot (row k: robot k's readings only).
+
+    ``gps`` is NaN in rows without a fix this tick; ``ring_due`` marks rows with a ring scan this
+    tick (``ring_ranges``/``ring_hits`` are meaningless elsewhere). ``observations`` carries the
+    per-robot observations when there are any (the one-row path), for estimators that have no
+    batched form.
+    """
+
+    t: float
+    dt: float
+    ticks: np.ndarray  # (G, 2) cumulative encoder ticks [left, right]
+    ticks_per_rev: np.ndarray  # (G,)
+    gps: np.ndarray  # (G, 2) m
+    ring_due: np.ndarray  # (G,) bool
+    ring_ranges: np.ndarray  # (G, R) m
+    ring_hits: np.ndarray  # (G, R) bool
+    ring_angles: np.ndarray  # (R,) rad, robot frame
+    goal: tuple[float, float] | None
+    observations: tuple[Observation, ...] | None = None
+
+    @classmethod
+    def of(cls, observations: Sequence[Observation], rays: int) -> BatchObservation:
+        """Rows built from per-robot observations (rings of ``rays`` rays, if fitted)."""
+        n = len(observations)
+        first = observations[0]
+        ring_due = np.array([o.ring is not None for o in observations], dtype=bool)
+        ranges, hits, angles = np.zeros((n, rays)), np.zeros((n, rays), dtype=bool), np.zeros(rays)
+        for k, o in enumerate(observations):
+            if o.ring is not None:
+                ranges[k], hits[k], angles = o.ring.ranges, o.ring.hits, o.ring.angles
+        return cls(
+            t=first.t,
+            dt=first.dt,
+            ticks=np.array([[o.encoders.left_ticks, o.encoders.right_ticks] for o in observations]),
+            ticks_per_rev=np.array([o.encoders.ticks_per_rev for o in observations]),
+            gps=np.array([[o.gps.x, o.gps.y] if o.gps else [np.nan, np.nan] for o in observations]),
+            ring_due=ring_due,
+            ring_ranges=ranges,
+            ring_hits=hits,
+            ring_angles=angles,
+            goal=first.goal,
+            observations=tuple(observations),
+        )
+
+
+@dataclass(frozen=True)
+class BatchOutput:
+    """What a batch's firmware returns for one tick, one row per robot."""
+
+    wheels: np.ndarray  # (G, 2) commanded [left, right] wheel speeds, rad/s
+    modes: list[str]
+    estimates: np.ndarray  # (G, 3) pose beliefs (NaN rows: none)
+
+    def rows(self) -> list[AgentOutput]:
+        """Every robot's output in the per-robot form (row order)."""
+        return [
+            AgentOutput(
+                WheelCommand(left, right),
+                mode=mode,
+                estimate=None if x != x else Pose2D(x, y, yaw),  # NaN: no belief
+            )
+            for (left, right), mode, (x, y, yaw) in zip(
+                self.wheels.tolist(), self.modes, self.estimates.tolist(), strict=True
+            )
+        ]
+
+
+class BatchStack(ABC):
+    """A stack's firmware over rows of robots that share its parameters."""
+
+    def __init__(self, contexts: Sequence[AgentContext], params: Any) -> None:
+        self.contexts = list(contexts)
+        self.params = params
+
+    @abstractmethod
+    def tick(self, obs: BatchObservation) -> BatchOutput:
+        """One control tick of every robot of the batch."""
+
+
+class BatchEstimator:
+    """The role's estimator for every row: its batched form, or one instance per robot."""
+
+    def __init__(self, contexts: Sequence[AgentContext]) -> None:
+        first = contexts[0]
+        self.name = first.estimator
+        start = np.array([[c.start_pose.x, c.start_pose.y, c.start_pose.yaw] for c in contexts])
+        batch = BATCH_ESTIMATORS.get(first.estimator)
+        if batch is not None:
+            params = first.estimator_params or ESTIMATORS[first.estimator].Params()
+            self._team = batch(params, first.geometry, start)
+            self._each = None
+        else:
+            self._team = None
+            self._each = [c.new_estimator() for c in contexts]
+
+    @staticmethod
+    def batched(estimator: str) -> bool:
+        """Whether ``estimator`` has a batched form (robots with another one run one by one)."""
+        return estimator in BATCH_ESTIMATORS
+
+    def update(self, obs: BatchObservation) -> np.ndarray:
+        """(G, 3) pose estimates after this tick's readings."""
+        if self._team is not None:
+            return self._team.update(obs.ticks, obs.ticks_per_rev, obs.gps)
+        assert self._each is not None and obs.observations is not None
+        poses = [e.update(o) for e, o in zip(self._each, obs.observations, strict=True)]
+        return np.array([[p.x, p.y, p.yaw] for p in poses])
+
+
+_BATCHES: dict[str, type[BatchStack]] = {}
+
+
+def register_batch(stack: str) -> Callable[[type[BatchStack]], type[BatchStack]]:
+    """Class decorator: ``stack``'s batched form (the stack module registers both)."""
+
+    def decorate(cls: type[BatchStack]) -> type[BatchStack]:
+        _BATCHES[stack] = cls
+        return cls
+
+    return decorate
+
+
+def batch_form(stack: str) -> type[BatchStack] | None:
+    """The batched form of a registered stack, if it has one (stacks must be imported first)."""
+    return _BATCHES.get(stack)

@@ -1,0 +1,44 @@
+"""The recorder spools ticks to disk in chunks and maps them back unchanged."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lfbullet.recorder import Recorder
+from lfbullet.sim.interface import ContactEvent, TruthState
+from lfbullet.types import AgentOutput, Pose2D, WheelCommand
+
+
+def _feed(recorder: Recorder, ticks: range, rng: np.random.Generator) -> None:
+    for k in ticks:
+        xy = rng.normal(size=(3, 2))
+        truth = TruthState(xy, rng.normal(size=3), np.zeros((3, 2)), np.zeros(3), np.zeros((3, 2)))
+        outputs = [
+            AgentOutput(WheelCommand(float(k), -float(k)), mode=f"m{(k + i) % 3}", estimate=e)
+            for i, e in enumerate([Pose2D(1.0, 2.0, 0.5), None, Pose2D(k, 0.0, 0.0)])
+        ]
+        recorder.record(0.05 * k, truth, outputs, np.full((1, 2), float(k)))
+        recorder.contacts(0.05 * k, [ContactEvent(0, "wall", -1)] if k == 5 else [], truth)
+
+
+def test_chunked_log_reads_back_like_one_chunk_even_mid_run():
+    whole, chunked = Recorder(3, chunk_ticks=10_000), Recorder(3, chunk_ticks=4)
+    _feed(whole, range(30), np.random.default_rng(1))
+    _feed(chunked, range(13), np.random.default_rng(1))
+    early = chunked.trajectory()  # read mid-run, then go on recording
+    rng = np.random.default_rng(1)
+    _feed(Recorder(3), range(13), rng)  # advance the twin generator by the same 13 ticks
+    _feed(chunked, range(13, 30), rng)
+    a, b = whole.trajectory(), chunked.trajectory()
+    assert early.pose.shape == (13, 3, 3) and np.array_equal(early.pose, a.pose[:13])
+    for field in ("t", "pose", "wheels", "moving"):
+        assert np.array_equal(getattr(a, field), getattr(b, field)), field
+    assert np.array_equal(a.estimate, b.estimate, equal_nan=True)
+    assert np.isnan(b.estimate[:, 1]).all() and b.estimate[7, 2, 0] == 7.0
+    assert list(b.modes) == list(a.modes) and b.modes[4] == ["m1", "m2", "m0"]
+    assert [c.t for c in b.contacts] == [0.25]
+
+
+def test_an_empty_log_has_empty_arrays():
+    trajectory = Recorder(2).trajectory()
+    assert trajectory.pose.shape == (0, 2, 3) and len(trajectory.modes) == 0
