@@ -1,10 +1,10 @@
 """Which robots the loop runs as a batch, and one tick of every batch.
 
-Robots run as one batch (:mod:`lfbullet.agents.batched`) when their stack has a batched form
-and they share its parameters, their estimator (one with a batched form) and their sensors, drive by wheel
-speed, and the world has no faults (faults act on each robot's observation and can take a
-robot out; those runs go robot by robot). A batch's rows are stacked from the robots' own
-observations, so each row holds that robot's readings only.
+Robots run as one batch (:mod:`lfbullet.agents.batched`) when their stack has a batched
+form and they share its parameters, their estimator (one with a batched form) and their
+sensors, drive by wheel speed, and the world has no faults (faults act on each robot's
+observation and can take a robot out; those runs go robot by robot). A batch's rows are
+stacked from the robots' own observations, so each row holds that robot's readings only.
 """
 
 from __future__ import annotations
