@@ -42,19 +42,23 @@ def bench_world(n: int, duration_s: float) -> WorldSpec:
 
 
 def measure(n: int, duration_s: float) -> tuple[float, float]:
-    """(full-loop RTF, bare-stepping RTF) for N robots over ``duration_s`` of sim time."""
+    """(full-loop RTF, bare-stepping RTF) for N robots over ``duration_s`` of sim time.
+
+    Timed on this process's CPU time, so that load from other processes on a shared machine
+    (which the wall clock counts) does not enter the ratio.
+    """
     world = bench_world(n, duration_s)
     with Simulation(world) as sim:
-        start = time.perf_counter()
+        start = time.process_time()
         result = sim.run()
-        full = duration_s / (time.perf_counter() - start)
+        full = duration_s / (time.process_time() - start)
     wheels = result.trajectory.wheels[:-1]  # the last row is the end state, not a command
     engine = PhysicsEngine(world)
-    start = time.perf_counter()
+    start = time.process_time()
     for command in wheels:
         engine.set_wheel_speeds(command[:, 0], command[:, 1])
         engine.step_control_period()
-    bare = duration_s / (time.perf_counter() - start)
+    bare = duration_s / (time.process_time() - start)
     engine.close()
     return full, bare
 
@@ -66,7 +70,8 @@ def run(quick: bool) -> str:
         "## Full loop vs bare pybullet stepping",
         "",
         f"Go-to-goal robots, 16-ray ring, 240 Hz physics, 20 Hz control, {duration:g} s sim. "
-        "Bare: the same world with the full run's wheel commands replayed, no sensing or agents.",
+        "Bare: the same world with the full run's wheel commands replayed, no sensing or agents. "
+        "RTFs on CPU time.",
         "",
         "| robots | full loop RTF | bare RTF | overhead full/bare | ms per robot-second |",
         "|---:|---:|---:|---:|---:|",

@@ -64,18 +64,29 @@ def scale_world(n: int, duration_s: float, engine: str) -> WorldSpec:
     return parse_world(text, f"<scale {n}>")
 
 
-def lfbullet_rtf(n: int, duration_s: float, engine: str) -> float:
-    """Real-time factor of the full loop (sensing, agents, radio, recording) for N robots."""
+def _timed(step, steps: int, duration_s: float) -> tuple[float, float]:
+    """(wall-clock RTF, CPU-time RTF) of ``steps`` calls covering ``duration_s`` of sim time.
+
+    The CPU-time figure is what one idle core would give: on a loaded machine the wall clock
+    also counts the time other processes held the cores.
+    """
+    wall, cpu = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        step()
+    return duration_s / (time.perf_counter() - wall), duration_s / (time.process_time() - cpu)
+
+
+def lfbullet_rtf(n: int, duration_s: float, engine: str) -> tuple[float, float]:
+    """(wall, CPU) real-time factors of the full loop (sensing, agents, radio, recording)."""
     sim = Simulation(scale_world(n, duration_s, engine))
-    start = time.perf_counter()
-    sim.run()
-    wall = time.perf_counter() - start
-    sim.close()
-    return duration_s / wall
+    try:
+        return _timed(sim.step, round(duration_s * CONTROL_HZ), duration_s)
+    finally:
+        sim.close()
 
 
-def irsim_rtf(n: int, duration_s: float) -> float:
-    """Real-time factor of IR-SIM with the same robots, sensor and control rate."""
+def irsim_rtf(n: int, duration_s: float) -> tuple[float, float]:
+    """(wall, CPU) real-time factors of IR-SIM with the same robots, sensor and control rate."""
     import irsim  # the bench extra
     import yaml
 
@@ -108,12 +119,7 @@ def irsim_rtf(n: int, duration_s: float) -> float:
         path = Path(tmp) / "scale.yaml"
         path.write_text(yaml.safe_dump(config))
         env = irsim.make(str(path), headless=True, log_level="ERROR")
-        steps = round(duration_s / step)
-        start = time.perf_counter()
-        for _ in range(steps):
-            env.step()
-        wall = time.perf_counter() - start
-    return duration_s / wall
+        return _timed(env.step, round(duration_s / step), duration_s)
 
 
 def peak_rss_mb(n: int, duration_s: float, engine: str = "kinematic") -> float:
@@ -150,28 +156,31 @@ def run(quick: bool) -> str:
         "",
         f"Go-to-goal robots on wheel odometry, {RING_RAYS}-ray {RING_RANGE_M} m ring, "
         f"{CONTROL_HZ} Hz control, full loop (sensing, agents, radio, recording); IR-SIM: the "
-        "same robots with `dash` go-to-goal and a 16-beam lidar. RTF = sim time / wall time; "
-        "ms per robot-second = wall ms / (N x sim s). Dynamic and IR-SIM are skipped at N = 5000 "
-        "(tens of minutes per run); IR-SIM runs fewer steps at N = 1000 (its lidar costs O(N²)).",
+        "same robots with `dash` go-to-goal and a 16-beam lidar. RTF = sim time / time, on the "
+        "wall clock and on this process's CPU time (what an idle core gives); ms per robot-second "
+        "= CPU ms / (N x sim s). Dynamic and IR-SIM are skipped at N = 5000 (tens of minutes per "
+        "run); IR-SIM runs fewer steps at large N (its lidar costs O(N²)).",
         "",
-        "| N | sim s (kin / dyn / IR-SIM) | kinematic RTF | dynamic RTF | IR-SIM RTF "
-        "| kinematic / IR-SIM | kinematic ms per robot-s | dynamic ms per robot-s "
-        "| IR-SIM ms per robot-s |",
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| N | sim s (kin / dyn / IR-SIM) | RTF wall: kin / dyn / IR-SIM "
+        "| RTF CPU: kin / dyn / IR-SIM | kin / IR-SIM (CPU) "
+        "| ms per robot-s: kin / dyn / IR-SIM |",
+        "|---:|---:|---:|---:|---:|---:|",
     ]
+    nan = (math.nan, math.nan)
     for n in counts:
         big = n >= 5000
-        kin_s, dyn_s, irs_s = (
-            _duration(n, side, quick) for side in ("kinematic", "dynamic", "irsim")
-        )
-        kinematic = lfbullet_rtf(n, kin_s, "kinematic")
-        dynamic = math.nan if big else lfbullet_rtf(n, dyn_s, "dynamic")
-        yardstick = math.nan if big else irsim_rtf(n, irs_s)
-        cost = [1e3 / (rtf * n) for rtf in (kinematic, dynamic, yardstick)]
+        seconds = [_duration(n, side, quick) for side in ("kinematic", "dynamic", "irsim")]
+        kinematic = lfbullet_rtf(n, seconds[0], "kinematic")
+        dynamic = nan if big else lfbullet_rtf(n, seconds[1], "dynamic")
+        yardstick = nan if big else irsim_rtf(n, seconds[2])
+        sides = (kinematic, dynamic, yardstick)
         rows.append(
-            f"| {n} | {kin_s:g} / {dyn_s:g} / {irs_s:g} | {kinematic:.2f} | {_num(dynamic, 2)} | "
-            f"{_num(yardstick, 4)} | {_num(kinematic / yardstick, 0)}x | "
-            + " | ".join(_num(c, 3) for c in cost)
+            f"| {n} | {' / '.join(f'{x:g}' for x in seconds)} | "
+            + " / ".join(_num(w, 2) for w, _ in sides)
+            + " | "
+            + " / ".join(_num(c, 2) for _, c in sides)
+            + f" | {_num(kinematic[1] / yardstick[1], 0)}x | "
+            + " / ".join(_num(1e3 / (c * n), 3) for _, c in sides)
             + " |"
         )
     rows.append("")
