@@ -65,7 +65,7 @@ def scale_world(n: int, duration_s: float, engine: str) -> WorldSpec:
 
 
 def _timed(step, steps: int, duration_s: float) -> tuple[float, float]:
-    """(wall-clock RTF, CPU-time RTF) of ``steps`` calls covering ``duration_s`` of sim time.
+    """(wall-clock RTF, CPU-time RTF) of ``steps`` calls of ``step`` covering ``duration_s``.
 
     The CPU-time figure is what one idle core would give: on a loaded machine the wall clock
     also counts the time other processes held the cores.
@@ -80,7 +80,7 @@ def lfbullet_rtf(n: int, duration_s: float, engine: str) -> tuple[float, float]:
     """(wall, CPU) real-time factors of the full loop (sensing, agents, radio, recording)."""
     sim = Simulation(scale_world(n, duration_s, engine))
     try:
-        return _timed(sim.step, round(duration_s * CONTROL_HZ), duration_s)
+        return _timed(sim.run, 1, duration_s)
     finally:
         sim.close()
 
