@@ -49,6 +49,17 @@ class ModeLog(Sequence):
     def __iter__(self) -> Iterator[list[str]]:
         return (self[k] for k in range(len(self)))
 
+    def __eq__(self, other: object) -> bool:
+        """Equal to any sequence of the same rows (another log, or a list of lists)."""
+        if not isinstance(other, Sequence) or len(other) != len(self):
+            return False
+        return all(list(a) == list(b) for a, b in zip(self, other, strict=True))
+
+    __hash__ = None  # type: ignore[assignment]  # mutable-looking sequence: not hashable
+
+    def __repr__(self) -> str:
+        return f"ModeLog({len(self)} ticks x {self._codes.shape[1] if self._codes.ndim > 1 else 0})"
+
 
 @dataclass(frozen=True)
 class Trajectory:

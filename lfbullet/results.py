@@ -125,11 +125,12 @@ def trajectory_csv(result: RunResult) -> str:
     )
     names = [r.name for r in result.world.robots]
     for k, t in enumerate(traj.t):
+        modes = traj.modes[k]  # one row of the mode log per tick (it decodes a row per lookup)
         for i, name in enumerate(names):
             values = np.concatenate([traj.pose[k, i], traj.estimate[k, i], traj.wheels[k, i]])
             cells = ["" if np.isnan(v) else f"{v:.6f}" for v in values]
             ring = [] if traj.ring is None else [_ranges(traj.ring[k, i])]
-            writer.writerow([f"{t:.4f}", name, *cells, traj.modes[k][i], *ring])
+            writer.writerow([f"{t:.4f}", name, *cells, modes[i], *ring])
     return buffer.getvalue()
 
 

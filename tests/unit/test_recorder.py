@@ -42,3 +42,13 @@ def test_chunked_log_reads_back_like_one_chunk_even_mid_run():
 def test_an_empty_log_has_empty_arrays():
     trajectory = Recorder(2).trajectory()
     assert trajectory.pose.shape == (0, 2, 3) and len(trajectory.modes) == 0
+
+
+def test_mode_logs_compare_by_their_rows():
+    a, b = Recorder(3), Recorder(3)
+    _feed(a, range(5), np.random.default_rng(2))
+    _feed(b, range(5), np.random.default_rng(2))
+    modes = a.trajectory().modes
+    assert modes == b.trajectory().modes
+    assert modes == [list(row) for row in modes]
+    assert modes != modes[:4]
