@@ -41,7 +41,7 @@ LAYERS: dict[int, tuple[str, ...]] = {
     3: ("lfbullet.world",),
     4: ("lfbullet.sim", "lfbullet.comms", "lfbullet.faults"),
     5: ("lfbullet.agents",),
-    6: ("lfbullet.simulation", "lfbullet.recorder"),
+    6: ("lfbullet.simulation", "lfbullet.recorder", "lfbullet.batches"),
     7: (
         "lfbullet.metrics",
         "lfbullet.swarm_metrics",
