@@ -205,6 +205,8 @@ class Recorder:
         if not self._ring_width:
             return None
         shape = (self._ring_ticks, self.n, self._ring_width)
-        logged = self._spool.map("ring", np.float32, shape)
+        # A tick's scan is logged when it is observed, before its record: read between the two,
+        # the log holds one scan more than ticks.
+        logged = self._spool.map("ring", np.float32, shape)[:ticks]
         missing = np.full((ticks - len(logged), self.n, self._ring_width), np.nan, np.float32)
         return np.concatenate([logged, missing]) if len(missing) else logged
