@@ -26,7 +26,12 @@ if __name__ == "__main__":
     p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
     p.add_argument("--worlds", help="comma-separated subset of the study's worlds")
     p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
+    p.add_argument(
+        "--quick", action="store_true", help="smoke run: static_simple, one seed, no sweep/panels"
+    )
     a = p.parse_args()
+    if a.quick:
+        a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 1, True
     main(
         a.out,
         seeds=a.seeds,
@@ -35,5 +40,9 @@ if __name__ == "__main__":
         probe_seeds=a.probe_seeds,
         with_panels=not a.no_panels,
         backend=a.backend,
-        worlds=tuple(a.worlds.split(",")) if a.worlds else WORLDS,
+        worlds=("static_simple",)
+        if a.quick
+        else tuple(a.worlds.split(","))
+        if a.worlds
+        else WORLDS,
     )

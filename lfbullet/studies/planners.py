@@ -318,6 +318,7 @@ def main(
     backend: Backend = "process",
     worlds: tuple[str, ...] = WORLDS,
 ) -> None:
+    """The whole study over ``worlds`` (default: all of Table I's)."""
     from lfbullet.studies import planner_claims as claims  # it builds on this module
 
     out.mkdir(parents=True, exist_ok=True)
