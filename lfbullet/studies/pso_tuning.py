@@ -31,7 +31,7 @@ from lfbullet.results import write_csv
 from lfbullet.tuner.encode import Evaluation, random_spawn, run_evaluation
 from lfbullet.tuner.report import write_convergence, write_tuned_files
 from lfbullet.tuner.run import SEED_LIMIT, TuningOutcome, run_tuning
-from lfbullet.tuner.spec import Tuning, check_tuning, load_tuning
+from lfbullet.tuner.spec import Tuning, check_tuning, load_tuning, short_world, smoke_tuning
 from lfbullet.world import WorldSpec, load_world
 
 
@@ -257,16 +257,6 @@ def _with_budget(tuning: Tuning, iterations: int | None, particles: int | None) 
     return dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **changes))
 
 
-def _quick(tuning: Tuning) -> Tuning:
-    """A smoke-run version: 4 particles, 1 iteration, 1 final run, a 3 s world."""
-    spec = dataclasses.replace(tuning.spec, particles=4, iterations=1, final_runs=1)
-    return dataclasses.replace(tuning, spec=spec, world=_short(tuning.world))
-
-
-def _short(world: WorldSpec, seconds: float = 3.0) -> WorldSpec:
-    return dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=seconds))
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
     ap.add_argument(
@@ -297,7 +287,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.setups:
         path, world_path = SETUPS[name]
         tuning = _with_budget(load_tuning(ROOT / path), args.iterations, args.particles)
-        tuning = _quick(tuning) if args.quick else tuning
+        tuning = smoke_tuning(tuning) if args.quick else tuning
         run_dir = args.out / "tune" / name
         run_dir.mkdir(parents=True, exist_ok=True)
         resume = (run_dir / "checkpoint.json").exists()
@@ -306,7 +296,7 @@ def main(argv: list[str] | None = None) -> int:
         wrote += write_tuned_files(tuning, run_dir, outcome.vector, info)
         wrote += write_convergence(tuning, run_dir, outcome.state)
         world = load_world(ROOT / world_path) if world_path else None
-        world = _short(world) if world is not None and args.quick else world
+        world = short_world(world) if world is not None and args.quick else world
         entries.append((name, tuning, outcome.vector, world))
         print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
     if entries:
@@ -317,7 +307,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.noise:
         base = load_tuning(ROOT / SETUPS[args.noise_setup][0])
         tuning = _with_budget(base, args.noise_iterations, args.noise_particles)
-        tuning = _quick(tuning) if args.quick else tuning
+        tuning = smoke_tuning(tuning) if args.quick else tuning
         seeds_t = list(range(args.tuning_seeds))
         rows_n = noise_study(tuning, seeds_t, seeds, args.out / "noise", args.backend, args.workers)
         text += [

@@ -19,7 +19,7 @@ from types import FrameType
 from lfbullet.parallel import add_parallel_arguments
 from lfbullet.tuner.report import write_convergence, write_tuned_files
 from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
-from lfbullet.tuner.spec import Tuning, load_tuning
+from lfbullet.tuner.spec import Tuning, load_tuning, smoke_tuning
 from lfbullet.world import WorldError
 
 TUNING_COPY, WORLD_COPY = "tuning.yaml", "world.yaml"
@@ -45,6 +45,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("tuning", nargs="?", help="tuning YAML file (e.g. worlds/tuning/avoidance.yaml)")
     p.add_argument("--resume", type=Path, help="continue the run saved in this directory")
     p.add_argument("--out", type=Path, help="output directory (default runs/tune/<name>)")
+    p.add_argument(
+        "--quick", action="store_true", help="smoke run: 4 particles, 1 iteration, a 3 s world"
+    )
     add_parallel_arguments(p)
     return p
 
@@ -67,6 +70,8 @@ def _load(args: argparse.Namespace) -> tuple[Tuning, Path]:
     if not args.tuning:
         raise WorldError("", "name a tuning file (or --resume DIR)")
     tuning = load_tuning(args.tuning)
+    if args.quick:
+        tuning = smoke_tuning(tuning)
     out = args.out or Path("runs") / "tune" / tuning.spec.name
     if (out / CHECKPOINT).exists():
         raise WorldError(

@@ -303,3 +303,14 @@ def _numeric(value: Any, tp: Any) -> tuple[np.ndarray | None, bool]:
 
 def _show(values: np.ndarray) -> str:
     return f"{values[0]:g}" if values.size == 1 else "[" + ", ".join(f"{v:g}" for v in values) + "]"
+
+
+def short_world(world: WorldSpec, seconds: float = 3.0) -> WorldSpec:
+    """``world`` cut to ``seconds`` of sim time (smoke runs)."""
+    return dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=seconds))
+
+
+def smoke_tuning(tuning: Tuning) -> Tuning:
+    """A smoke-run version of ``tuning``: 4 particles, 1 iteration, 1 final run, a 3 s world."""
+    spec = dataclasses.replace(tuning.spec, particles=4, iterations=1, final_runs=1)
+    return dataclasses.replace(tuning, spec=spec, world=short_world(tuning.world))
