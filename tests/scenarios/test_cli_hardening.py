@@ -96,7 +96,9 @@ def test_bundled_worlds_run_by_name_from_any_directory(tmp_path, monkeypatch, ca
 
 def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
     run = tmp_path / "run"
-    assert main([str(_long_world(tmp_path, 40)), "--out", str(run), "--quiet"]) == 0
+    # Long enough that rendering cannot finish before the signal even on a loaded machine,
+    # where the H.264 encoder's lookahead delays the first bytes on disk.
+    assert main([str(_long_world(tmp_path, 120)), "--out", str(run), "--quiet"]) == 0
     video = run / "v.mp4"
     proc = subprocess.Popen(
         [sys.executable, "-m", "lfbullet.cli", "render", str(run), "--video", str(video)]
@@ -105,16 +107,16 @@ def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + 180
     while time.monotonic() < deadline and not any(
         p.stat().st_size > 0 for p in run.glob(".v.*.part.mp4")
     ):
         time.sleep(0.05)  # until the first frames are encoded
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=60)
+    out, err = proc.communicate(timeout=300)
     assert proc.returncode == 130, err.decode()
     assert b"Traceback" not in err and b"KeyboardInterrupt" not in err, err.decode()
     assert not list(run.glob(".*.part*")), "a stale temp file was left"
     report = json.loads((run / "video.json").read_text())
-    assert report["interrupted"] is True and 0 < report["frames"] < 1200
+    assert report["interrupted"] is True and 0 < report["frames"] < 3600
     assert video.stat().st_size > 0

@@ -110,12 +110,12 @@ def test_sigint_during_a_video_run_leaves_a_playable_mp4_and_interrupted_results
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
-    deadline = time.monotonic() + 20
+    deadline = time.monotonic() + 120
     while not out.exists() and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(1.5)  # the world is built and the control loop is running
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
+    _, err = proc.communicate(timeout=300)  # rendering what ran takes long on a loaded machine
     assert proc.returncode == 130, err.decode()  # interrupted: the shell's 128 + SIGINT
     results = json.loads((out / "results.json").read_text())
     assert results["interrupted"] is True and results["completed"] is False
