@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 from dataclasses import dataclass
 
 from lfbullet.agents.base import Agent
@@ -62,3 +63,9 @@ def run_world(spec: WorldSpec) -> RunResult:
     """Run ``spec`` to its stop condition and release the physics client."""
     with Simulation(spec) as sim:
         return sim.run()
+
+
+def default_sigint() -> None:
+    """``preexec_fn`` for a child the test will Ctrl-C: a shell's background jobs start with
+    SIGINT ignored, and Python then installs no KeyboardInterrupt handler."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

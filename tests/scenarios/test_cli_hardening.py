@@ -15,6 +15,7 @@ import pytest
 
 from lfbullet.cli import main
 from lfbullet.run_lock import RunDirLock
+from tests.helpers import default_sigint
 
 REPO = Path(__file__).resolve().parents[2]
 SHORT = ["--duration", "0.5", "--quiet"]
@@ -106,6 +107,7 @@ def test_ctrl_c_while_rendering_stops_quietly_and_keeps_the_frames(tmp_path):
         env={**os.environ, "PYTHONPATH": str(REPO)},
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        preexec_fn=default_sigint,
     )
     deadline = time.monotonic() + 180
     while time.monotonic() < deadline and not any(

@@ -22,6 +22,7 @@ from lfbullet.tuner.cli import main
 from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
 from lfbullet.tuner.spec import load_tuning
 from lfbullet.world import WorldError, parse_world
+from tests.helpers import default_sigint
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -156,6 +157,7 @@ def test_ctrl_c_stops_after_the_iteration_and_the_run_resumes(tmp_path):
         [*script, str(path), "--out", str(out), "--workers", "2"],
         cwd=ROOT,
         start_new_session=True,
+        preexec_fn=default_sigint,
         stderr=subprocess.PIPE,
         text=True,
     )

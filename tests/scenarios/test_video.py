@@ -14,6 +14,7 @@ import cv2
 import pytest
 
 from lfbullet.cli import main
+from tests.helpers import default_sigint
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -109,6 +110,7 @@ def test_sigint_during_a_video_run_leaves_a_playable_mp4_and_interrupted_results
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        preexec_fn=default_sigint,
     )
     deadline = time.monotonic() + 120
     while not out.exists() and time.monotonic() < deadline:
