@@ -38,11 +38,8 @@ def run_one(task: tuple[str, str]) -> list[dict[str, Any]]:
     path, engine = task
     world = load_world(path)
     world = dataclasses.replace(world, sim=dataclasses.replace(world.sim, engine=engine))
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     rows = []
     for i, robot in enumerate(world.robots):
         m = robot_metrics(world, result.trajectory, i)

@@ -82,11 +82,8 @@ def configured(task: SwarmRun) -> WorldSpec:
 def run_one(task: SwarmRun) -> list[dict[str, Any]]:
     """One run: a row per team with its metric, outcome and its metric over time (1 Hz)."""
     world = configured(task)
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     doc = build_results(result, {})
     rows = []
     assert world.formation is not None

@@ -124,11 +124,8 @@ def run_evaluation(task: Evaluation) -> np.ndarray:
     world = task.world
     for vector, role in zip(task.vectors, task.roles, strict=True):
         world = apply(world, task.dimensions, vector, role)
-    sim = Simulation(world)
-    try:
+    with Simulation(world) as sim:
         result = sim.run()
-    finally:
-        sim.close()
     info = FITNESSES[task.fitness]
     if task.per_robot:
         assert info.per_robot is not None
