@@ -13,7 +13,6 @@ import numpy as np
 from lfbullet.rng import RngBank
 from lfbullet.sim import bodies, robot
 from lfbullet.sim.disturbance import TorqueDisturbance
-from lfbullet.sim.epuck import IR_HEIGHT_M
 from lfbullet.sim.interface import (
     KIND_FLOOR,
     KIND_MOVING,
@@ -23,15 +22,13 @@ from lfbullet.sim.interface import (
     ContactEvent,
     TruthState,
 )
-from lfbullet.sim.plan import PlanScene
+from lfbullet.sim.plan import PlanViewSensing
 from lfbullet.sim.pybullet_quiet import pb
 from lfbullet.types import DriveCommand, TorqueCommand
 from lfbullet.world.spec import WorldSpec
 
-_FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
 
-
-class PhysicsEngine:
+class PhysicsEngine(PlanViewSensing):
     """Dynamic pybullet simulation of one world: wheels, contacts and friction."""
 
     def __init__(self, world: WorldSpec, gui: bool = False, rngs: RngBank | None = None) -> None:
@@ -63,10 +60,9 @@ class PhysicsEngine:
         for i, handle in enumerate(self.robots):
             self._kind_of[handle.body_id] = (KIND_ROBOT, i)
         self._robot_ids = [h.body_id for h in self.robots]
-        self._removed = np.zeros(len(self.robots), dtype=bool)
         self._last_truth: TruthState | None = None
         self._setup_drives(world, rngs or RngBank(world.seed))
-        self._scene = PlanScene.of(world, min_height=IR_HEIGHT_M)
+        self._init_sensing(world)
         self._touching: set[tuple[int, int]] = set()
         # Settle the robots onto the floor before the run's clock starts.
         for _ in range(max(1, int(0.1 / self.physics_dt))):
@@ -119,25 +115,6 @@ class PhysicsEngine:
         pb.removeBody(self._robot_ids[index], physicsClientId=self.client)
         self._removed[index] = True
         self._touching = {pair for pair in self._touching if pair[0] != index}
-
-    @property
-    def removed(self) -> np.ndarray:
-        """(N,) which robots have been removed (read-only copy)."""
-        return self._removed.copy()
-
-    def cast_rays(
-        self,
-        origins: np.ndarray,
-        directions: np.ndarray,
-        lengths: np.ndarray,
-        owners: np.ndarray,
-        robot_xy: np.ndarray,
-    ) -> np.ndarray:
-        """Hit fraction of horizontal rays at sensor height, solved exactly in plan."""
-        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
-        return self._scene.cast_rays(
-            origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
-        )
 
     def _setup_drives(self, world: WorldSpec, rngs: RngBank) -> None:
         """Payloads, free wheels for the robots with ``drive: torque``, and disturbances."""

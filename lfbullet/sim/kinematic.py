@@ -30,7 +30,6 @@ from lfbullet.sim import contact
 from lfbullet.sim.epuck import (
     AXLE_M,
     BODY_RADIUS_M,
-    IR_HEIGHT_M,
     MAX_WHEEL_ACCEL,
     MAX_WHEEL_SPEED,
     WHEEL_RADIUS_M,
@@ -43,17 +42,16 @@ from lfbullet.sim.interface import (
     TruthState,
 )
 from lfbullet.sim.paths import obstacle_paths
-from lfbullet.sim.plan import PlanScene
+from lfbullet.sim.plan import PlanScene, PlanViewSensing
 from lfbullet.sim.raycast import Boxes, Circles
 from lfbullet.types import DriveCommand, TorqueCommand, wrap_angles
 from lfbullet.world.spec import WorldSpec
 
-_FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim
 _ROBOT_PASSES = 4  # robot-robot sweeps per tick before robots still meeting are held in place
 
 
-class KinematicEngine:
+class KinematicEngine(PlanViewSensing):
     """Unicycle motion of all robots from their wheel speeds, with exact plan-view contacts."""
 
     def __init__(self, world: WorldSpec) -> None:
@@ -69,7 +67,7 @@ class KinematicEngine:
         self._wheel_angle = np.zeros((n, 2))
         self._velocity = np.zeros((n, 2))
         self._yaw_rate = np.zeros(n)
-        self._rays = PlanScene.of(world, min_height=IR_HEIGHT_M)
+        self._init_sensing(world)
         self._solid = PlanScene.of(world)  # every obstacle stops the shell, however low
         self._paths = obstacle_paths(world.obstacles)
         scene = self._solid
@@ -87,7 +85,6 @@ class KinematicEngine:
             np.concatenate([scene.box_index, scene.moving_index[~scene.moving_is_circle]]),
         )
         self._touching: set[tuple[int, str, int]] = set()
-        self._removed = np.zeros(n, dtype=bool)
 
     @property
     def n_robots(self) -> int:
@@ -113,24 +110,6 @@ class KinematicEngine:
             for key in self._touching
             if index not in (key[0], key[2] if key[1] == KIND_ROBOT else -1)
         }
-
-    @property
-    def removed(self) -> np.ndarray:
-        """(N,) which robots have been removed (read-only copy)."""
-        return self._removed.copy()
-
-    def cast_rays(
-        self,
-        origins: np.ndarray,
-        directions: np.ndarray,
-        lengths: np.ndarray,
-        owners: np.ndarray,
-        robot_xy: np.ndarray,
-    ) -> np.ndarray:
-        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
-        return self._rays.cast_rays(
-            origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
-        )
 
     def apply_commands(self, commands: list[DriveCommand]) -> None:
         """Wheel-speed commands of every robot (the world loader refuses torque drive here)."""

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.sim import raycast
-from lfbullet.sim.epuck import BODY_RADIUS_M
+from lfbullet.sim.epuck import BODY_RADIUS_M, IR_HEIGHT_M
 from lfbullet.sim.interface import KIND_OBSTACLE, KIND_WALL
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
@@ -131,3 +131,44 @@ def _boxes(obstacles: list[ObstacleSpec]) -> raycast.Boxes:
         0.5 * np.array([o.size for o in obstacles], dtype=float).reshape(-1, 2),
         np.array([o.yaw for o in obstacles], dtype=float),
     )
+
+
+_FAR_AWAY_M = 1e6  # where ray tests look for a removed robot
+
+
+class PlanViewSensing:
+    """What both engines share: ray sensors solved in the plan-view scene, removed robots unseen.
+
+    An engine calls :meth:`_init_sensing` once and implements ``moving_obstacle_positions()``;
+    it marks removed robots in ``self._removed``.
+    """
+
+    _ray_scene: PlanScene
+    _removed: np.ndarray
+
+    def _init_sensing(self, world: WorldSpec) -> None:
+        """The scene the rays see (static obstacles above sensor height, walls, movers)."""
+        self._ray_scene = PlanScene.of(world, min_height=IR_HEIGHT_M)
+        self._removed = np.zeros(len(world.robots), dtype=bool)
+
+    def moving_obstacle_positions(self) -> np.ndarray:
+        raise NotImplementedError
+
+    @property
+    def removed(self) -> np.ndarray:
+        """(N,) which robots have been removed (read-only copy)."""
+        return self._removed.copy()
+
+    def cast_rays(
+        self,
+        origins: np.ndarray,
+        directions: np.ndarray,
+        lengths: np.ndarray,
+        owners: np.ndarray,
+        robot_xy: np.ndarray,
+    ) -> np.ndarray:
+        """Hit fraction of horizontal rays at sensor height, solved exactly in plan."""
+        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
+        return self._ray_scene.cast_rays(
+            origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
+        )

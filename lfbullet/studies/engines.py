@@ -15,22 +15,10 @@ from typing import Any
 from lfbullet.metrics import robot_metrics
 from lfbullet.parallel import evaluate
 from lfbullet.simulation import Simulation
+from lfbullet.studies.planners import WORLDS  # the route-planner reproduction's worlds
 from lfbullet.world import load_world
 
 ENGINES = ("dynamic", "kinematic")
-# The route-planner reproduction's worlds (Fig. 2 and 4 of the DPSO leader-follower paper).
-WORLDS = (
-    "static_simple",
-    "rectangular_room",
-    "cluttered_1",
-    "cluttered_2",
-    "u_trap",
-    "moving_1",
-    "moving_2",
-    "moving_3",
-    "moving_4",
-    "static_and_moving",
-)
 
 
 def run_one(task: tuple[str, str]) -> list[dict[str, Any]]:
