@@ -1,11 +1,13 @@
 """Tuning throughput: evaluations per second of one small PSO tuning on each backend.
 
-The same tuning (the bundled avoidance setup with a shorter world and budget) runs serially
+The same tuning (the bundled avoidance setup with a smaller budget) runs serially
 (the baseline), on the process pool with 2 workers and on a local Ray instance with 2 CPUs
 (started before timing), twice: cold (the workers' first imports of lfbullet, pybullet and
 scipy inside the timing, as a user meets them once per worker) and warm. Every run must end in
 the identical swarm state; the load average before and after is printed because the machine
-may be shared.
+may be shared. The simulations keep the setup's 20 s length (``--quick``: 5 s): a parallel
+backend pays a fixed cost per batch of simulations (starting the pool, about 0.1 s), which
+simulations of a fraction of a second, unlike a real tuning's, would let dominate.
 """
 
 from __future__ import annotations
@@ -18,19 +20,17 @@ import time
 from pathlib import Path
 
 from lfbullet.tuner.run import CHECKPOINT, run_tuning
-from lfbullet.tuner.spec import Tuning, load_tuning
+from lfbullet.tuner.spec import Tuning, load_tuning, short_world
 
 ROOT = Path(__file__).resolve().parents[2]
 SETUP = ROOT / "worlds" / "tuning" / "avoidance.yaml"
 
 
 def small_tuning(quick: bool) -> Tuning:
-    """The avoidance setup cut down: 8 particles, 1–2 iterations, a 5 s (quick: 3 s) world."""
+    """The avoidance setup cut down: 8 particles, 2 (quick: 1) iterations, no final
+    selection, its 20 s world (quick: 5 s)."""
     tuning = load_tuning(SETUP)
-    world = tuning.world
-    world = dataclasses.replace(
-        world, sim=dataclasses.replace(world.sim, duration_s=3.0 if quick else 5.0)
-    )
+    world = short_world(tuning.world, 5.0) if quick else tuning.world
     spec = dataclasses.replace(tuning.spec, iterations=1 if quick else 2, final_runs=0)
     return dataclasses.replace(tuning, spec=spec, world=world)
 

@@ -6,10 +6,8 @@ seeds below it), with every tuned robot running the same parameters:
 
 - :func:`compare` (Fig. 5): for each setup, the fitness of the world's hand-tuned parameters
   and of the PSO-tuned ones over N held-back seeds, mean ± 95 % interval (Student t), as bars.
-- :func:`noise_study`: the same tuning run from several tuning seeds with noise resistance on
-  and off at equal evaluation budgets; the spread of the final parameters across tuning seeds
-  (standard deviation per dimension over the box width, averaged over dimensions) and their
-  held-back fitness.
+- ``--noise``: noise-resistant vs plain PSO at equal budget over several tuning seeds
+  (:mod:`lfbullet.studies.pso_noise`).
 
 Every simulation goes through :func:`lfbullet.parallel.evaluate`.
 """
@@ -17,78 +15,26 @@ Every simulation goes through :func:`lfbullet.parallel.evaluate`.
 from __future__ import annotations
 
 import argparse
-import dataclasses
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
 
-from lfbullet.parallel import Backend, add_parallel_arguments, evaluate
+from lfbullet.parallel import Backend, add_parallel_arguments
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results import write_csv
-from lfbullet.tuner.encode import Evaluation, random_spawn, run_evaluation
+from lfbullet.studies.pso_noise import hand_scores, noise_report, noise_study, write_noise_outputs
+from lfbullet.studies.tuning_scores import (
+    adjusted_tuning,
+    hand_vector,
+    held_back_seeds,
+    interval95,
+    score,
+)
 from lfbullet.tuner.report import write_convergence, write_tuned_files
-from lfbullet.tuner.run import SEED_LIMIT, TuningOutcome, run_tuning
-from lfbullet.tuner.spec import Tuning, check_tuning, load_tuning, short_world, smoke_tuning
+from lfbullet.tuner.run import CHECKPOINT, run_tuning
+from lfbullet.tuner.spec import Tuning, load_tuning, short_world, smoke_tuning
 from lfbullet.world import WorldSpec, load_world
-
-
-def held_back_seeds(n: int) -> list[int]:
-    """Seeds no tuning run ever draws (tuning seeds are below ``SEED_LIMIT``)."""
-    return [SEED_LIMIT + k for k in range(n)]
-
-
-def interval95(values: np.ndarray) -> tuple[float, float]:
-    """(mean, half-width of the 95 % Student-t interval of the mean)."""
-    v = np.asarray(values, dtype=float)
-    if v.size < 2:
-        return float(v.mean()), float("nan")
-    half = stats.t.ppf(0.975, v.size - 1) * v.std(ddof=1) / math.sqrt(v.size)
-    return float(v.mean()), float(half)
-
-
-def score(
-    tuning: Tuning,
-    vector: np.ndarray,
-    seeds: list[int],
-    world: WorldSpec | None = None,
-    backend: Backend = "process",
-    workers: int | None = None,
-    progress: str | None = None,
-) -> np.ndarray:
-    """Team fitness of ``vector`` (all tuned robots run it) in ``world`` (default: the tuning's
-    world) on each seed; with ``spawn: random`` the seed also draws the start."""
-    world = world or tuning.world
-    dims = check_tuning(tuning.spec, world)
-    tuned = tuple(i for i, r in enumerate(world.robots) if r.role in tuning.tuned_roles)
-    tasks = []
-    for seed in seeds:
-        w = dataclasses.replace(world, seed=seed)
-        if tuning.spec.spawn == "random":
-            w = random_spawn(w, np.random.default_rng(seed))
-        tasks.append(
-            Evaluation(
-                w,
-                dims,
-                np.asarray(vector, float)[None, :],
-                (None,),
-                (tuned,),
-                tuning.spec.fitness,
-                False,
-                f"seed {seed}",
-            )
-        )
-    runs = evaluate(
-        run_evaluation,
-        tasks,
-        backend=backend,
-        workers=workers,
-        progress=progress,
-        describe=lambda t: t.label,
-    )
-    return np.array([float(r[0]) for r in runs])
 
 
 @dataclass(frozen=True)
@@ -108,13 +54,17 @@ def compare(
     """Hand-tuned vs tuned per setup: (name, tuning, tuned vector, evaluation world or None)."""
     out = []
     for name, tuning, vector, world in setups:
-        hand = check_tuning(tuning.spec, world or tuning.world)
-        hand_vector = np.concatenate([d.hand for d in hand])
         common = dict(world=world, backend=backend, workers=workers)
         out.append(
             Comparison(
                 name,
-                score(tuning, hand_vector, seeds, progress=f"{name} hand-tuned", **common),
+                score(
+                    tuning,
+                    hand_vector(tuning, world),
+                    seeds,
+                    progress=f"{name} hand-tuned",
+                    **common,
+                ),
                 score(tuning, vector, seeds, progress=f"{name} PSO-tuned", **common),
             )
         )
@@ -124,7 +74,7 @@ def compare(
 def comparison_table(rows: list[Comparison]) -> str:
     """Mean ± 95 % interval of each, and of the paired difference (same seeds and spawns)."""
     lines = [
-        f"{'setup':12s} {'hand-tuned':>18s} {'PSO-tuned':>18s} {'tuned − hand (paired)':>24s}"
+        f"{'setup':18s} {'hand-tuned':>18s} {'PSO-tuned':>18s} {'tuned − hand (paired)':>24s}"
         "  (mean ± 95 % interval over held-back seeds)"
     ]
     for row in rows:
@@ -133,7 +83,7 @@ def comparison_table(rows: list[Comparison]) -> str:
             for v in (row.hand, row.tuned, row.tuned - row.hand)
         ]
         lines.append(
-            f"{row.setup:12s} {cells[0]:>18s} {cells[1]:>18s} {cells[2]:>24s}  n={row.hand.size}"
+            f"{row.setup:18s} {cells[0]:>18s} {cells[1]:>18s} {cells[2]:>24s}  n={row.hand.size}"
         )
     return "\n".join(lines)
 
@@ -165,68 +115,6 @@ def bar_chart(path: Path, rows: list[Comparison], title: str) -> Path:
     )
 
 
-@dataclass(frozen=True)
-class NoiseStudyRow:
-    noise_resistant: bool
-    vectors: np.ndarray
-    """(tuning seeds, dims) final parameters."""
-    held_back: np.ndarray
-    """(tuning seeds,) mean held-back fitness of each final vector."""
-    evaluations: int
-    """Evaluations per tuning run (equal for both rows)."""
-
-    def spread(self, tuning: Tuning) -> float:
-        """Mean over dimensions of the across-seed standard deviation / box width."""
-        lower, upper = tuning.box()
-        return float(np.mean(self.vectors.std(axis=0, ddof=1) / (upper - lower)))
-
-
-def noise_study(
-    tuning: Tuning,
-    tuning_seeds: list[int],
-    test_seeds: list[int],
-    out: Path,
-    backend: Backend = "process",
-    workers: int | None = None,
-) -> list[NoiseStudyRow]:
-    """Tune from each tuning seed with noise resistance on and off (same budget)."""
-    rows = []
-    for noisy in (True, False):
-        vectors, held, evaluations = [], [], 0
-        for seed in tuning_seeds:
-            spec = dataclasses.replace(tuning.spec, seed=seed, noise_resistant=noisy)
-            run_dir = out / f"{'nr' if noisy else 'plain'}_seed{seed}"
-            run_dir.mkdir(parents=True, exist_ok=True)
-            result: TuningOutcome = run_tuning(
-                dataclasses.replace(tuning, spec=spec),
-                run_dir,
-                backend,
-                workers,
-                resume=(run_dir / "checkpoint.json").exists(),
-            )
-            vectors.append(result.vector)
-            held.append(
-                float(score(tuning, result.vector, test_seeds, None, backend, workers).mean())
-            )
-            evaluations = result.state.evaluations
-        rows.append(NoiseStudyRow(noisy, np.array(vectors), np.array(held), evaluations))
-    return rows
-
-
-def noise_table(tuning: Tuning, rows: list[NoiseStudyRow]) -> str:
-    lines = [
-        f"{'PSO':16s} {'parameter spread':>17s} {'held-back fitness across tuning seeds':>40s}"
-    ]
-    for row in rows:
-        mean, sd = row.held_back.mean(), row.held_back.std(ddof=1) if row.held_back.size > 1 else 0
-        name = "noise-resistant" if row.noise_resistant else "plain"
-        lines.append(
-            f"{name:16s} {row.spread(tuning):17.4f} {f'{mean:.4f} (sd {sd:.4f})':>40s}"
-            f"  [{row.evaluations} evaluations each, {len(row.vectors)} tuning seeds]"
-        )
-    return "\n".join(lines)
-
-
 def write_comparison(out: Path, rows: list[Comparison]) -> Path:
     path = out / "fig5.csv"
     body = []
@@ -243,6 +131,7 @@ SETUPS: dict[str, tuple[str, str | None]] = {
     "avoidance": ("worlds/tuning/avoidance.yaml", None),
     "formation": ("worlds/tuning/formation.yaml", "worlds/swarm_obstacles.yaml"),
     "flocking": ("worlds/tuning/flocking.yaml", "worlds/swarm_flocking.yaml"),
+    "flocking_avoidance": ("worlds/tuning/flocking_avoidance.yaml", None),
 }
 PAPER_FIG5 = (
     "Paper (Fig. 5, bars not given numerically): with the PSO weights 'the performance of the "
@@ -250,47 +139,19 @@ PAPER_FIG5 = (
 )
 
 
-def _with_budget(tuning: Tuning, iterations: int | None, particles: int | None) -> Tuning:
-    changes = {k: v for k, v in (("iterations", iterations), ("particles", particles)) if v}
-    if not changes:
-        return tuning
-    return dataclasses.replace(tuning, spec=dataclasses.replace(tuning.spec, **changes))
-
-
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
-    ap.add_argument(
-        "--setups",
-        nargs="*",
-        default=list(SETUPS),
-        choices=list(SETUPS),
-        help="setups for Fig. 5 (none: skip it)",
-    )
-    ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
-    ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
-    ap.add_argument("--particles", type=int, help="Fig. 5: override the files' swarm size")
-    ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
-    ap.add_argument("--noise-setup", default="avoidance", choices=list(SETUPS))
-    ap.add_argument("--tuning-seeds", type=int, default=4, help="noise study: tuning seeds")
-    ap.add_argument("--noise-iterations", type=int, default=4, help="noise study budget")
-    ap.add_argument("--noise-particles", type=int, help="noise study swarm size")
-    ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
-    ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
-    add_parallel_arguments(ap, workers=2)
-    args = ap.parse_args(argv)
-    if args.quick:
-        args.seeds, args.tuning_seeds = 3, 2
-    args.out.mkdir(parents=True, exist_ok=True)
-    seeds = held_back_seeds(args.seeds)
-    text, wrote = [], []
+def _figure5(args: argparse.Namespace, seeds: list[int]) -> tuple[list[str], list[Path]]:
+    """Tune (or resume) each setup, then score hand-tuned vs tuned: the table and the bars."""
+    wrote: list[Path] = []
     entries = []
     for name in args.setups:
         path, world_path = SETUPS[name]
-        tuning = _with_budget(load_tuning(ROOT / path), args.iterations, args.particles)
+        tuning = adjusted_tuning(
+            load_tuning(ROOT / path), particles=args.particles, iterations=args.iterations
+        )
         tuning = smoke_tuning(tuning) if args.quick else tuning
         run_dir = args.out / "tune" / name
         run_dir.mkdir(parents=True, exist_ok=True)
-        resume = (run_dir / "checkpoint.json").exists()
+        resume = (run_dir / CHECKPOINT).exists()
         outcome = run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
         info = {"fitness_final": outcome.fitness, "evaluations": outcome.state.evaluations}
         wrote += write_tuned_files(tuning, run_dir, outcome.vector, info)
@@ -299,21 +160,80 @@ def main(argv: list[str] | None = None) -> int:
         world = short_world(world) if world is not None and args.quick else world
         entries.append((name, tuning, outcome.vector, world))
         print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
-    if entries:
-        rows = compare(entries, seeds, args.backend, args.workers)
-        text += [comparison_table(rows), PAPER_FIG5]
-        title = f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
-        wrote += [bar_chart(args.out / "fig5.png", rows, title), write_comparison(args.out, rows)]
-    if args.noise:
-        base = load_tuning(ROOT / SETUPS[args.noise_setup][0])
-        tuning = _with_budget(base, args.noise_iterations, args.noise_particles)
-        tuning = smoke_tuning(tuning) if args.quick else tuning
-        seeds_t = list(range(args.tuning_seeds))
-        rows_n = noise_study(tuning, seeds_t, seeds, args.out / "noise", args.backend, args.workers)
-        text += [
-            f"Noise resistance, {args.noise_setup} setup, equal budgets:",
-            noise_table(tuning, rows_n),
-        ]
+    rows = compare(entries, seeds, args.backend, args.workers)
+    title = f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
+    wrote += [bar_chart(args.out / "fig5.png", rows, title), write_comparison(args.out, rows)]
+    return [comparison_table(rows), PAPER_FIG5], wrote
+
+
+def _noise(args: argparse.Namespace, seeds: list[int]) -> tuple[list[str], list[Path]]:
+    """The noise-resistance study (lfbullet.studies.pso_noise): its table and files."""
+    tuning = adjusted_tuning(
+        load_tuning(ROOT / SETUPS[args.noise_setup][0]),
+        particles=args.noise_particles,
+        iterations=args.noise_iterations,
+        spawn=args.noise_spawn,
+        duration_s=args.noise_duration,
+    )
+    tuning = smoke_tuning(tuning) if args.quick else tuning
+    out = args.out / "noise"
+    hand = hand_scores(tuning, seeds, args.backend, args.workers)
+    runs = noise_study(
+        tuning, list(range(args.tuning_seeds)), seeds, out, args.backend, args.workers
+    )
+    text = [
+        f"Noise resistance vs plain PSO at equal budget, {args.noise_setup} setup:",
+        noise_report(tuning, runs, hand),
+    ]
+    return text, write_noise_outputs(tuning, runs, out)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
+    ap.add_argument(
+        "--setups",
+        nargs="*",
+        default=["avoidance", "formation", "flocking"],
+        choices=list(SETUPS),
+        help="setups for Fig. 5 (none: skip it)",
+    )
+    ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
+    ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
+    ap.add_argument("--particles", type=int, help="Fig. 5: override the files' swarm size")
+    ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
+    ap.add_argument("--noise-setup", default="flocking", choices=list(SETUPS))
+    ap.add_argument("--tuning-seeds", type=int, default=8, help="noise study: tuning seeds")
+    ap.add_argument(
+        "--noise-iterations",
+        type=int,
+        default=8,
+        help="noise study: noise-resistant iterations (plain PSO makes twice as many)",
+    )
+    ap.add_argument("--noise-particles", type=int, default=6, help="noise study swarm size")
+    ap.add_argument(
+        "--noise-spawn",
+        choices=("random", "fixed"),
+        default="random",
+        help="noise study spawn mode (random: the noisy evaluations of the course project)",
+    )
+    ap.add_argument(
+        "--noise-duration", type=float, default=10.0, help="noise study world length [s]"
+    )
+    ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
+    ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
+    add_parallel_arguments(ap, workers=2)
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.seeds, args.tuning_seeds = 3, 2
+    args.out.mkdir(parents=True, exist_ok=True)
+    seeds = held_back_seeds(args.seeds)
+    text: list[str] = []
+    wrote: list[Path] = []
+    for wanted, part in ((bool(args.setups), _figure5), (args.noise, _noise)):
+        if wanted:
+            lines, paths = part(args, seeds)
+            text += lines
+            wrote += paths
     summary = args.out / "summary.txt"
     summary.write_text("\n".join(text) + "\n", encoding="utf-8")
     print("\n".join(text))

@@ -68,15 +68,17 @@ def write_tuned_files(
 
 def write_convergence(tuning: Tuning, out: Path, state: TuningState) -> list[Path]:
     """``convergence.csv`` and ``convergence.png``: best fitness after each round (round 0 is
-    the initial swarm) and the best of each round's new positions."""
+    the initial swarm), the best of each round's new positions and the personal bests' spread."""
     rounds = np.arange(len(state.history))
     csv_path = out / "convergence.csv"
     write_csv(
         csv_path,
-        ["iteration", "best_fitness", "round_best_fitness"],
+        ["iteration", "best_fitness", "round_best_fitness", "pbest_spread"],
         (
-            [int(k), round(a, 6), round(b, 6)]
-            for k, a, b in zip(rounds, state.history, state.round_best, strict=True)
+            [int(k), round(a, 6), round(b, 6), round(c, 6)]
+            for k, a, b, c in zip(
+                rounds, state.history, state.round_best, state.pbest_spread, strict=True
+            )
         ),
     )
     history, round_best = _finite(state.history), _finite(state.round_best)

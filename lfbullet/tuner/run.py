@@ -43,7 +43,7 @@ from lfbullet.world import WorldError, WorldSpec
 CHECKPOINT = "checkpoint.json"
 SEED_LIMIT = 2**30
 """Tuning draws its simulation seeds below this; held-back test seeds are at or above it."""
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,6 +72,8 @@ class TuningState:
     """Best (mean) fitness after each round: the initial swarm, then each iteration."""
     round_best: list[float] = field(default_factory=list)
     """Best fitness among each round's new positions."""
+    pbest_spread: list[float] = field(default_factory=list)
+    """Spread of the personal bests after each round (:func:`pbest_spread`; converged: 0)."""
     evaluations: int = 0
     simulations: int = 0
     failures: int = 0
@@ -109,6 +111,19 @@ def make_swarm(tuning: Tuning) -> Swarm:
         swarm.x[0] = hand
     swarm.v[:] = rng.uniform(-1.0, 1.0, swarm.v.shape) * pso.initial_velocity * width
     return swarm
+
+
+def pbest_spread(swarm: Swarm) -> float:
+    """Mean distance of the personal bests to their centroid over the box diagonal.
+
+    The convergence measure of the course PSO: with w = 0.6 and c_p + c_n = 4 the particles
+    themselves never settle (the update is just outside its second-moment stable region,
+    c_p + c_n < 24(1 − w²)/(7 − 5w) = 3.84; Poli 2009, "Mean and variance of the sampling
+    distribution of particle swarm optimizers during stagnation", IEEE TEC), but the personal
+    bests they leave behind close in on one point."""
+    centred = swarm.pbest - swarm.pbest.mean(axis=0)
+    diagonal = float(np.linalg.norm(swarm.upper - swarm.lower))
+    return float(np.linalg.norm(centred, axis=1).mean()) / diagonal
 
 
 @dataclass(frozen=True)
@@ -277,6 +292,7 @@ def run_tuning(
         state.simulations += sims
         state.history.append(float(-swarm.gbest_f))
         state.round_best.append(float(np.max(fitness[: swarm.n])))
+        state.pbest_spread.append(pbest_spread(swarm))
         state.failures += len(failures)
         _log_failures(out, failures)
         failures.clear()

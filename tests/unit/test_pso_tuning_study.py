@@ -1,4 +1,5 @@
-"""Study helpers: the Student-t interval, held-back seeds out of the tuning's range."""
+"""Study helpers: the Student-t interval, held-back seeds out of the tuning's range, the
+noise study's spread statistics and the personal-best spread."""
 
 from __future__ import annotations
 
@@ -7,8 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.studies.pso_tuning import held_back_seeds, interval95
-from lfbullet.tuner.run import SEED_LIMIT
+from lfbullet.planning.pso import Swarm
+from lfbullet.studies.pso_noise import spread, spread_difference
+from lfbullet.studies.tuning_scores import held_back_seeds, interval95
+from lfbullet.tuner.run import SEED_LIMIT, CourseVariant, pbest_spread
 
 
 def test_interval_is_the_student_t_half_width():
@@ -22,3 +25,35 @@ def test_held_back_seeds_are_never_tuning_seeds():
     assert len(set(seeds)) == 10 and min(seeds) >= SEED_LIMIT
     draws = np.random.default_rng(0).integers(SEED_LIMIT, size=10_000)  # how the tuner draws
     assert draws.max() < min(seeds)
+
+
+def test_spread_is_the_mean_across_seed_sd_over_the_box_width():
+    vectors = np.array([[0.0, 0.0], [1.0, 2.0]])
+    sd = np.array([1.0, 2.0]) / math.sqrt(2.0)  # ddof 1 of two values: |difference| / √2
+    expected = np.mean(sd / np.array([1.0, 4.0]))
+    assert spread(vectors, np.zeros(2), np.array([1.0, 4.0])) == pytest.approx(expected)
+
+
+def test_spread_difference_of_one_group_with_itself_is_no_evidence():
+    rng = np.random.default_rng(1)
+    a = rng.uniform(0.0, 1.0, (8, 3))
+    test = spread_difference(a, a.copy(), np.zeros(3), np.ones(3), np.random.default_rng(2))
+    assert test.difference == 0.0 and test.p_value == 1.0
+    assert test.low < 0.0 < test.high
+
+
+def test_spread_difference_finds_a_tight_group_against_a_wide_one():
+    rng = np.random.default_rng(3)
+    tight = 0.5 + 0.01 * rng.standard_normal((8, 3))
+    wide = rng.uniform(0.0, 1.0, (8, 3))
+    test = spread_difference(tight, wide, np.zeros(3), np.ones(3), np.random.default_rng(4))
+    assert test.difference < 0.0 and test.high < 0.0
+    assert test.p_value < 0.01
+
+
+def test_pbest_spread_is_the_mean_distance_to_the_centroid_over_the_diagonal():
+    swarm = Swarm(
+        CourseVariant(0.6, 2.0, 2.0), np.zeros(2), np.ones(2), 2, np.random.default_rng(0)
+    )
+    swarm.pbest[:] = [[0.0, 0.0], [1.0, 1.0]]
+    assert pbest_spread(swarm) == pytest.approx(math.sqrt(0.5) / math.sqrt(2.0))
