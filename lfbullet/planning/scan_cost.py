@@ -7,10 +7,17 @@ the usual per-step form of PSO robot navigation:
 
     f(w) = ||w − g|| − ||p − g||                              progress towards the goal g
          + λ_obs · Σ_k max(0, r_safe − ||w − o_k||)²           obstacle points o_k of this scan
+         + λ_obs · Σ_k max(0, r_pass − d(o_k, [p, w]))²        the move itself must pass clear
          + λ_step · max(0, ||w − p|| − r_step)²                the move must fit one step
 
 The obstacle points are the ring hits of the latest scan in the world frame (from the robot's own
-pose estimate), team mates excluded. There is no memory of earlier scans and no geodesic, so a
+pose estimate), team mates excluded; d(o, [p, w]) is the distance from a point to the straight
+move (the segment p → w). The paper's swarm plans "the path to the target without collision", so
+the move, not only its end, is checked: with the end alone the best waypoint beside the end of a
+thin wall lies past it, the straight move to it grazes the wall's corner, the robot's front
+stop halts it there and the waypoint, on the same scan, never changes (a dead-lock the stall test
+then reports as failure; a swarm that converges well finds that waypoint most often). r_pass is
+about the robot's body radius plus its stopping distance. There is no memory of earlier scans and no geodesic, so a
 concave obstacle between the robot and the goal is a local minimum the robot drives into: the
 premature convergence Tutuko et al. 2019 reports for OPSO. The points live in a buffer allocated
 once.
@@ -33,6 +40,12 @@ class ScanCostParams:
     )
     safe_m: float = spec_field(
         0.12, doc="r_safe: obstacle points closer than this to a candidate cost", unit="m", gt=0.0
+    )
+    pass_m: float = spec_field(
+        0.06,
+        doc="r_pass: obstacle points closer than this to the straight move p → w cost",
+        unit="m",
+        ge=0.0,
     )
     step_weight: float = spec_field(
         100.0, doc="λ_step: weight of the squared overshoot of the step radius", unit="1/m", ge=0.0
@@ -79,9 +92,15 @@ class ScanCost:
         overshoot = np.maximum(np.hypot(x[:, 0] - pose.x, x[:, 1] - pose.y) - step_m, 0.0)
         f += p.step_weight * overshoot * overshoot
         if len(self.points):
-            d = np.hypot(
-                x[:, 0, None] - self.points[None, :, 0], x[:, 1, None] - self.points[None, :, 1]
-            )
-            intrusion = np.maximum(p.safe_m - d, 0.0)
-            f += p.obstacle_weight * (intrusion * intrusion).sum(axis=1)
+            ox = self.points[None, :, 0] - pose.x  # (1, k) obstacle points from the robot
+            oy = self.points[None, :, 1] - pose.y
+            mx, my = x[:, 0, None] - pose.x, x[:, 1, None] - pose.y  # (n, 1) the moves
+            intrusion = np.maximum(p.safe_m - np.hypot(mx - ox, my - oy), 0.0)
+            penalty = (intrusion * intrusion).sum(axis=1)
+            # Closest point of the segment to each obstacle point: p + t (w − p), t in [0, 1].
+            t = (ox * mx + oy * my) / np.maximum(mx * mx + my * my, 1e-12)
+            np.clip(t, 0.0, 1.0, out=t)
+            intrusion = np.maximum(p.pass_m - np.hypot(t * mx - ox, t * my - oy), 0.0)
+            penalty += (intrusion * intrusion).sum(axis=1)
+            f += p.obstacle_weight * penalty
         return f

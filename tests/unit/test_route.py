@@ -128,18 +128,26 @@ def test_a_moving_robot_is_not_reported_stuck():
 
 def test_paper_cost_is_distance_gain_plus_scan_penalty():
     """Closed form of the per-step fitness at hand-placed candidates (one obstacle point)."""
-    params = ScanCostParams(obstacle_weight=50.0, safe_m=0.1, step_weight=10.0)
+    params = ScanCostParams(obstacle_weight=50.0, safe_m=0.1, pass_m=0.06, step_weight=10.0)
     cost = ScanCost(params, rays=1)
     pose = Pose2D(0.0, 0.0, 0.0)
     # One ray straight ahead hitting at 0.3 m from the centre (origin radius 0.05).
     scan = RangeScan(np.array([0.0]), np.array([0.25]), np.array([True]), 0.6, 0.05)
     assert cost.update(pose, scan)
-    x = np.array([[0.25, 0.0], [0.0, 0.2], [0.1, 0.0]])
+    x = np.array([[0.25, 0.0], [0.0, 0.2], [0.1, 0.0], [0.4, 0.04]])
     f = cost(x, pose, (1.0, 0.0), 0.15)
+    # The move (0, 0) → (0.4, 0.04) passes the point (0.3, 0) at 0.3 · 0.04 / |(0.4, 0.04)|.
+    beside = 0.3 * 0.04 / np.hypot(0.4, 0.04)
     expected = [
-        (0.75 - 1.0) + 50.0 * 0.05**2 + 10.0 * 0.1**2,  # 5 cm inside r_safe, 10 cm past the step
+        # 5 cm inside r_safe, its move ends 5 cm from the point (1 cm inside r_pass), 10 cm
+        # past the step
+        (0.75 - 1.0) + 50.0 * (0.05**2 + 0.01**2) + 10.0 * 0.1**2,
         (np.hypot(1.0, 0.2) - 1.0) + 10.0 * 0.05**2,  # clear of the point, 5 cm past the step
         -0.1,
+        # past the point: the end is clear of r_safe, the move is not clear of r_pass
+        (np.hypot(0.6, 0.04) - 1.0)
+        + 50.0 * (0.06 - beside) ** 2
+        + 10.0 * (np.hypot(0.4, 0.04) - 0.15) ** 2,
     ]
     assert f == pytest.approx(expected)
     # No memory: a scan without hits removes the penalty.
@@ -171,3 +179,32 @@ def test_paper_cost_drives_into_a_wall_across_the_way_and_reports_failure():
     assert failed and -0.2 < furthest < 0.0 and side < 0.4
     failed, furthest, _ = outcome["geodesic"]
     assert not failed and furthest > 0.1
+
+
+def _corner_scan(pose: Pose2D) -> tuple[RangeScan, np.ndarray]:
+    """Rays from ``pose`` at 16 points of a thin wall x = 0, y in [0.1, 0.4] (its end at 0.4)."""
+    points = np.stack([np.zeros(16), np.linspace(0.1, 0.4, 16)], axis=1)
+    dx, dy = points[:, 0] - pose.x, points[:, 1] - pose.y
+    ranges = np.hypot(dx, dy) - 0.038
+    return RangeScan(np.arctan2(dy, dx) - pose.yaw, ranges, np.ones(16, bool), 0.6, 0.038), points
+
+
+@pytest.mark.parametrize("variant", ["opso", "dpso"])
+def test_paper_cost_keeps_the_move_clear_of_a_wall_end(variant):
+    """Beside the end of a thin wall with the goal past it, the best waypoint's straight move
+    keeps about r_pass from the wall's end (with only the end point checked it cuts the corner,
+    which halts a real robot on its front stop)."""
+    pose = Pose2D(-0.06, 0.43, 0.0)
+    scan, points = _corner_scan(pose)
+    clearance = {}
+    for pass_m in (0.06, 0.0):
+        params = RouteParams(planner=variant, cost="paper", paper=ScanCostParams(pass_m=pass_m))
+        p = RoutePlanner(params, pose, (0.8, 0.43), 0.05, np.random.default_rng(0))
+        for _ in range(20):
+            step = p.step(pose, scan)
+        move = np.subtract(step.waypoint, (pose.x, pose.y))
+        rel = points - (pose.x, pose.y)
+        t = np.clip(rel @ move / (move @ move), 0.0, 1.0)
+        clearance[pass_m] = float(np.min(np.hypot(*(t[:, None] * move - rel).T)))
+    assert clearance[0.06] > 0.05
+    assert clearance[0.0] < 0.048
