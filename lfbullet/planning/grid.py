@@ -10,7 +10,12 @@ over a run and a tick allocates only a few small index arrays (docs/architecture
   relaxation, capped at ``safe_m``), recomputed only when the occupied set changes.
 - ``cost``: traversal cost per metre, 1 in the open, rising near obstacles and infinite inside
   the robot's inflation radius (``block_m``).
-- ``dist``: geodesic cost-to-goal over the sensed map, unknown cells assumed free. It is kept
+- ``seen``: cells some ray has crossed or hit. A cell no ray has seen costs ``unknown_cost``
+  times its free-space cost: 1 is the free-space assumption of D* Lite (Koenig & Likhachev 2002,
+  "D* Lite"), larger values make the cost-to-goal prefer routes through seen space and so rank the
+  frontiers (seen free cells next to unseen ones, Yamauchi 1997, "A frontier-based approach for
+  autonomous exploration") by how much unseen ground still lies between them and the goal.
+- ``dist``: geodesic cost-to-goal over the sensed map, unknown cells passable. It is kept
   between ticks and relaxed incrementally (Bellman–Ford sweeps over the 8 neighbour shifts):
   when costs fall the old values are valid upper bounds and relaxation lowers them; when costs
   rise, only cells whose value is at least the smallest value among the changed cells can have
@@ -61,6 +66,12 @@ class GridParams:
         20, doc="evidence saturates here (one byte per cell)", ge=1, le=255
     )
     occupied_at: int = spec_field(3, doc="a cell with this much evidence is occupied", ge=1, le=255)
+    unknown_cost: float = spec_field(
+        1.0,
+        doc="cost per metre of a cell no ray has seen, relative to seen free space (1: unseen"
+        " space is taken as free, D* Lite's assumption)",
+        ge=1.0,
+    )
     relax_iters: int = spec_field(
         40, doc="most geodesic relaxation sweeps per tick (continued next tick)", ge=1, le=10_000
     )
@@ -86,6 +97,7 @@ class SensedGrid:
         self.width = w = n + 2
         self.evidence = np.zeros(shape, dtype=np.uint8)
         self.occupied = np.zeros(shape, dtype=bool)
+        self.seen = np.zeros(shape, dtype=bool)
         self.clear = np.full(shape, p.safe_m, dtype=np.float32)
         self.cost = np.ones(shape, dtype=np.float32)
         self._cost_old = np.ones(shape, dtype=np.float32)
@@ -169,6 +181,7 @@ class SensedGrid:
             known |= (np.abs(x) >= hx - margin) | (np.abs(y) >= hy - margin)
         self.evidence[1:-1, 1:-1][known] = self.params.evidence_max
         self.occupied[1:-1, 1:-1] |= known
+        self.seen[1:-1, 1:-1] = True  # the whole layout is known
         self._on_map_change()
         self.relax(4 * self.n)
 
@@ -238,9 +251,16 @@ class SensedGrid:
         ev[hit] = np.minimum(ev[hit].astype(np.int16) + p.hit_gain, p.evidence_max)
         self.evidence[self._border] = 0
         touched = np.concatenate([cleared, hit])
+        seen = self.seen.reshape(-1)
+        discovered = p.unknown_cost != 1.0 and not np.all(seen[touched])
+        seen[touched] = True
+        self.seen[self._border] = False
         now = ev[touched] >= p.occupied_at
         occupied = self.occupied.reshape(-1)
         if not np.any(now != occupied[touched]):
+            if discovered:  # costs only fell: the old cost-to-goal is an upper bound, relax it
+                self._edges()
+                self.converged = False
             return False
         occupied[touched] = now
         self._on_map_change()
@@ -282,6 +302,9 @@ class SensedGrid:
         np.multiply(cost, cost, out=cost)
         np.multiply(cost, p.clearance_cost, out=cost)
         np.add(cost, 1.0, out=cost)
+        if p.unknown_cost != 1.0:
+            np.logical_not(self.seen, out=self._mask)
+            np.multiply(cost, np.float32(p.unknown_cost), out=cost, where=self._mask)
         np.less(self.clear, p.block_m, out=self._mask)
         np.logical_or(self._mask, self._border, out=self._mask)
         np.copyto(cost, np.inf, where=self._mask)

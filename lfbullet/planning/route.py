@@ -36,8 +36,9 @@ velocity memory, so its swarm collapses onto its best point within a few seconds
 zero); the robot then drives onto that point and stops, and the stall detector reports failure.
 That is the premature convergence Tutuko et al. 2019 sets out to cure, shown here without a remedy.
 
-The memory starts empty (unknown cells are assumed free) unless ``map_known`` is set and the agent
-was handed the world's static layout, which then pre-fills it.
+The memory starts empty (unseen cells are passable at ``grid.unknown_cost`` times the cost of
+seen free space, 1 by default: taken as free) unless ``map_known`` is set and the agent was handed
+the world's static layout, which then pre-fills it.
 
 The memory that escapes U-traps is the geodesic field D: a greedy descent of Euclidean distance
 sits in the trap, but D inside the trap grows as soon as its walls are sensed, so the best

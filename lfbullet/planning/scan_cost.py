@@ -17,10 +17,11 @@ the move, not only its end, is checked: with the end alone the best waypoint bes
 thin wall lies past it, the straight move to it grazes the wall's corner, the robot's front
 stop halts it there and the waypoint, on the same scan, never changes (a dead-lock the stall test
 then reports as failure; a swarm that converges well finds that waypoint most often). r_pass is
-about the robot's body radius plus its stopping distance. There is no memory of earlier scans and no geodesic, so a
-concave obstacle between the robot and the goal is a local minimum the robot drives into: the
-premature convergence Tutuko et al. 2019 reports for OPSO. The points live in a buffer allocated
-once.
+about the robot's body radius plus its stopping distance.
+
+There is no memory of earlier scans and no geodesic, so a concave obstacle between the robot and
+the goal is a local minimum the robot drives into: the premature convergence Tutuko et al. 2019
+reports for OPSO. The points live in a buffer allocated once.
 """
 
 from __future__ import annotations
