@@ -36,10 +36,17 @@ from lfbullet.control.drive import (
     check_choice,
     make_error_controller,
 )
-from lfbullet.control.formation import CartesianLaw, ProportionalController
+from lfbullet.control.formation import CartesianLaw, ProportionalController, slot_reference
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.planning.movers import MoverParams, MoverTracker, safe_speed
+from lfbullet.planning.movers import (
+    Motion,
+    MoverParams,
+    MoverTracker,
+    Surroundings,
+    choose_motion,
+    ring_points,
+)
 from lfbullet.planning.potential import PotentialParams, repulsion
 from lfbullet.registry import register_stack
 from lfbullet.robot_model import EPUCK
@@ -55,7 +62,7 @@ from lfbullet.types import (
     wrap_angles,
 )
 
-_MATE_RADIUS_M = EPUCK.body_radius_m + 0.025
+_MATE_RADIUS_M = EPUCK.body_radius_m + 0.04  # radioed estimates and latency
 _AHEAD_COS = 0.5  # a team mate within ±60° of the heading is in front
 
 
@@ -116,7 +123,7 @@ class FormationFollowerParams:
     )
     movers: MoverParams = spec_field(factory=MoverParams, doc="moving-obstacle tracking")
     dodge_mps: float = spec_field(
-        0.08, doc="fastest forward speed the velocity-obstacle rule may pick", unit="m/s", ge=0.0
+        0.1, doc="fastest forward speed the velocity-obstacle rule may pick", unit="m/s", ge=0.0
     )
 
     def __post_init__(self) -> None:
@@ -191,6 +198,7 @@ class FormationFollower(Agent):
         self._front = self._rear = math.inf
         self._near_until = -math.inf
         self._t = 0.0
+        self._scan: RangeScan | None = None
         self._tracker = MoverTracker(params.movers)
         self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
 
@@ -234,6 +242,7 @@ class FormationFollower(Agent):
             self._front = front_range(scan)
             behind = replace(scan, angles=wrap_angles(scan.angles + math.pi))
             self._rear = front_range(behind)
+            self._scan = scan
             if p.avoid_movers:
                 self._tracker.update(pose, scan, obs.t)
             if np.any(scan.hits & (scan.ranges < p.trail_m)):
@@ -242,22 +251,64 @@ class FormationFollower(Agent):
         if self._leader is None:
             return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
         leader, leader_twist = self._leader_now(obs.t)
-        twist = p.law.command(pose, *self._reference(leader, leader_twist), self.controller)
+        reference = self._reference(leader, leader_twist)
+        twist = p.law.command(pose, *reference, self.controller)
         omega = twist.omega + p.avoid_gain * float(self._avoid[1])
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, omega))
         v = self._give_way(pose, twist.v)
         mode = "avoid" if float(np.hypot(*self._avoid)) > 0.0 else "formation"
         if p.avoid_movers:
-            positions, velocities = self._tracker.movers(obs.t)
-            candidates = np.array([0.5 * v, 0.0, -p.back_off_mps, p.dodge_mps])
-            safe = safe_speed(pose, v, candidates, positions, velocities, p.movers)
-            if safe != v:  # waiting for a mover: no turn away from it, face the reference
-                v, mode = safe, "give_way"
-                omega = max(-p.max_turn_rate, min(p.max_turn_rate, twist.omega))
+            choice = self._dodge(pose, Motion(v, omega), reference, obs.t)
+            if choice is not None:  # the team-mate rules still bind the dodge
+                v, omega = self._give_way(pose, choice.v, make_room=False), choice.omega
+                mode = "give_way"
         room = self._front if v > 0.0 else self._rear
         v *= max(0.0, min(1.0, (room - p.stop_m) / (p.slow_m - p.stop_m)))
         command = twist_to_wheels(Twist(v, omega), self.context.geometry)
         return AgentOutput(command, broadcast, mode, pose)
+
+    def _dodge(
+        self,
+        pose: Pose2D,
+        wanted: Motion,
+        reference: tuple[Pose2D, Twist, tuple[float, float]],
+        t: float,
+    ) -> Motion | None:
+        """The velocity-obstacle motion around the tracked movers (None: ``wanted`` is safe).
+
+        The preferred velocity is the slot's velocity plus the gap to the slot over the
+        look-ahead, u* = v_slot + (slot − p)/horizon_s, at most ``dodge_mps``; static obstacles
+        are the latest scan's hits that are not on a mover."""
+        p = self.params
+        positions, velocities = self._tracker.movers(t)
+        if len(positions) == 0 or self._scan is None:
+            return None
+        points = ring_points(pose, self._scan)[self._scan.hits]
+        if len(points):
+            to_mover = np.hypot(*(points[:, None] - positions[None]).transpose(2, 0, 1))
+            points = points[np.all(to_mover > 2.0 * p.movers.radius_m, axis=1)]
+        leader, twist, offset = reference
+        slot = slot_reference(
+            np.array([leader.x, leader.y, leader.yaw]), twist.v, twist.omega, np.asarray(offset)
+        )
+        preferred = float(slot.speed) * np.array([math.cos(slot.heading), math.sin(slot.heading)])
+        preferred += (
+            np.array([slot.x, slot.y], dtype=float) - (pose.x, pose.y)
+        ) / p.movers.horizon_s
+        norm = float(np.hypot(*preferred))
+        if norm > p.dodge_mps:
+            preferred *= p.dodge_mps / norm
+        names = list(self._mates)
+        mates = np.array([self._mates[n][:2] for n in names]).reshape(-1, 2)
+        mate_velocities = np.zeros_like(mates)
+        if self.context.leader_name in names:  # the leader's radioed state, carried to now
+            i = names.index(self.context.leader_name)
+            moved, lead = self._leader_now(t)
+            mates[i] = moved.x, moved.y
+            mate_velocities[i] = lead.v * math.cos(moved.yaw), lead.v * math.sin(moved.yaw)
+        around = Surroundings(positions, velocities, mates, mate_velocities, points)
+        limits = (p.dodge_mps, p.back_off_mps, p.max_turn_rate)
+        return choose_motion(pose, wanted, preferred, limits, around, p.movers)
 
     def _reference(self, leader: Pose2D, twist: Twist) -> tuple[Pose2D, Twist, tuple[float, float]]:
         """(pose, twist, offset) the law tracks: the leader's, or this robot's queue place on
@@ -271,7 +322,7 @@ class FormationFollower(Agent):
                 return point, Twist(twist.v, 0.0), (0.0, 0.0)
         return leader, twist, self.offset
 
-    def _give_way(self, pose: Pose2D, v: float) -> float:
+    def _give_way(self, pose: Pose2D, v: float, make_room: bool = True) -> float:
         """Forward speed adjusted for team mates (radioed poses), two rules:
 
         - a mate in front (within ±60° of the heading) closer than ``leader_gap_m`` (surface to
@@ -280,7 +331,9 @@ class FormationFollower(Agent):
         - the robot makes room for a mate that has priority (the leader, then the followers in
           formation order) when it stands in that mate's way — within ±60° of the mate's
           heading and closer than ``leader_gap_m`` — or closer than half the gap in front:
-          it drives away along its own axis at ``back_off_mps``.
+          it drives away along its own axis at ``back_off_mps`` (not while dodging a mover:
+          the velocity obstacle keeps clear of the mates then, and backing off along the axis
+          can lead into the mover's way).
         """
         p = self.params
         c, s = math.cos(pose.yaw), math.sin(pose.yaw)
@@ -296,7 +349,7 @@ class FormationFollower(Agent):
                 v = min(v, 0.0)
             elif along < -_AHEAD_COS * distance:  # behind: do not reverse into it either
                 v = max(v, 0.0)
-            if self._ranks.get(name, 0) >= self.rank:
+            if not make_room or self._ranks.get(name, 0) >= self.rank:
                 continue
             in_its_way = -(math.cos(yaw) * dx + math.sin(yaw) * dy) > _AHEAD_COS * distance
             if in_its_way or (in_front and gap < 0.5 * p.leader_gap_m):

@@ -1,19 +1,29 @@
-"""Moving obstacles seen on the robot's own ring: tracks with a velocity, and a safe speed.
+"""Moving obstacles seen on the robot's own ring: tracks with a velocity, and a safe motion.
 
-:class:`MoverTracker` turns each ring scan (team mates already removed) into small blobs —
-runs of adjacent hit rays whose points lie within ``join_m`` of each other and span at most
-``max_width_m`` — and places each blob's centre ``radius_m`` beyond its mean hit point along the
-mean ray (the centre of a round obstacle, which stays put while the robot drives past a static
-one, unlike the hit points). Blobs are matched to tracks by nearest predicted centre within
-``gate_m``; a track's velocity is the least-squares slope of its centres over the last
-``window_s``. Wide blobs (walls, big boxes) are never tracked. Everything lives in fixed arrays.
+:class:`MoverTracker` turns each ring scan (team mates already removed) into small blobs: runs
+of adjacent hit rays whose points lie within ``join_m`` of each other, span at most
+``max_width_m`` and stand out — the rays either side miss or read at least ``depth_m`` farther
+(single rays sliding along a wall do not). A blob's centre is placed ``radius_m`` beyond its mean
+hit point along the mean ray (the centre of a round obstacle, which stays put while the robot
+drives past a static one, unlike the hit points). Blobs are matched to tracks by nearest
+predicted centre within ``gate_m``; a track's velocity is the least-squares slope of its centres
+over the last ``window_s``. Everything lives in fixed arrays.
 
-:func:`safe_speed` is a velocity-obstacle test restricted to the robot's own axis (it keeps its
-turn rate): among a few candidate forward speeds it returns the one nearest the wanted speed
-whose straight-line motion keeps every moving track at least ``clearance_m`` (centre to centre)
-away over the next ``horizon_s`` seconds, given the tracks' constant velocities (Fiorini &
-Shiller 1998, "Motion planning in dynamic environments using velocity obstacles"); if none is
-safe, the one with the largest closest approach.
+:func:`choose_motion` is a velocity obstacle (Fiorini & Shiller 1998, "Motion planning in dynamic
+environments using velocity obstacles") over heading AND speed, for a differential-drive robot:
+each candidate is a heading φ and a speed s, and its motion over ``horizon_s`` is the one the robot
+will really drive — turn towards φ at ω = clip(k·wrap(φ − θ), ±ω_max), forward speed s·max(0, cos(φ
+− θ)) — as in generalised velocity obstacles (Wilkie, van den Berg & Manocha 2009, "Generalized
+velocity obstacles"). A candidate is admissible when it keeps every mover (constant velocity) at
+least ``clearance_m``, team mates (radioed) ``mate_clearance_m`` and every static ring hit
+``static_clearance_m`` from the robot's centre — or, for an obstacle already closer than that,
+never closer than now. Among the candidates the robot takes the one with the least penalty w/t_c +
+‖u − u*‖ (van den Berg, Lin & Manocha 2008, "Reciprocal velocity obstacles for real-time
+multi-agent navigation": t_c the time to the first violation, ∞ if none; u the candidate's velocity
+vector, u* the preferred one): the admissible candidate closest to the preferred velocity, or, if
+none is, the one that violates the clearance latest. Passing behind a crossing mover is such a
+candidate; waiting is another. The controller's own command is kept when it is admissible and no
+mover is already closer than ``clearance_m``.
 """
 
 from __future__ import annotations
@@ -23,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, RangeScan
+from lfbullet.types import Pose2D, RangeScan, wrap_angles
 
 _TRACKS = 8
 _HISTORY = 32
@@ -40,6 +50,12 @@ class MoverParams:
     max_width_m: float = spec_field(
         0.09, doc="blobs wider than this (walls) are not tracked", unit="m", gt=0.0
     )
+    depth_m: float = spec_field(
+        0.08,
+        doc="a blob's neighbour rays must miss or read this much farther (else: a surface)",
+        unit="m",
+        ge=0.0,
+    )
     gate_m: float = spec_field(
         0.1, doc="a blob continues the track predicted within this distance", unit="m", gt=0.0
     )
@@ -49,10 +65,57 @@ class MoverParams:
     min_speed_mps: float = spec_field(
         0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
     )
-    horizon_s: float = spec_field(1.5, doc="velocity-obstacle look-ahead", unit="s", gt=0.0)
-    clearance_m: float = spec_field(
-        0.1, doc="closest centre-to-centre approach to a mover that is safe", unit="m", gt=0.0
+    horizon_s: float = spec_field(
+        3.0, doc="velocity-obstacle look-ahead for movers", unit="s", gt=0.0, le=10.0
     )
+    static_horizon_s: float = spec_field(
+        1.0, doc="look-ahead for static ring hits while dodging", unit="s", ge=0.0, le=10.0
+    )
+    clearance_m: float = spec_field(
+        0.12, doc="closest centre-to-centre approach to a mover that is safe", unit="m", gt=0.0
+    )
+    static_clearance_m: float = spec_field(
+        0.05,
+        doc="closest approach of the robot's centre to a static ring hit while dodging",
+        unit="m",
+        ge=0.0,
+    )
+    mate_clearance_m: float = spec_field(
+        0.09,
+        doc="closest centre-to-centre approach to a team mate while dodging",
+        unit="m",
+        ge=0.0,
+    )
+    headings: int = spec_field(
+        15, doc="candidate headings, evenly over ±heading_span_rad", ge=1, le=181
+    )
+    heading_span_rad: float = spec_field(
+        2.8,
+        doc="candidate headings up to this far either side of the robot's",
+        unit="rad",
+        ge=0.0,
+        le=3.1416,
+    )
+    speeds: int = spec_field(4, doc="candidate forward speeds per heading", ge=1, le=32)
+    turn_gain: float = spec_field(
+        4.0, doc="k: turn rate per radian of heading error towards a candidate", unit="1/s", gt=0.0
+    )
+    collision_weight_m: float = spec_field(
+        0.05,
+        doc="w in the penalty w/t_c + |u - u*| of a candidate violating the clearance",
+        unit="m",
+        ge=0.0,
+    )
+    step_s: float = spec_field(
+        0.05, doc="time step of the candidates' predicted motion", unit="s", gt=0.0, le=1.0
+    )
+
+
+def ring_points(pose: Pose2D, scan: RangeScan) -> np.ndarray:
+    """(rays, 2) world-frame end points of the scan's rays (hit points where ``scan.hits``)."""
+    heading = scan.angles + pose.yaw
+    reach = scan.origin_radius_m + scan.ranges
+    return np.column_stack([pose.x + reach * np.cos(heading), pose.y + reach * np.sin(heading)])
 
 
 class MoverTracker:
@@ -70,8 +133,7 @@ class MoverTracker:
         """(k, 2) world-frame centres of this scan's small blobs."""
         p = self.params
         heading = scan.angles + pose.yaw
-        reach = scan.origin_radius_m + scan.ranges
-        pts = np.column_stack([pose.x + reach * np.cos(heading), pose.y + reach * np.sin(heading)])
+        pts = ring_points(pose, scan)
         hit = scan.hits
         n = len(hit)
         if not np.any(hit):
@@ -91,7 +153,7 @@ class MoverTracker:
             if run and (not hit[i] or not link[i]):
                 group = pts[run]
                 width = float(np.hypot(*(group.max(axis=0) - group.min(axis=0))))
-                if width <= p.max_width_m:
+                if width <= p.max_width_m and self._stands_out(scan, run):
                     mean_heading = np.arctan2(
                         np.sin(heading[run]).sum(), np.cos(heading[run]).sum()
                     )
@@ -99,6 +161,16 @@ class MoverTracker:
                     centres.append(group.mean(axis=0) + p.radius_m * direction)
                 run = []
         return np.array(centres) if centres else np.zeros((0, 2))
+
+    def _stands_out(self, scan: RangeScan, run: list[int]) -> bool:
+        """Whether the rays either side of a run miss or read at least ``depth_m`` farther
+        than its nearest hit: a piece of a wall has a neighbour at about its range."""
+        n = len(scan.hits)
+        nearest = float(scan.ranges[run].min())
+        sides = ((run[0] - 1) % n, (run[-1] + 1) % n)
+        return all(
+            not scan.hits[i] or scan.ranges[i] >= nearest + self.params.depth_m for i in sides
+        )
 
     def update(self, pose: Pose2D, scan: RangeScan, t: float) -> None:
         """Add one scan taken at time t (s) from ``pose``."""
@@ -126,6 +198,22 @@ class MoverTracker:
             self._count[k] += 1
             self._last[k] = t
             self.velocity[k] = self._slope(k, t)
+        self._drop_duplicates(t)
+
+    def _drop_duplicates(self, t: float) -> None:
+        """End the tracks not seen at t that lie within gate_m of one seen at t: the same
+        obstacle, whose blob this scan continued the other track (no ghost extrapolated on)."""
+        seen = np.flatnonzero((self._count > 0) & (self._last == t))
+        unseen = np.flatnonzero((self._count > 0) & (self._last < t))
+        if not seen.size or not unseen.size:
+            return
+        here = self._xy[seen, (self._count[seen] - 1) % _HISTORY]
+        there = self._xy[unseen, (self._count[unseen] - 1) % _HISTORY]
+        there = there + self.velocity[unseen] * (t - self._last[unseen])[:, None]
+        near = np.hypot(*(there[:, None] - here[None]).transpose(2, 0, 1)) < self.params.gate_m
+        gone = unseen[np.any(near, axis=1)]
+        self._count[gone] = 0
+        self.velocity[gone] = 0.0
 
     def _slope(self, k: int, t: float) -> np.ndarray:
         """Least-squares velocity of track k over the last window_s (0 while too short)."""
@@ -148,27 +236,116 @@ class MoverTracker:
         return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]
 
 
-def safe_speed(
+@dataclass(frozen=True)
+class Motion:
+    """A chosen forward speed (m/s, negative: reversing) and turn rate (rad/s)."""
+
+    v: float
+    omega: float
+
+
+@dataclass(frozen=True)
+class Surroundings:
+    """What the velocity obstacle keeps clear of, world frame: tracked movers and team mates
+    (positions (k, 2) m, constant velocities (k, 2) m/s) and static ring hits (k, 2)."""
+
+    movers: np.ndarray
+    mover_velocities: np.ndarray
+    mates: np.ndarray
+    mate_velocities: np.ndarray
+    static_points: np.ndarray
+
+
+def choose_motion(
     pose: Pose2D,
-    wanted: float,
-    candidates: np.ndarray,
-    positions: np.ndarray,
-    velocities: np.ndarray,
+    wanted: Motion,
+    preferred: np.ndarray,
+    limits: tuple[float, float, float],
+    around: Surroundings,
     params: MoverParams,
-) -> float:
-    """The candidate forward speed nearest ``wanted`` that keeps clear of the movers."""
-    if len(positions) == 0:
-        return wanted
-    speeds = np.concatenate([[wanted], candidates])
-    times = np.linspace(0.0, params.horizon_s, 21)
-    heading = np.array([np.cos(pose.yaw), np.sin(pose.yaw)])
-    # Robot at p + s·t·heading, mover at c + v·t: (speeds, movers, times, 2).
-    robot = np.array([pose.x, pose.y]) + speeds[:, None, None] * times[None, :, None] * heading
-    mover = positions[:, None, :] + velocities[:, None, :] * times[None, :, None]
-    distance = np.hypot(*np.moveaxis(robot[:, None] - mover[None], -1, 0))  # (speeds, movers, t)
-    gap = distance.min(axis=(1, 2))
-    safe = gap >= params.clearance_m
-    if not np.any(safe):  # already too close: the speed that opens the gap most on average
-        return float(speeds[int(np.argmax(distance.min(axis=1).mean(axis=1)))])
-    choice = np.flatnonzero(safe)
-    return float(speeds[choice[int(np.argmin(np.abs(speeds[choice] - wanted)))]])
+) -> Motion | None:
+    """The velocity-obstacle choice of the module docstring; None when ``wanted`` is admissible.
+
+    ``wanted`` is the controller's own command, ``preferred`` (2,) the world-frame velocity u*
+    it aims at; ``limits`` = (fastest forward candidate, reverse candidate speed ≥ 0, turn-rate
+    limit). Movers are kept ``clearance_m`` away over ``horizon_s``, team mates
+    ``mate_clearance_m`` and static hits ``static_clearance_m`` over ``static_horizon_s``.
+    """
+    if len(around.movers) == 0:
+        return None
+    fastest, reverse, max_turn = limits
+    p = params
+    k = p.turn_gain
+    # Candidates: the wanted motion as (speed, heading θ + ω*/k: the first turn rate is ω*),
+    # a grid of headings × speeds, stopping, and backing straight off at one and two times
+    # the reverse speed.
+    grid_heading = pose.yaw + np.linspace(-p.heading_span_rad, p.heading_span_rad, p.headings)
+    grid_speed = fastest * np.arange(1, p.speeds + 1) / p.speeds
+    wanted_heading = pose.yaw + float(np.clip(wanted.omega / k, -0.5 * np.pi, 0.5 * np.pi))
+    speed = np.concatenate(
+        [[wanted.v], np.repeat(grid_speed, p.headings), [0.0, -reverse, -2.0 * reverse]]
+    )
+    heading = np.concatenate([[wanted_heading], np.tile(grid_heading, p.speeds), [pose.yaw] * 3])
+    path = _predict(pose, speed, heading, k, max_turn, p)  # (candidates, steps, 2)
+    times = p.horizon_s / path.shape[1] * np.arange(1, path.shape[1] + 1)
+    near = times <= p.static_horizon_s
+    here = np.array([pose.x, pose.y])
+    still = np.zeros_like(around.static_points)
+    first = np.full(len(speed), np.inf)
+    for xy, velocity, clearance, steps in (
+        (around.movers, around.mover_velocities, p.clearance_m, times > -1.0),
+        (around.mates, around.mate_velocities, p.mate_clearance_m, near),
+        (around.static_points, still, p.static_clearance_m, near),
+    ):
+        if len(xy) and np.any(steps):
+            tracks = xy[:, None, :] + velocity[:, None, :] * times[None, steps, None]
+            hit_at = _first_violation(path[:, steps], here, tracks, clearance, times[steps])
+            first = np.minimum(first, hit_at)
+    inside = np.hypot(*(around.movers - here).T).min() < p.clearance_m
+    if np.isinf(first[0]) and not inside:
+        return None
+    u = speed[:, None] * np.column_stack([np.cos(heading), np.sin(heading)])
+    penalty = p.collision_weight_m / first + np.hypot(*(u - preferred).T)
+    best = int(np.argmin(penalty))
+    if speed[best] < 0.0:
+        return Motion(float(speed[best]), 0.0)
+    error = float(wrap_angles(heading[best] - pose.yaw))
+    omega = float(np.clip(k * error, -max_turn, max_turn))
+    return Motion(float(speed[best]) * max(0.0, float(np.cos(error))), omega)
+
+
+def _first_violation(
+    path: np.ndarray, here: np.ndarray, tracks: np.ndarray, clearance: float, times: np.ndarray
+) -> np.ndarray:
+    """Per candidate path (c, s, 2), the first time an obstacle track (o, s, 2) comes closer
+    than ``clearance`` — or than it is now, if it already is (∞: never)."""
+    now = np.hypot(*(tracks[:, 0] - here).T)
+    allowed = np.minimum(clearance, now - 1e-3)
+    gap = np.hypot(*np.moveaxis(path[:, None] - tracks[None], -1, 0))  # (cand, obst, steps)
+    bad = np.any(gap < allowed[None, :, None], axis=1)  # (cand, steps)
+    return np.where(bad.any(axis=1), times[np.argmax(bad, axis=1)], np.inf)
+
+
+def _predict(
+    pose: Pose2D,
+    speed: np.ndarray,
+    heading: np.ndarray,
+    gain: float,
+    max_turn: float,
+    params: MoverParams,
+) -> np.ndarray:
+    """(candidates, steps, 2) positions over the horizon: turn towards the heading at
+    clip(gain·error, ±max_turn) while driving speed·max(0, cos error); reverse straight back."""
+    steps = max(1, int(round(params.horizon_s / params.step_s)))
+    dt = params.horizon_s / steps
+    yaw = np.full(len(speed), pose.yaw)
+    xy = np.tile([pose.x, pose.y], (len(speed), 1)).astype(float)
+    reversing = speed < 0.0
+    out = np.empty((len(speed), steps, 2))
+    for step in range(steps):
+        error = np.where(reversing, 0.0, wrap_angles(heading - yaw))
+        v = np.where(reversing, speed, speed * np.maximum(0.0, np.cos(error)))
+        yaw = yaw + np.clip(gain * error, -max_turn, max_turn) * dt
+        xy += (v * dt)[:, None] * np.column_stack([np.cos(yaw), np.sin(yaw)])
+        out[:, step] = xy
+    return out

@@ -41,10 +41,8 @@ def test_followers_queue_in_order_through_a_narrow_gate_without_contacts(seed):
     world = parse_world(WORLD, "<gate>", seed_override=seed)
     result = run_world(world)
     traj = result.trajectory
-    touching = [
-        (c.robot, c.kind, c.other) for c in traj.contacts if c.robot != 0 or c.kind != "robot"
-    ]
-    assert touching == []  # no follower touches a post, a wall or a team mate
+    touching = [(c.robot, c.kind, c.other) for c in traj.contacts]
+    assert touching == []  # no robot touches a post, a wall or a team mate
     x = traj.pose[:, :, 0]
     through = [int(np.argmax(x[:, i] > 0.1)) for i in (1, 2)]
     assert all(k > 0 for k in through)  # both followers are past the posts

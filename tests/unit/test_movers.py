@@ -7,7 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.planning.movers import MoverParams, MoverTracker, safe_speed
+from lfbullet.planning.movers import (
+    Motion,
+    MoverParams,
+    MoverTracker,
+    Surroundings,
+    choose_motion,
+)
 from lfbullet.types import Pose2D, RangeScan
 
 RAYS = np.linspace(-math.pi, math.pi, 16, endpoint=False)
@@ -52,6 +58,25 @@ def test_a_static_disc_passed_by_is_not_a_mover():
     assert len(positions) == 0
 
 
+def wall_scan(pose: Pose2D, wall_y: float) -> RangeScan:
+    """Exact ring ranges to the infinite wall y = wall_y."""
+    heading = RAYS + pose.yaw
+    o_y = pose.y + ORIGIN * np.sin(heading)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (wall_y - o_y) / np.sin(heading)
+    hits = np.isfinite(t) & (t > 0) & (t < RANGE)
+    return RangeScan(RAYS, np.where(hits, t, RANGE), hits, RANGE, ORIGIN)
+
+
+def test_single_rays_sliding_along_a_wall_are_not_movers():
+    tracker = MoverTracker(MoverParams())
+    for k in range(60):  # 3 s at 6 cm/s, 0.1 m from a wall on the left
+        t = 0.05 * k
+        pose = Pose2D(0.06 * t, 0.0, 0.0)
+        tracker.update(pose, wall_scan(pose, 0.1), t)
+    assert len(tracker.movers(t)[0]) == 0
+
+
 def closest_approach(speed, pose, centre, velocity, horizon):
     """Closed form: the least distance of robot and mover over [0, horizon] (linear motions)."""
     r0 = np.asarray(centre) - (pose.x, pose.y)
@@ -60,19 +85,56 @@ def closest_approach(speed, pose, centre, velocity, horizon):
     return float(np.hypot(*(r0 + v * t)))
 
 
-def test_safe_speed_slows_for_a_robot_crossing_ahead_and_keeps_speed_otherwise():
+NONE = np.zeros((0, 2))
+LIMITS = (0.1, 0.03, 3.0)  # fastest candidate, reverse speed, turn-rate limit
+
+
+def drive_past(mover_start, mover_velocity, seconds=14.0, dt=0.05):
+    """Closed loop: a unicycle heading for (1, 0) at 8 cm/s, steered by a proportional
+    heading law, and choose_motion on the mover's exact state each tick. Returns the robot's
+    and the mover's positions per tick."""
     params = MoverParams()
     pose = Pose2D(0.0, 0.0, 0.0)
-    candidates = np.array([0.025, 0.0, -0.03, 0.08])
-    # Coming across 0.1 m ahead: driving on at 5 cm/s meets it.
-    centre, velocity = (0.1, -0.1), (0.0, 0.1)
-    assert closest_approach(0.05, pose, centre, velocity, params.horizon_s) < params.clearance_m
-    speed = safe_speed(pose, 0.05, candidates, np.array([centre]), np.array([velocity]), params)
-    assert speed < 0.05
-    assert closest_approach(speed, pose, centre, velocity, params.horizon_s) >= params.clearance_m
-    # The same mover going away: no change.
-    away = np.array([centre]), np.array([(0.0, -0.1)])
-    assert safe_speed(pose, 0.05, candidates, *away, params) == 0.05
-    # A mover coming straight at a stopped robot from behind: it drives off.
-    behind = np.array([[-0.15, 0.0]]), np.array([[0.06, 0.0]])
-    assert safe_speed(pose, 0.0, candidates, *behind, params) == 0.08
+    mover = np.asarray(mover_start, dtype=float)
+    robots, movers = [], []
+    for _ in range(int(seconds / dt)):
+        bearing = math.atan2(-pose.y, 1.0 - pose.x)
+        wanted = Motion(0.08, 3.0 * math.remainder(bearing - pose.yaw, math.tau))
+        preferred = 0.08 * np.array([math.cos(bearing), math.sin(bearing)])
+        around = Surroundings(mover[None], np.asarray([mover_velocity]), NONE, NONE, NONE)
+        chosen = choose_motion(pose, wanted, preferred, LIMITS, around, params) or wanted
+        yaw = pose.yaw + chosen.omega * dt
+        pose = Pose2D(
+            pose.x + chosen.v * dt * math.cos(yaw), pose.y + chosen.v * dt * math.sin(yaw), yaw
+        )
+        mover = mover + np.asarray(mover_velocity) * dt
+        robots.append((pose.x, pose.y))
+        movers.append(mover.copy())
+    return np.array(robots), np.array(movers)
+
+
+def test_a_robot_crossing_ahead_is_passed_behind_with_the_clearance():
+    params = MoverParams()
+    # It crosses the way at x = 0.3 going +y at 5 cm/s; driving straight on meets it, and
+    # it is too close to pass in front of.
+    start, velocity = (0.3, -0.12), (0.0, 0.05)
+    straight = closest_approach(0.08, Pose2D(0.0, 0.0, 0.0), start, velocity, 10.0)
+    assert straight < 0.074  # the undisturbed robot would touch it (two e-puck radii)
+    robot, mover = drive_past(start, velocity)
+    gap = np.hypot(*(robot - mover).T)
+    assert gap.min() >= params.clearance_m - 0.01
+    crossing = int(np.argmax(robot[:, 0] >= 0.3))
+    assert crossing > 0 and robot[-1, 0] > 0.6  # it got past, not waited for good
+    assert robot[crossing, 1] < mover[crossing, 1]  # behind the mover, not in front of it
+
+
+def test_no_change_for_a_mover_going_away_and_escape_from_one_coming_from_behind():
+    params = MoverParams()
+    pose = Pose2D(0.0, 0.0, 0.0)
+    wanted = Motion(0.05, 0.0)
+    preferred = np.array([0.05, 0.0])
+    away = Surroundings(np.array([[0.15, -0.1]]), np.array([[0.0, -0.1]]), NONE, NONE, NONE)
+    assert choose_motion(pose, wanted, preferred, LIMITS, away, params) is None
+    # Standing, a robot comes straight at it from behind: it moves off and keeps clear.
+    robot, mover = drive_past((-0.3, 0.0), (0.06, 0.0), seconds=6.0)
+    assert np.hypot(*(robot - mover).T).min() > 0.074
