@@ -3,11 +3,13 @@
 :class:`MoverTracker` turns each ring scan (team mates already removed) into small blobs: runs
 of adjacent hit rays whose points lie within ``join_m`` of each other, span at most
 ``max_width_m`` and stand out — the rays either side miss or read at least ``depth_m`` farther
-(single rays sliding along a wall do not). A blob's centre is placed ``radius_m`` beyond its mean
-hit point along the mean ray (the centre of a round obstacle, which stays put while the robot
-drives past a static one, unlike the hit points). Blobs are matched to tracks by nearest
+(single rays sliding along a wall do not). A blob's centre is that of the disc of radius
+``radius_m`` through its two outer hit points, or, seen by one ray, its hit pushed ``radius_m``
+out along the ray (the centre of a round obstacle stays put while the robot drives past a static
+one, unlike the hit points). Blobs are matched to tracks by nearest
 predicted centre within ``gate_m``; a track's velocity is the least-squares slope of its centres
-over the last ``window_s``. Everything lives in fixed arrays.
+over the last ``window_s``; tracks seen within ``fresh_s`` and moving between ``min_speed_mps`` and
+``max_speed_mps`` are movers. Everything lives in fixed arrays.
 
 :func:`choose_motion` is a velocity obstacle (Fiorini & Shiller 1998, "Motion planning in dynamic
 environments using velocity obstacles") over heading AND speed, for a differential-drive robot:
@@ -28,6 +30,7 @@ mover is already closer than ``clearance_m``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,7 +48,7 @@ class MoverParams:
         0.037, doc="assumed radius of a moving obstacle (a robot)", unit="m", gt=0.0
     )
     join_m: float = spec_field(
-        0.05, doc="hits of adjacent rays closer than this form one blob", unit="m", gt=0.0
+        0.08, doc="hits of adjacent rays closer than this form one blob", unit="m", gt=0.0
     )
     max_width_m: float = spec_field(
         0.09, doc="blobs wider than this (walls) are not tracked", unit="m", gt=0.0
@@ -64,6 +67,12 @@ class MoverParams:
     )
     min_speed_mps: float = spec_field(
         0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
+    )
+    max_speed_mps: float = spec_field(
+        0.3, doc="tracks faster than this are artefacts, not movers", unit="m/s", gt=0.0
+    )
+    fresh_s: float = spec_field(
+        0.25, doc="only tracks seen within this long are avoided", unit="s", gt=0.0
     )
     horizon_s: float = spec_field(
         3.0, doc="velocity-obstacle look-ahead for movers", unit="s", gt=0.0, le=10.0
@@ -154,13 +163,27 @@ class MoverTracker:
                 group = pts[run]
                 width = float(np.hypot(*(group.max(axis=0) - group.min(axis=0))))
                 if width <= p.max_width_m and self._stands_out(scan, run):
-                    mean_heading = np.arctan2(
-                        np.sin(heading[run]).sum(), np.cos(heading[run]).sum()
-                    )
-                    direction = np.array([np.cos(mean_heading), np.sin(mean_heading)])
-                    centres.append(group.mean(axis=0) + p.radius_m * direction)
+                    centres.append(self._centre(group, heading[run], (pose.x, pose.y)))
                 run = []
         return np.array(centres) if centres else np.zeros((0, 2))
+
+    def _centre(
+        self, points: np.ndarray, headings: np.ndarray, origin: tuple[float, float]
+    ) -> np.ndarray:
+        """Centre of a disc of radius ``radius_m`` through a blob's outer hit points (the one
+        beyond the chord, seen from ``origin``); one point, or a chord longer than the
+        diameter: the mean hit pushed out along the mean ray."""
+        r = self.params.radius_m
+        chord = points[-1] - points[0]
+        half = 0.5 * float(np.hypot(*chord))
+        if 0.0 < half < r:
+            middle = 0.5 * (points[0] + points[-1])
+            normal = np.array([-chord[1], chord[0]]) / (2.0 * half)
+            if normal @ (middle - origin) < 0.0:
+                normal = -normal
+            return middle + math.sqrt(r * r - half * half) * normal
+        mean = math.atan2(np.sin(headings).sum(), np.cos(headings).sum())
+        return points.mean(axis=0) + r * np.array([math.cos(mean), math.sin(mean)])
 
     def _stands_out(self, scan: RangeScan, run: list[int]) -> bool:
         """Whether the rays either side of a run miss or read at least ``depth_m`` farther
@@ -227,10 +250,12 @@ class MoverTracker:
         return (dt[:, None] * (xy - xy.mean(axis=0))).sum(axis=0) / float((dt * dt).sum())
 
     def movers(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """(positions now, velocities) of the tracks moving faster than min_speed_mps."""
+        """(positions now, velocities) of the tracks seen within ``fresh_s`` moving between
+        min_speed_mps and max_speed_mps (faster: a wall's end seen from a turning robot)."""
         p = self.params
-        live = (self._count > 0) & (t - self._last <= p.window_s)
-        live &= np.hypot(*self.velocity.T) >= p.min_speed_mps
+        live = (self._count > 0) & (t - self._last <= p.fresh_s)
+        speed = np.hypot(*self.velocity.T)
+        live &= (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
         idx = np.flatnonzero(live)
         last = self._xy[idx, (self._count[idx] - 1) % _HISTORY]
         return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]

@@ -34,10 +34,12 @@ def disc_scan(pose: Pose2D, centre: tuple[float, float], radius: float) -> Range
     return RangeScan(RAYS, np.where(hits, t, RANGE), hits, RANGE, ORIGIN)
 
 
-@pytest.mark.parametrize("velocity", [(0.0, 0.05), (-0.04, 0.02)])
-def test_tracker_estimates_a_crossing_robots_velocity_while_driving(velocity):
+@pytest.mark.parametrize(
+    ("velocity", "start"), [((0.0, 0.05), (0.15, -0.05)), ((-0.03, 0.03), (0.2, -0.08))]
+)
+def test_tracker_estimates_a_crossing_robots_velocity_while_driving(velocity, start):
     tracker = MoverTracker(MoverParams())
-    start = np.array([0.15, -0.05])
+    start = np.array(start)  # it ends 8-10 cm from the observer's centre
     for k in range(40):  # 2 s at 20 Hz while the observer drives forward at 3 cm/s
         t = 0.05 * k
         pose = Pose2D(0.03 * t, 0.0, 0.0)
