@@ -93,7 +93,7 @@ class FormationFollowerParams:
         False, doc="take a slot behind the leader on the leader's path near obstacles"
     )
     trail_m: float = spec_field(
-        0.15, doc="ring range within which obstacles switch to the trail", unit="m", ge=0.0
+        0.2, doc="ring range within which obstacles switch to the trail", unit="m", ge=0.0
     )
     trail_hold_s: float = spec_field(3.0, doc="the trail is kept this long after", unit="s", ge=0.0)
     trail_spacing_m: float = spec_field(

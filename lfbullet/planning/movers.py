@@ -1,15 +1,15 @@
 """Moving obstacles seen on the robot's own ring: tracks with a velocity, and a safe motion.
 
-:class:`MoverTracker` turns each ring scan (team mates already removed) into small blobs: runs
-of adjacent hit rays whose points lie within ``join_m`` of each other, span at most
-``max_width_m`` and stand out — the rays either side miss or read at least ``depth_m`` farther
-(single rays sliding along a wall do not). A blob's centre is that of the disc of radius
-``radius_m`` through its two outer hit points, or, seen by one ray, its hit pushed ``radius_m``
-out along the ray (the centre of a round obstacle stays put while the robot drives past a static
-one, unlike the hit points). Blobs are matched to tracks by nearest
-predicted centre within ``gate_m``; a track's velocity is the least-squares slope of its centres
-over the last ``window_s``; tracks seen within ``fresh_s`` and moving between ``min_speed_mps`` and
-``max_speed_mps`` are movers. Everything lives in fixed arrays.
+:class:`MoverTracker` turns each ring scan (team mates already removed) into small blobs: runs of
+adjacent hit rays whose points lie within ``join_m`` of each other, span at most ``max_width_m``
+and stand out — the rays either side miss or read at least ``depth_m`` farther (single rays sliding
+along a wall do not). A blob's centre is that of the disc of radius ``radius_m`` through its two
+outer hit points, or, seen by one ray, its hit pushed ``radius_m`` out along the ray (the centre of
+a round obstacle stays put while the robot drives past a static one, unlike the hit points). Blobs
+are matched to tracks by nearest predicted centre within ``gate_m``; a track's velocity is the
+least-squares slope of its centres over the last ``window_s``; tracks seen within ``fresh_s``,
+moving between ``min_speed_mps`` and ``max_speed_mps`` and steadily (both halves of the window
+agree within ``steady_mps``) are movers. Everything lives in fixed arrays.
 
 :func:`choose_motion` is a velocity obstacle (Fiorini & Shiller 1998, "Motion planning in dynamic
 environments using velocity obstacles") over heading AND speed, for a differential-drive robot:
@@ -67,6 +67,12 @@ class MoverParams:
     )
     min_speed_mps: float = spec_field(
         0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
+    )
+    steady_mps: float = spec_field(
+        0.03,
+        doc="a mover's velocities over the two halves of window_s differ by at most this",
+        unit="m/s",
+        gt=0.0,
     )
     max_speed_mps: float = spec_field(
         0.3, doc="tracks faster than this are artefacts, not movers", unit="m/s", gt=0.0
@@ -137,6 +143,7 @@ class MoverTracker:
         self._count = np.zeros(_TRACKS, dtype=int)
         self._last = np.full(_TRACKS, -np.inf)
         self.velocity = np.zeros((_TRACKS, 2))
+        self._steady = np.zeros(_TRACKS, dtype=bool)
 
     def blobs(self, pose: Pose2D, scan: RangeScan) -> np.ndarray:
         """(k, 2) world-frame centres of this scan's small blobs."""
@@ -220,7 +227,7 @@ class MoverTracker:
             self._t[k, slot] = t
             self._count[k] += 1
             self._last[k] = t
-            self.velocity[k] = self._slope(k, t)
+            self.velocity[k], self._steady[k] = self._slope(k, t)
         self._drop_duplicates(t)
 
     def _drop_duplicates(self, t: float) -> None:
@@ -238,16 +245,24 @@ class MoverTracker:
         self._count[gone] = 0
         self.velocity[gone] = 0.0
 
-    def _slope(self, k: int, t: float) -> np.ndarray:
-        """Least-squares velocity of track k over the last window_s (0 while too short)."""
+    def _slope(self, k: int, t: float) -> tuple[np.ndarray, bool]:
+        """Least-squares velocity of track k over the last window_s (0 while too short), and
+        whether it moves steadily: each half of the window alone gives a speed of at least
+        min_speed_mps and the two halves' velocities differ by at most ``steady_mps`` (a static
+        post's centre estimate jumps when one more ray hits it; a mover's does not drift back)."""
+        p = self.params
         m = min(int(self._count[k]), _HISTORY)
         times, xy = self._t[k, :m], self._xy[k, :m]
-        recent = times >= t - self.params.window_s
+        recent = times >= t - p.window_s
         times, xy = times[recent], xy[recent]
-        if len(times) < 3 or times.max() - times.min() < 0.5 * self.params.window_s:
-            return np.zeros(2)
-        dt = times - times.mean()
-        return (dt[:, None] * (xy - xy.mean(axis=0))).sum(axis=0) / float((dt * dt).sum())
+        if len(times) < 6 or times.max() - times.min() < 0.5 * p.window_s:
+            return np.zeros(2), False
+        middle = 0.5 * (times.max() + times.min())
+        early, late = times < middle, times >= middle
+        halves = [_fit(times[h], xy[h]) for h in (early, late)]
+        steady = all(float(np.hypot(*v)) >= p.min_speed_mps for v in halves)
+        steady &= float(np.hypot(*(halves[0] - halves[1]))) <= p.steady_mps
+        return _fit(times, xy), steady
 
     def movers(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(positions now, velocities) of the tracks seen within ``fresh_s`` moving between
@@ -255,10 +270,19 @@ class MoverTracker:
         p = self.params
         live = (self._count > 0) & (t - self._last <= p.fresh_s)
         speed = np.hypot(*self.velocity.T)
-        live &= (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
+        live &= self._steady & (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
         idx = np.flatnonzero(live)
         last = self._xy[idx, (self._count[idx] - 1) % _HISTORY]
         return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]
+
+
+def _fit(times: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """Least-squares slope (2,) of positions xy (n, 2) over times (n,); 0 if fewer than 2."""
+    dt = times - times.mean()
+    spread = float((dt * dt).sum())
+    if len(times) < 2 or spread <= 0.0:
+        return np.zeros(2)
+    return (dt[:, None] * (xy - xy.mean(axis=0))).sum(axis=0) / spread
 
 
 @dataclass(frozen=True)
