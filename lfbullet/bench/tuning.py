@@ -2,8 +2,12 @@
 
 The same tuning (the bundled avoidance setup with a smaller budget) runs serially
 (the baseline), on the process pool with 2 workers and on a local Ray instance with 2 CPUs
-(started before timing), twice: cold (the workers' first imports of lfbullet, pybullet and
-scipy inside the timing, as a user meets them once per worker) and warm. Every run must end in
+(started before timing): once cold (the workers' first imports of lfbullet, pybullet and scipy
+inside the timing, as a user meets them once per worker), then warm. The warm runs repeat
+interleaved and the fastest counts, and the CPU time the serial and pool runs obtained is
+shown: on a shared machine the kernel's fair share, not the backend, can bound a wall-clock
+speed-up (Linux's autogroup scheduling divides the cores between login sessions, so a
+session's two workers may get no more than its one serial process). Every run must end in
 the identical swarm state; the load average before and after is printed because the machine
 may be shared. The simulations keep the setup's 20 s length (``--quick``: 5 s): a parallel
 backend pays a fixed cost per batch of simulations (starting the pool, about 0.1 s), which
@@ -15,8 +19,10 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import resource
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from lfbullet.tuner.run import CHECKPOINT, run_tuning
@@ -24,6 +30,7 @@ from lfbullet.tuner.spec import Tuning, load_tuning, short_world
 
 ROOT = Path(__file__).resolve().parents[2]
 SETUP = ROOT / "worlds" / "tuning" / "avoidance.yaml"
+REPEATS = 2
 
 
 def small_tuning(quick: bool) -> Tuning:
@@ -35,13 +42,33 @@ def small_tuning(quick: bool) -> Tuning:
     return dataclasses.replace(tuning, spec=spec, world=world)
 
 
-def _timed(tuning: Tuning, backend: str, workers: int) -> tuple[float, int, int, dict]:
+@dataclass(frozen=True)
+class Timing:
+    wall: float
+    cpu: float | None
+    """CPU seconds of this process and its finished child processes (None for Ray, whose
+    workers are the raylet's children, not ours)."""
+    evaluations: int
+    simulations: int
+    state: dict
+
+
+def _cpu_seconds() -> float:
+    own, children = (
+        resource.getrusage(resource.RUSAGE_SELF),
+        resource.getrusage(resource.RUSAGE_CHILDREN),
+    )
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def _timed(tuning: Tuning, backend: str, workers: int) -> Timing:
     with tempfile.TemporaryDirectory() as out:
-        start = time.perf_counter()
+        cpu, start = _cpu_seconds(), time.perf_counter()
         outcome = run_tuning(tuning, Path(out), backend=backend, workers=workers)  # type: ignore[arg-type]
-        wall = time.perf_counter() - start
+        wall, cpu = time.perf_counter() - start, _cpu_seconds() - cpu
         state = json.loads((Path(out) / CHECKPOINT).read_text(encoding="utf-8"))
-    return wall, outcome.state.evaluations, outcome.state.simulations, state
+    used = None if backend == "ray" else cpu
+    return Timing(wall, used, outcome.state.evaluations, outcome.state.simulations, state)
 
 
 def run(quick: bool) -> str:
@@ -49,21 +76,25 @@ def run(quick: bool) -> str:
 
     tuning = small_tuning(quick)
     load_before = os.getloadavg()
-    rows, states = [], []
-    for label, backend, workers in (
-        ("serial", "serial", 1),
-        ("process pool, 2 workers", "process", 2),
-        ("Ray, local, 2 CPUs (cold: workers import lfbullet)", "ray", 2),
-        ("Ray, local, 2 CPUs (warm workers)", "ray", 2),
-    ):
-        if backend == "ray" and not ray.is_initialized():
-            ray.init(num_cpus=2, log_to_driver=False, include_dashboard=False)
-        wall, evaluations, simulations, state = _timed(tuning, backend, workers)
-        rows.append((label, wall, evaluations, simulations))
-        states.append(state)
+    ray.init(num_cpus=2, log_to_driver=False, include_dashboard=False)
+    cold = _timed(tuning, "ray", 2)  # the Ray workers' first tasks: their imports included
+    best: dict[str, Timing] = {}
+    states = [cold.state]
+    for _ in range(1 if quick else REPEATS):  # interleaved, so a change of load hits all
+        for backend, workers in (("serial", 1), ("process", 2), ("ray", 2)):
+            timing = _timed(tuning, backend, workers)
+            states.append(timing.state)
+            if backend not in best or timing.wall < best[backend].wall:
+                best[backend] = timing
     ray.shutdown()
     load_after = os.getloadavg()
-    base = rows[0][2] / rows[0][1]
+    rows = [
+        ("serial", best["serial"]),
+        ("process pool, 2 workers", best["process"]),
+        ("Ray, local, 2 CPUs (cold: workers import lfbullet)", cold),
+        ("Ray, local, 2 CPUs (warm workers)", best["ray"]),
+    ]
+    base = best["serial"].evaluations / best["serial"].wall
     identical = all(s == states[0] for s in states[1:])
     lines = [
         "## Tuning throughput (serial vs process pool vs Ray)",
@@ -74,14 +105,20 @@ def run(quick: bool) -> str:
         f"world with 4 robots (one simulation scores 4 candidates). Load average (1 min) "
         f"{load_before[0]:.1f} before, {load_after[0]:.1f} after, on {os.cpu_count()} cores.",
         "",
-        "| backend | wall [s] | evaluations | simulations | evaluations/s | speed-up vs serial |",
-        "|---|---:|---:|---:|---:|---:|",
+        f"Fastest of {1 if quick else REPEATS} interleaved runs per backend (Ray cold: its first). "
+        "CPU cores obtained = CPU seconds of the run's own processes / wall (not measurable for "
+        "Ray's workers).",
+        "",
+        "| backend | wall [s] | evaluations | simulations | evaluations/s | speed-up vs serial "
+        "| CPU cores obtained |",
+        "|---|---:|---:|---:|---:|---:|---:|",
     ]
-    for label, wall, evaluations, simulations in rows:
-        rate = evaluations / wall
+    for label, t in rows:
+        rate = t.evaluations / t.wall
+        cores = "–" if t.cpu is None else f"{t.cpu / t.wall:.2f}"
         lines.append(
-            f"| {label} | {wall:.1f} | {evaluations} | {simulations} | {rate:.2f} | "
-            f"{rate / base:.2f}× |"
+            f"| {label} | {t.wall:.1f} | {t.evaluations} | {t.simulations} | {rate:.2f} | "
+            f"{rate / base:.2f}× | {cores} |"
         )
     lines += [
         "",
