@@ -223,6 +223,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
     add_parallel_arguments(ap, workers=2)
     args = ap.parse_args(argv)
+    for option, value, least in (
+        ("--seeds", args.seeds, 2),
+        ("--tuning-seeds", args.tuning_seeds, 2),
+        ("--particles", args.particles, 2),
+        ("--noise-particles", args.noise_particles, 2),
+        ("--iterations", args.iterations, 1),
+        ("--noise-iterations", args.noise_iterations, 1),
+    ):
+        if value is not None and value < least:
+            ap.error(f"{option}: must be at least {least}, got {value}")
+    if args.noise_duration <= 0:
+        ap.error(f"--noise-duration: must be positive, got {args.noise_duration:g}")
     if args.quick:
         args.seeds, args.tuning_seeds = 3, 2
     args.out.mkdir(parents=True, exist_ok=True)

@@ -92,6 +92,6 @@ def adjusted_tuning(
     """``tuning`` with another swarm size, iteration count, spawn mode or world length (None
     keeps the file's)."""
     changes = {"particles": particles, "iterations": iterations, "spawn": spawn}
-    spec = dataclasses.replace(tuning.spec, **{k: v for k, v in changes.items() if v})
-    world = short_world(tuning.world, duration_s) if duration_s else tuning.world
+    spec = dataclasses.replace(tuning.spec, **{k: v for k, v in changes.items() if v is not None})
+    world = tuning.world if duration_s is None else short_world(tuning.world, duration_s)
     return dataclasses.replace(tuning, spec=spec, world=world)

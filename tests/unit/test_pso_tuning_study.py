@@ -10,6 +10,7 @@ import pytest
 
 from lfbullet.planning.pso import Swarm
 from lfbullet.studies.pso_noise import spread, spread_difference
+from lfbullet.studies.pso_tuning import main
 from lfbullet.studies.tuning_scores import held_back_seeds, interval95
 from lfbullet.tuner.run import SEED_LIMIT, CourseVariant, pbest_spread
 
@@ -57,3 +58,13 @@ def test_pbest_spread_is_the_mean_distance_to_the_centroid_over_the_diagonal():
     )
     swarm.pbest[:] = [[0.0, 0.0], [1.0, 1.0]]
     assert pbest_spread(swarm) == pytest.approx(math.sqrt(0.5) / math.sqrt(2.0))
+
+
+@pytest.mark.parametrize(
+    "argv", [["--tuning-seeds", "1"], ["--noise-particles", "0"], ["--noise-duration", "0"]]
+)
+def test_study_rejects_a_budget_that_cannot_measure_a_spread(argv, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--setups", "--noise", *argv])
+    assert exit_info.value.code == 2
+    assert argv[0] in capsys.readouterr().err
