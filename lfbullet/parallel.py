@@ -218,8 +218,7 @@ def _run_ray(
         if os.environ.get("RAY_ADDRESS"):  # join the cluster the environment names
             ray.init(log_to_driver=False)
         else:
-            cores = available_cores() if workers is None else resolve_workers(workers)
-            ray.init(num_cpus=cores, log_to_driver=False, include_dashboard=False)
+            start_local_ray(available_cores() if workers is None else resolve_workers(workers))
     cpus = max(1, int(ray.cluster_resources().get("CPU", 1)))
     limit = resolve_workers(workers, cores=cpus)
     remote = ray.remote(_guarded)
@@ -248,6 +247,25 @@ def _run_ray(
             ray.cancel(ref)
         raise
     return outcomes  # type: ignore[return-value]
+
+
+def start_local_ray(cpus: int) -> None:
+    """Start a local Ray instance with ``cpus`` CPUs whose workers run at the caller's priority.
+
+    By default Ray raises its workers' niceness (its ``worker_niceness`` setting: a driver at
+    nice 10 got workers at 19) to keep its own daemons responsive; on a machine where anything
+    else runs, those workers then get a small share of the CPU (a tuning measured 0.31× serial
+    on a loaded 2-core machine). The process pool's workers run at the caller's priority, and
+    with ``worker_niceness`` 0 so do Ray's.
+    """
+    import ray
+
+    ray.init(
+        num_cpus=cpus,
+        log_to_driver=False,
+        include_dashboard=False,
+        _system_config={"worker_niceness": 0},
+    )
 
 
 def _ray_failure(exc: Exception) -> _Raised:

@@ -25,6 +25,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from lfbullet.parallel import start_local_ray
 from lfbullet.tuner.run import CHECKPOINT, run_tuning
 from lfbullet.tuner.spec import Tuning, load_tuning, short_world
 
@@ -76,7 +77,7 @@ def run(quick: bool) -> str:
 
     tuning = small_tuning(quick)
     load_before = os.getloadavg()
-    ray.init(num_cpus=2, log_to_driver=False, include_dashboard=False)
+    start_local_ray(2)
     cold = _timed(tuning, "ray", 2)  # the Ray workers' first tasks: their imports included
     best: dict[str, Timing] = {}
     states = [cold.state]
