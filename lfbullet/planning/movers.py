@@ -7,9 +7,10 @@ along a wall do not). A blob's centre is that of the disc of radius ``radius_m``
 outer hit points, or, seen by one ray, its hit pushed ``radius_m`` out along the ray (the centre of
 a round obstacle stays put while the robot drives past a static one, unlike the hit points). Blobs
 are matched to tracks by nearest predicted centre within ``gate_m``; a track's velocity is the
-least-squares slope of its centres over the last ``window_s``; tracks seen within ``fresh_s``,
-moving between ``min_speed_mps`` and ``max_speed_mps`` and steadily (both halves of the window
-agree within ``steady_mps``) are movers. Everything lives in fixed arrays.
+least-squares slope of its centres over the last ``window_s``; when a track's estimate changes kind
+(one ray ↔ a disc through two) its history is shifted to the new estimate, so the switch is no jump
+(a static post would seem to move). Tracks seen within ``fresh_s`` and moving between
+``min_speed_mps`` and ``max_speed_mps`` are movers. Everything lives in fixed arrays.
 
 :func:`choose_motion` is a velocity obstacle (Fiorini & Shiller 1998, "Motion planning in dynamic
 environments using velocity obstacles") over heading AND speed, for a differential-drive robot:
@@ -67,12 +68,6 @@ class MoverParams:
     )
     min_speed_mps: float = spec_field(
         0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
-    )
-    steady_mps: float = spec_field(
-        0.03,
-        doc="a mover's velocities over the two halves of window_s differ by at most this",
-        unit="m/s",
-        gt=0.0,
     )
     max_speed_mps: float = spec_field(
         0.3, doc="tracks faster than this are artefacts, not movers", unit="m/s", gt=0.0
@@ -143,25 +138,25 @@ class MoverTracker:
         self._count = np.zeros(_TRACKS, dtype=int)
         self._last = np.full(_TRACKS, -np.inf)
         self.velocity = np.zeros((_TRACKS, 2))
-        self._steady = np.zeros(_TRACKS, dtype=bool)
+        self._rays = np.zeros(_TRACKS, dtype=int)
 
-    def blobs(self, pose: Pose2D, scan: RangeScan) -> np.ndarray:
-        """(k, 2) world-frame centres of this scan's small blobs."""
+    def blobs(self, pose: Pose2D, scan: RangeScan) -> tuple[np.ndarray, np.ndarray]:
+        """(k, 2) world-frame centres of this scan's small blobs and (k,) their ray counts."""
         p = self.params
         heading = scan.angles + pose.yaw
         pts = ring_points(pose, scan)
         hit = scan.hits
         n = len(hit)
         if not np.any(hit):
-            return np.zeros((0, 2))
+            return np.zeros((0, 2)), np.zeros(0, dtype=int)
         # Links between ray i and i+1 (circular): both hit and their points close.
         nxt = np.roll(np.arange(n), -1)
         link = hit & hit[nxt] & (np.hypot(*(pts - pts[nxt]).T) < p.join_m)
         if np.all(link):
-            return np.zeros((0, 2))  # surrounded: one wall
+            return np.zeros((0, 2)), np.zeros(0, dtype=int)  # surrounded: one wall
         start = int(np.flatnonzero(~link)[0]) + 1  # a ray that does not continue the previous
         order = (np.arange(n) + start) % n
-        centres = []
+        centres, rays = [], []
         run: list[int] = []
         for i in order:
             if hit[i]:
@@ -171,8 +166,9 @@ class MoverTracker:
                 width = float(np.hypot(*(group.max(axis=0) - group.min(axis=0))))
                 if width <= p.max_width_m and self._stands_out(scan, run):
                     centres.append(self._centre(group, heading[run], (pose.x, pose.y)))
+                    rays.append(len(run))
                 run = []
-        return np.array(centres) if centres else np.zeros((0, 2))
+        return np.array(centres).reshape(-1, 2), np.array(rays, dtype=int)
 
     def _centre(
         self, points: np.ndarray, headings: np.ndarray, origin: tuple[float, float]
@@ -208,7 +204,7 @@ class MoverTracker:
         stale = t - self._last > p.window_s
         self._count[stale] = 0
         self.velocity[stale] = 0.0
-        for centre in self.blobs(pose, scan):
+        for centre, rays in zip(*self.blobs(pose, scan), strict=True):
             live = np.flatnonzero(self._count > 0)
             k = -1
             if live.size:
@@ -218,6 +214,8 @@ class MoverTracker:
                 j = int(np.argmin(d))
                 if d[j] < p.gate_m and self._last[live[j]] < t:
                     k = int(live[j])
+                    if (rays > 1) != (self._rays[k] > 1):  # the centre estimate changed kind:
+                        self._xy[k] += centre - predicted[j]  # move the history, no jump
             if k < 0:
                 free = np.flatnonzero(self._count == 0)
                 k = int(free[0]) if free.size else int(np.argmin(self._last))
@@ -227,7 +225,8 @@ class MoverTracker:
             self._t[k, slot] = t
             self._count[k] += 1
             self._last[k] = t
-            self.velocity[k], self._steady[k] = self._slope(k, t)
+            self._rays[k] = rays
+            self.velocity[k] = self._slope(k, t)
         self._drop_duplicates(t)
 
     def _drop_duplicates(self, t: float) -> None:
@@ -245,24 +244,15 @@ class MoverTracker:
         self._count[gone] = 0
         self.velocity[gone] = 0.0
 
-    def _slope(self, k: int, t: float) -> tuple[np.ndarray, bool]:
-        """Least-squares velocity of track k over the last window_s (0 while too short), and
-        whether it moves steadily: each half of the window alone gives a speed of at least
-        min_speed_mps and the two halves' velocities differ by at most ``steady_mps`` (a static
-        post's centre estimate jumps when one more ray hits it; a mover's does not drift back)."""
-        p = self.params
+    def _slope(self, k: int, t: float) -> np.ndarray:
+        """Least-squares velocity of track k over the last window_s (0 while too short)."""
         m = min(int(self._count[k]), _HISTORY)
         times, xy = self._t[k, :m], self._xy[k, :m]
-        recent = times >= t - p.window_s
+        recent = times >= t - self.params.window_s
         times, xy = times[recent], xy[recent]
-        if len(times) < 6 or times.max() - times.min() < 0.5 * p.window_s:
-            return np.zeros(2), False
-        middle = 0.5 * (times.max() + times.min())
-        early, late = times < middle, times >= middle
-        halves = [_fit(times[h], xy[h]) for h in (early, late)]
-        steady = all(float(np.hypot(*v)) >= p.min_speed_mps for v in halves)
-        steady &= float(np.hypot(*(halves[0] - halves[1]))) <= p.steady_mps
-        return _fit(times, xy), steady
+        if len(times) < 3 or times.max() - times.min() < 0.5 * self.params.window_s:
+            return np.zeros(2)
+        return _fit(times, xy)
 
     def movers(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(positions now, velocities) of the tracks seen within ``fresh_s`` moving between
@@ -270,7 +260,7 @@ class MoverTracker:
         p = self.params
         live = (self._count > 0) & (t - self._last <= p.fresh_s)
         speed = np.hypot(*self.velocity.T)
-        live &= self._steady & (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
+        live &= (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
         idx = np.flatnonzero(live)
         last = self._xy[idx, (self._count[idx] - 1) % _HISTORY]
         return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]
