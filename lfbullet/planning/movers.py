@@ -70,7 +70,10 @@ class MoverParams:
         0.03, doc="tracks slower than this are static", unit="m/s", ge=0.0
     )
     max_speed_mps: float = spec_field(
-        0.3, doc="tracks faster than this are artefacts, not movers", unit="m/s", gt=0.0
+        0.13,
+        doc="tracks faster than an e-puck drives are artefacts, not movers",
+        unit="m/s",
+        gt=0.0,
     )
     fresh_s: float = spec_field(
         0.25, doc="only tracks seen within this long are avoided", unit="s", gt=0.0
@@ -139,6 +142,7 @@ class MoverTracker:
         self._last = np.full(_TRACKS, -np.inf)
         self.velocity = np.zeros((_TRACKS, 2))
         self._rays = np.zeros(_TRACKS, dtype=int)
+        self._static = np.zeros(_TRACKS, dtype=bool)  # once seen wider than a mover
 
     def blobs(self, pose: Pose2D, scan: RangeScan) -> tuple[np.ndarray, np.ndarray]:
         """(k, 2) world-frame centres of this scan's small blobs and (k,) their ray counts."""
@@ -166,7 +170,8 @@ class MoverTracker:
                 width = float(np.hypot(*(group.max(axis=0) - group.min(axis=0))))
                 if width <= p.max_width_m and self._stands_out(scan, run):
                     centres.append(self._centre(group, heading[run], (pose.x, pose.y)))
-                    rays.append(len(run))
+                    wide = np.hypot(*(group[-1] - group[0])) > 2.0 * p.radius_m
+                    rays.append(-1 if wide else len(run))  # -1: bigger than a mover
                 run = []
         return np.array(centres).reshape(-1, 2), np.array(rays, dtype=int)
 
@@ -220,12 +225,14 @@ class MoverTracker:
                 free = np.flatnonzero(self._count == 0)
                 k = int(free[0]) if free.size else int(np.argmin(self._last))
                 self._count[k] = 0
+                self._static[k] = False
             slot = self._count[k] % _HISTORY
             self._xy[k, slot] = centre
             self._t[k, slot] = t
             self._count[k] += 1
             self._last[k] = t
             self._rays[k] = rays
+            self._static[k] |= rays < 0
             self.velocity[k] = self._slope(k, t)
         self._drop_duplicates(t)
 
@@ -260,7 +267,7 @@ class MoverTracker:
         p = self.params
         live = (self._count > 0) & (t - self._last <= p.fresh_s)
         speed = np.hypot(*self.velocity.T)
-        live &= (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
+        live &= ~self._static & (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
         idx = np.flatnonzero(live)
         last = self._xy[idx, (self._count[idx] - 1) % _HISTORY]
         return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]
