@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import runpy
 import signal
+from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 from lfbullet.agents.base import Agent
 from lfbullet.registry import register_stack
@@ -11,6 +14,8 @@ from lfbullet.schema import spec_field
 from lfbullet.simulation import RunResult, Simulation
 from lfbullet.types import AgentOutput, Observation, WheelCommand
 from lfbullet.world import WorldSpec, parse_world
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 
 
 @dataclass(frozen=True)
@@ -69,3 +74,8 @@ def default_sigint() -> None:
     """``preexec_fn`` for a child the test will Ctrl-C: a shell's background jobs start with
     SIGINT ignored, and Python then installs no KeyboardInterrupt handler."""
     signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def script_main(name: str) -> Callable[[list[str]], int]:
+    """``main`` of ``scripts/<name>.py``, to call in-process (the scripts are no package)."""
+    return runpy.run_path(str(SCRIPTS / f"{name}.py"), run_name=f"script_{name}")["main"]

@@ -18,13 +18,13 @@ import pytest
 
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
 from lfbullet.progress import ProgressLine
-from lfbullet.tuner.cli import main
 from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
 from lfbullet.tuner.spec import load_tuning
 from lfbullet.world import WorldError, parse_world
-from tests.helpers import default_sigint
+from tests.helpers import default_sigint, script_main
 
 ROOT = Path(__file__).resolve().parents[2]
+main = script_main("tune")
 
 AVOID_WORLD = (ROOT / "worlds" / "pso_avoidance.yaml").read_text("utf-8")
 

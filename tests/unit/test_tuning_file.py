@@ -7,11 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lfbullet.tuner.cli import main
 from lfbullet.tuner.spec import load_tuning
 from lfbullet.world import WorldError
+from tests.helpers import script_main
 
 ROOT = Path(__file__).resolve().parents[2]
+main = script_main("tune")
 AVOID = ROOT / "worlds" / "pso_avoidance.yaml"
 STEP = ROOT / "worlds" / "step_follower.yaml"
 
