@@ -32,7 +32,7 @@ if __name__ == "__main__":
     a = p.parse_args()
     if a.quick:
         a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 1, True
-    main(
+    table = main(
         a.out,
         seeds=a.seeds,
         workers=a.workers,
@@ -46,3 +46,4 @@ if __name__ == "__main__":
         if a.worlds
         else WORLDS,
     )
+    print(table)

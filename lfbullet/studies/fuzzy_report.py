@@ -1,32 +1,21 @@
-"""Command lines of Tutuko et al. 2019 §IV-D: the Fuzzy-DPSO tuning sweep (tuned files, convergence
-CSV /
-PNG like Fig. 8, tuned input MFs like Table II) and the comparison (Table III, Fig. 9, Fig. 10)."""
+"""Reports of Tutuko et al. 2019 §IV-D for scripts/tune_fuzzy.py and scripts/study_fuzzy.py:
+the Fuzzy-DPSO sweep's convergence CSV / PNG (Fig. 8), its tuned input MFs (Table II) and the
+text of Table III."""
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
-import time
 from pathlib import Path
 
 import numpy as np
 
 from lfbullet.control.fuzzy import memberships
-from lfbullet.parallel import add_parallel_arguments
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results import write_csv
-from lfbullet.studies.fuzzy import BUNDLED_TUNED, POPULATIONS, TARGETS, SweepEntry, sweep
+from lfbullet.studies.fuzzy import SweepEntry
 from lfbullet.studies.fuzzy_table import (
     AXES,
-    FIG10_WORLDS,
     PAPER_TABLE_III,
-    acceptance,
-    fig10,
-    fig10_summary,
-    plot_responses,
-    summarise,
-    table_iii,
 )
 
 # Table II of Tutuko et al. 2019: the first particles' 7 input-MF numbers and their fitness (as
@@ -118,65 +107,6 @@ def table_ii(entries: list[SweepEntry]) -> str:
     return "\n".join(lines)
 
 
-def tune_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Fuzzy-DPSO tuning sweep (Tutuko et al. 2019 Fig. 8)")
-    ap.add_argument("--targets", nargs="+", default=list(TARGETS), choices=list(TARGETS))
-    ap.add_argument(
-        "--kinds", nargs="+", default=["fuzzy", "proportional"], choices=["fuzzy", "proportional"]
-    )
-    ap.add_argument("--populations", nargs="+", type=int, default=list(POPULATIONS))
-    ap.add_argument("--proportional-population", type=int, default=20)
-    ap.add_argument(
-        "--iterations", type=int, default=None, help="DPSO moves (default: per target, ITERATIONS)"
-    )
-    ap.add_argument("--seed", type=int, default=0)
-    add_parallel_arguments(ap)
-    ap.add_argument(
-        "--out", type=Path, default=Path("runs/study_fuzzy"), help="everything is written here"
-    )
-    ap.add_argument(
-        "--quick",
-        action="store_true",
-        help="smoke run: leader, proportional, 2 particles, 1 iteration (checks the pipeline)",
-    )
-    ap.add_argument(
-        "--update-bundled",
-        action="store_true",
-        help="also copy the tuned files into worlds/tuned/ (the ones the bundled worlds load)",
-    )
-    args = ap.parse_args(argv)
-    if args.quick:
-        args.targets, args.kinds, args.iterations = ["leader"], ["proportional"], 1
-        args.populations, args.proportional_population = [2], 2
-    start = time.perf_counter()
-    tuned_dir = args.out / "tuned"
-    entries = sweep(
-        tuple(args.targets),
-        tuple(args.kinds),
-        tuple(args.populations),
-        args.iterations,
-        args.seed,
-        tuned_dir,
-        args.proportional_population,
-        args.backend,
-        args.workers,
-    )
-    if args.update_bundled:
-        for path in sorted(tuned_dir.glob("*.yaml")):
-            (BUNDLED_TUNED / path.name).write_text(path.read_text(encoding="utf-8"), "utf-8")
-        print(f"copied {len(list(tuned_dir.glob('*.yaml')))} tuned files into {BUNDLED_TUNED}")
-    paths = write_convergence(entries, args.out) + write_memberships(entries, args.out)
-    text = table_ii(entries)
-    (args.out / "table_ii.txt").write_text(text + "\n", encoding="utf-8")
-    print(text)
-    total = sum(e.result.simulations for e in entries)
-    print(
-        f"{total} simulations in {time.perf_counter() - start:.0f} s wall; wrote {len(paths)} PNGs"
-        f" and convergence.csv under {args.out}"
-    )
-    return 0
-
-
 def _cell(value: float, undefined: int, digits: int) -> str:
     text = "osc" if math.isnan(value) else f"{value:.{digits}f}"
     return text + (f"({undefined}!)" if undefined and not math.isnan(value) else "")
@@ -207,74 +137,3 @@ def format_table_iii(
             f"{name:22s} {' / '.join(map(str, rise)):24s} {' / '.join(map(str, over)):24s} {st}"
         )
     return "\n".join(lines)
-
-
-def study_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Tutuko et al. 2019 Table III, Fig. 9 and Fig. 10")
-    ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
-    ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
-    ap.add_argument("--step-duration", type=float, default=None, help="Table III record length (s)")
-    ap.add_argument(
-        "--fig10-worlds",
-        nargs="+",
-        default=list(FIG10_WORLDS),
-        help=f"route-planner worlds of Fig. 10 (default: {' '.join(FIG10_WORLDS)})",
-    )
-    ap.add_argument("--no-fig10", action="store_true", help="skip Fig. 10")
-    ap.add_argument(
-        "--quick", action="store_true", help="smoke run: one seed, the leader, one Fig. 10 world"
-    )
-    ap.add_argument("--fig10-seeds", type=int, default=1)
-    ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
-    add_parallel_arguments(ap)
-    args = ap.parse_args(argv)
-    if args.quick:
-        args.seeds, args.targets, args.fig10_seeds = 1, ["leader"], 1
-        args.fig10_worlds = args.fig10_worlds[:1]
-    parallel = {"backend": args.backend, "workers": args.workers}
-    args.out.mkdir(parents=True, exist_ok=True)
-    seeds = list(range(args.seeds))
-    report: dict = {"seeds": seeds}
-    for target in args.targets:
-        start = time.perf_counter()
-        table = table_iii(target, seeds, args.step_duration, **parallel)
-        summary = summarise(table)
-        text = format_table_iii(target, summary, len(seeds), args.step_duration)
-        accept = acceptance(table)
-        (args.out / f"table_iii_{target}.txt").write_text(text + "\n", encoding="utf-8")
-        plot_responses(target, table, args.out, seeds[0])
-        print(text)
-        print(f"Fuzzy-DPSO better on k of {len(seeds)} seeds (rise, settling, overshoot no worse):")
-        for key, counts in accept.items():
-            print(f"  {key:32s} {counts}")
-        print(f"({time.perf_counter() - start:.0f} s wall)")
-        report[target] = {"summary": summary, "acceptance": accept}
-    if not args.no_fig10:
-        seeds10 = list(range(args.fig10_seeds))
-        cut = 3.0 if args.quick else None
-        rows = fig10(tuple(args.fig10_worlds), seeds10, args.out, **parallel, duration_s=cut)
-        report["fig10"] = rows
-        print(
-            "Fig. 10: world, mode, seed: success, time to goal, collisions, min clearance (team /"
-            " leader), formation error"
-        )
-        for r in rows:
-            print(
-                f"  {r['world']:14s} {r['mode']:10s} s{r['seed']}: {r['success']}, "
-                f"{r['time_to_goal_s']}, {r['collisions']}, {r['min_clearance_m']:.3f} / "
-                f"{r['leader_min_clearance_m']:.3f} m, {r['formation_error_mean_m']}"
-            )
-        report["fig10_summary"] = fig10_summary(rows)
-        print("Fig. 10 per world and mode (means over seeds; collisions summed):")
-        for r in report["fig10_summary"]:
-            print(
-                f"  {r['world']:14s} {r['mode']:10s} goal {r['successes']}/{r['runs']}, "
-                f"{r['time_to_goal_s']:.1f} s, collisions {r['collisions']}, clearance "
-                f"{r['min_clearance_m']:.3f} m (leader {r['leader_min_clearance_m']:.3f} m)"
-            )
-    (args.out / "results.json").write_text(json.dumps(report, indent=1, default=_json), "utf-8")
-    return 0
-
-
-def _json(value: object) -> object:
-    return None if isinstance(value, float) and math.isnan(value) else str(value)

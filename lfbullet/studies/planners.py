@@ -317,8 +317,8 @@ def main(
     with_panels: bool = True,
     backend: Backend = "process",
     worlds: tuple[str, ...] = WORLDS,
-) -> None:
-    """The whole study over ``worlds`` (default: all of Table I's)."""
+) -> str:
+    """The whole study over ``worlds`` (default: all of Table I's); returns table.md's text."""
     from lfbullet.studies import planner_claims as claims  # it builds on this module
 
     out.mkdir(parents=True, exist_ok=True)
@@ -359,6 +359,6 @@ def main(
         ]
     )
     (out / "table.md").write_text(text)
-    print(text)
     if with_panels:
         panels(out, 0, worlds=worlds)
+    return text
