@@ -11,7 +11,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from lfbullet.studies import li_chen  # noqa: E402
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--iterations", type=int, default=1200)
@@ -23,10 +23,11 @@ def main() -> None:
         help="cross points solved as perpendicular feet (default) or searched (paper's layout)",
     )
     ap.add_argument("--quick", action="store_true", help="smoke run: 50 iterations")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     iterations = 50 if args.quick else args.iterations
-    li_chen.run(args.seed, iterations, args.out, args.crosspoints)
+    print(li_chen.run(args.seed, iterations, args.out, args.crosspoints))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -13,21 +13,26 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.parallel import add_parallel_arguments  # noqa: E402
-from lfbullet.studies.hybrid import VARIANTS, WORLDS, load_rows, main, table  # noqa: E402
+from lfbullet.studies import hybrid  # noqa: E402
 
-if __name__ == "__main__":
+
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seeds", type=int, default=20)
-    p.add_argument("--worlds", nargs="+", choices=WORLDS, default=list(WORLDS))
-    p.add_argument("--variants", nargs="+", choices=VARIANTS, default=list(VARIANTS))
+    p.add_argument("--worlds", nargs="+", choices=hybrid.WORLDS, default=list(hybrid.WORLDS))
+    p.add_argument("--variants", nargs="+", choices=hybrid.VARIANTS, default=list(hybrid.VARIANTS))
     p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
     p.add_argument("--quick", action="store_true", help="smoke run: one 20 s seed per cell")
     p.add_argument("--report", action="store_true", help="only re-make table.md from runs.csv")
     add_parallel_arguments(p, workers=2)
-    a = p.parse_args()
+    a = p.parse_args(argv)
     if a.report:
-        text = table(load_rows(a.out / "runs.csv"))
-        (a.out / "table.md").write_text(text, encoding="utf-8")
-        print(text)
-        sys.exit(0)
-    main(a.out, a.seeds, a.backend, a.workers, tuple(a.worlds), tuple(a.variants), a.quick)
+        print(hybrid.remake_table(a.out))
+        return 0
+    worlds, variants = tuple(a.worlds), tuple(a.variants)
+    print(hybrid.run(a.out, a.seeds, a.backend, a.workers, worlds, variants, a.quick))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -17,7 +17,7 @@ from lfbullet.studies import localization  # noqa: E402
 from lfbullet.world import WorldError  # noqa: E402
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "localization.yaml"))
     ap.add_argument("--seed", type=int, help="root seed (overrides the world's)")
@@ -28,15 +28,16 @@ def main() -> int:
     ap.add_argument("--clean", action="store_true", help="remove the world's sensor faults")
     ap.add_argument("--no-grid", action="store_true", help="skip the grid search")
     ap.add_argument("--quick", action="store_true", help="smoke run: a 2-point grid per filter")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     out = args.out or ("runs/localization_clean" if args.clean else "runs/localization")
     try:
-        localization.run(
+        summary = localization.run(
             args.world, args.seed, out, clean=args.clean, grid=not args.no_grid, quick=args.quick
         )
     except WorldError as error:
         print(error, file=sys.stderr)
         return 2
+    print(summary)
     return 0
 
 

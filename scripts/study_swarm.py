@@ -13,15 +13,16 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import swarm  # noqa: E402
 
 EXPERIMENTS = ("fig4a", "fig4b", "table1", "compare", "acceptance")
 
-if __name__ == "__main__":
+
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seeds", type=int, default=10, help="seeds per variant (default 10)")
-    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
+    add_parallel_arguments(p, workers=2)
     p.add_argument("--only", nargs="+", choices=EXPERIMENTS, default=(), help="experiments to run")
     p.add_argument(
         "--acceptance-seeds", type=int, help="seeds of the worlds no figure uses (default --seeds)"
@@ -30,7 +31,21 @@ if __name__ == "__main__":
         "--duration", type=float, help="run the figure and table runs exactly this long (s)"
     )
     p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))
-    a = p.parse_args()
-    if a.seeds < 1 or a.workers < 1:
-        p.error("--seeds and --workers must be at least 1")
-    swarm.run(a.out, a.seeds, a.backend, a.workers, only=tuple(a.only), duration_s=a.duration)
+    a = p.parse_args(argv)
+    if a.seeds < 1 or (a.acceptance_seeds is not None and a.acceptance_seeds < 1):
+        p.error("--seeds and --acceptance-seeds must be at least 1")
+    summary = swarm.run(
+        a.out,
+        a.seeds,
+        a.backend,
+        a.workers,
+        only=tuple(a.only),
+        duration_s=a.duration,
+        acceptance_seeds=a.acceptance_seeds,
+    )
+    print(summary)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -18,7 +18,7 @@ from lfbullet.studies import tracking  # noqa: E402
 from lfbullet.world import WorldError  # noqa: E402
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "li_chen_2005_torque.yaml"))
     ap.add_argument("--seeds", type=int, default=10, help="seeds per controller and condition")
@@ -30,16 +30,17 @@ def main() -> int:
     quick = "smoke run: one seed, nominal and payload+disturbance, a 100-iteration plan"
     ap.add_argument("--quick", action="store_true", help=quick)
     add_parallel_arguments(ap, workers=2)
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     seeds, conditions, iterations = a.seeds, tuple(a.conditions), None
     if a.quick:
         seeds, conditions, iterations = 1, ("nominal", "payload+disturbance"), 100
     try:
-        tracking.run(a.world, seeds, a.out, a.backend, a.workers, tuple(a.controllers),
-                     conditions, iterations)  # fmt: skip
+        summary = tracking.run(a.world, seeds, a.out, a.backend, a.workers,
+                               tuple(a.controllers), conditions, iterations)  # fmt: skip
     except WorldError as error:
         print(error, file=sys.stderr)
         return 2
+    print(summary)
     return 0
 
 

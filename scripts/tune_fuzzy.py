@@ -62,6 +62,7 @@ def tune_main(argv: list[str] | None = None) -> int:
         args.proportional_population,
         args.backend,
         args.workers,
+        report=print,
     )
     if args.update_bundled:
         for path in sorted(tuned_dir.glob("*.yaml")):

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
@@ -262,10 +263,11 @@ def sweep(
     proportional_population: int = 20,
     backend: Backend = "process",
     workers: int | None = None,
-    report=print,  # noqa: ANN001
+    report: Callable[[str], None] | None = None,
 ) -> list[SweepEntry]:
     """Tune every (target, kind); fuzzy over ``populations``, proportional at one population;
-    ``iterations`` None: :data:`ITERATIONS` of each target.
+    ``iterations`` None: :data:`ITERATIONS` of each target. ``report`` gets a line per tuning
+    as it ends (scripts/tune_fuzzy.py prints them).
 
     The best fuzzy population of each target (lowest cost) is also written as
     ``fuzzy_<target>.yaml`` and the proportional one as ``proportional_<target>.yaml``: the
@@ -281,10 +283,11 @@ def sweep(
                 moves = ITERATIONS[target] if iterations is None else iterations
                 entry = run_tuning(target, kind, n, moves, seed, out_dir, backend, workers)
                 r = entry.result
-                report(
-                    f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "
-                    f"{r.best_cost:.3f} ({r.simulations} simulations, {entry.wall_s:.0f} s)"
-                )
+                if report is not None:
+                    report(
+                        f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "
+                        f"{r.best_cost:.3f} ({r.simulations} simulations, {entry.wall_s:.0f} s)"
+                    )
                 mine.append(entry)
             best = min(mine, key=lambda e: e.result.best_cost)
             tuned_file(target, kind, folder=out_dir).write_text(

@@ -24,6 +24,7 @@ from lfbullet.parallel import evaluate
 from lfbullet.results import build_results, write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.studies.hybrid_metrics import interval95, recovery_time, seed_fitness, shape_error
+from lfbullet.studies.summary import StudySummary
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
@@ -233,7 +234,7 @@ ORDER = (
 )
 
 
-def main(
+def run(
     out: Path,
     seeds: int = 20,
     backend: str = "process",
@@ -241,9 +242,9 @@ def main(
     worlds: tuple[str, ...] = WORLDS,
     variants: tuple[str, ...] = VARIANTS,
     quick: bool = False,
-) -> list[dict[str, Any]]:
+) -> StudySummary:
     """Run the study cell by cell, rewriting ``runs.csv`` and ``table.md`` under ``out`` after
-    each; print the table at the end. ``quick``: one seed of 20 s per cell (a smoke run)."""
+    each; the table at the end. ``quick``: one seed of 20 s per cell (a smoke run)."""
     specs = {w: load_world(REPO / "worlds" / f"{w}.yaml") for w in worlds}
     if quick:
         seeds = 1
@@ -264,5 +265,11 @@ def main(
         )
         write_csv(out / "runs.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in rows))
         (out / "table.md").write_text(table(rows), encoding="utf-8")
-    print(table(rows))
-    return rows
+    return StudySummary(table(rows), (out / "runs.csv", out / "table.md"))
+
+
+def remake_table(out: Path) -> StudySummary:
+    """Rewrite ``table.md`` under ``out`` from the ``runs.csv`` a (maybe cut short) study left."""
+    text = table(load_rows(out / "runs.csv"))
+    (out / "table.md").write_text(text, encoding="utf-8")
+    return StudySummary(text, (out / "table.md",))

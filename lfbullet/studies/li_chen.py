@@ -23,6 +23,7 @@ from lfbullet.planning.polynomial import (
     make_swarm,
 )
 from lfbullet.results import write_csv
+from lfbullet.studies.summary import StudySummary
 
 CONVERGENCE_COLUMNS = (
     "iteration", "best_a5", "best_a3", "best_fitness",
@@ -78,8 +79,8 @@ def run(
     iterations: int = 1200,
     out_dir: str | Path = "runs/li_chen",
     crosspoints: Literal["foot", "particle"] = "foot",
-) -> dict:
-    """Plan with Li & Chen 2005's settings; write the CSVs and plots, print ours beside theirs."""
+) -> StudySummary:
+    """Plan with Li & Chen 2005's settings; write the CSVs and plots; ours beside theirs."""
     problem = LiChenProblem(LI_CHEN_OBSTACLES, crosspoints=crosspoints)
     swarm = make_swarm(problem, np.random.default_rng(seed), budget=iterations)
     rows = []
@@ -101,26 +102,18 @@ def run(
     write_csv(out / "paths.csv", ("x", "y_ours", "y_paper"), paths)
     pngs = _plots(out, problem, np.asarray(rows, dtype=float), paths)
     paper_fit = float(problem(problem.particle(PAPER_A5, PAPER_A3))[0])
-    result = {
-        "seed": seed, "iterations": iterations, "crosspoints": crosspoints,
-        "ours": {"a5": ours.a5, "a3": ours.a3, "fitness": stats.best_value,
-                 "coefficients": ours.coefficients().tolist(),
-                 "clearance_m": ours.clearance(LI_CHEN_OBSTACLES).tolist()},
-        "paper": {"a5": PAPER_A5, "a3": PAPER_A3, "fitness": paper_fit,
-                  "coefficients": paper.coefficients().tolist(),
-                  "clearance_m": paper.clearance(LI_CHEN_OBSTACLES).tolist()},
-    }  # fmt: skip
-    print(
+    lines = [
         f"Li & Chen 2005, seed {seed}, {iterations} iterations, N = 20, constriction ring, "
-        f"cross points: {crosspoints}"
+        f"cross points: {crosspoints}",
+        f"{'':8}{'a5':>10}{'a4':>10}{'a3':>10}{'a2':>10}{'fitness':>10}  clearance (m)",
+    ]
+    for name, path, fitness in (("ours", ours, stats.best_value), ("paper", paper, paper_fit)):
+        a5, a4, a3, a2 = path.coefficients()[:4]
+        clear = " ".join(f"{c:.3f}" for c in path.clearance(LI_CHEN_OBSTACLES))
+        lines.append(
+            f"{name:8}{a5:>10.5f}{a4:>10.5f}{a3:>10.5f}{a2:>10.5f}{fitness:>10.5f}  {clear}"
+        )
+    lines.append(
+        "(paper row: a4, a2 from the boundary conditions; the paper prints -0.3892, -1.3687)"
     )
-    print(f"{'':8}{'a5':>10}{'a4':>10}{'a3':>10}{'a2':>10}{'fitness':>10}  clearance (m)")
-    for name in ("ours", "paper"):
-        r = result[name]
-        a5, a4, a3, a2 = r["coefficients"][:4]
-        clear = " ".join(f"{c:.3f}" for c in r["clearance_m"])
-        print(f"{name:8}{a5:>10.5f}{a4:>10.5f}{a3:>10.5f}{a2:>10.5f}{r['fitness']:>10.5f}  {clear}")
-    print("(paper row: a4, a2 from the boundary conditions; the paper prints -0.3892, -1.3687)")
-    files = [out / "convergence.csv", out / "paths.csv", *pngs]
-    print("wrote " + ", ".join(str(f) for f in files))
-    return result
+    return StudySummary("\n".join(lines), (out / "convergence.csv", out / "paths.csv", *pngs))

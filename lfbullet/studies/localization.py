@@ -33,6 +33,7 @@ from lfbullet.progress import RunCounter
 from lfbullet.results import write_csv
 from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.simulation import Simulation
+from lfbullet.studies.summary import StudySummary
 from lfbullet.types import Observation, Pose2D
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
@@ -175,8 +176,8 @@ def run(
     clean: bool = False,
     grid: bool = True,
     quick: bool = False,
-) -> dict[str, Any]:
-    """The whole study: record, compare, grid search, write files, print the tables;
+) -> StudySummary:
+    """The whole study: record, compare, grid search, write files; the tables as text.
     ``quick``: 10 s of the course and a smaller grid (a smoke run of the whole pipeline)."""
     world = load_world(world_path, seed_override=seed)
     if clean:
@@ -195,17 +196,21 @@ def run(
         ([f"{t:.4f}", *(f"{errors[n][k]:.6f}" for n in errors)] for k, t in enumerate(log.t)),
     )
     png = _plot(out / "errors.png", log.t, errors)
-    summary = summarize(errors)
     faults = "faults removed" if clean else "with the world's faults"
-    print(f"{world.name} seed {world.seed} ({faults}), {log.t[-1]:.0f} s, default parameters:")
-    print(markdown_table(summary))
-    report: dict[str, Any] = {"summary": summary, "files": [str(out / "errors.csv"), str(png)]}
+    lines = [
+        f"{world.name} seed {world.seed} ({faults}), {log.t[-1]:.0f} s, default parameters:",
+        markdown_table(summarize(errors)),
+    ]
+    files = [out / "errors.csv", png]
     if grid:
-        report.update(_grid_report(log, out, quick))
-    return report
+        lines += ["", grid_search(log, out, quick)]
+        files += [out / "grid_ekf.csv", out / "grid_kf.csv"]
+    return StudySummary("\n".join(lines), tuple(files))
 
 
-def _grid_report(log: ProbeLog, out: Path, quick: bool = False) -> dict[str, Any]:
+def grid_search(log: ProbeLog, out: Path, quick: bool = False) -> str:
+    """Both grid searches (``quick``: every third value); writes grid_ekf.csv and grid_kf.csv
+    and returns the paper's published parameters and errors beside the grid's best."""
     bs, rs, ks, k12 = (g[::3] if quick else g for g in (GRID_B, GRID_R, GRID_K, GRID_K12))
     counter = RunCounter("grid search", len(bs) * len(rs) * len(ks) + len(k12) ** 2)
     try:
@@ -222,24 +227,22 @@ def _grid_report(log: ProbeLog, out: Path, quick: bool = False) -> dict[str, Any
     paper_ekf = position_error(log, replay(log, "ekf_encoders_gps", paper))
     paper_kf = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(**PAPER_KF)))
     best_ekf, best_kf = ekf[0], kf[0]
-    print()
-    print(f"Grid search ({len(ekf)} EKF and {len(kf)} KF parameter sets, mean error over the run).")
-    print("Parameters: the paper's published values beside our grid's best:")
-    print("| filter | parameter | paper (published) | ours (grid best) |")
-    print("|---|---|---:|---:|")
+    lines = [
+        f"Grid search ({len(ekf)} EKF and {len(kf)} KF parameter sets, mean error over the run).",
+        "Parameters: the paper's published values beside our grid's best:",
+        "| filter | parameter | paper (published) | ours (grid best) |",
+        "|---|---|---:|---:|",
+    ]
     for label, value in zip(("b (m)", "R (m)", "k"), best_ekf[1:], strict=True):
         key = label.split()[0]
-        print(f"| EKF encoders+GPS | {label} | {PAPER_EKF[key]:g} | {value:g} |")
+        lines.append(f"| EKF encoders+GPS | {label} | {PAPER_EKF[key]:g} | {value:g} |")
     for label, value in zip(("k1", "k2"), best_kf[1:], strict=True):
-        print(f"| KF accel+GPS | {label} | {PAPER_KF[label]:g} | {value:g} |")
-    print("Mean position error in our simulation (the paper shows these only as curves, Fig. 3):")
-    print("| filter | with the paper's parameters (mm) | with the grid best (mm) |")
-    print("|---|---:|---:|")
-    print(f"| EKF encoders+GPS | {1e3 * paper_ekf.mean():.1f} | {1e3 * best_ekf[0]:.1f} |")
-    print(f"| KF accel+GPS | {1e3 * paper_kf.mean():.1f} | {1e3 * best_kf[0]:.1f} |")
-    return {
-        "grid_ekf_best": dict(zip(("mean_error_m", "b", "R", "k"), best_ekf, strict=True)),
-        "grid_kf_best": dict(zip(("mean_error_m", "k1", "k2"), best_kf, strict=True)),
-        "paper_ekf_mean_error_m": float(paper_ekf.mean()),
-        "paper_kf_mean_error_m": float(paper_kf.mean()),
-    }
+        lines.append(f"| KF accel+GPS | {label} | {PAPER_KF[label]:g} | {value:g} |")
+    lines += [
+        "Mean position error in our simulation (the paper shows these only as curves, Fig. 3):",
+        "| filter | with the paper's parameters (mm) | with the grid best (mm) |",
+        "|---|---:|---:|",
+        f"| EKF encoders+GPS | {1e3 * paper_ekf.mean():.1f} | {1e3 * best_ekf[0]:.1f} |",
+        f"| KF accel+GPS | {1e3 * paper_kf.mean():.1f} | {1e3 * best_kf[0]:.1f} |",
+    ]
+    return "\n".join(lines)

@@ -6,24 +6,27 @@ seeds below it), with every tuned robot running the same parameters:
 
 - :func:`compare` (Fig. 5): for each setup, the fitness of the world's hand-tuned parameters
   and of the PSO-tuned ones over N held-back seeds, mean ± 95 % interval (Student t), as bars.
-- ``--noise``: noise-resistant vs plain PSO at equal budget over several tuning seeds
-  (:mod:`lfbullet.studies.pso_noise`).
+- :func:`noise` (``--noise``): noise-resistant vs plain PSO at equal budget over several
+  tuning seeds (:mod:`lfbullet.studies.pso_noise`).
 
-Every simulation goes through :func:`lfbullet.parallel.evaluate`.
+Every simulation goes through :func:`lfbullet.parallel.evaluate`; :func:`run` does both and
+returns what scripts/study_pso_tuning.py prints.
 """
 
 from __future__ import annotations
 
-import argparse
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
-from lfbullet.parallel import Backend, add_parallel_arguments
+from lfbullet.parallel import Backend
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results import write_csv
 from lfbullet.studies.pso_noise import hand_scores, noise_report, noise_study, write_noise_outputs
+from lfbullet.studies.summary import StudySummary
 from lfbullet.studies.tuning_scores import (
     adjusted_tuning,
     hand_vector,
@@ -139,115 +142,113 @@ PAPER_FIG5 = (
 )
 
 
-def _figure5(args: argparse.Namespace, seeds: list[int]) -> tuple[list[str], list[Path]]:
-    """Tune (or resume) each setup, then score hand-tuned vs tuned: the table and the bars."""
+@dataclass(frozen=True)
+class NoiseBudget:
+    """The noise-resistance study's budget: which setup, how many tuning seeds, and the swarm,
+    iterations (plain PSO makes twice as many), spawn mode and world length each tuning gets."""
+
+    setup: str = "flocking"
+    tuning_seeds: int = 8
+    iterations: int = 8
+    particles: int = 6
+    spawn: Literal["random", "fixed"] = "random"
+    duration_s: float = 10.0
+
+
+def figure5(
+    setups: Sequence[str],
+    seeds: list[int],
+    out: Path,
+    particles: int | None = None,
+    iterations: int | None = None,
+    quick: bool = False,
+    backend: Backend = "process",
+    workers: int | None = 2,
+) -> tuple[list[str], list[str], list[Path]]:
+    """Tune (or resume) each setup, then score hand-tuned vs tuned on ``seeds``: a line per
+    tuned setup, the table, and the files written (``particles`` / ``iterations`` override the
+    tuning files'; ``quick``: smoke budgets and 3 s worlds)."""
     wrote: list[Path] = []
+    tuned: list[str] = []
     entries = []
-    for name in args.setups:
+    for name in setups:
         path, world_path = SETUPS[name]
         tuning = adjusted_tuning(
-            load_tuning(ROOT / path), particles=args.particles, iterations=args.iterations
+            load_tuning(ROOT / path), particles=particles, iterations=iterations
         )
-        tuning = smoke_tuning(tuning) if args.quick else tuning
-        run_dir = args.out / "tune" / name
+        tuning = smoke_tuning(tuning) if quick else tuning
+        run_dir = out / "tune" / name
         run_dir.mkdir(parents=True, exist_ok=True)
         resume = (run_dir / CHECKPOINT).exists()
-        outcome = run_tuning(tuning, run_dir, args.backend, args.workers, resume=resume)
+        outcome = run_tuning(tuning, run_dir, backend, workers, resume=resume)
         info = {"fitness_final": outcome.fitness, "evaluations": outcome.state.evaluations}
         wrote += write_tuned_files(tuning, run_dir, outcome.vector, info)
         wrote += write_convergence(tuning, run_dir, outcome.state)
         world = load_world(ROOT / world_path) if world_path else None
-        world = short_world(world) if world is not None and args.quick else world
+        world = short_world(world) if world is not None and quick else world
         entries.append((name, tuning, outcome.vector, world))
-        print(f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)")
-    rows = compare(entries, seeds, args.backend, args.workers)
-    title = f"hand-tuned vs PSO-tuned, {args.seeds} held-back seeds"
-    wrote += [bar_chart(args.out / "fig5.png", rows, title), write_comparison(args.out, rows)]
-    return [comparison_table(rows), PAPER_FIG5], wrote
+        tuned.append(
+            f"{name}: tuned, fitness {outcome.fitness:.4f} ({outcome.state.evaluations} evals)"
+        )
+    rows = compare(entries, seeds, backend, workers)
+    title = f"hand-tuned vs PSO-tuned, {len(seeds)} held-back seeds"
+    wrote += [bar_chart(out / "fig5.png", rows, title), write_comparison(out, rows)]
+    return tuned, [comparison_table(rows), PAPER_FIG5], wrote
 
 
-def _noise(args: argparse.Namespace, seeds: list[int]) -> tuple[list[str], list[Path]]:
-    """The noise-resistance study (lfbullet.studies.pso_noise): its table and files."""
+def noise(
+    budget: NoiseBudget,
+    seeds: list[int],
+    out: Path,
+    quick: bool = False,
+    backend: Backend = "process",
+    workers: int | None = 2,
+) -> tuple[list[str], list[Path]]:
+    """The noise-resistance study (lfbullet.studies.pso_noise) under ``out``: its table and
+    files."""
     tuning = adjusted_tuning(
-        load_tuning(ROOT / SETUPS[args.noise_setup][0]),
-        particles=args.noise_particles,
-        iterations=args.noise_iterations,
-        spawn=args.noise_spawn,
-        duration_s=args.noise_duration,
+        load_tuning(ROOT / SETUPS[budget.setup][0]),
+        particles=budget.particles,
+        iterations=budget.iterations,
+        spawn=budget.spawn,
+        duration_s=budget.duration_s,
     )
-    tuning = smoke_tuning(tuning) if args.quick else tuning
-    out = args.out / "noise"
-    hand = hand_scores(tuning, seeds, args.backend, args.workers)
-    runs = noise_study(
-        tuning, list(range(args.tuning_seeds)), seeds, out, args.backend, args.workers
-    )
+    tuning = smoke_tuning(tuning) if quick else tuning
+    hand = hand_scores(tuning, seeds, backend, workers)
+    runs = noise_study(tuning, list(range(budget.tuning_seeds)), seeds, out, backend, workers)
     text = [
-        f"Noise resistance vs plain PSO at equal budget, {args.noise_setup} setup:",
+        f"Noise resistance vs plain PSO at equal budget, {budget.setup} setup:",
         noise_report(tuning, runs, hand),
     ]
     return text, write_noise_outputs(tuning, runs, out)
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
-    ap.add_argument(
-        "--setups",
-        nargs="*",
-        default=["avoidance", "formation", "flocking"],
-        choices=list(SETUPS),
-        help="setups for Fig. 5 (none: skip it)",
-    )
-    ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
-    ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
-    ap.add_argument("--particles", type=int, help="Fig. 5: override the files' swarm size")
-    ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
-    ap.add_argument("--noise-setup", default="flocking", choices=list(SETUPS))
-    ap.add_argument("--tuning-seeds", type=int, default=8, help="noise study: tuning seeds")
-    ap.add_argument(
-        "--noise-iterations",
-        type=int,
-        default=8,
-        help="noise study: noise-resistant iterations (plain PSO makes twice as many)",
-    )
-    ap.add_argument("--noise-particles", type=int, default=6, help="noise study swarm size")
-    ap.add_argument(
-        "--noise-spawn",
-        choices=("random", "fixed"),
-        default="random",
-        help="noise study spawn mode (random: the noisy evaluations of the course project)",
-    )
-    ap.add_argument(
-        "--noise-duration", type=float, default=10.0, help="noise study world length [s]"
-    )
-    ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
-    ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
-    add_parallel_arguments(ap, workers=2)
-    args = ap.parse_args(argv)
-    for option, value, least in (
-        ("--seeds", args.seeds, 2),
-        ("--tuning-seeds", args.tuning_seeds, 2),
-        ("--particles", args.particles, 2),
-        ("--noise-particles", args.noise_particles, 2),
-        ("--iterations", args.iterations, 1),
-        ("--noise-iterations", args.noise_iterations, 1),
-    ):
-        if value is not None and value < least:
-            ap.error(f"{option}: must be at least {least}, got {value}")
-    if args.noise_duration <= 0:
-        ap.error(f"--noise-duration: must be positive, got {args.noise_duration:g}")
-    if args.quick:
-        args.seeds, args.tuning_seeds = 3, 2
-    args.out.mkdir(parents=True, exist_ok=True)
-    seeds = held_back_seeds(args.seeds)
+def run(
+    out: Path,
+    setups: Sequence[str] = ("avoidance", "formation", "flocking"),
+    seeds: int = 10,
+    particles: int | None = None,
+    iterations: int | None = None,
+    noise_budget: NoiseBudget | None = None,
+    quick: bool = False,
+    backend: Backend = "process",
+    workers: int | None = 2,
+) -> StudySummary:
+    """Fig. 5 for ``setups`` (none: skip it) and, given a ``noise_budget``, the noise study,
+    both on ``seeds`` held-back seeds; writes ``summary.txt`` (their tables) under ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    held_back = held_back_seeds(seeds)
+    tuned: list[str] = []
     text: list[str] = []
     wrote: list[Path] = []
-    for wanted, part in ((bool(args.setups), _figure5), (args.noise, _noise)):
-        if wanted:
-            lines, paths = part(args, seeds)
-            text += lines
-            wrote += paths
-    summary = args.out / "summary.txt"
+    if setups:
+        tuned, text, wrote = figure5(
+            setups, held_back, out, particles, iterations, quick, backend, workers
+        )
+    if noise_budget is not None:
+        lines, paths = noise(noise_budget, held_back, out / "noise", quick, backend, workers)
+        text += lines
+        wrote += paths
+    summary = out / "summary.txt"
     summary.write_text("\n".join(text) + "\n", encoding="utf-8")
-    print("\n".join(text))
-    print("wrote " + ", ".join(str(p) for p in [*wrote, summary]))
-    return 0
+    return StudySummary("\n".join([*tuned, *text]), (*wrote, summary))

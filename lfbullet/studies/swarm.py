@@ -13,7 +13,7 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 Every run goes through :func:`lfbullet.parallel.evaluate` (``backend``, ``workers``, a progress
 line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
 ``table1.csv`` / ``compare.csv`` / ``acceptance.csv`` (summaries), ``fig4a.png`` / ``fig4b.png``
-(metric over time, mean over seeds) and ``table1.png``, and prints the tables.
+(metric over time, mean over seeds), ``table1.png`` and ``summary.md`` (the tables).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFoll
 from lfbullet.parallel import evaluate
 from lfbullet.results import build_results, write_csv
 from lfbullet.simulation import Simulation
+from lfbullet.studies.summary import StudySummary
 from lfbullet.swarm_metrics import team_series
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, WorldSpec
@@ -222,7 +223,7 @@ def _table(rows: list[dict], columns: list[str]) -> str:
     return "\n".join(lines)
 
 
-def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> None:
+def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> Path:
     """Metric over time, mean over seeds, one curve per variant."""
     from lfbullet.render.plots import Series, save_plot
 
@@ -237,18 +238,18 @@ def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> None
         length = min(len(c) for c in curves)
         mean = np.mean([c[:length] for c in curves], axis=0)
         series.append(Series(label, np.array(times[label][:length]), mean))
-    save_plot(path, series, title=f"{name}: formation metric, mean over seeds",
-              xlabel="t [s]", ylabel="formation metric", ylim=(0.0, 1.0))  # fmt: skip
+    return save_plot(path, series, title=f"{name}: formation metric, mean over seeds",
+                     xlabel="t [s]", ylabel="formation metric", ylim=(0.0, 1.0))  # fmt: skip
 
 
-def _table1_png(path: Path, summary: list[dict]) -> None:
+def _table1_png(path: Path, summary: list[dict]) -> Path:
     from lfbullet.render.plots import Series, save_plot
 
     n = np.array([int(r["world"].rsplit("n", 1)[1]) for r in summary], dtype=float)
     ours = np.array([r["mean"] for r in summary])
     half = np.array([r["ci95"] for r in summary])
     paper = np.array([r["paper"] for r in summary])
-    save_plot(
+    return save_plot(
         path,
         [Series("ours", n, ours, kind="line+markers"),
          Series("ours - 95 %", n, ours - half, kind="markers"),
@@ -277,8 +278,9 @@ def run(
     only: tuple[str, ...] = (),
     duration_s: float | None = None,
     acceptance_seeds: int | None = None,
-) -> dict[str, list[dict]]:
-    """Run the study (``only``: a subset of the experiments) and write its files under ``out``.
+) -> StudySummary:
+    """Run the study (``only``: a subset of the experiments), write its files under ``out`` and
+    return its tables (summary.md's text).
 
     The acceptance table counts every run of the plan that is a world's own (no stack,
     controller or duration changed): the figure runs of a world are acceptance runs too.
@@ -291,7 +293,7 @@ def run(
     out.mkdir(parents=True, exist_ok=True)
     flat = [row for task in unique for row in rows[task]]
     write_csv(out / "runs.csv", RUN_COLUMNS, ([r.get(c, "") for c in RUN_COLUMNS] for r in flat))
-    report: dict[str, list[dict]] = {}
+    files = [out / "runs.csv"]
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
         if name == "acceptance":
@@ -301,13 +303,12 @@ def run(
         else:
             table = summarise(name, runs, rows)
             columns = SUMMARY_COLUMNS
-        report[name] = table
         write_csv(out / f"{name}.csv", columns, ([r.get(c, "") for c in columns] for r in table))
+        files.append(out / f"{name}.csv")
         text += [f"## {name}", "", _table(table, columns), ""]
         if name in ("fig4a", "fig4b"):
-            _curves_png(out / f"{name}.png", name, runs, rows)
+            files.append(_curves_png(out / f"{name}.png", name, runs, rows))
         if name == "table1":
-            _table1_png(out / "table1.png", table)
+            files.append(_table1_png(out / "table1.png", table))
     (out / "summary.md").write_text("\n".join(text))
-    print("\n".join(text))
-    return report
+    return StudySummary("\n".join(text), (*files, out / "summary.md"))

@@ -34,6 +34,7 @@ from lfbullet.parallel import evaluate
 from lfbullet.registry import stacks
 from lfbullet.results import write_csv
 from lfbullet.simulation import Simulation
+from lfbullet.studies.summary import StudySummary
 from lfbullet.world import load_world
 from lfbullet.world.spec import PayloadSpec, WorldSpec
 
@@ -244,7 +245,7 @@ def run(
     controllers: tuple[str, ...] = tuple(CONTROLLERS),
     conditions: tuple[str, ...] = CONDITIONS,
     iterations: int | None = None,
-) -> list[dict[str, Any]]:
+) -> StudySummary:
     """Every controller × condition × seed; writes the CSVs, the table and the plots.
 
     ``iterations`` overrides the leader's PSO iterations (a smoke run's shortcut).
@@ -279,9 +280,9 @@ def run(
     text = table(rows)
     (out / "table.md").write_text(text, encoding="utf-8")
     pngs = _plots(out, rows, controllers, conditions)
-    print(f"Li & Chen 2005 tracking study: {len(tasks)} runs ({seeds} seeds), {world_path}")
-    print("The paper reports no tracking figures (its Fig. 2a shows the traces only).")
-    print(text)
-    print("wrote " + ", ".join(str(p) for p in [out / "runs.csv", out / "series.csv",
-                                                 out / "table.md", *pngs]))  # fmt: skip
-    return rows
+    head = [
+        f"Li & Chen 2005 tracking study: {len(tasks)} runs ({seeds} seeds), {world_path}",
+        "The paper reports no tracking figures (its Fig. 2a shows the traces only).",
+    ]
+    files = (out / "runs.csv", out / "series.csv", out / "table.md", *pngs)
+    return StudySummary("\n".join([*head, text]), files)

@@ -2,7 +2,8 @@
 
 The table is read from README.md itself, so a command added there is tested too: a study script
 takes --quick (a smoke run of its whole pipeline in seconds) and --out; run_world.py takes
---duration and --out. Options the README shows in brackets are tried as well.
+--duration and --out. Options the README shows in brackets are tried as well, and every file a
+study's closing ``wrote ...`` line names must exist.
 """
 
 from __future__ import annotations
@@ -48,3 +49,8 @@ def test_readme_command_runs_quickly(command, tmp_path):
     assert proc.returncode == 0, f"{' '.join(command)}: {proc.stderr[-2000:]}"
     assert "Traceback" not in proc.stderr
     assert any((tmp_path / "out").iterdir())
+    for line in proc.stdout.splitlines():  # a study's closing ``wrote a, b, c`` line
+        if line.startswith("wrote "):
+            named = line.removeprefix("wrote ").split(", ")
+            missing = [p for p in named if not (REPO / p).is_file()]
+            assert not missing, f"{' '.join(command)} says it wrote {missing}"

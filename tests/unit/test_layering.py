@@ -1,5 +1,6 @@
 """House rules checked on the AST of every module: the layer table, pybullet only in sim/, cv2
-only in render/, no unseeded or global random state, no cycle workarounds.
+only in render/, no unseeded or global random state, no cycle workarounds, and library code
+returns data: only the command line (lfbullet.cli; scripts/ are outside the package) prints.
 
 :func:`violations` reads every ``*.py`` under a package root without importing it, resolves every
 import — plain, ``from``, relative, ``from lfbullet import sim`` (a submodule), and
@@ -66,6 +67,8 @@ LAYERS: dict[int, tuple[str, ...]] = {
 ENGINE_FREE = ("lfbullet.recorder", "lfbullet.metrics", "lfbullet.results")
 ON_BOARD = ("lfbullet.agents", "lfbullet.control", "lfbullet.estimation", "lfbullet.planning")
 ONLY_IN = {"pybullet": "lfbullet.sim", "pybullet_data": "lfbullet.sim", "cv2": "lfbullet.render"}
+# The one module that may print (or hand ``print`` on as a callback); studies return their text.
+PRINTS_IN = "lfbullet.cli"
 # numpy.random names that hold no global state (a Generator must still be given a seed).
 SEEDED_NP_RANDOM = {"Generator", "SeedSequence", "BitGenerator", "PCG64", "default_rng"}
 
@@ -193,6 +196,20 @@ def random_state(root: Path) -> list[str]:
     return bad
 
 
+def prints(root: Path) -> list[str]:
+    """Every use of the builtin ``print`` (a call, or ``print`` passed on or set as a default)
+    outside :data:`PRINTS_IN`."""
+    bad = []
+    for path in sorted(root.rglob("*.py")):
+        module, _ = _module_name(root, path)
+        if unit(module) == PRINTS_IN:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Name) and node.id == "print":
+                bad.append(f"{module}:{node.lineno}: print in library code (return the text)")
+    return bad
+
+
 def _is_np_random(node: ast.expr) -> bool:
     return (
         isinstance(node, ast.Attribute)
@@ -237,7 +254,7 @@ def violations(root: Path) -> list[str]:
         if unit(imp.module) != unit(imp.target):
             edges.add((unit(imp.module), unit(imp.target)))
     bad += [f"import cycle between {c}" for c in _cycles(edges)]
-    return list(dict.fromkeys(bad + random_state(root)))
+    return list(dict.fromkeys(bad + random_state(root) + prints(root)))
 
 
 def test_the_package_keeps_the_house_rules():
@@ -326,6 +343,12 @@ BYPASSES = {
         "pybullet engine",
     ),
     "global numpy random": ("control/fuzzy.py", "_X = np.random.normal()\n", "numpy.random"),
+    "a study that prints": ("studies/swarm.py", "def _show(text):\n    print(text)\n", "print"),
+    "print handed on as a callback": (
+        "studies/fuzzy.py",
+        "def _sweep(report=print):\n    report('done')\n",
+        "print",
+    ),
     "a cycle inside one layer": (
         "control/wheels.py",
         "from lfbullet.planning import potential\n",

@@ -10,9 +10,11 @@ import pytest
 
 from lfbullet.planning.pso import Swarm
 from lfbullet.studies.pso_noise import spread, spread_difference
-from lfbullet.studies.pso_tuning import main
 from lfbullet.studies.tuning_scores import held_back_seeds, interval95
 from lfbullet.tuner.run import SEED_LIMIT, CourseVariant, pbest_spread
+from tests.helpers import script_main
+
+main = script_main("study_pso_tuning")
 
 
 def test_interval_is_the_student_t_half_width():
