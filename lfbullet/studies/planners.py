@@ -190,7 +190,8 @@ def _cell(rows: list[dict[str, Any]]) -> dict[str, float]:
     }
 
 
-def _f(x: float, digits: int = 2) -> str:
+def cell_text(x: float, digits: int = 2) -> str:
+    """A table cell: x to ``digits`` decimals, a dash for NaN (no data)."""
     return "–" if x != x else f"{x:.{digits}f}"
 
 
@@ -235,7 +236,7 @@ def table_i(rows: list[dict[str, Any]], cost: str) -> str:
             for p in PLANNERS:
                 paper = PAPER_TABLE_I[(block, PAPER_COLUMN.get(p, p))].get(key)
                 for i, role in enumerate(("leader", "follower")):
-                    ours = _f(cells[(p, role)][key], digits)
+                    ours = cell_text(cells[(p, role)][key], digits)
                     line += f" {ours} ({paper[i]}) |" if paper else f" {ours} |"
             out.append(line)
         out.append("")
@@ -256,11 +257,15 @@ def per_world(rows: list[dict[str, Any]], worlds: tuple[str, ...] = WORLDS) -> s
                     c = _cell(_select(rows, world=w, cost=cost, planner=p, role=role))
                     if c["success"] != c["success"]:
                         continue
-                    values = [w, cost, p, role, _f(c["success"]), _f(c["time"])]
-                    values += [_f(c["iters"], 0), _f(c["length"]), _f(c["ratio"], 3)]
-                    values += [_f(c["smooth"])]
+                    values = [w, cost, p, role, cell_text(c["success"]), cell_text(c["time"])]
+                    values += [
+                        cell_text(c["iters"], 0),
+                        cell_text(c["length"]),
+                        cell_text(c["ratio"], 3),
+                    ]
+                    values += [cell_text(c["smooth"])]
                     values += [f"{c[k]:.0f}" for k in ("static_hits", "moving_hits", "robot_hits")]
-                    values += [_f(c["kb"], 1), _f(c["cpu"])]
+                    values += [cell_text(c["kb"], 1), cell_text(c["cpu"])]
                     out.append("| " + " | ".join(values) + " |")
     return "\n".join(out) + "\n"
 
@@ -276,8 +281,15 @@ def sweep_table(rows: list[dict[str, Any]]) -> str:
         for p in PLANNERS:
             for n in SWEEP_SIZES:
                 c = _cell(_select(rows, world=w, planner=p, particles=n, role="leader"))
-                values = [w, p, str(n), _f(c["success"]), _f(c["time"]), _f(c["iters"], 0)]
-                out.append("| " + " | ".join([*values, _f(c["ratio"], 3)]) + " |")
+                values = [
+                    w,
+                    p,
+                    str(n),
+                    cell_text(c["success"]),
+                    cell_text(c["time"]),
+                    cell_text(c["iters"], 0),
+                ]
+                out.append("| " + " | ".join([*values, cell_text(c["ratio"], 3)]) + " |")
     return "\n".join(out) + "\n"
 
 
