@@ -240,6 +240,11 @@ class Swarm:
         self._reinit_pending = False
 
     # -- ask / tell ------------------------------------------------------------------------
+    @property
+    def max_rows(self) -> int:
+        """The most rows ask() returns: the particles, their personal bests and the best."""
+        return len(self._eval)
+
     def ask(self) -> np.ndarray:
         """Positions to evaluate (read-only view): n particle rows, then any extra rows."""
         n = self.n

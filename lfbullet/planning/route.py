@@ -151,9 +151,7 @@ class RoutePlanner:
         rays = (len(ring.angles) if ring.angles else ring.rays) if ring is not None else 0
         self.grid: SensedGrid | None = None
         self.scan_cost: ScanCost | None = None
-        if p.cost == "paper":
-            self.scan_cost = ScanCost(p.paper, rays)
-        else:
+        if p.cost != "paper":
             centre = (0.5 * (start.x + goal[0]), 0.5 * (start.y + goal[1]))
             self.grid = SensedGrid(p.grid, centre, goal)
             if known is not None:
@@ -166,6 +164,8 @@ class RoutePlanner:
         self.swarm = Swarm(
             variant, self._lo, self._hi, p.particles, rng, budget=p.schedule_iterations
         )
+        if p.cost == "paper":
+            self.scan_cost = ScanCost(p.paper, rays, self.swarm.max_rows)
         self._frac = (np.arange(1, _SAMPLES + 1) / _SAMPLES)[None, :]
         self._pose = start
         self._prev_bearing = start.yaw

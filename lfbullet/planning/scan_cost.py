@@ -21,7 +21,8 @@ about the robot's body radius plus its stopping distance.
 
 There is no memory of earlier scans and no geodesic, so a concave obstacle between the robot and
 the goal is a local minimum the robot drives into: the premature convergence Tutuko et al. 2019
-reports for OPSO. The points live in a buffer allocated once.
+reports for OPSO. The points and the (particles × points) work arrays live in buffers allocated
+once, so a tick allocates only per-particle vectors (the per-tick memory Table I reports).
 """
 
 from __future__ import annotations
@@ -56,11 +57,13 @@ class ScanCostParams:
 class ScanCost:
     """f(w) over the latest scan's obstacle points; see the module docstring."""
 
-    def __init__(self, params: ScanCostParams, rays: int) -> None:
+    def __init__(self, params: ScanCostParams, rays: int, rows: int) -> None:
+        """``rays``: the ring's rays; ``rows``: the most candidates one call evaluates."""
         self.params = params
         self._points = np.empty((max(rays, 1), 2))
         self.points = self._points[:0]
         self._hit_rays = np.zeros(max(rays, 1), dtype=bool)
+        self._work = np.empty((6, rows, max(rays, 1)))
 
     def update(self, pose: Pose2D, scan: RangeScan, ignore: np.ndarray | None = None) -> bool:
         """Take this scan's hits as the obstacle points; True if the set of hit rays changed."""
@@ -74,6 +77,7 @@ class ScanCost:
         if len(keep) > len(self._points):
             self._points = np.empty((len(keep), 2))
             self._hit_rays = np.zeros(len(keep), dtype=bool)
+            self._work = np.empty((6, self._work.shape[1], len(keep)))
         k = int(keep.sum())
         self._points[:k, 0] = hx[keep]
         self._points[:k, 1] = hy[keep]
@@ -92,16 +96,42 @@ class ScanCost:
         f = np.hypot(x[:, 0] - gx, x[:, 1] - gy) - np.hypot(pose.x - gx, pose.y - gy)
         overshoot = np.maximum(np.hypot(x[:, 0] - pose.x, x[:, 1] - pose.y) - step_m, 0.0)
         f += p.step_weight * overshoot * overshoot
-        if len(self.points):
-            ox = self.points[None, :, 0] - pose.x  # (1, k) obstacle points from the robot
-            oy = self.points[None, :, 1] - pose.y
-            mx, my = x[:, 0, None] - pose.x, x[:, 1, None] - pose.y  # (n, 1) the moves
-            intrusion = np.maximum(p.safe_m - np.hypot(mx - ox, my - oy), 0.0)
-            penalty = (intrusion * intrusion).sum(axis=1)
+        n, k = len(x), len(self.points)
+        if k:
+            if n > self._work.shape[1]:
+                self._work = np.empty((6, n, self._work.shape[2]))
+            # (n, k) work arrays and every operation between equal shapes: numpy materialises a
+            # broadcast operand of a ufunc into a temporary of the full shape, copyto does not.
+            mx, my, ox, oy, u, v = self._work[:, :n, :k]
+            np.copyto(mx, x[:, 0, None] - pose.x)  # the moves w − p
+            np.copyto(my, x[:, 1, None] - pose.y)
+            np.copyto(ox, self.points[None, :, 0] - pose.x)  # the obstacle points o − p
+            np.copyto(oy, self.points[None, :, 1] - pose.y)
+            penalty = _squared_intrusion(
+                np.subtract(mx, ox, out=u), np.subtract(my, oy, out=v), p.safe_m
+            )
             # Closest point of the segment to each obstacle point: p + t (w − p), t in [0, 1].
-            t = (ox * mx + oy * my) / np.maximum(mx * mx + my * my, 1e-12)
+            t = np.multiply(mx, ox, out=u)
+            t += np.multiply(my, oy, out=v)
+            np.multiply(mx, mx, out=v)
+            v += np.multiply(my, my, out=ox)
+            np.maximum(v, 1e-12, out=v)
+            t /= v
             np.clip(t, 0.0, 1.0, out=t)
-            intrusion = np.maximum(p.pass_m - np.hypot(t * mx - ox, t * my - oy), 0.0)
-            penalty += (intrusion * intrusion).sum(axis=1)
+            np.copyto(ox, self.points[None, :, 0] - pose.x)  # (ox was scratch)
+            mx *= t
+            mx -= ox
+            my *= t
+            my -= oy
+            penalty += _squared_intrusion(mx, my, p.pass_m)
             f += p.obstacle_weight * penalty
         return f
+
+
+def _squared_intrusion(dx: np.ndarray, dy: np.ndarray, radius: float) -> np.ndarray:
+    """Σ over points of max(0, radius − ||(dx, dy)||)² per row; overwrites dx."""
+    np.hypot(dx, dy, out=dx)
+    np.subtract(radius, dx, out=dx)
+    np.maximum(dx, 0.0, out=dx)
+    np.multiply(dx, dx, out=dx)
+    return dx.sum(axis=1)

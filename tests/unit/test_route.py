@@ -129,7 +129,7 @@ def test_a_moving_robot_is_not_reported_stuck():
 def test_paper_cost_is_distance_gain_plus_scan_penalty():
     """Closed form of the per-step fitness at hand-placed candidates (one obstacle point)."""
     params = ScanCostParams(obstacle_weight=50.0, safe_m=0.1, pass_m=0.06, step_weight=10.0)
-    cost = ScanCost(params, rays=1)
+    cost = ScanCost(params, rays=1, rows=2)  # fewer than the rows: its buffers grow
     pose = Pose2D(0.0, 0.0, 0.0)
     # One ray straight ahead hitting at 0.3 m from the centre (origin radius 0.05).
     scan = RangeScan(np.array([0.0]), np.array([0.25]), np.array([True]), 0.6, 0.05)
@@ -150,6 +150,7 @@ def test_paper_cost_is_distance_gain_plus_scan_penalty():
         + 10.0 * (np.hypot(0.4, 0.04) - 0.15) ** 2,
     ]
     assert f == pytest.approx(expected)
+    assert cost(x, pose, (1.0, 0.0), 0.15) == pytest.approx(expected)  # reused buffers
     # No memory: a scan without hits removes the penalty.
     empty = RangeScan(np.array([0.0]), np.array([0.6]), np.array([False]), 0.6, 0.05)
     assert cost.update(pose, empty)
