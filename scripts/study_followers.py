@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
-    text = followers.main(
+    summary = followers.main(
         a.out,
         {n: worlds[n] for n in names},
         a.seeds,
@@ -85,8 +85,7 @@ def main(argv: list[str] | None = None) -> int:
         a.workers,
         a.baseline,
     )
-    print(text)
-    print(f"wrote {a.out / 'runs.csv'}, {a.out / 'contacts.csv'}, {a.out / 'table.md'}")
+    print(summary)
     return 0
 
 

@@ -28,6 +28,7 @@ from lfbullet.parallel import Backend, evaluate
 from lfbullet.results import build_results, write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.studies.planners import cell_text, configured
+from lfbullet.studies.summary import StudySummary
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
@@ -233,8 +234,8 @@ def main(
     backend: Backend = "process",
     workers: int | None = 2,
     baseline: Path | None = None,
-) -> str:
-    """Run the study into ``out``; returns table.md's text."""
+) -> StudySummary:
+    """Run the study into ``out``: table.md's text and the files written."""
     tasks = tasks_for(worlds, seeds, planners, costs)
     runs = evaluate(run_one, tasks, backend, workers, progress="study_followers")
     rows = [row for result, _ in runs for row in result]
@@ -246,4 +247,4 @@ def main(
     )
     text = table(rows, read_rows(baseline) if baseline else ())
     (out / "table.md").write_text(text, encoding="utf-8")
-    return text
+    return StudySummary(text, (out / "runs.csv", out / "contacts.csv", out / "table.md"))
