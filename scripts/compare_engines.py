@@ -14,22 +14,14 @@ from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import engines  # noqa: E402
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", type=Path, default=Path("runs/engines.csv"), help="CSV written here")
     add_parallel_arguments(ap)
-    args = ap.parse_args()
-    table = engines.compare(ROOT / "worlds", args.backend, args.workers)
-    print(engines.markdown(table))
-    engines.write_csv(table, args.out)
-    within = all(
-        abs(r["path_diff_pct"]) <= 3.0
-        and r["success_dynamic"] == r["success_kinematic"]
-        and r["collisions_dynamic"] == r["collisions_kinematic"]
-        for r in table
-    )
-    print(f"\nall robots agree (success, collisions, path within 3 %): {within}; CSV: {args.out}")
+    args = ap.parse_args(argv)
+    print(engines.run(ROOT / "worlds", args.out, args.backend, args.workers))
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -7,18 +7,20 @@ both engines with the relative difference. Used for the fidelity table of docs/k
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 from pathlib import Path
 from typing import Any
 
 from lfbullet.metrics import robot_metrics
 from lfbullet.parallel import evaluate
+from lfbullet.results import write_csv
 from lfbullet.simulation import Simulation
 from lfbullet.studies.planners import WORLDS  # the route-planner reproduction's worlds
+from lfbullet.studies.summary import StudySummary
 from lfbullet.world import load_world
 
 ENGINES = ("dynamic", "kinematic")
+PATH_AGREEMENT_PCT = 3.0  # the fidelity target of docs/kinematic.md
 
 
 def run_one(task: tuple[str, str]) -> list[dict[str, Any]]:
@@ -71,6 +73,7 @@ def compare(worlds_dir: Path, backend: str, workers: int | None) -> list[dict[st
 
 
 def markdown(table: list[dict[str, Any]]) -> str:
+    """The comparison as the markdown table of BENCHMARKS.md."""
     rows = [
         "| world | robot | success dyn / kin | collisions dyn / kin | path dyn m | path kin m "
         "| diff |",
@@ -85,9 +88,23 @@ def markdown(table: list[dict[str, Any]]) -> str:
     return "\n".join(rows)
 
 
-def write_csv(table: list[dict[str, Any]], path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(table[0]))
-        writer.writeheader()
-        writer.writerows(table)
+def agree(table: list[dict[str, Any]], path_pct: float = PATH_AGREEMENT_PCT) -> bool:
+    """Every robot: the same success and collisions on both engines, path within ``path_pct``."""
+    return all(
+        abs(r["path_diff_pct"]) <= path_pct
+        and r["success_dynamic"] == r["success_kinematic"]
+        and r["collisions_dynamic"] == r["collisions_kinematic"]
+        for r in table
+    )
+
+
+def run(worlds_dir: Path, out: Path, backend: str, workers: int | None) -> StudySummary:
+    """Compare the engines on the worlds in ``worlds_dir``; write the table to ``out`` (CSV)."""
+    table = compare(worlds_dir, backend, workers)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_csv(out, list(table[0]), ([r[k] for k in table[0]] for r in table))
+    verdict = (
+        f"all robots agree (success, collisions, path within {PATH_AGREEMENT_PCT:g} %): "
+        f"{agree(table)}"
+    )
+    return StudySummary(f"{markdown(table)}\n\n{verdict}", (out,))
