@@ -20,6 +20,7 @@ import signal
 import sys
 import time
 import traceback
+from collections.abc import Callable
 from pathlib import Path
 
 from lfbullet.files import (
@@ -344,6 +345,24 @@ def _terminate(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
+def bad_input(error: Exception) -> int:
+    """Report bad input as every command does: one line ``lfbullet: file: field: message`` on
+    stderr; returns the exit code, 2."""
+    print(f"lfbullet: {one_line(str(error))}", file=sys.stderr)
+    return 2
+
+
+def run_study(study: Callable[[], object]) -> int:
+    """A study script's ending: print what ``study()`` returns (its StudySummary) and exit 0, or
+    report a bad world file (:class:`WorldError`) with :func:`bad_input` and exit 2."""
+    try:
+        summary = study()
+    except WorldError as error:
+        return bad_input(error)
+    print(summary)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     rendering = bool(argv) and argv[0] == "render"
@@ -352,8 +371,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return render_run(args) if rendering else run_world(args)
     except (WorldError, UsageError, RunDirBusy) as error:
-        print(f"lfbullet: {one_line(str(error))}", file=sys.stderr)
-        return 2
+        return bad_input(error)
     except KeyboardInterrupt:  # outside the loop (loading, writing): nothing half-written
         print("lfbullet: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -13,8 +13,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import localization  # noqa: E402
-from lfbullet.world import WorldError  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -30,15 +30,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="smoke run: a 2-point grid per filter")
     args = ap.parse_args(argv)
     out = args.out or ("runs/localization_clean" if args.clean else "runs/localization")
-    try:
-        summary = localization.run(
+    return run_study(
+        lambda: localization.run(
             args.world, args.seed, out, clean=args.clean, grid=not args.no_grid, quick=args.quick
         )
-    except WorldError as error:
-        print(error, file=sys.stderr)
-        return 2
-    print(summary)
-    return 0
+    )
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
-"""Regenerate the Tutuko et al. 2019 OPSO/GPSO/DPSO comparison under runs/study_planners/ (slow:
-minutes).
+#!/usr/bin/env python3
+"""Tutuko et al. 2019 OPSO/GPSO/DPSO comparison, under runs/study_planners/ (slow: minutes).
 
 nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend process|ray]
     [--sweep-seeds 3]
@@ -14,14 +14,16 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.studies.planners import WORLDS, main  # noqa: E402
+from lfbullet.cli import run_study  # noqa: E402
+from lfbullet.parallel import add_parallel_arguments  # noqa: E402
+from lfbullet.studies import planners  # noqa: E402
 
-if __name__ == "__main__":
+
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--sweep-seeds", type=int, default=3)
-    p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--backend", choices=("process", "ray", "serial"), default="process")
+    add_parallel_arguments(p, workers=2)
     p.add_argument("--probe-seeds", type=int, default=2, help="runs probed for convergence")
     p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
     p.add_argument("--worlds", help="comma-separated subset of the study's worlds")
@@ -29,21 +31,28 @@ if __name__ == "__main__":
     p.add_argument(
         "--quick", action="store_true", help="smoke run: static_simple, one seed, no sweep/panels"
     )
-    a = p.parse_args()
+    a = p.parse_args(argv)
+    worlds = tuple(a.worlds.split(",")) if a.worlds else planners.WORLDS
+    unknown = [w for w in worlds if w not in planners.WORLDS]
+    if unknown:
+        known = ", ".join(planners.WORLDS)
+        p.error(f"--worlds: unknown {', '.join(unknown)} (the study's worlds: {known})")
     if a.quick:
         a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 1, True
-    table = main(
-        a.out,
-        seeds=a.seeds,
-        workers=a.workers,
-        sweep_seeds=a.sweep_seeds,
-        probe_seeds=a.probe_seeds,
-        with_panels=not a.no_panels,
-        backend=a.backend,
-        worlds=("static_simple",)
-        if a.quick
-        else tuple(a.worlds.split(","))
-        if a.worlds
-        else WORLDS,
+        worlds = ("static_simple",)
+    return run_study(
+        lambda: planners.main(
+            a.out,
+            seeds=a.seeds,
+            workers=a.workers,
+            sweep_seeds=a.sweep_seeds,
+            probe_seeds=a.probe_seeds,
+            with_panels=not a.no_panels,
+            backend=a.backend,
+            worlds=worlds,
+        )
     )
-    print(table)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

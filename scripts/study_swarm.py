@@ -3,6 +3,7 @@
 
 nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process|ray]
                                    [--only fig4a fig4b table1 compare acceptance] [--out DIR]
+                                   [--quick]
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import swarm  # noqa: E402
 
 EXPERIMENTS = ("fig4a", "fig4b", "table1", "compare", "acceptance")
+QUICK_DURATION_S = 2.0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -31,9 +33,15 @@ def main(argv: list[str] | None = None) -> int:
         "--duration", type=float, help="run the figure and table runs exactly this long (s)"
     )
     p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))
+    quick = f"smoke run: one seed, every run {QUICK_DURATION_S:g} s long"
+    p.add_argument("--quick", action="store_true", help=quick)
     a = p.parse_args(argv)
     if a.seeds < 1 or (a.acceptance_seeds is not None and a.acceptance_seeds < 1):
         p.error("--seeds and --acceptance-seeds must be at least 1")
+    own_duration = None
+    if a.quick:
+        a.seeds, a.acceptance_seeds = 1, 1
+        a.duration = own_duration = QUICK_DURATION_S
     summary = swarm.run(
         a.out,
         a.seeds,
@@ -42,6 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         only=tuple(a.only),
         duration_s=a.duration,
         acceptance_seeds=a.acceptance_seeds,
+        own_duration_s=own_duration,
     )
     print(summary)
     return 0

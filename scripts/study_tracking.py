@@ -13,9 +13,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import tracking  # noqa: E402
-from lfbullet.world import WorldError  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -34,14 +34,9 @@ def main(argv: list[str] | None = None) -> int:
     seeds, conditions, iterations = a.seeds, tuple(a.conditions), None
     if a.quick:
         seeds, conditions, iterations = 1, ("nominal", "payload+disturbance"), 100
-    try:
-        summary = tracking.run(a.world, seeds, a.out, a.backend, a.workers,
-                               tuple(a.controllers), conditions, iterations)  # fmt: skip
-    except WorldError as error:
-        print(error, file=sys.stderr)
-        return 2
-    print(summary)
-    return 0
+    controllers = tuple(a.controllers)
+    return run_study(lambda: tracking.run(a.world, seeds, a.out, a.backend, a.workers,
+                                          controllers, conditions, iterations))  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -136,14 +136,19 @@ def mean_interval(values: list[float]) -> tuple[float, float]:
 
 
 def experiments(
-    seeds: int, duration_s: float | None = None, acceptance_seeds: int | None = None
+    seeds: int,
+    duration_s: float | None = None,
+    acceptance_seeds: int | None = None,
+    own_duration_s: float | None = None,
 ) -> dict[str, list[SwarmRun]]:
     """Every experiment's runs; a run shared by two experiments is listed in both (and run once).
 
     The figure and table runs last until the leader is at its goal (about 48 s here; the paper
     averages over 45 s), so they are the acceptance runs of their worlds too; ``duration_s``
     runs them for exactly that long instead. ``acceptance_seeds`` (default ``seeds``) is the
-    number of seeds of the worlds no figure uses.
+    number of seeds of the worlds no figure uses. ``own_duration_s`` runs the rest, which keep
+    their world's stop rule (the comparison and the acceptance runs), exactly that long instead
+    (a smoke run: no leader gets to its goal in a few seconds).
     """
     s = range(seeds)
     d = duration_s
@@ -158,11 +163,12 @@ def experiments(
                   for w in ("swarm/laplacian_e4", "swarm/laplacian_e8", "swarm_obstacles")
                   for k in s],
         "table1": [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d) for n in (3, 5, 7) for k in s],
-        "compare": [SwarmRun(w, k, follower=f)
+        "compare": [SwarmRun(w, k, follower=f, duration_s=own_duration_s)
                     for w, f in (("swarm_crossing", None), ("swarm_crossing", "laplacian_follower"),
                                  ("swarm_obstacles", None), ("swarm_obstacles", "mataric_follower"))
                     for k in s],
-        "acceptance": [SwarmRun(w, k) for w in bundled for k in range(acceptance_seeds or seeds)],
+        "acceptance": [SwarmRun(w, k, duration_s=own_duration_s)
+                       for w in bundled for k in range(acceptance_seeds or seeds)],
     }  # fmt: skip
 
 
@@ -278,14 +284,16 @@ def run(
     only: tuple[str, ...] = (),
     duration_s: float | None = None,
     acceptance_seeds: int | None = None,
+    own_duration_s: float | None = None,
 ) -> StudySummary:
     """Run the study (``only``: a subset of the experiments), write its files under ``out`` and
     return its tables (summary.md's text).
 
-    The acceptance table counts every run of the plan that is a world's own (no stack,
-    controller or duration changed): the figure runs of a world are acceptance runs too.
+    The acceptance table counts every run of the plan that is a world's own (no stack or
+    controller changed, run to its stop rule or for ``own_duration_s``): the figure runs of a
+    world are acceptance runs too.
     """
-    every = experiments(seeds, duration_s, acceptance_seeds)
+    every = experiments(seeds, duration_s, acceptance_seeds, own_duration_s)
     plan = {k: v for k, v in every.items() if not only or k in only}
     unique = list(dict.fromkeys(task for runs in plan.values() for task in runs))
     results = evaluate(run_one, unique, backend=backend, workers=workers, progress="swarm study")
@@ -297,7 +305,8 @@ def run(
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
         if name == "acceptance":
-            own = [t for t in unique if t == SwarmRun(t.world, t.seed)]
+            own = [t for t in unique
+                   if t == SwarmRun(t.world, t.seed, duration_s=own_duration_s)]  # fmt: skip
             table = acceptance(own, rows)
             columns = ACCEPT_COLUMNS
         else:
