@@ -234,7 +234,8 @@ class FormationFollower(Agent):
         self._read_inbox(obs)
         broadcast = {"pose": [pose.x, pose.y, pose.yaw], "rank": self.rank}
         if obs.ring is not None:
-            scan = _without_mates(obs.ring, pose, [m[:2] for m in self._mates.values()])
+            mates = [m[:2] for m in self._mates.values()]
+            scan = _without_mates(obs.ring, pose, mates)
             # Only what lies ahead turns the robot: a turn away from an obstacle behind it
             # would fight the law's turn towards the slot and can pin the robot in place.
             ahead = replace(scan, hits=scan.hits & (np.abs(scan.angles) < 0.5 * math.pi))
@@ -244,7 +245,8 @@ class FormationFollower(Agent):
             self._rear = front_range(behind)
             self._scan = scan
             if p.avoid_movers:
-                self._tracker.update(pose, scan, obs.t)
+                hidden = np.asarray(mates, dtype=float).reshape(-1, 2)
+                self._tracker.update(pose, scan, obs.t, hidden, _MATE_RADIUS_M)
             if np.any(scan.hits & (scan.ranges < p.trail_m)):
                 self._near_until = obs.t + p.trail_hold_s
         self._t = obs.t

@@ -7,10 +7,13 @@ along a wall do not). A blob's centre is that of the disc of radius ``radius_m``
 outer hit points, or, seen by one ray, its hit pushed ``radius_m`` out along the ray (the centre of
 a round obstacle stays put while the robot drives past a static one, unlike the hit points). Blobs
 are matched to tracks by nearest predicted centre within ``gate_m``; a track's velocity is the
-least-squares slope of its centres over the last ``window_s``; when a track's estimate changes kind
-(one ray ↔ a disc through two) its history is shifted to the new estimate, so the switch is no jump
-(a static post would seem to move). Tracks seen within ``fresh_s`` and moving between
-``min_speed_mps`` and ``max_speed_mps`` are movers. Everything lives in fixed arrays.
+least-squares slope of its centres over the last ``window_s`` with one intercept per kind of
+estimate (one ray, disc through two hits): the offset between the two kinds is a bias, not motion
+(a static post would seem to move when a second ray hits it, and a mover seen by one and two rays
+in turn from a turning robot would seem to race). Across a gap in a track's history (hidden,
+missed) its last velocity is held until the window holds enough new samples. Tracks seen within
+``fresh_s`` — or possibly hidden by a team mate, whose hits were taken out of the scan — and moving
+between ``min_speed_mps`` and ``max_speed_mps`` are movers. Everything lives in fixed arrays.
 
 :func:`choose_motion` is a velocity obstacle (Fiorini & Shiller 1998, "Motion planning in dynamic
 environments using velocity obstacles") over heading AND speed, for a differential-drive robot:
@@ -141,7 +144,8 @@ class MoverTracker:
         self._count = np.zeros(_TRACKS, dtype=int)
         self._last = np.full(_TRACKS, -np.inf)
         self.velocity = np.zeros((_TRACKS, 2))
-        self._rays = np.zeros(_TRACKS, dtype=int)
+        self._disc = np.zeros((_TRACKS, _HISTORY), dtype=bool)  # centre from two hits
+        self._hidden = np.full(_TRACKS, -np.inf)  # last time possibly hidden by a team mate
         self._static = np.zeros(_TRACKS, dtype=bool)  # once seen wider than a mover
 
     def blobs(self, pose: Pose2D, scan: RangeScan) -> tuple[np.ndarray, np.ndarray]:
@@ -203,8 +207,18 @@ class MoverTracker:
             not scan.hits[i] or scan.ranges[i] >= nearest + self.params.depth_m for i in sides
         )
 
-    def update(self, pose: Pose2D, scan: RangeScan, t: float) -> None:
-        """Add one scan taken at time t (s) from ``pose``."""
+    def update(
+        self,
+        pose: Pose2D,
+        scan: RangeScan,
+        t: float,
+        hidden: np.ndarray | None = None,
+        hidden_m: float = 0.0,
+    ) -> None:
+        """Add one scan taken at time t (s) from ``pose``. ``hidden`` (k, 2): centres of discs
+        of radius ``hidden_m`` (m) whose hits were taken out of the scan (team mates); a track
+        unseen now whose predicted centre is within hidden_m + radius_m of one may be hidden
+        by it, and stays avoided (see :meth:`movers`)."""
         p = self.params
         stale = t - self._last > p.window_s
         self._count[stale] = 0
@@ -213,28 +227,37 @@ class MoverTracker:
             live = np.flatnonzero(self._count > 0)
             k = -1
             if live.size:
-                last = self._xy[live, (self._count[live] - 1) % _HISTORY]
-                predicted = last + self.velocity[live] * (t - self._last[live])[:, None]
-                d = np.hypot(*(predicted - centre).T)
+                d = np.hypot(*(self._predicted(live, t) - centre).T)
                 j = int(np.argmin(d))
                 if d[j] < p.gate_m and self._last[live[j]] < t:
                     k = int(live[j])
-                    if (rays > 1) != (self._rays[k] > 1):  # the centre estimate changed kind:
-                        self._xy[k] += centre - predicted[j]  # move the history, no jump
             if k < 0:
                 free = np.flatnonzero(self._count == 0)
                 k = int(free[0]) if free.size else int(np.argmin(self._last))
                 self._count[k] = 0
                 self._static[k] = False
+                self.velocity[k] = 0.0
             slot = self._count[k] % _HISTORY
             self._xy[k, slot] = centre
             self._t[k, slot] = t
+            self._disc[k, slot] = rays > 1
             self._count[k] += 1
             self._last[k] = t
-            self._rays[k] = rays
             self._static[k] |= rays < 0
-            self.velocity[k] = self._slope(k, t)
+            slope = self._slope(k, t)
+            if slope is not None:  # else held: a gap in the history keeps the last velocity
+                self.velocity[k] = slope
         self._drop_duplicates(t)
+        unseen = np.flatnonzero((self._count > 0) & (self._last < t))
+        if hidden is not None and len(hidden) and unseen.size:
+            gap = np.hypot(*(self._predicted(unseen, t)[:, None] - hidden[None]).transpose(2, 0, 1))
+            near = np.any(gap < hidden_m + p.radius_m, axis=1)
+            self._hidden[unseen[near]] = t
+
+    def _predicted(self, tracks: np.ndarray, t: float) -> np.ndarray:
+        """(k, 2) centres of the given tracks carried to time t at their velocities."""
+        last = self._xy[tracks, (self._count[tracks] - 1) % _HISTORY]
+        return last + self.velocity[tracks] * (t - self._last[tracks])[:, None]
 
     def _drop_duplicates(self, t: float) -> None:
         """End the tracks not seen at t that lie within gate_m of one seen at t: the same
@@ -251,35 +274,48 @@ class MoverTracker:
         self._count[gone] = 0
         self.velocity[gone] = 0.0
 
-    def _slope(self, k: int, t: float) -> np.ndarray:
-        """Least-squares velocity of track k over the last window_s (0 while too short)."""
-        m = min(int(self._count[k]), _HISTORY)
-        times, xy = self._t[k, :m], self._xy[k, :m]
-        recent = times >= t - self.params.window_s
-        times, xy = times[recent], xy[recent]
-        if len(times) < 3 or times.max() - times.min() < 0.5 * self.params.window_s:
-            return np.zeros(2)
-        return _fit(times, xy)
-
-    def movers(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """(positions now, velocities) of the tracks seen within ``fresh_s`` moving between
-        min_speed_mps and max_speed_mps (faster: a wall's end seen from a turning robot)."""
+    def _slope(self, k: int, t: float) -> np.ndarray | None:
+        """Least-squares velocity of track k over the last window_s, with one intercept per
+        kind of centre estimate (one ray, disc through two hits: their offset is a bias, not
+        motion); None while no kind has 3 samples over half the window."""
         p = self.params
-        live = (self._count > 0) & (t - self._last <= p.fresh_s)
+        m = min(int(self._count[k]), _HISTORY)
+        times, xy, disc = self._t[k, :m], self._xy[k, :m], self._disc[k, :m]
+        recent = times >= t - p.window_s
+        kinds = [recent & (disc == kind) for kind in (False, True)]
+        if not any(
+            np.count_nonzero(kind) >= 3 and np.ptp(times[kind]) >= 0.5 * p.window_s
+            for kind in kinds
+        ):
+            return None
+        return _fit(times[recent], xy[recent], disc[recent])
+    def movers(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """(positions now, velocities) of the tracks seen — or possibly hidden by a team mate —
+        within ``fresh_s``, moving between min_speed_mps and max_speed_mps (faster: a wall's
+        end seen from a turning robot)."""
+        p = self.params
+        recent = np.maximum(self._last, self._hidden)
+        live = (self._count > 0) & (t - recent <= p.fresh_s)
         speed = np.hypot(*self.velocity.T)
         live &= ~self._static & (speed >= p.min_speed_mps) & (speed <= p.max_speed_mps)
         idx = np.flatnonzero(live)
-        last = self._xy[idx, (self._count[idx] - 1) % _HISTORY]
-        return last + self.velocity[idx] * (t - self._last[idx])[:, None], self.velocity[idx]
+        return self._predicted(idx, t), self.velocity[idx]
 
 
-def _fit(times: np.ndarray, xy: np.ndarray) -> np.ndarray:
-    """Least-squares slope (2,) of positions xy (n, 2) over times (n,); 0 if fewer than 2."""
-    dt = times - times.mean()
+def _fit(times: np.ndarray, xy: np.ndarray, group: np.ndarray) -> np.ndarray:
+    """Least-squares common slope (2,) of positions xy (n, 2) over times (n,) with one
+    intercept per value of ``group`` (n,) bool: each group centred on its own means."""
+    dt = times.astype(float).copy()
+    dxy = xy.astype(float).copy()
+    for kind in (False, True):
+        sel = group == kind
+        if np.any(sel):
+            dt[sel] -= dt[sel].mean()
+            dxy[sel] -= dxy[sel].mean(axis=0)
     spread = float((dt * dt).sum())
-    if len(times) < 2 or spread <= 0.0:
+    if spread <= 0.0:
         return np.zeros(2)
-    return (dt[:, None] * (xy - xy.mean(axis=0))).sum(axis=0) / spread
+    return (dt[:, None] * dxy).sum(axis=0) / spread
 
 
 @dataclass(frozen=True)
