@@ -60,6 +60,51 @@ def test_a_static_disc_passed_by_is_not_a_mover():
     assert len(positions) == 0
 
 
+@pytest.mark.parametrize(
+    ("wobble", "start", "velocity"),
+    [(2.0, (0.1, -0.12), (0.0, 0.05)), (0.5, (0.12, -0.1), (-0.02, 0.05))],
+)
+def test_a_turning_observer_keeps_a_close_movers_velocity(wobble, start, velocity):
+    # A robot turning back and forth sees a close mover by one ray, then two, in turn: the
+    # two centre estimates differ by up to a few cm, which is no motion. (Taking the jump
+    # out by shifting the history made the velocity race to 0.1-0.2 m/s: the track was
+    # dropped as an artefact right next to the robot.)
+    tracker = MoverTracker(MoverParams())
+    for k in range(60):  # 3 s at 20 Hz, heading swinging ±wobble rad at 1.5 Hz
+        t = 0.05 * k
+        pose = Pose2D(0.0, 0.0, wobble * math.sin(3.0 * math.pi * t))
+        centre = np.asarray(start) + np.multiply(velocity, t)
+        tracker.update(pose, disc_scan(pose, tuple(centre), 0.037), t)
+        if t >= 1.0:
+            _, velocities = tracker.movers(t)
+            assert len(velocities) == 1
+            assert velocities[0] == pytest.approx(velocity, abs=0.02)
+
+
+def test_a_mover_hidden_by_a_team_mate_stays_avoided_with_its_velocity():
+    # Hits within a team mate's disc are taken out of the scan before tracking, so a mover
+    # brushing past a mate vanishes; it is kept at its last velocity while it may be hidden.
+    velocity = np.array([0.0, 0.05])
+    mate = np.array([[0.17, 0.0]])
+    for hidden, kept in ((mate, True), (None, False)):
+        tracker = MoverTracker(MoverParams())
+        for k in range(50):
+            t = 0.05 * k
+            pose = Pose2D(0.0, 0.0, 0.0)
+            centre = np.array([0.1, -0.12]) + velocity * t
+            scan = disc_scan(pose, tuple(centre), 0.037)
+            if 1.5 <= t < 2.1:  # next to the mate (its hits taken out): nothing seen
+                scan = disc_scan(pose, (5.0, 5.0), 0.037)
+            tracker.update(pose, scan, t, hidden, 0.077)
+            positions, velocities = tracker.movers(t)
+            if t >= 1.4 and (kept or not 1.75 <= t < 2.1):
+                assert len(velocities) == 1, t
+                assert velocities[0] == pytest.approx(velocity, abs=0.015)
+                assert positions[0] == pytest.approx(centre, abs=0.03)
+            elif t >= 1.75 and not kept:
+                assert len(velocities) == 0  # unseen and not hidden: forgotten after fresh_s
+
+
 def wall_scan(pose: Pose2D, wall_y: float) -> RangeScan:
     """Exact ring ranges to the infinite wall y = wall_y."""
     heading = RAYS + pose.yaw
