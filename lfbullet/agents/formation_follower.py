@@ -39,15 +39,9 @@ from lfbullet.control.drive import (
 from lfbullet.control.formation import CartesianLaw, ProportionalController, slot_reference
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.planning.movers import (
-    Motion,
-    MoverParams,
-    MoverTracker,
-    Surroundings,
-    choose_motion,
-    ring_points,
-)
+from lfbullet.planning.movers import MoverParams, MoverTracker, ring_points
 from lfbullet.planning.potential import PotentialParams, repulsion
+from lfbullet.planning.velocity_obstacle import Motion, Surroundings, choose_motion
 from lfbullet.registry import register_stack
 from lfbullet.robot_model import EPUCK
 from lfbullet.schema import spec_field
@@ -123,7 +117,16 @@ class FormationFollowerParams:
     )
     movers: MoverParams = spec_field(factory=MoverParams, doc="moving-obstacle tracking")
     dodge_mps: float = spec_field(
-        0.1, doc="fastest forward speed the velocity-obstacle rule may pick", unit="m/s", ge=0.0
+        0.125,
+        doc="fastest forward speed the velocity-obstacle rule may pick (an e-puck: 0.129)",
+        unit="m/s",
+        ge=0.0,
+    )
+    rejoin_s: float = spec_field(
+        1.5,
+        doc="while dodging, the preferred velocity closes the gap to the slot over this long",
+        unit="s",
+        gt=0.0,
     )
 
     def __post_init__(self) -> None:
@@ -279,7 +282,7 @@ class FormationFollower(Agent):
         """The velocity-obstacle motion around the tracked movers (None: ``wanted`` is safe).
 
         The preferred velocity is the slot's velocity plus the gap to the slot over the
-        look-ahead, u* = v_slot + (slot − p)/horizon_s, at most ``dodge_mps``; static obstacles
+        rejoin time, u* = v_slot + (slot − p)/rejoin_s, at most ``dodge_mps``; static obstacles
         are the latest scan's hits that are not on a mover."""
         p = self.params
         positions, velocities = self._tracker.movers(t)
@@ -296,7 +299,7 @@ class FormationFollower(Agent):
         preferred = float(slot.speed) * np.array([math.cos(slot.heading), math.sin(slot.heading)])
         preferred += (
             np.array([slot.x, slot.y], dtype=float) - (pose.x, pose.y)
-        ) / p.movers.horizon_s
+        ) / p.rejoin_s
         norm = float(np.hypot(*preferred))
         if norm > p.dodge_mps:
             preferred *= p.dodge_mps / norm
@@ -329,7 +332,9 @@ class FormationFollower(Agent):
 
         - a mate in front (within ±60° of the heading) closer than ``leader_gap_m`` (surface to
           surface) stops forward motion, one behind stops reversing; a mate beside the robot
-          does not, so two followers never wait for each other;
+          does not, so two followers never wait for each other — unless it is closer than half
+          the gap: then no motion towards it at all (two followers side by side, one turning
+          into the other, touched: dense_clutter seed 3);
         - the robot makes room for a mate that has priority (the leader, then the followers in
           formation order) when it stands in that mate's way — within ±60° of the mate's
           heading and closer than ``leader_gap_m`` — or closer than half the gap in front:
@@ -347,10 +352,11 @@ class FormationFollower(Agent):
                 continue
             along = c * dx + s * dy  # > 0: the mate is in front of this robot
             in_front = along > _AHEAD_COS * distance
-            if in_front:
+            close = gap < 0.5 * p.leader_gap_m  # this near, beside is no exception either
+            if in_front or (close and along > 0.0):
                 v = min(v, 0.0)
-            elif along < -_AHEAD_COS * distance:  # behind: do not reverse into it either
-                v = max(v, 0.0)
+            elif along < -_AHEAD_COS * distance or (close and along < 0.0):
+                v = max(v, 0.0)  # behind: do not reverse into it either
             if not make_room or self._ranks.get(name, 0) >= self.rank:
                 continue
             in_its_way = -(math.cos(yaw) * dx + math.sin(yaw) * dy) > _AHEAD_COS * distance

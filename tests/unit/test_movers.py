@@ -7,13 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.planning.movers import (
-    Motion,
-    MoverParams,
-    MoverTracker,
-    Surroundings,
-    choose_motion,
-)
+from lfbullet.planning.movers import MoverParams, MoverTracker
+from lfbullet.planning.velocity_obstacle import Motion, Surroundings, choose_motion
 from lfbullet.types import Pose2D, RangeScan
 
 RAYS = np.linspace(-math.pi, math.pi, 16, endpoint=False)
