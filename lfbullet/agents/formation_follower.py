@@ -117,16 +117,7 @@ class FormationFollowerParams:
     )
     movers: MoverParams = spec_field(factory=MoverParams, doc="moving-obstacle tracking")
     dodge_mps: float = spec_field(
-        0.125,
-        doc="fastest forward speed the velocity-obstacle rule may pick (an e-puck: 0.129)",
-        unit="m/s",
-        ge=0.0,
-    )
-    rejoin_s: float = spec_field(
-        1.5,
-        doc="while dodging, the preferred velocity closes the gap to the slot over this long",
-        unit="s",
-        gt=0.0,
+        0.1, doc="fastest forward speed the velocity-obstacle rule may pick", unit="m/s", ge=0.0
     )
 
     def __post_init__(self) -> None:
@@ -282,7 +273,7 @@ class FormationFollower(Agent):
         """The velocity-obstacle motion around the tracked movers (None: ``wanted`` is safe).
 
         The preferred velocity is the slot's velocity plus the gap to the slot over the
-        rejoin time, u* = v_slot + (slot − p)/rejoin_s, at most ``dodge_mps``; static obstacles
+        look-ahead, u* = v_slot + (slot − p)/horizon_s, at most ``dodge_mps``; static obstacles
         are the latest scan's hits that are not on a mover."""
         p = self.params
         positions, velocities = self._tracker.movers(t)
@@ -299,7 +290,7 @@ class FormationFollower(Agent):
         preferred = float(slot.speed) * np.array([math.cos(slot.heading), math.sin(slot.heading)])
         preferred += (
             np.array([slot.x, slot.y], dtype=float) - (pose.x, pose.y)
-        ) / p.rejoin_s
+        ) / p.movers.horizon_s
         norm = float(np.hypot(*preferred))
         if norm > p.dodge_mps:
             preferred *= p.dodge_mps / norm
