@@ -33,8 +33,14 @@ from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.agents.formation_follower import _without_mates
 from lfbullet.agents.hybrid_tuning import OnlinePsoParams, OnlineTuner, TunedGains
 from lfbullet.agents.route_planner import front_range
-from lfbullet.agents.team import Reference, TeamParams, TeamView
-from lfbullet.control.offset_point import OffsetPointLaw, offset_point_rates, slot_target
+from lfbullet.agents.team import Reference, TeamParams, TeamView, carried
+from lfbullet.control.barrier import BarrierParams, barrier_rows, closest_feasible, limit_rows
+from lfbullet.control.offset_point import (
+    OffsetPointLaw,
+    heading,
+    offset_point_rates,
+    slot_target,
+)
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.planning.potential import (
     PotentialParams,
@@ -95,6 +101,9 @@ class HybridParams:
         0.02, doc="ring range ahead where the leader stops", unit="m", ge=0.0
     )
     slow_m: float = spec_field(0.1, doc="ring range ahead where the leader slows", unit="m", gt=0.0)
+    barrier: BarrierParams = spec_field(
+        factory=BarrierParams, doc="hybrid: safety barrier certificates on every command"
+    )
     team: TeamParams = spec_field(factory=TeamParams, doc="election and failure detection")
     pso: OnlinePsoParams = spec_field(factory=OnlinePsoParams, doc="online PSO of own parameters")
 
@@ -135,6 +144,7 @@ class HybridFormation(Agent):
         self._near = 0.0
         self._points = np.zeros((0, 2))
         self._side = np.zeros(2)  # world-frame side the field's vortex last turned to
+        self._last_u = np.zeros(2)  # the offset point's last commanded velocity (barrier)
 
     # -- sensing -------------------------------------------------------------------------
     def _sense(self, obs: Observation, pose: Pose2D) -> None:
@@ -162,6 +172,18 @@ class HybridFormation(Agent):
         force, _ = repulsion_from_points(pose.xy, mates, self.context.geometry.body_radius_m, field)
         return force
 
+    def _vortex(self, push: np.ndarray, toward: np.ndarray) -> np.ndarray:
+        """The repulsion ``push`` with a share turned sideways (world frame), to the side of
+        ``toward`` — biased to the side it turned last, so that an obstacle met head-on, or a
+        slot across an obstacle, is gone round one way instead of swapping sides each tick (the
+        local minimum of potential fields)."""
+        toward = toward + 0.5 * float(np.hypot(*toward)) * self._side
+        if np.any(push):
+            tangent = np.array([-push[1], push[0]])
+            tangent *= np.sign(tangent @ toward) or 1.0
+            self._side = tangent / float(np.hypot(*tangent))
+        return with_vortex(push, toward, self.params.vortex_share)
+
     def _world(self, pose: Pose2D, v: np.ndarray) -> np.ndarray:
         c, s = math.cos(pose.yaw), math.sin(pose.yaw)
         return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
@@ -182,13 +204,14 @@ class HybridFormation(Agent):
         elif p.strategy == "potential_field":
             twist, mode = self._field(pose, self._field_target(reference)), "field"
         elif reference is None:
-            twist, mode = self._lead(pose), "lead"
+            twist, mode = self._lead(pose, obs.t), "lead"
         else:
-            twist, mode = self._follow(pose, reference), reference.kind
+            twist, mode = self._follow(pose, reference, obs.t), reference.kind
             mode = "follow" if mode == "leader" else mode
         if twist.v == 0.0 and twist.omega == 0.0 and mode in ("lead", "field"):
             mode = "at_goal"
         broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps)
+        self._last_u = _point_velocity(pose, twist, p.law.d_m)
         command = twist_to_wheels(twist, self.context.geometry)
         stats = {"iterations": iterations} if iterations else {}
         return AgentOutput(command, broadcast, mode, pose, stats=stats)
@@ -206,47 +229,37 @@ class HybridFormation(Agent):
         return goal[0] + c * ox - s * oy, goal[1] + s * ox + c * oy
 
     def _field(self, pose: Pose2D, target: tuple[float, float], wait: float = 1.0) -> Twist:
-        """Drive along F = attraction + vortex(repulsion), robot frame; stop at the target."""
+        """Drive along F = attraction + vortex(repulsion) (world frame); stop at the target."""
         p = self.params
         dx, dy = target[0] - pose.x, target[1] - pose.y
         distance = math.hypot(dx, dy)
         if distance <= 0.5 * self.context.goal_tolerance:
             return Twist(0.0, 0.0)
-        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-        pull = attraction(np.array([c * dx + s * dy, -s * dx + c * dy]), p.potential)
-        mates = self._mates_push(pose)
-        push = self._repulse + np.array([c * mates[0] + s * mates[1], -s * mates[0] + c * mates[1]])
-        # The vortex keeps turning the way it turned last (a wall met head-on has no side).
-        side = np.array(
-            [c * self._side[0] + s * self._side[1], -s * self._side[0] + c * self._side[1]]
-        )
-        toward = pull + 0.5 * float(np.hypot(*pull)) * side
-        force = pull + with_vortex(push, toward, p.vortex_share)
-        if np.any(push):
-            tangent = np.array([-push[1], push[0]])
-            tangent *= np.sign(tangent @ toward) or 1.0
-            self._side = self._world(pose, tangent / float(np.hypot(*tangent)))
-        error = wrap_angle(math.atan2(force[1], force[0]))
+        pull = attraction(np.array([dx, dy]), p.potential)
+        push = self._world(pose, self._repulse) + self._mates_push(pose)
+        force = pull + self._vortex(push, pull)
+        error = wrap_angle(math.atan2(force[1], force[0]) - pose.yaw)
         clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
         speed = self.gains.speed_mps * max(0.0, math.cos(error)) ** 2 * clear * wait
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, p.heading_gain * error))
         return Twist(min(speed, distance), omega)
 
-    def _lead(self, pose: Pose2D) -> Twist:
+    def _lead(self, pose: Pose2D, t: float) -> Twist:
         """The leader: field driving to the goal, slowed while the followers lag (hybrid)."""
         goal = self.context.goal
         assert goal is not None
-        wait = 1.0
-        if self.params.strategy == "hybrid":
-            lags = [
-                math.hypot(*(np.asarray(_slot_of(pose, self.slot, m.slot)) - m.pose.xy))
-                for m in self.team.alive().values()
-            ]
-            lag = float(np.mean(lags)) if lags else 0.0
-            wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
-        return self._field(pose, goal, wait)
+        if self.params.strategy != "hybrid":
+            return self._field(pose, goal)
+        lags = [
+            math.hypot(*(np.asarray(_slot_of(pose, self.slot, m.slot)) - m.pose.xy))
+            for m in self.team.alive().values()
+        ]
+        lag = float(np.mean(lags)) if lags else 0.0
+        wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
+        twist = self._field(pose, goal, wait)
+        return self._safe(pose, twist.v, twist.omega, self.gains.speed_mps, t)
 
-    def _follow(self, pose: Pose2D, ref: Reference) -> Twist:
+    def _follow(self, pose: Pose2D, ref: Reference, t: float) -> Twist:
         """The offset-point law on the reference (+ field and speed-up in the hybrid)."""
         p = self.params
         offset = np.array([self.slot[0] - ref.slot[0], self.slot[1] - ref.slot[1]])
@@ -259,7 +272,7 @@ class HybridFormation(Agent):
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
             point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
-            extra = p.avoid_gain * with_vortex(push, target - point, p.vortex_share)
+            extra = p.avoid_gain * self._vortex(push, target - point)
             corner = min(1.0, abs(ref.twist.omega) / p.corner_rate)
             limit *= 1.0 + p.speedup * max(self._near, corner)
         v, omega = offset_point_rates(
@@ -273,9 +286,58 @@ class HybridFormation(Agent):
             extra,
             p.max_correction_mps,
         )
+        if p.strategy == "hybrid":
+            return self._safe(pose, float(v), float(omega), limit, t)
         v = max(-limit, min(limit, float(v)))
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, float(omega)))
         return Twist(v, omega)
+
+    def _safe(self, pose: Pose2D, v: float, omega: float, max_v: float, t: float) -> Twist:
+        """(v, ω) through the barrier certificates on the offset point
+        (:mod:`lfbullet.control.barrier`): the ring's hit points (a failed leader's body among
+        them) with all the duty, the alive mates' radioed offset points (carried over the radio
+        latency) with half around the pair's mean velocity; the limits are constraints too."""
+        p, barrier = self.params, self.params.barrier
+        if not barrier.enabled:
+            return Twist(
+                max(-max_v, min(max_v, v)), max(-p.max_turn_rate, min(p.max_turn_rate, omega))
+            )
+        d, r = p.law.d_m, self.context.geometry.body_radius_m
+        point = pose.xy + d * heading(np.array(pose.yaw))
+        timeout = self.team.params.timeout_s
+        mates = [
+            (carried(m.pose, m.twist, min(max(0.0, t - m.heard_t), timeout)), m.twist)
+            for m in self.team.alive().values()
+        ]
+        mate_points = np.array([_point(m, d) for m, _ in mates]).reshape(-1, 2)
+        mate_velocities = np.array([_point_velocity(m, w, d) for m, w in mates]).reshape(-1, 2)
+        mean = 0.5 * (self._last_u + mate_velocities)
+        a, b = limit_rows(pose.yaw, d, max_v, p.max_turn_rate)
+        rows = [(a, b)]
+        for others, clearance, share, velocity in (
+            (self._points, r + d + barrier.margin_m, 1.0, np.zeros_like(self._points)),
+            (mate_points, 2.0 * (r + d) + barrier.margin_m, 0.5, mean.reshape(-1, 2)),
+        ):
+            near = np.hypot(*(others - point).T) < clearance + barrier.reach_m
+            rows.append(
+                barrier_rows(point, others[near], clearance, barrier.rate, share, velocity[near])
+            )
+        nominal = _point_velocity(pose, Twist(v, omega), d)
+        a = np.vstack([row[0] for row in rows])
+        u = closest_feasible(nominal, a, np.concatenate([row[1] for row in rows]))
+        e = heading(np.array(pose.yaw))
+        return Twist(float(e @ u), float(e[0] * u[1] - e[1] * u[0]) / d)
+
+
+def _point(pose: Pose2D, d: float) -> tuple[float, float]:
+    """The offset point d ahead of the axle of a robot at ``pose``."""
+    return pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw)
+
+
+def _point_velocity(pose: Pose2D, twist: Twist, d: float) -> np.ndarray:
+    """The offset point's velocity u = v e + ω d e⊥ of a robot at ``pose`` driving ``twist``."""
+    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+    return np.array([twist.v * c - twist.omega * d * s, twist.v * s + twist.omega * d * c])
 
 
 def _slot_of(leader: Pose2D, leader_slot, slot) -> tuple[float, float]:  # noqa: ANN001

@@ -5,11 +5,13 @@ leader-following does not get past a stopped leader; an obstacle in the way is p
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from lfbullet.world import WorldSpec
+from lfbullet.studies.hybrid import variant_world
+from lfbullet.world import WorldSpec, load_world
 from tests.helpers import run_world, world
 
 FAULT_S = 2.0
@@ -69,3 +71,20 @@ def test_the_team_passes_an_obstacle_in_its_way_without_touching_it(pso):
     assert result.stop_reason == "any_at_goal"
     kinds = [c.kind for c in result.trajectory.contacts]
     assert "obstacle" not in kinds and "wall" not in kinds
+
+
+def test_members_keep_clear_of_each_other_through_the_leader_hand_over():
+    """The bundled leader-failure scene over the hand-over (motors stop at 15 s, virtual leader,
+    new leader): the robots' bodies touch nothing — not each other, not the stopped leader, not
+    an obstacle (before the safety barrier, r3 ran into r4 at 17.4 s behind the virtual leader)."""
+    spec = load_world(
+        Path(__file__).resolve().parents[2] / "worlds/hybrid_formation_leader_failure.yaml"
+    )
+    spec = variant_world(spec, "hybrid", 0)
+    result = run_world(dataclasses.replace(spec, sim=dataclasses.replace(spec.sim, duration_s=22)))
+    modes = np.array(result.trajectory.modes)
+    assert np.any(modes == "virtual")  # the hand-over happened in the window
+    touched = [
+        (c.t, c.robot, c.kind) for c in result.trajectory.contacts if c.kind != "moving_obstacle"
+    ]
+    assert touched == []
