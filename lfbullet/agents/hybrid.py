@@ -172,14 +172,19 @@ class HybridFormation(Agent):
         force, _ = repulsion_from_points(pose.xy, mates, self.context.geometry.body_radius_m, field)
         return force
 
-    def _vortex(self, push: np.ndarray, toward: np.ndarray) -> np.ndarray:
+    def _vortex(self, pose: Pose2D, push: np.ndarray, toward: np.ndarray) -> np.ndarray:
         """The repulsion ``push`` with a share turned sideways (world frame), to the side of
-        ``toward`` — biased to the side it turned last, so that an obstacle met head-on, or a
-        slot across an obstacle, is gone round one way instead of swapping sides each tick (the
-        local minimum of potential fields)."""
+        ``toward`` — biased, while the ring repels, to the side it turned when the obstacle was
+        met, so that an obstacle met head-on, or a slot across an obstacle, is gone round one
+        way instead of swapping sides each tick (the local minimum of potential fields). The
+        side comes from the ring's repulsion (mates are always near) and is forgotten in the
+        clear."""
+        ring = self._world(pose, self._repulse)
+        if not np.any(ring):
+            self._side = np.zeros(2)
         toward = toward + 0.5 * float(np.hypot(*toward)) * self._side
-        if np.any(push):
-            tangent = np.array([-push[1], push[0]])
+        if np.any(ring):
+            tangent = np.array([-ring[1], ring[0]])
             tangent *= np.sign(tangent @ toward) or 1.0
             self._side = tangent / float(np.hypot(*tangent))
         return with_vortex(push, toward, self.params.vortex_share)
@@ -237,7 +242,7 @@ class HybridFormation(Agent):
             return Twist(0.0, 0.0)
         pull = attraction(np.array([dx, dy]), p.potential)
         push = self._world(pose, self._repulse) + self._mates_push(pose)
-        force = pull + self._vortex(push, pull)
+        force = pull + self._vortex(pose, push, pull)
         error = wrap_angle(math.atan2(force[1], force[0]) - pose.yaw)
         clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
         speed = self.gains.speed_mps * max(0.0, math.cos(error)) ** 2 * clear * wait
@@ -272,7 +277,7 @@ class HybridFormation(Agent):
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
             point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
-            extra = p.avoid_gain * self._vortex(push, target - point)
+            extra = p.avoid_gain * self._vortex(pose, push, target - point)
             corner = min(1.0, abs(ref.twist.omega) / p.corner_rate)
             limit *= 1.0 + p.speedup * max(self._near, corner)
         v, omega = offset_point_rates(
