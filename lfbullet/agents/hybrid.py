@@ -277,7 +277,9 @@ class HybridFormation(Agent):
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
             point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
-            extra = p.avoid_gain * self._vortex(pose, push, target - point)
+            # Round an obstacle on the side of the reference (the way it went is free; the slot
+            # may lie inside the obstacle).
+            extra = p.avoid_gain * self._vortex(pose, push, ref.pose.xy - point)
             corner = min(1.0, abs(ref.twist.omega) / p.corner_rate)
             limit *= 1.0 + p.speedup * max(self._near, corner)
         v, omega = offset_point_rates(
