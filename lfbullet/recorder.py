@@ -119,46 +119,44 @@ class Recorder:
         self._clear()
 
     def _clear(self) -> None:
-        self._t: list[float] = []
-        self._pose: list[np.ndarray] = []
-        self._est: list[np.ndarray] = []
-        self._wheels: list[np.ndarray] = []
-        self._modes: list[list[int]] = []
-        self._moving: list[np.ndarray] = []
+        # One entry per tick, (t, pose, estimate, wheels, mode codes, moving), appended in one
+        # step: a Ctrl-C or SIGTERM (raised between any two bytecodes) never leaves a tick
+        # recorded in some fields and not in others.
+        self._rows: list[tuple[float, np.ndarray, np.ndarray, np.ndarray, list[int], np.ndarray]]
+        self._rows = []
         self._ring: list[np.ndarray] = []
 
     def record(
         self, t: float, truth: TruthState, outputs: list[AgentOutput], moving: np.ndarray
     ) -> None:
-        self._t.append(t)
-        self._pose.append(np.column_stack([truth.xy, truth.yaw]))
         est = np.full((self.n, 3), np.nan)
         for i, out in enumerate(outputs):
             if out.estimate is not None:
                 est[i] = out.estimate.x, out.estimate.y, out.estimate.yaw
-        self._est.append(est)
-        self._wheels.append(np.array([[o.command.left, o.command.right] for o in outputs]))
+        wheels = np.array([[o.command.left, o.command.right] for o in outputs])
         codes = self._mode_codes
-        self._modes.append([codes.setdefault(o.mode, len(codes)) for o in outputs])
-        self._moving.append(moving)
+        modes = [codes.setdefault(o.mode, len(codes)) for o in outputs]
+        pose = np.column_stack([truth.xy, truth.yaw])
+        self._rows.append((t, pose, est, wheels, modes, moving))
         self._m = moving.shape[0]
-        if len(self._t) >= self.chunk_ticks:
+        if len(self._rows) >= self.chunk_ticks:
             self._flush()
 
     def _flush(self) -> None:
-        if not self._t:
+        if not self._rows:
             return
-        spool = self._spool
-        spool.append("t", np.array(self._t))
-        spool.append("pose", np.array(self._pose))
-        spool.append("estimate", np.array(self._est))
-        spool.append("wheels", np.array(self._wheels).reshape(-1, self.n, 2))
-        spool.append("modes", np.array(self._modes, dtype=np.int32))
-        spool.append("moving", np.array(self._moving).reshape(len(self._t), -1, 2))
+        spool, k = self._spool, len(self._rows)
+        t, pose, est, wheels, modes, moving = zip(*self._rows, strict=True)
+        spool.append("t", np.array(t))
+        spool.append("pose", np.array(pose))
+        spool.append("estimate", np.array(est))
+        spool.append("wheels", np.array(wheels).reshape(k, self.n, 2))
+        spool.append("modes", np.array(modes, dtype=np.int32))
+        spool.append("moving", np.array(moving).reshape(k, -1, 2))
         if self._ring:
             spool.append("ring", np.array(self._ring))
             self._ring_ticks += len(self._ring)
-        self._ticks += len(self._t)
+        self._ticks += k
         self._clear()
 
     def scans(self, scans: list[RangeScan | None]) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from lfbullet.recorder import Recorder
 from lfbullet.sim.interface import ContactEvent, TruthState
@@ -52,3 +53,25 @@ def test_mode_logs_compare_by_their_rows():
     assert modes == b.trajectory().modes
     assert modes == [list(row) for row in modes]
     assert modes != modes[:4]
+
+
+class _Interrupted:
+    """An agent output whose mode cannot be read: Ctrl-C (or SIGTERM) lands mid-record."""
+
+    command = WheelCommand(0.0, 0.0)
+    estimate = None
+
+    @property
+    def mode(self) -> str:
+        raise KeyboardInterrupt
+
+
+def test_an_interrupt_mid_record_leaves_no_half_recorded_tick():
+    recorder = Recorder(3, chunk_ticks=4)
+    _feed(recorder, range(6), np.random.default_rng(3))
+    zeros = np.zeros((3, 2))
+    truth = TruthState(zeros, np.zeros(3), zeros, np.zeros(3), zeros)
+    with pytest.raises(KeyboardInterrupt):
+        recorder.record(0.3, truth, [_Interrupted()] * 3, np.zeros((1, 2)))
+    trajectory = recorder.trajectory()  # what an interrupted run writes
+    assert len(trajectory.t) == 6 and trajectory.estimate.shape == (6, 3, 3)
