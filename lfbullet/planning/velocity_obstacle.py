@@ -77,21 +77,15 @@ def choose_motion(
         [[wanted.v], np.repeat(grid_speed, p.headings), [0.0, -reverse, -2.0 * reverse]]
     )
     heading = np.concatenate([[wanted_heading], np.tile(grid_heading, p.speeds), [pose.yaw] * 3])
-    path = _predict(pose, speed, heading, k, max_turn, p)  # (candidates, steps, 2)
-    times = p.horizon_s / path.shape[1] * np.arange(1, path.shape[1] + 1)
-    near = times <= p.static_horizon_s
     here = np.array([pose.x, pose.y])
     still = np.zeros_like(around.static_points)
-    first = np.full(len(speed), np.inf)
-    for xy, velocity, clearance, steps in (
-        (around.movers, around.mover_velocities, p.clearance_m, times > -1.0),
-        (around.mates, around.mate_velocities, p.mate_clearance_m, near),
-        (around.static_points, still, p.static_clearance_m, near),
-    ):
-        if len(xy) and np.any(steps):
-            tracks = xy[:, None, :] + velocity[:, None, :] * times[None, steps, None]
-            hit_at = _first_violation(path[:, steps], here, tracks, clearance, times[steps])
-            first = np.minimum(first, hit_at)
+    sets = (
+        (around.movers, around.mover_velocities, p.clearance_m, np.inf),
+        (around.mates, around.mate_velocities, p.mate_clearance_m, p.static_horizon_s),
+        (around.static_points, still, p.static_clearance_m, p.static_horizon_s),
+    )
+    obstacles = [o for o in sets if len(o[0])]
+    first = _first_violations(pose, speed, heading, p, max_turn, here, obstacles)
     inside = np.hypot(*(around.movers - here).T).min() < p.clearance_m
     if np.isinf(first[0]) and not inside:
         return None
@@ -105,38 +99,49 @@ def choose_motion(
     return Motion(float(speed[best]) * max(0.0, float(np.cos(error))), omega)
 
 
-def _first_violation(
-    path: np.ndarray, here: np.ndarray, tracks: np.ndarray, clearance: float, times: np.ndarray
-) -> np.ndarray:
-    """Per candidate path (c, s, 2), the first time an obstacle track (o, s, 2) comes closer
-    than ``clearance`` — or than it is now, if it already is (∞: never)."""
-    now = np.hypot(*(tracks[:, 0] - here).T)
-    allowed = np.minimum(clearance, now - 1e-3)
-    gap = np.hypot(*np.moveaxis(path[:, None] - tracks[None], -1, 0))  # (cand, obst, steps)
-    bad = np.any(gap < allowed[None, :, None], axis=1)  # (cand, steps)
-    return np.where(bad.any(axis=1), times[np.argmax(bad, axis=1)], np.inf)
+Obstacles = list[tuple[np.ndarray, np.ndarray, float, float]]
+"""Obstacle sets: positions (o, 2) m, constant velocities (o, 2) m/s, clearance m, look-ahead s."""
 
 
-def _predict(
+def _first_violations(
     pose: Pose2D,
     speed: np.ndarray,
     heading: np.ndarray,
-    gain: float,
-    max_turn: float,
     params: MoverParams,
+    max_turn: float,
+    here: np.ndarray,
+    obstacles: Obstacles,
 ) -> np.ndarray:
-    """(candidates, steps, 2) positions over the horizon: turn towards the heading at
-    clip(gain·error, ±max_turn) while driving speed·max(0, cos error); reverse straight back."""
+    """Per candidate, the first time (s; ∞: never) within its set's look-ahead that an obstacle
+    comes closer than its set's clearance — or than it is at the first step, if it already is.
+
+    The candidates' motion is predicted step by step over ``horizon_s``: turn towards the heading
+    at clip(k·error, ±max_turn) while driving speed·max(0, cos error); reversing is straight
+    back. Each step is checked as it is predicted, so a tick holds (candidates × obstacles)
+    arrays, never the whole (candidates × obstacles × steps) look-ahead."""
     steps = max(1, int(round(params.horizon_s / params.step_s)))
     dt = params.horizon_s / steps
+    times = dt * np.arange(1, steps + 1)
+    first = np.full(len(speed), np.inf)
+    sets = [o for o in obstacles if times[0] <= o[3]]
+    if not sets:
+        return first
+    # Positions as complex numbers x + iy: one operation per step for both coordinates.
+    z0 = np.concatenate([o[0] for o in sets]) @ np.array([1.0, 1j])
+    vz = np.concatenate([o[1] for o in sets]) @ np.array([1.0, 1j])
+    horizon = np.concatenate([np.full(len(o[0]), o[3]) for o in sets])
+    clearance = np.concatenate([np.full(len(o[0]), o[2]) for o in sets])
+    allowed = np.minimum(clearance, np.abs(z0 + vz * times[0] - complex(*here)) - 1e-3)
     yaw = np.full(len(speed), pose.yaw)
-    xy = np.tile([pose.x, pose.y], (len(speed), 1)).astype(float)
+    z = np.full(len(speed), complex(pose.x, pose.y))
     reversing = speed < 0.0
-    out = np.empty((len(speed), steps, 2))
-    for step in range(steps):
+    k = params.turn_gain
+    for t in times:
         error = np.where(reversing, 0.0, wrap_angles(heading - yaw))
         v = np.where(reversing, speed, speed * np.maximum(0.0, np.cos(error)))
-        yaw = yaw + np.clip(gain * error, -max_turn, max_turn) * dt
-        xy += (v * dt)[:, None] * np.column_stack([np.cos(yaw), np.sin(yaw)])
-        out[:, step] = xy
-    return out
+        yaw = yaw + np.clip(k * error, -max_turn, max_turn) * dt
+        z += v * dt * np.exp(1j * yaw)
+        live = horizon >= t
+        gap = np.abs(np.subtract.outer(z, z0[live] + vz[live] * t))  # (candidates, obstacles)
+        first[np.any(gap < allowed[live], axis=1) & np.isinf(first)] = t
+    return first
