@@ -95,8 +95,8 @@ def tasks_for(
         else:
             variants = [
                 (own[0] if p == OWN else p, own[1] if c == OWN else c)
-                for p in dict.fromkeys(planners)
-                for c in dict.fromkeys(costs)
+                for p in planners
+                for c in costs
             ]
         out += [Task(str(path), p, c, s) for p, c in dict.fromkeys(variants) for s in range(seeds)]
     return out
@@ -172,18 +172,14 @@ NAN = float("nan")
 
 def mean_formation_error(rows: Sequence[dict[str, Any]]) -> float:
     """Mean over the followers and seeds of each follower's mean formation error (m)."""
-    values = [float(r["formation_error_mean_m"]) for r in _followers(rows)]
-    values = [v for v in values if v == v]
+    values = [float(e) for r in _followers(rows) if (e := r["formation_error_mean_m"]) != ""]
     return float(np.mean(values)) if values else NAN
 
 
 def read_rows(path: Path) -> list[dict[str, Any]]:
     """A runs.csv written by this study (numbers stay text; the readers convert)."""
     with path.open(newline="", encoding="utf-8") as f:
-        return [
-            {**r, "formation_error_mean_m": r["formation_error_mean_m"] or "nan"}
-            for r in csv.DictReader(f)
-        ]
+        return list(csv.DictReader(f))
 
 
 def table(rows: Sequence[dict[str, Any]], baseline: Sequence[dict[str, Any]] = ()) -> str:
