@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from lfbullet import agents  # registers the bundled stacks with lfbullet.registry
+from lfbullet import agents  # registers the bundled stacks with lfbullet.core.registry
 from lfbullet.version import __version__
 from lfbullet.world import load_world
 
@@ -21,11 +21,11 @@ __all__ = ["Simulation", "__version__", "agents", "load_world", "run"]
 def __getattr__(name: str) -> Any:
     """``Simulation`` and ``run`` load pybullet, so they are imported when first used."""
     if name == "Simulation":
-        from lfbullet.simulation import Simulation
+        from lfbullet.simulation.loop import Simulation
 
         return Simulation
     if name == "run":
-        from lfbullet.runner import run
+        from lfbullet.results.runner import run
 
         return run
     raise AttributeError(f"module 'lfbullet' has no attribute {name!r}")

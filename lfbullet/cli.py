@@ -23,15 +23,15 @@ import traceback
 from collections.abc import Callable
 from pathlib import Path
 
-from lfbullet.files import (
+from lfbullet.system.files import (
     DATA_ROOT,
-    WORLDS_DIR,
+    DEFAULT_WORLD,
     bundled_worlds,
     read_limited_text,
     resolve_data_path,
     world_summary,
 )
-from lfbullet.run_lock import RunDirBusy, RunDirLock
+from lfbullet.system.run_lock import RunDirBusy, RunDirLock
 from lfbullet.world import WorldError, load_world
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import one_line
@@ -39,7 +39,6 @@ from lfbullet.world.safe_yaml import MAX_FILE_BYTES
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.stack_checks import world_warnings
 
-DEFAULT_WORLD = WORLDS_DIR / "default.yaml"
 MAX_DURATION_S = 1e5
 EXIT_INTERRUPTED = 130  # the shell's convention for a process ended by SIGINT (128 + 2)
 
@@ -161,7 +160,7 @@ def video_settings(world: WorldSpec, args: argparse.Namespace):  # noqa: ANN201
 def write_pictures(
     out_dir: Path,
     world: WorldSpec,
-    trajectory,  # noqa: ANN001 - lfbullet.recorder.Trajectory
+    trajectory,  # noqa: ANN001 - lfbullet.simulation.recorder.Trajectory
     planner: str | None,
     video: Path | None,
     settings,  # noqa: ANN001 - lfbullet.render.replay.VideoSettings
@@ -175,7 +174,7 @@ def write_pictures(
     from lfbullet.render.swarm_plots import save_swarm_plots
     from lfbullet.render.topdown import topdown
     from lfbullet.render.video import save_png
-    from lfbullet.results import atomic_write, json_text
+    from lfbullet.results.document import atomic_write, json_text
 
     save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
     save_swarm_plots(out_dir, world, trajectory)
@@ -262,8 +261,8 @@ def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN
     """The run itself, once the input is known good and ``out_dir`` is locked."""
     # Imported only once the input is known good: pybullet prints a banner when it loads, and a
     # bad world file should get exactly one line.
-    from lfbullet.results import atomic_write, write_run
-    from lfbullet.simulation import NON_FINITE, RunOptions, Simulation
+    from lfbullet.results.document import atomic_write, write_run
+    from lfbullet.simulation.loop import NON_FINITE, RunOptions, Simulation
 
     progress = _Progress(world.sim.duration_s, sys.stderr.isatty() and not args.quiet)
     started = time.perf_counter()

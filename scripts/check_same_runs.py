@@ -23,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from lfbullet.parallel import add_parallel_arguments, evaluate  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments, evaluate  # noqa: E402
 
 # Fields that differ between two runs of the same code (wall clock) or two commits (version).
 VOLATILE = ("wall_time_s", "real_time_factor", "cpu_ms_per_tick", "version", "cpu_s", "peak_kb")

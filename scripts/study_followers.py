@@ -13,9 +13,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import followers  # noqa: E402
-from lfbullet.studies.planners import COSTS, PLANNERS  # noqa: E402
+from lfbullet.studies.planner_setup import COSTS, PLANNERS  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def _names(text: str, choices: tuple[str, ...], what: str) -> tuple[str, ...]:

@@ -14,7 +14,6 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies.fuzzy import TARGETS  # noqa: E402
 from lfbullet.studies.fuzzy_report import format_table_iii  # noqa: E402
 from lfbullet.studies.fuzzy_table import (  # noqa: E402
@@ -26,6 +25,7 @@ from lfbullet.studies.fuzzy_table import (  # noqa: E402
     summarise,
     table_iii,
 )
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def study_main(argv: list[str] | None = None) -> int:

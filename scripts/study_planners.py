@@ -15,8 +15,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.cli import run_study  # noqa: E402
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import planners  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:

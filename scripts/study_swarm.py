@@ -14,8 +14,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import swarm  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 EXPERIMENTS = ("fig4a", "fig4b", "table1", "compare", "acceptance")
 QUICK_DURATION_S = 2.0

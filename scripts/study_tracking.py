@@ -14,8 +14,8 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from lfbullet.cli import run_study  # noqa: E402
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies import tracking  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:

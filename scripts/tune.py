@@ -4,7 +4,7 @@ nice python scripts/tune.py TUNING.yaml [--backend process|ray] [--workers N] [-
     [--out DIR] [--quick]
 
 Writes only under the output directory (default ``runs/tune/<name>``; see
-lfbullet.tuner.session). Ctrl-C stops after the current iteration (a second one aborts);
+lfbullet.tuning.session). Ctrl-C stops after the current iteration (a second one aborts);
 ``--resume DIR`` continues to the result the uninterrupted run gives. A bad tuning file is a
 one-line error and exit code 2; an interrupted run exits with 130.
 """
@@ -19,9 +19,9 @@ from types import FrameType
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
-from lfbullet.tuner.run import run_tuning  # noqa: E402
-from lfbullet.tuner.session import finish_run, interrupted_line, open_run  # noqa: E402
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
+from lfbullet.tuning.run import run_tuning  # noqa: E402
+from lfbullet.tuning.session import finish_run, interrupted_line, open_run  # noqa: E402
 from lfbullet.world import WorldError  # noqa: E402
 
 

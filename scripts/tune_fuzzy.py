@@ -11,13 +11,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from lfbullet.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.studies.fuzzy import BUNDLED_TUNED, POPULATIONS, TARGETS, sweep  # noqa: E402
 from lfbullet.studies.fuzzy_report import (  # noqa: E402
     table_ii,
     write_convergence,
     write_memberships,
 )
+from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def tune_main(argv: list[str] | None = None) -> int:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from lfbullet.parallel import start_local_ray
+from lfbullet.system.parallel import start_local_ray
 
 
 @pytest.fixture(scope="session")

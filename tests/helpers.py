@@ -9,10 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from lfbullet.agents.base import Agent
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.simulation import RunResult, Simulation
-from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, WheelCommand
+from lfbullet.simulation.loop import RunResult, Simulation
 from lfbullet.world import WorldSpec, parse_world
 
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"

@@ -16,8 +16,8 @@ import numpy as np
 from lfbullet.control.nn_tracking import NNParams, TorqueGains, TorqueTracker
 from lfbullet.control.reference import MovingReference
 from lfbullet.control.tracking import Polyline
+from lfbullet.core.robot_model import EPUCK
 from lfbullet.planning.polynomial import PAPER_A3, PAPER_A5, PolynomialPath, waypoints
-from lfbullet.robot_model import EPUCK
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """On-board stacks that world files name in their ``agents`` block.
 
-Importing this package registers every bundled stack in :mod:`lfbullet.registry` (each stack
+Importing this package registers every bundled stack in :mod:`lfbullet.core.registry` (each stack
 module registers itself with ``@register_stack``); add a new stack module to the list below.
 """
 

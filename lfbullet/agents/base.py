@@ -1,6 +1,6 @@
 """The Agent interface: the on-board firmware of one robot (docs/architecture.md §1, §7).
 
-An agent sees only its :class:`~lfbullet.types.Observation` and the static facts in its
+An agent sees only its :class:`~lfbullet.core.types.Observation` and the static facts in its
 :class:`AgentContext` (its own geometry, control period, mission parameters). It never sees
 pybullet or ground truth.
 """
@@ -13,10 +13,10 @@ from typing import Any
 
 import numpy as np
 
+from lfbullet.core.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry, RingSpec
+from lfbullet.core.types import AgentOutput, Observation, Pose2D, TeamView
 from lfbullet.estimation import DEFAULT_ESTIMATOR, Estimator, make_estimator
-from lfbullet.layout import ArenaSpec, ObstacleSpec
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry, RingSpec
-from lfbullet.types import AgentOutput, Observation, Pose2D, TeamView
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ is the same batch code run with one row, so both paths compute exactly the same 
 checks that their trajectories are identical).
 
 The loop runs robots as a batch when they run the same stack with the same parameters,
-estimator and sensors and the world has no faults (see :mod:`lfbullet.batches`).
+estimator and sensors and the world has no faults (see :mod:`lfbullet.simulation.batch_groups`).
 """
 
 from __future__ import annotations
@@ -21,9 +21,9 @@ from typing import Any
 import numpy as np
 
 from lfbullet.agents.base import AgentContext
+from lfbullet.core.types import AgentOutput, Observation, Pose2D, WheelCommand
 from lfbullet.estimation import ESTIMATORS
 from lfbullet.estimation.batch import BATCH_ESTIMATORS
-from lfbullet.types import AgentOutput, Observation, Pose2D, WheelCommand
 
 
 @dataclass(frozen=True)

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from lfbullet.agents.base import Agent
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_wheels
-from lfbullet.registry import register_stack
-from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 
 
 @register_stack("braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance")

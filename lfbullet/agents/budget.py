@@ -13,7 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeVar
 
-from lfbullet.types import AgentOutput
+from lfbullet.core.types import AgentOutput
 
 T = TypeVar("T")
 

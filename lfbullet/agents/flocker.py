@@ -29,9 +29,9 @@ from lfbullet.control.flocking import (
     velocity_to_twist,
 )
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, Twist, WheelCommand
 
 
 @dataclass(frozen=True)

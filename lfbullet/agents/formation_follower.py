@@ -29,23 +29,15 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.messages import RadioWarnings, RankMessage, pose_of, twist_of
 from lfbullet.agents.route_planner import front_range
-from lfbullet.control.drive import (
-    TUNED_FILE_DOC,
-    TunedFile,
-    check_choice,
-    make_error_controller,
-)
 from lfbullet.control.formation import CartesianLaw, ProportionalController, slot_reference
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.planning.movers import MoverParams, MoverTracker, ring_points
-from lfbullet.planning.potential import PotentialParams, repulsion
-from lfbullet.planning.velocity_obstacle import Motion, Surroundings, choose_motion
-from lfbullet.registry import register_stack
-from lfbullet.robot_model import EPUCK
-from lfbullet.schema import spec_field
-from lfbullet.types import (
+from lfbullet.core.registry import register_stack
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import (
     AgentOutput,
     Observation,
     Pose2D,
@@ -55,8 +47,18 @@ from lfbullet.types import (
     wrap_angle,
     wrap_angles,
 )
+from lfbullet.perception.mates import without_mates
+from lfbullet.perception.movers import MoverParams, MoverTracker, ring_points
+from lfbullet.planning.potential import PotentialParams, repulsion
+from lfbullet.planning.velocity_obstacle import Motion, Surroundings, choose_motion
+from lfbullet.world.tuned_files import (
+    TUNED_FILE_DOC,
+    TunedFile,
+    check_choice,
+    make_error_controller,
+)
 
-_MATE_RADIUS_M = EPUCK.body_radius_m + 0.04  # radioed estimates and latency
+MATE_RADIUS_M = EPUCK.body_radius_m + 0.04  # ring hits this close to a radioed mate are the mate
 _AHEAD_COS = 0.5  # a team mate within ±60° of the heading is in front
 
 
@@ -124,19 +126,6 @@ class FormationFollowerParams:
         check_choice(self.controller, self.tuned_file)
 
 
-def _without_mates(scan: RangeScan, pose: Pose2D, mates: list[tuple[float, float]]) -> RangeScan:
-    """The scan with hits on team mates (within _MATE_RADIUS_M of their position) removed."""
-    if not mates:
-        return scan
-    heading = scan.angles + pose.yaw
-    reach = scan.origin_radius_m + scan.ranges
-    hx, hy = pose.x + reach * np.cos(heading), pose.y + reach * np.sin(heading)
-    m = np.asarray(mates)
-    near = np.hypot(hx[:, None] - m[None, :, 0], hy[:, None] - m[None, :, 1]) < _MATE_RADIUS_M
-    hits = scan.hits & ~np.any(near, axis=1)
-    return replace(scan, hits=hits, ranges=np.where(hits, scan.ranges, scan.max_range_m))
-
-
 class Trail:
     """The leader's recent positions, one per ``spacing`` metres, in a fixed buffer."""
 
@@ -194,20 +183,26 @@ class FormationFollower(Agent):
         self._t = 0.0
         self._scan: RangeScan | None = None
         self._tracker = MoverTracker(params.movers)
+        self._radio = RadioWarnings("formation_follower")
         self._trail = Trail(int(math.ceil(1.0 / params.trail_spacing_m)), params.trail_spacing_m)
 
     def _read_inbox(self, obs: Observation) -> None:
         for message in obs.inbox:
-            payload = message.payload
-            if "pose" in payload:
-                self._mates[message.sender] = tuple(payload["pose"][:3])
-                leader = message.sender == self.context.leader_name
-                self._ranks[message.sender] = 0 if leader else int(payload.get("rank", 1))
-            if message.sender == self.context.leader_name and "twist" in payload:
-                x, y, yaw = payload["pose"]
-                v, omega = payload["twist"]
-                self._leader = (Pose2D(x, y, yaw), Twist(v, omega), message.sent_t)
-                self._trail.add(x, y)
+            pose = pose_of(message)
+            if pose is None:
+                self._radio.note(message, "a pose")
+                continue
+            self._mates[message.sender] = (pose.x, pose.y, pose.yaw)
+            leader = message.sender == self.context.leader_name
+            rank = message.payload.rank if isinstance(message.payload, RankMessage) else 1
+            self._ranks[message.sender] = 0 if leader else rank
+            if leader:
+                twist = twist_of(message)
+                if twist is None:
+                    self._radio.note(message, "its leader's twist")
+                    continue
+                self._leader = (pose, twist, message.sent_t)
+                self._trail.add(pose.x, pose.y)
 
     def _leader_now(self, t: float) -> tuple[Pose2D, Twist]:
         """The last leader state carried forward to time t along its arc."""
@@ -226,10 +221,10 @@ class FormationFollower(Agent):
         p = self.params
         pose = self.estimator.update(obs)
         self._read_inbox(obs)
-        broadcast = {"pose": [pose.x, pose.y, pose.yaw], "rank": self.rank}
+        broadcast = RankMessage(pose, self.rank)
         if obs.ring is not None:
             mates = [m[:2] for m in self._mates.values()]
-            scan = _without_mates(obs.ring, pose, mates)
+            scan = without_mates(obs.ring, pose, mates, MATE_RADIUS_M)
             # Only what lies ahead turns the robot: a turn away from an obstacle behind it
             # would fight the law's turn towards the slot and can pin the robot in place.
             ahead = replace(scan, hits=scan.hits & (np.abs(scan.angles) < 0.5 * math.pi))
@@ -240,12 +235,14 @@ class FormationFollower(Agent):
             self._scan = scan
             if p.avoid_movers:
                 hidden = np.asarray(mates, dtype=float).reshape(-1, 2)
-                self._tracker.update(pose, scan, obs.t, hidden, _MATE_RADIUS_M)
+                self._tracker.update(pose, scan, obs.t, hidden, MATE_RADIUS_M)
             if np.any(scan.hits & (scan.ranges < p.trail_m)):
                 self._near_until = obs.t + p.trail_hold_s
         self._t = obs.t
         if self._leader is None:
-            return AgentOutput(WheelCommand(0.0, 0.0), broadcast, "wait", pose)
+            return AgentOutput(
+                WheelCommand(0.0, 0.0), broadcast, "wait", pose, warnings=self._radio.take()
+            )
         leader, leader_twist = self._leader_now(obs.t)
         reference = self._reference(leader, leader_twist)
         twist = p.law.command(pose, *reference, self.controller)
@@ -261,7 +258,7 @@ class FormationFollower(Agent):
         room = self._front if v > 0.0 else self._rear
         v *= max(0.0, min(1.0, (room - p.stop_m) / (p.slow_m - p.stop_m)))
         command = twist_to_wheels(Twist(v, omega), self.context.geometry)
-        return AgentOutput(command, broadcast, mode, pose)
+        return AgentOutput(command, broadcast, mode, pose, warnings=self._radio.take())
 
     def _dodge(
         self,

@@ -26,15 +26,15 @@ from lfbullet.agents.batched import (
     register_batch,
 )
 from lfbullet.control.wheels import twists_to_wheels
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, wrap_angles
 from lfbullet.planning.potential import (
     PotentialParams,
     attraction_rows,
     repulsion_rows,
     with_vortex,
 )
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, wrap_angles
 
 
 @dataclass(frozen=True)

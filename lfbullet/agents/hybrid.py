@@ -2,7 +2,7 @@
 the leader fails, and (optionally) online PSO of the robot's own parameters (docs/hybrid.md).
 
 Every robot of the team runs this stack. The robot nearest the goal leads
-(:class:`~lfbullet.agents.team.TeamView`); ``strategy`` chooses how the team moves:
+(:class:`~lfbullet.agents.team_radio.TeamRadio`); ``strategy`` chooses how the team moves:
 
 - ``leader_following``: the leader drives by the potential field to the goal; followers run the
   offset-point law (:mod:`lfbullet.control.offset_point`, gains a1, a2) on the radioed leader
@@ -30,10 +30,10 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.agents.formation_follower import _without_mates
-from lfbullet.agents.hybrid_tuning import OnlinePsoParams, OnlineTuner, TunedGains
+from lfbullet.agents.formation_follower import MATE_RADIUS_M
+from lfbullet.agents.online_pso import OnlinePsoParams, OnlineTuner, TunedGains
 from lfbullet.agents.route_planner import front_range
-from lfbullet.agents.team import Reference, TeamParams, TeamView, carried
+from lfbullet.agents.team_radio import Reference, TeamParams, TeamRadio, carried
 from lfbullet.control.barrier import BarrierParams, barrier_rows, closest_feasible, limit_rows
 from lfbullet.control.offset_point import (
     OffsetPointLaw,
@@ -42,6 +42,11 @@ from lfbullet.control.offset_point import (
     slot_target,
 )
 from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.se2 import rotate, slot_in_world
+from lfbullet.core.types import AgentOutput, Observation, Pose2D, Twist, wrap_angle
+from lfbullet.perception.mates import without_mates
 from lfbullet.planning.potential import (
     PotentialParams,
     attraction,
@@ -49,9 +54,6 @@ from lfbullet.planning.potential import (
     saturated_repulsion,
     with_vortex,
 )
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Pose2D, Twist, wrap_angle
 
 Strategy = Literal["hybrid", "leader_following", "potential_field"]
 
@@ -126,7 +128,7 @@ class HybridFormation(Agent):
         self.estimator = context.new_estimator()
         self.slot = context.formation_offset or (0.0, 0.0)
         detect = params.team.detect_failures and params.strategy != "leader_following"
-        self.team = TeamView(
+        self.team = TeamRadio(
             context.name,
             context.goal,
             replace(params.team, detect_failures=detect),
@@ -152,7 +154,7 @@ class HybridFormation(Agent):
         if obs.ring is None:
             return
         mates = [(m.pose.x, m.pose.y) for m in self.team.alive().values()]
-        scan = _without_mates(obs.ring, pose, mates)
+        scan = without_mates(obs.ring, pose, mates, MATE_RADIUS_M)
         field = replace(self.params.potential, repulsion_gain=self.gains.repulsion_gain)
         self._repulse = saturated_repulsion(scan, field)
         self._front = front_range(scan)
@@ -190,8 +192,7 @@ class HybridFormation(Agent):
         return with_vortex(push, toward, self.params.vortex_share)
 
     def _world(self, pose: Pose2D, v: np.ndarray) -> np.ndarray:
-        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
-        return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
+        return np.array(rotate(pose.yaw, v[0], v[1]))
 
     # -- tick ----------------------------------------------------------------------------
     def tick(self, obs: Observation) -> AgentOutput:
@@ -219,7 +220,8 @@ class HybridFormation(Agent):
         self._last_u = _point_velocity(pose, twist, p.law.d_m)
         command = twist_to_wheels(twist, self.context.geometry)
         stats = {"iterations": iterations} if iterations else {}
-        return AgentOutput(command, broadcast, mode, pose, stats=stats)
+        warnings = self.team.radio.take()
+        return AgentOutput(command, broadcast, mode, pose, stats=stats, warnings=warnings)
 
     def _field_target(self, reference: Reference | None) -> tuple[float, float]:
         """The goal for the leader; for the others their slot at the goal (formation facing
@@ -229,9 +231,7 @@ class HybridFormation(Agent):
         if reference is None:
             return goal
         yaw = math.atan2(goal[1] - reference.pose.y, goal[0] - reference.pose.x)
-        ox, oy = self.slot[0] - reference.slot[0], self.slot[1] - reference.slot[1]
-        c, s = math.cos(yaw), math.sin(yaw)
-        return goal[0] + c * ox - s * oy, goal[1] + s * ox + c * oy
+        return slot_in_world((goal[0], goal[1], yaw), self.slot, reference.slot)
 
     def _field(self, pose: Pose2D, target: tuple[float, float], wait: float = 1.0) -> Twist:
         """Drive along F = attraction + vortex(repulsion) (world frame); stop at the target."""
@@ -349,6 +349,4 @@ def _point_velocity(pose: Pose2D, twist: Twist, d: float) -> np.ndarray:
 
 def _slot_of(leader: Pose2D, leader_slot, slot) -> tuple[float, float]:  # noqa: ANN001
     """Where the robot of ``slot`` belongs, given the leader's pose and slot."""
-    ox, oy = slot[0] - leader_slot[0], slot[1] - leader_slot[1]
-    c, s = math.cos(leader.yaw), math.sin(leader.yaw)
-    return leader.x + c * ox - s * oy, leader.y + s * ox + c * oy
+    return slot_in_world(leader, slot, leader_slot)

@@ -8,7 +8,7 @@ obstacles; they are a stack parameter, the robot's map), optimised by the seed's
 constriction with ring topology). It then tracks a reference point moving along that path with
 the Kanayama law (:mod:`lfbullet.control.tracking`, the kinematic stand-in for the paper's
 adaptive-NN torque controller, which ``path_follower_nn`` runs on torque-driven wheels) and
-broadcasts ``{"pose": [x, y, yaw], "twist": [v, ω]}`` (its estimate and its saturated command)
+broadcasts a ``StateMessage`` (its estimate and its saturated command)
 every tick; ``stats`` carry the reference point and the estimated distance to it.
 
 Planning happens in the paper's units: world metres are divided by ``scale`` so that ρ_eff and
@@ -25,13 +25,14 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.messages import StateMessage
 from lfbullet.control.tracking import KanayamaGains, PathTracker
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 from lfbullet.planning.polynomial import LiChenProblem, PolynomialPath, plan, to_path_frame
 from lfbullet.planning.polynomial import waypoints as path_waypoints
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, WheelCommand
 
 STOP = WheelCommand(0.0, 0.0)
 
@@ -153,7 +154,7 @@ class PathFollower(Agent):
             twist = self.tracker.command(pose, obs.dt)
             command, mode = twist_to_wheels(twist, self.context.geometry), "track"
         sent = wheels_to_twist(command, self.context.geometry)
-        broadcast = {"pose": [pose.x, pose.y, pose.yaw], "twist": [sent.v, sent.omega]}
+        broadcast = StateMessage(pose, sent)
         ref, _ = self.tracker.path.pose_at(self.tracker.progress_m)
         error = float(np.hypot(ref[0] - pose.x, ref[1] - pose.y))
         stats |= {"ref_x": float(ref[0]), "ref_y": float(ref[1]), "error_m": error}

@@ -16,9 +16,9 @@ import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, Twist, WheelCommand
 
 
 @dataclass(frozen=True)

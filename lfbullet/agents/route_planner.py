@@ -6,9 +6,9 @@ runs its fixed swarm budget on the pose estimate, the goal and the ring hits it 
 and a heading controller (or the fuzzy one, ``controller: fuzzy``) drives to the waypoint (slowing
 for obstacles straight ahead, which the ring sees, and near the goal). The fuzzy controller's
 heading error is bent away from ring hits closer than ``keep_m``
-(:func:`~lfbullet.control.drive.repelled_heading_error`), so its rules turn and slow the leader
+(:func:`~lfbullet.world.tuned_files.repelled_heading_error`), so its rules turn and slow the leader
 beside an obstacle instead of grazing it. The leader broadcasts
-``{"pose": [x, y, yaw], "twist": [v, ω]}`` every tick for its followers; team mates' broadcast
+a ``StateMessage`` (pose estimate, command) every tick for its followers; team mates' broadcast
 poses are ignored in the obstacle memory.
 """
 
@@ -21,22 +21,23 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
-from lfbullet.control.drive import (
+from lfbullet.agents.messages import StateMessage, pose_of
+from lfbullet.control.error_controllers import rates
+from lfbullet.control.formation import ProportionalController
+from lfbullet.control.fuzzy import FuzzyConfig
+from lfbullet.control.waypoint import repelled_heading_error
+from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.core.registry import register_stack
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
+from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.world.tuned_files import (
     TUNED_FILE_DOC,
     TunedFile,
     check_choice,
     make_error_controller,
-    rates,
-    repelled_heading_error,
 )
-from lfbullet.control.formation import ProportionalController
-from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.planning.route import RouteParams, RoutePlanner
-from lfbullet.registry import register_stack
-from lfbullet.robot_model import EPUCK
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
 
 _MATE_RADIUS_M = EPUCK.body_radius_m + 0.025  # ring hits this close to a team mate are the mate
 _HOLD_M = 0.01  # a waypoint this close gives no heading (a collapsed swarm sits on the robot)
@@ -118,8 +119,9 @@ class RoutePlannerAgent(Agent):
         p, ctx = self.params, self.context
         pose = self.estimator.update(obs)
         for message in obs.inbox:
-            if "pose" in message.payload:
-                self._mates[message.sender] = tuple(message.payload["pose"][:2])
+            mate = pose_of(message)
+            if mate is not None:
+                self._mates[message.sender] = (mate.x, mate.y)
         if obs.ring is not None:
             self._front = front_range(obs.ring)
         goal = ctx.goal
@@ -158,7 +160,7 @@ class RoutePlannerAgent(Agent):
         command = twist_to_wheels(twist, self.context.geometry)
         return AgentOutput(
             command if twist.v or twist.omega else WheelCommand(0.0, 0.0),
-            broadcast={"pose": [pose.x, pose.y, pose.yaw], "twist": [twist.v, twist.omega]},
+            broadcast=StateMessage(pose, twist),
             mode=mode,
             estimate=pose,
             status="failed" if self._failed else "ok",

@@ -2,10 +2,10 @@
 
 Two uses, one stack:
 - ``waypoint`` set: drive to that fixed waypoint with the role's error controller
-  (proportional or fuzzy, :mod:`lfbullet.control.drive`) on the waypoint errors — the leader's
+  (proportional or fuzzy, :mod:`lfbullet.world.tuned_files`) on the waypoint errors — the leader's
   step response; inside ``arrive_m`` it stops (the bearing to a point under the robot is noise);
 - no waypoint: play ``legs`` open loop (as ``route_driver``) — a leader for a follower's step.
-Either way it broadcasts ``{"pose", "twist"}`` every tick, as the route_planner leader does, so a
+Either way it broadcasts a ``StateMessage`` every tick, as the route_planner leader does, so a
 formation_follower can hold its slot behind it.
 """
 
@@ -17,21 +17,22 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
+from lfbullet.agents.messages import StateMessage
 from lfbullet.agents.route_driver import RouteLeg
-from lfbullet.control.drive import (
+from lfbullet.control.error_controllers import rates
+from lfbullet.control.formation import ProportionalController
+from lfbullet.control.fuzzy import FuzzyConfig
+from lfbullet.control.waypoint import waypoint_errors
+from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, Twist
+from lfbullet.world.tuned_files import (
     TUNED_FILE_DOC,
     TunedFile,
     check_choice,
     make_error_controller,
-    rates,
-    waypoint_errors,
 )
-from lfbullet.control.formation import ProportionalController
-from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist
 
 
 @dataclass(frozen=True)
@@ -87,5 +88,5 @@ class StepProbe(Agent):
         twist, mode = self._twist(obs, pose)
         command = twist_to_wheels(twist, self.context.geometry)
         sent = wheels_to_twist(command, self.context.geometry)  # what the wheels will do
-        broadcast = {"pose": [pose.x, pose.y, pose.yaw], "twist": [sent.v, sent.omega]}
+        broadcast = StateMessage(pose, sent)
         return AgentOutput(command, broadcast=broadcast, mode=mode, estimate=pose)

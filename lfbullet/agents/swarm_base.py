@@ -15,8 +15,8 @@ from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.control.arbitration import FRONT_IR, Subsumption
 from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_wheels, ir_intensity
 from lfbullet.control.wheels import twist_to_wheels
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Pose2D, RangeBearing, Twist
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, Pose2D, RangeBearing, Twist
 
 
 @dataclass(frozen=True)

@@ -18,9 +18,9 @@ from lfbullet.agents.base import AgentContext
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
 from lfbullet.control.consensus import LaplacianGains, laplacian_command
 from lfbullet.control.mataric import FriendLaw, MataricGains
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, Twist, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, Twist, WheelCommand
 
 
 @dataclass(frozen=True)

@@ -22,9 +22,9 @@ from dataclasses import dataclass
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
 from lfbullet.control.flocking import boosted_weight, migration_velocity, velocity_to_twist
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, RangeBearing, Twist, WheelCommand
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, RangeBearing, Twist, WheelCommand
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ Li & Chen (2005) track their PSO path with an adaptive neural-network controller
 robot's dynamics. These stacks plan exactly as ``path_follower`` does (the Li–Chen quintic by
 PSO, at the first tick, in the paper's units), then lead the robot with a reference point moving
 along the path (:mod:`lfbullet.control.reference`) and send wheel torques
-(:class:`~lfbullet.types.TorqueCommand`, so the robot needs ``drive: torque``):
+(:class:`~lfbullet.core.types.TorqueCommand`, so the robot needs ``drive: torque``):
 
 - ``path_follower_nn``: the adaptive two-layer NN controller of Li & Chen's eqs. (1)–(2)
   (:mod:`lfbullet.control.nn_tracking`, after Lewis, Yesildirek & Liu 1996);
@@ -12,7 +12,7 @@ along the path (:mod:`lfbullet.control.reference`) and send wheel torques
   the no-learning baseline.
 
 The pose comes from the role's estimator; the speeds v and ω from this tick's encoder
-increments (on-board data only). Every tick broadcasts ``{"pose", "twist"}`` for a
+increments (on-board data only). Every tick broadcasts a ``StateMessage`` for a
 ``formation_follower`` and reports the tracking error and the weight norms in ``stats``.
 The tracked point is ``lookahead_m`` ahead of the axle, so the path is extended by that much
 past the goal along its final tangent: the robot's centre then comes to rest on the goal.
@@ -25,14 +25,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfbullet.agents.base import AgentContext
+from lfbullet.agents.messages import StateMessage
 from lfbullet.agents.path_follower import PathFollower, PathPlanParams
 from lfbullet.control.nn_tracking import NNParams, TorqueGains, TorqueTracker
 from lfbullet.control.reference import MovingReference
 from lfbullet.control.tracking import Polyline
+from lfbullet.core.registry import register_stack
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AgentOutput, Observation, TorqueCommand, Twist
 from lfbullet.estimation.base import WheelArcs
-from lfbullet.registry import register_stack
-from lfbullet.schema import spec_field
-from lfbullet.types import AgentOutput, Observation, TorqueCommand
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,7 @@ class TorquePathFollower(PathFollower):
         stats |= {"ref_x": float(ref.p[0]), "ref_y": float(ref.p[1]),
                   "error_m": float(np.linalg.norm(step.error.e)),
                   "w_norm": w_norm, "v_norm": v_norm}  # fmt: skip
-        broadcast = {"pose": [pose.x, pose.y, pose.yaw], "twist": [v, omega]}
+        broadcast = StateMessage(pose, Twist(v, omega))
         command = TorqueCommand(left=float(step.torques[0]), right=float(step.torques[1]))
         return AgentOutput(command, broadcast=broadcast, mode=mode, estimate=pose, stats=stats)
 

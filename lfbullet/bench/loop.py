@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 import time
 
-from lfbullet.sim.engine import PhysicsEngine
-from lfbullet.simulation import Simulation
+from lfbullet.sim.dynamic import PhysicsEngine
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import parse_world
 from lfbullet.world.spec import WorldSpec
 

@@ -1,8 +1,8 @@
 """Cost of per-robot sensor noise streams against one shared stream per sensor kind.
 
 Each robot draws its ring, IR, accelerometer and GPS noise from its own stream
-(``sensors/<robot>/<sensor>``, :class:`lfbullet.rng.NormalBlocks`), so one robot's noise does not
-change when robots are added or reordered. The baseline is what that replaced: one Generator per
+(``sensors/<robot>/<sensor>``, :class:`lfbullet.core.rng.NormalBlocks`), so one robot's noise does
+not change when robots are added or reordered. The baseline is what that replaced: one Generator per
 sensor kind drawing every robot's noise in one call per tick. Both are timed on the same draws
 (16 ring rays, 8 IR, 2 accelerometer and 2 GPS values per robot per tick), best of 7 repeats.
 """
@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from lfbullet.rng import NormalBlocks, RngBank
+from lfbullet.core.rng import NormalBlocks, RngBank
 
 WIDTHS = {"ring": 16, "ir": 8, "accel": 2, "gps": 2}
 COUNTS = (5, 20, 100)

@@ -15,9 +15,9 @@ import time
 
 import numpy as np
 
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import DPSO, GPSO, OPSO, Constriction
-from lfbullet.planning.testfunctions import FUNCTIONS, sphere
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.testfunctions import FUNCTIONS, sphere
+from lfbullet.pso.variants import DPSO, GPSO, OPSO, Constriction
 
 VARIANTS = {
     "opso": (OPSO(), "global"),

@@ -17,12 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.cli import DEFAULT_WORLD
 from lfbullet.render import style
 from lfbullet.render.camera import parse_camera, track
 from lfbullet.render.replay import default_workers, export_video, video_settings
-from lfbullet.sim.camera import SceneRenderer
-from lfbullet.simulation import Simulation
+from lfbullet.sim.scene_renderer import SceneRenderer
+from lfbullet.simulation.loop import Simulation
+from lfbullet.system.files import DEFAULT_WORLD
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 

@@ -16,10 +16,10 @@ import tracemalloc
 
 import numpy as np
 
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import VARIANTS
+from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.route import RouteParams, RoutePlanner
-from lfbullet.types import Pose2D, RangeScan
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import VARIANTS
 
 RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
 

@@ -22,7 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import parse_world
 from lfbullet.world.spec import WorldSpec
 
@@ -127,7 +127,7 @@ def peak_rss_mb(n: int, duration_s: float, engine: str = "kinematic") -> float:
     code = (
         "import resource, sys\n"
         "from lfbullet.bench.scale import scale_world\n"
-        "from lfbullet.simulation import Simulation\n"
+        "from lfbullet.simulation.loop import Simulation\n"
         f"sim = Simulation(scale_world({n}, {duration_s}, {engine!r}))\n"
         "result = sim.run()\n"
         "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"

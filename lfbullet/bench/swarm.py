@@ -16,12 +16,12 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.registry import stacks
-from lfbullet.rng import RngBank
+from lfbullet.core.registry import stacks
+from lfbullet.core.rng import RngBank
+from lfbullet.core.types import Observation
 from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
-from lfbullet.simulation import Simulation, build_agents
-from lfbullet.types import Observation
+from lfbullet.simulation.loop import Simulation, build_agents
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, SensorSuiteSpec, WorldSpec
 

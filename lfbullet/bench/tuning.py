@@ -25,9 +25,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from lfbullet.parallel import start_local_ray
-from lfbullet.tuner.run import CHECKPOINT, run_tuning
-from lfbullet.tuner.spec import Tuning, load_tuning, short_world
+from lfbullet.system.parallel import start_local_ray
+from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.spec import Tuning, load_tuning, short_world
 
 ROOT = Path(__file__).resolve().parents[2]
 SETUP = ROOT / "worlds" / "tuning" / "avoidance.yaml"

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
+from lfbullet.core.schema import spec_field
 
 
 @dataclass(frozen=True)

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import RangeScan, WheelCommand
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import RangeScan, WheelCommand
 
 COURSE_WEIGHTS = (17, 29, 34, 10, 8, -38, -56, -76, -72, -58, -36, 8, 10, 36, 28, 18)
 

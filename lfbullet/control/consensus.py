@@ -27,8 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import wrap_angles
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import wrap_angles
 
 COURSE_SPEED_SCALE = 1000.0 * 6.28 / 801.0  # course forward-command units -> m/s (7.84)
 

@@ -13,14 +13,14 @@ leader's frame; :meth:`CartesianLaw.command` is the one-follower form returning 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, Twist, wrap_angles
+from lfbullet.core.schema import spec_field
+from lfbullet.core.se2 import to_world
+from lfbullet.core.types import Pose2D, Twist, wrap_angles
 
 
 class ErrorController(Protocol):
@@ -62,12 +62,12 @@ def slot_reference(
 ) -> SlotReference:
     """The reference of slot(s) ``offset`` (..., 2, leader frame) of a leader pose (3,)."""
     ox, oy = np.moveaxis(np.asarray(offset, dtype=float), -1, 0)
-    c, s = math.cos(leader[2]), math.sin(leader[2])
+    x, y = to_world((leader[0], leader[1], leader[2]), ox, oy)
     ux, uy = leader_v - leader_omega * oy, leader_omega * ox  # slot velocity, leader frame
     sign = np.where(ux < 0.0, -1.0, 1.0)
     return SlotReference(
-        x=leader[0] + c * ox - s * oy,
-        y=leader[1] + s * ox + c * oy,
+        x=x,
+        y=y,
         heading=wrap_angles(leader[2] + np.arctan2(sign * uy, sign * ux)),
         speed=sign * np.hypot(ux, uy),
         omega=np.full_like(ox, leader_omega),

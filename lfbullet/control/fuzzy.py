@@ -23,7 +23,7 @@ from typing import Literal
 
 import numpy as np
 
-from lfbullet.schema import spec_field
+from lfbullet.core.schema import spec_field
 
 VARIABLES = ("e_d", "e_theta", "v", "omega")
 TERMS = ("N", "Z", "P")

@@ -27,8 +27,8 @@ from typing import Literal
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import wrap_angles
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import wrap_angles
 
 
 @dataclass(frozen=True)

@@ -43,8 +43,8 @@ from typing import Literal
 import numpy as np
 
 from lfbullet.control.reference import ReferenceState
-from lfbullet.robot_model import DiffDriveGeometry
-from lfbullet.schema import spec_field
+from lfbullet.core.robot_model import DiffDriveGeometry
+from lfbullet.core.schema import spec_field
 
 N_INPUTS = 7  # X = [1, T ṗ_r (2), T p̈_r (2), v, ω]
 

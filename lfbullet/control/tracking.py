@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, Twist, wrap_angles
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D, Twist, wrap_angles
 
 
 @dataclass(frozen=True)

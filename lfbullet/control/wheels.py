@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry
-from lfbullet.types import Twist, WheelCommand
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry
+from lfbullet.core.types import Twist, WheelCommand
 
 
 def twist_to_wheels(twist: Twist, geometry: DiffDriveGeometry = EPUCK) -> WheelCommand:

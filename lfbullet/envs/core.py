@@ -19,11 +19,13 @@ from typing import Any
 
 import numpy as np
 
+from lfbullet.agents.messages import StateMessage, pose_of, twist_of
 from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.se2 import slot_in_world
+from lfbullet.core.types import AgentOutput, Observation, Twist
 from lfbullet.estimation import Estimator
-from lfbullet.robot_model import EPUCK
-from lfbullet.simulation import RunOptions, Simulation
-from lfbullet.types import AgentOutput, Observation, Twist
+from lfbullet.simulation.loop import RunOptions, Simulation
 from lfbullet.world import WorldSpec, as_world
 
 # reward(sim, robot_name) -> float; termination(sim) -> (terminated, truncated)
@@ -40,10 +42,9 @@ def formation_error(sim: Simulation, name: str) -> float | None:
     if name not in offsets or leader is None:
         return None
     truth, i = sim.truth, sim.names.index(name)
-    ox, oy = offsets[name]
-    c, s = math.cos(truth.yaw[leader]), math.sin(truth.yaw[leader])
-    slot = truth.xy[leader] + np.array([c * ox - s * oy, s * ox + c * oy])
-    return float(np.hypot(*(truth.xy[i] - slot)))
+    leader_pose = (truth.xy[leader][0], truth.xy[leader][1], float(truth.yaw[leader]))
+    x, y = slot_in_world(leader_pose, offsets[name])
+    return float(np.hypot(truth.xy[i][0] - x, truth.xy[i][1] - y))
 
 
 def formation_reward(sim: Simulation, name: str) -> float:
@@ -178,9 +179,11 @@ class Driver:
             values += list(obs.goal)
         heard = self._heard[name]
         for message in obs.inbox:
-            pose, twist = message.payload.get("pose"), message.payload.get("twist")
+            pose, twist = pose_of(message), twist_of(message) or Twist(0.0, 0.0)
             if pose is not None:
-                heard[message.sender] = np.array([*pose, *(twist or (0.0, 0.0)), message.sent_t])
+                heard[message.sender] = np.array(
+                    [pose.x, pose.y, pose.yaw, twist.v, twist.omega, message.sent_t]
+                )
         for mate in (r.name for r in self.world.robots if r.name != name):
             x, y, yaw, v, omega, sent = heard.get(mate, (0.0, 0.0, 0.0, 0.0, 0.0, -math.inf))
             values += [x, y, yaw, v, omega, obs.t - sent]
@@ -212,7 +215,7 @@ class Driver:
         pose = self._estimators[name].update(obs)
         return AgentOutput(
             twist_to_wheels(twist),
-            broadcast={"pose": [pose.x, pose.y, pose.yaw], "twist": [twist.v, twist.omega]},
+            broadcast=StateMessage(pose, twist),
             mode="program",
             estimate=pose,
         )

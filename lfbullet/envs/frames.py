@@ -7,8 +7,8 @@ import numpy as np
 
 from lfbullet.render import style
 from lfbullet.render.camera import parse_camera, track
-from lfbullet.sim.camera import SceneRenderer
-from lfbullet.simulation import Simulation
+from lfbullet.sim.scene_renderer import SceneRenderer
+from lfbullet.simulation.loop import Simulation
 
 
 class Frames:

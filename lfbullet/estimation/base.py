@@ -1,6 +1,6 @@
 """The estimator interface and the building blocks the five estimators share.
 
-An estimator turns one robot's on-board data (:class:`~lfbullet.types.Observation`) into a pose
+An estimator turns one robot's on-board data (:class:`~lfbullet.core.types.Observation`) into a pose
 belief, once per control tick. It never sees ground truth, and it applies no faults: GPS outages,
 encoder slip and accelerometer bias drift are done to the readings by the sensor layer, so an
 estimator meets them exactly as firmware would.
@@ -11,10 +11,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
+from lfbullet.core.robot_model import DiffDriveGeometry
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import AccelReading, EncoderReading, Observation, Pose2D, wrap_angle
 from lfbullet.estimation.models import arc_step, ticks_to_arc
-from lfbullet.robot_model import DiffDriveGeometry
-from lfbullet.schema import spec_field
-from lfbullet.types import AccelReading, EncoderReading, Observation, Pose2D, wrap_angle
 
 
 def param(default: Any, doc: str, unit: str = "", **bounds: float) -> Any:

@@ -15,10 +15,10 @@ import math
 
 import numpy as np
 
+from lfbullet.core.robot_model import DiffDriveGeometry
+from lfbullet.core.types import wrap_angles
 from lfbullet.estimation.kalman import EkfEncoderGpsParams
 from lfbullet.estimation.odometry import OdometryParams
-from lfbullet.robot_model import DiffDriveGeometry
-from lfbullet.types import wrap_angles
 
 
 class BatchWheelArcs:

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter, KalmanFilter
 
+from lfbullet.core.robot_model import DiffDriveGeometry
+from lfbullet.core.types import GpsFix, Observation, Pose2D, wrap_angle
 from lfbullet.estimation.base import (
     AccelDeadReckoning,
     WheelArcs,
@@ -24,8 +26,6 @@ from lfbullet.estimation.base import (
     require_accel,
 )
 from lfbullet.estimation.models import accel_kf_matrices, actuator_noise, arc_jacobians, arc_step
-from lfbullet.robot_model import DiffDriveGeometry
-from lfbullet.types import GpsFix, Observation, Pose2D, wrap_angle
 
 # GPS observes x and y of either state vector.
 _H_POSE = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])

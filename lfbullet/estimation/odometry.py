@@ -5,14 +5,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from lfbullet.core.robot_model import DiffDriveGeometry
+from lfbullet.core.types import Observation, Pose2D, wrap_angle
 from lfbullet.estimation.base import (
     AccelDeadReckoning,
     EncoderPose,
     WheelModel,
     require_accel,
 )
-from lfbullet.robot_model import DiffDriveGeometry
-from lfbullet.types import Observation, Pose2D, wrap_angle
 
 
 @dataclass(frozen=True)

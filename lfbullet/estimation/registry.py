@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry
 from lfbullet.estimation.base import Estimator
 from lfbullet.estimation.kalman import (
     EkfEncoderGps,
@@ -20,7 +21,6 @@ from lfbullet.estimation.odometry import (
     OdometryParams,
     WheelOdometry,
 )
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry
 
 # Name -> estimator class; each class names its frozen params dataclass as ``Params`` and the
 # optional sensors it reads (SensorSuiteSpec field names) as ``requires``.

@@ -2,7 +2,7 @@
 
 For testing and tuning the estimators against closed forms: the robot follows piecewise-constant
 (v, ω) commands, one per control tick, integrated exactly (straight segments and circular arcs).
-Readings follow the sensor conventions of :mod:`lfbullet.types`; the sensor faults (slip,
+Readings follow the sensor conventions of :mod:`lfbullet.core.types`; the sensor faults (slip,
 outages, bias, noise) are applied here, to the readings, never inside an estimator.
 """
 
@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry
+from lfbullet.core.types import AccelReading, EncoderReading, GpsFix, Observation, Pose2D
 from lfbullet.estimation.base import Estimator
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry
-from lfbullet.types import AccelReading, EncoderReading, GpsFix, Observation, Pose2D
 
 
 @dataclass(frozen=True)

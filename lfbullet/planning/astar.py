@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.layout import ArenaSpec, ObstacleSpec, signed_distance
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.layout import ArenaSpec, ObstacleSpec, signed_distance
+from lfbullet.core.robot_model import EPUCK
 
 _MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
 

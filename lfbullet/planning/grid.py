@@ -31,9 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.layout import ArenaSpec, ObstacleSpec
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, RangeScan
+from lfbullet.core.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D, RangeScan
 
 _SCAN_SPARE = 3  # samples beyond the ring's range: rays start up to two cells off the centre
 _SHIFTS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))

@@ -17,8 +17,8 @@ from typing import Literal
 
 import numpy as np
 
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import Constriction, Variant
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import Constriction, Variant
 
 PAPER_A5, PAPER_A3 = 0.0380, 1.2917
 """Li & Chen's published coefficients (Li & Chen 2005, Fig. 2)."""

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import RangeScan
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import RangeScan
 
 
 @dataclass(frozen=True)

@@ -57,14 +57,14 @@ from typing import Literal
 
 import numpy as np
 
-from lfbullet.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.robot_model import RingSpec
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.grid import GridParams, SensedGrid
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import VARIANTS
 from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
-from lfbullet.robot_model import RingSpec
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, RangeScan
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import VARIANTS
 
 PlannerName = Literal["opso", "gpso", "gpso_inertia", "dpso"]
 CostName = Literal["geodesic", "paper"]

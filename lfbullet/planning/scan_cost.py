@@ -31,8 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D, RangeScan
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D, RangeScan
 
 
 @dataclass(frozen=True)

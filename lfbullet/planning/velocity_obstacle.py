@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.planning.movers import MoverParams
-from lfbullet.types import Pose2D, wrap_angles
+from lfbullet.core.types import Pose2D, wrap_angles
+from lfbullet.perception.movers import MoverParams
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """Cameras for off-screen frames: which view, its matrices per frame, and point projection.
 
 The matrices are computed here in numpy (OpenGL conventions, row-major 4x4) and handed to
-:class:`lfbullet.sim.camera.SceneRenderer`; overlays use the very same matrices through
+:class:`lfbullet.sim.scene_renderer.SceneRenderer`; overlays use the very same matrices through
 :func:`project`, so a trail drawn on a frame lies exactly on the rendered floor.
 Cameras: ``overhead`` (straight down, fits the arena), ``chase:NAME`` (behind and above a
 robot, following its smoothed heading) and ``robot:NAME`` (the robot's URDF camera frame).
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
-from lfbullet.sim.camera import camera_mount
+from lfbullet.sim.scene_renderer import camera_mount
 from lfbullet.world.spec import WorldSpec
 
 KINDS = ("overhead", "chase", "robot")

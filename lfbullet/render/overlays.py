@@ -1,8 +1,8 @@
 """OpenCV overlays on rendered frames: trails, names, goal, HUD and collision flashes.
 
-Overlays are drawn from a run's recorded :class:`~lfbullet.recorder.Trajectory` alone, through the
-camera's own matrices (:func:`lfbullet.render.camera.project`), so the model classes know
-nothing about pictures and any past run can be re-rendered with any camera.
+Overlays are drawn from a run's recorded :class:`~lfbullet.simulation.recorder.Trajectory` alone,
+through the camera's own matrices (:func:`lfbullet.render.camera.project`), so the model classes
+know nothing about pictures and any past run can be re-rendered with any camera.
 """
 
 from __future__ import annotations
@@ -12,11 +12,11 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from lfbullet.recorder import Trajectory
+from lfbullet.core.robot_model import SENSOR_HEIGHT_M
 from lfbullet.render import style
 from lfbullet.render.camera import project
-from lfbullet.robot_model import SENSOR_HEIGHT_M
 from lfbullet.sim.sensors import RAY_ORIGIN_M, ring_yaws
+from lfbullet.simulation.recorder import Trajectory
 from lfbullet.world.spec import WorldSpec
 
 FLASH_S = 0.5  # how long a collision flash lasts

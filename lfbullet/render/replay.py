@@ -1,11 +1,12 @@
 """Render a run's video from its recorded trajectory, in worker processes (issue 3, item 5).
 
 A 640x480 TinyRenderer frame costs about 0.1 s, so frames are not rendered inside the control
-loop. After a run, each worker rebuilds the scene once (:class:`~lfbullet.sim.camera.SceneRenderer`)
-and renders chunks of frames with their overlays; the parent streams the chunks, in order, into
-one :class:`~lfbullet.render.video.VideoRecorder`. A bounded window of chunks in flight keeps
-memory flat, and workers ignore SIGINT so Ctrl-C reaches the parent alone, whose recorder then
-closes a playable file.
+loop. After a run, each worker rebuilds the scene once
+(:class:`~lfbullet.sim.scene_renderer.SceneRenderer`) and renders chunks of frames with their
+overlays; the parent streams the chunks, in order, into one
+:class:`~lfbullet.render.video.VideoRecorder`. A bounded window of chunks in flight keeps memory
+flat, and workers ignore SIGINT so Ctrl-C reaches the parent alone, whose recorder then closes a
+playable file.
 """
 
 from __future__ import annotations
@@ -21,12 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.recorder import Trajectory
 from lfbullet.render import overlays, style
 from lfbullet.render.camera import CameraChoice, CameraTrack, parse_camera, track
 from lfbullet.render.timeline import Timeline, timeline
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
-from lfbullet.sim.camera import SceneRenderer
+from lfbullet.sim.scene_renderer import SceneRenderer
+from lfbullet.simulation.recorder import Trajectory
 from lfbullet.world.spec import WorldSpec
 
 CHUNK_FRAMES = 15

@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.recorder import Contact, Trajectory
 from lfbullet.sim.paths import obstacle_paths
+from lfbullet.simulation.recorder import Contact, Trajectory
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 

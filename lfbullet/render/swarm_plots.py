@@ -1,7 +1,7 @@
 """Swarm metrics over time, one PNG per team in the run directory (``swarm_<team>.png``).
 
 Plots the team's formation or flocking metric per tick with its terms (see
-:mod:`lfbullet.swarm_metrics`), smoothed over 1 s so the per-tick velocity term's jitter does not
+:mod:`lfbullet.metrics.swarm`), smoothed over 1 s so the per-tick velocity term's jitter does not
 hide the trend (the time averages in results.json use the raw series).
 """
 
@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.recorder import Trajectory
+from lfbullet.metrics.swarm import team_series
 from lfbullet.render.plots import Series, save_plot
-from lfbullet.swarm_metrics import team_series
+from lfbullet.simulation.recorder import Trajectory
 from lfbullet.world.spec import WorldSpec
 
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.recorder import Trajectory
+from lfbullet.simulation.recorder import Trajectory
 
 
 @dataclass(frozen=True)

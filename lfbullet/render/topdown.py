@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from lfbullet.recorder import Trajectory
+from lfbullet.core.robot_model import EPUCK
 from lfbullet.render import style
-from lfbullet.robot_model import EPUCK
+from lfbullet.simulation.recorder import Trajectory
 from lfbullet.world.spec import ObstacleSpec, WorldSpec
 
 ROBOT_RADIUS_M = EPUCK.body_radius_m

@@ -25,7 +25,7 @@ from typing import Protocol
 import cv2
 import numpy as np
 
-from lfbullet.quiet import quiet_output
+from lfbullet.system.quiet import quiet_output
 
 VIDEO_SUFFIXES = (".webm", ".mp4")
 

@@ -1,6 +1,6 @@
 """The e-puck's plan-view geometry and motor limits, shared by both engines (no pybullet).
 
-The numbers agree with the firmware's :data:`lfbullet.robot_model.EPUCK` and with
+The numbers agree with the firmware's :data:`lfbullet.core.robot_model.EPUCK` and with
 ``urdf/epuck.urdf`` (a test checks it); the dynamic engine's :mod:`lfbullet.sim.robot` loads
 the URDF, the kinematic engine (:mod:`lfbullet.sim.kinematic`) uses these values directly.
 """
@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from lfbullet.robot_model import EPUCK, SENSOR_HEIGHT_M
+from lfbullet.core.robot_model import EPUCK, SENSOR_HEIGHT_M
 
 BODY_RADIUS_M = EPUCK.body_radius_m
 WHEEL_RADIUS_M = EPUCK.wheel_radius_m

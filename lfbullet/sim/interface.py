@@ -1,9 +1,9 @@
 """The engine interface the loop, the sensors and the recorder use, and the values it returns.
 
-Two engines implement :class:`Engine`: ``dynamic`` (:class:`lfbullet.sim.engine.PhysicsEngine`,
+Two engines implement :class:`Engine`: ``dynamic`` (:class:`lfbullet.sim.dynamic.PhysicsEngine`,
 pybullet: wheels, contacts, friction) and ``kinematic``
 (:class:`lfbullet.sim.kinematic.KinematicEngine`, numpy: unicycle motion, exact plan-view
-collisions). A world picks one with ``sim: {engine: ...}``; :func:`lfbullet.sim.engines.make_engine`
+collisions). A world picks one with ``sim: {engine: ...}``; :func:`lfbullet.sim.factory.make_engine`
 builds it. Nothing in this module imports pybullet.
 """
 
@@ -14,7 +14,7 @@ from typing import Protocol
 
 import numpy as np
 
-from lfbullet.types import DriveCommand
+from lfbullet.core.types import DriveCommand
 
 # What a contact is with; ``ContactEvent.kind`` and the metrics' collision counts use these.
 KIND_WALL = "wall"

@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from lfbullet.core.types import DriveCommand, TorqueCommand, wrap_angles
 from lfbullet.sim import contact
 from lfbullet.sim.epuck import (
     AXLE_M,
@@ -44,7 +45,6 @@ from lfbullet.sim.interface import (
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.sim.plan import PlanScene, PlanViewSensing
 from lfbullet.sim.raycast import Boxes, Circles
-from lfbullet.types import DriveCommand, TorqueCommand, wrap_angles
 from lfbullet.world.spec import WorldSpec
 
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim

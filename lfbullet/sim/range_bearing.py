@@ -22,9 +22,9 @@ from statistics import NormalDist
 
 import numpy as np
 
-from lfbullet.rng import NormalBlocks, RngBank
+from lfbullet.core.rng import NormalBlocks, RngBank
+from lfbullet.core.types import RangeBearing, wrap_angles
 from lfbullet.sim.interface import TruthState
-from lfbullet.types import RangeBearing, wrap_angles
 from lfbullet.world.spec import WorldSpec
 
 

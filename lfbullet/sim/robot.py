@@ -2,7 +2,7 @@
 (docs/architecture.md §4).
 
 The geometry lives in ``urdf/epuck.urdf`` and agrees with the firmware's
-:data:`lfbullet.robot_model.EPUCK` (a test checks it). This module adds what a URDF cannot
+:data:`lfbullet.core.robot_model.EPUCK` (a test checks it). This module adds what a URDF cannot
 say: friction per link (grippy wheels, frictionless casters and shell), no velocity damping, and
 a velocity-controlled motor with bounded torque and the e-puck's speed limit — or, for a robot
 with ``drive: torque``, free wheels driven by the torques its firmware commands, and a payload.
@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.files import URDF_DIR
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.robot_model import EPUCK
 from lfbullet.sim.epuck import MAX_WHEEL_SPEED, WHEEL_RADIUS_M
 from lfbullet.sim.pybullet_quiet import pb
+from lfbullet.system.files import URDF_DIR
 
 URDF_PATH: Path = URDF_DIR / "epuck.urdf"  # urdf/ of the checkout, or of the installed package
 

@@ -19,11 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfbullet.rng import NormalBlocks, RngBank
+from lfbullet.core.rng import NormalBlocks, RngBank
+from lfbullet.core.types import AccelReading, EncoderReading, GpsFix, RangeBearing, RangeScan
 from lfbullet.sim.epuck import BODY_RADIUS_M, IR_YAWS_RAD
 from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
-from lfbullet.types import AccelReading, EncoderReading, GpsFix, RangeBearing, RangeScan
 from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
 
 RAY_ORIGIN_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it

@@ -1,11 +1,12 @@
 """Follower safety: who touched whom, and how well the followers held formation.
 
 Every world with a formation follower runs for each seed (and, where the leader plans its route,
-for each planner variant and cost mode asked for) through :func:`lfbullet.parallel.evaluate`.
+for each planner variant and cost mode asked for) through :func:`lfbullet.system.parallel.evaluate`.
 A follower's contacts are split by what it touched — a static obstacle or wall, a moving
 obstacle, the leader, another follower, another robot — because the acceptance of the follower
 work differs by kind: never a static obstacle or a team mate, no mover in the moving worlds. Its
-formation error is the distance from its slot in the leader's frame (:mod:`lfbullet.metrics`).
+formation error is the distance from its slot in the leader's frame
+(:mod:`lfbullet.metrics.mission`).
 
 Output (``out/``): ``runs.csv`` (one row per run and robot), ``contacts.csv`` (one row per
 contact episode, with time and place, to trace a failure) and ``table.md`` (one row per world,
@@ -23,12 +24,13 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.files import bundled_worlds
-from lfbullet.parallel import Backend, evaluate
-from lfbullet.results import build_results, write_csv
-from lfbullet.simulation import Simulation
-from lfbullet.studies.planners import cell_text, configured
+from lfbullet.results.document import build_results, write_csv
+from lfbullet.simulation.loop import Simulation
+from lfbullet.studies.planner_setup import configured
+from lfbullet.studies.planners import cell_text
 from lfbullet.studies.summary import StudySummary
+from lfbullet.system.files import bundled_worlds
+from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 

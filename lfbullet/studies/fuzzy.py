@@ -4,9 +4,9 @@ comparison by step response (Table III, Fig. 9).
 Two step worlds (``worlds/step_follower.yaml``: a follower off its slot behind a straight-driving
 leader; ``worlds/step_leader.yaml``: a leader sent to a waypoint) are the tuning targets. DPSO
 tunes the 28-number fuzzy membership vector (repaired every iteration) with swarm populations
-10–50, and the two proportional gains for the "DPSO-tuned proportional" baseline, minimising
-:class:`~lfbullet.tuning.StepCost`. The tuned controllers are written to ``worlds/tuned/`` as
-files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies.fuzzy_table`)
+10–50, and the two proportional gains for the "DPSO-tuned proportional" baseline, maximising
+minus :class:`~lfbullet.tuning.problem.StepCost`. The tuned controllers are written to ``worlds/tuned/``
+as files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies.fuzzy_table`)
 then measures every controller over seeds that each draw a fresh start error or waypoint.
 
 Each candidate is scored on fixed tuning cases (:func:`tuning_scenarios`; none of them is a
@@ -26,15 +26,16 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.control.drive import save_tuned
 from lfbullet.control.formation import ProportionalController
 from lfbullet.control.fuzzy import FuzzyConfig, repair
-from lfbullet.files import DATA_ROOT
-from lfbullet.parallel import Backend
-from lfbullet.tuning import RoleOverride, StepCost, TuningProblem, TuningResult, tune
-from lfbullet.types import Pose2D
+from lfbullet.core.se2 import to_world
+from lfbullet.core.types import Pose2D
+from lfbullet.system.files import DATA_ROOT
+from lfbullet.system.parallel import Backend
+from lfbullet.tuning.problem import RoleOverride, StepCost, TuningProblem, TuningResult, tune
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
+from lfbullet.world.tuned_files import save_tuned
 
 ROOT = DATA_ROOT  # the checkout (or the installed package) holding worlds/
 # target -> (world file, tuned role, robot whose response is scored)
@@ -113,9 +114,8 @@ def with_start_error(world: WorldSpec, error: tuple[float, float, float]) -> Wor
     leader = world.robots[0].pose
     ox, oy = world.formation.offsets["f1"]
     ex, ey, et = error
-    c, s = math.cos(leader.yaw), math.sin(leader.yaw)
-    x, y = ox + ex, oy + ey
-    pose = Pose2D(leader.x + c * x - s * y, leader.y + s * x + c * y, leader.yaw + et)
+    x, y = to_world(leader, ox + ex, oy + ey)
+    pose = Pose2D(x, y, leader.yaw + et)
     robots = (world.robots[0], replace(world.robots[1], pose=pose))
     return replace(world, robots=robots)
 
@@ -156,7 +156,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
             upper=SYMMETRIC_UPPER,
             encode=encode,
             scenarios=scenarios,
-            cost=StepCost(robot, **COST[target]),
+            fitness=StepCost(robot, **COST[target]).fitness,
             repair=partial(symmetric_vector, halves=config.halves),
             start=symmetric_fractions(config.vector(), config.halves),
         )
@@ -165,7 +165,7 @@ def make_problem(target: str, kind: str, scenarios: tuple[WorldSpec, ...]) -> Tu
         upper=GAIN_BOUNDS[1],
         encode=encode,
         scenarios=scenarios,
-        cost=StepCost(robot, **COST[target]),
+        fitness=StepCost(robot, **COST[target]).fitness,
         start=np.array([UNTUNED_GAINS.k_d, UNTUNED_GAINS.k_theta]),
     )
 
@@ -192,7 +192,7 @@ def tuned_file(
     return folder / f"{kind}_{target}{suffix}.yaml"
 
 
-def run_tuning(
+def tune_target(
     target: str,
     kind: str,
     population: int,
@@ -232,9 +232,10 @@ def run_tuning(
         "population": population,
         "iterations": iterations,
         "seed": seed,
-        "start_cost": _round(result.start_cost),
-        "best_cost": _round(result.best_cost),
-        "history": [_round(h) for h in result.history],
+        # the step cost (s), minus the fitness the tuner maximised
+        "start_cost": _round(None if result.start_fitness is None else -result.start_fitness),
+        "best_cost": _round(-result.best_fitness),
+        "history": [_round(-h) for h in result.history],
         "simulations": result.simulations,
         "wall_time_s": round(wall, 1),
     }
@@ -281,15 +282,16 @@ def sweep(
             mine = []
             for n in pops:
                 moves = ITERATIONS[target] if iterations is None else iterations
-                entry = run_tuning(target, kind, n, moves, seed, out_dir, backend, workers)
+                entry = tune_target(target, kind, n, moves, seed, out_dir, backend, workers)
                 r = entry.result
                 if report is not None:
                     report(
-                        f"{target:8s} {kind:12s} population {n:2d}: cost {r.start_cost:.3f} -> "
-                        f"{r.best_cost:.3f} ({r.simulations} simulations, {entry.wall_s:.0f} s)"
+                        f"{target:8s} {kind:12s} population {n:2d}: cost {-r.start_fitness:.3f} "
+                        f"-> {-r.best_fitness:.3f} ({r.simulations} simulations, "
+                        f"{entry.wall_s:.0f} s)"
                     )
                 mine.append(entry)
-            best = min(mine, key=lambda e: e.result.best_cost)
+            best = max(mine, key=lambda e: e.result.best_fitness)
             tuned_file(target, kind, folder=out_dir).write_text(
                 best.file.read_text(encoding="utf-8")
             )

@@ -11,7 +11,7 @@ import numpy as np
 
 from lfbullet.control.fuzzy import memberships
 from lfbullet.render.plots import Series, save_plot
-from lfbullet.results import write_csv
+from lfbullet.results.document import write_csv
 from lfbullet.studies.fuzzy import SweepEntry
 from lfbullet.studies.fuzzy_table import (
     AXES,
@@ -31,8 +31,8 @@ PAPER_TABLE_II = (
 def _cost_curve(entry: SweepEntry) -> tuple[np.ndarray, np.ndarray]:
     """(x, best cost): the hand-tuned start's cost at x = 0 (when the swarm started from one),
     then the swarm's best after each round at x = 1, 2, ..."""
-    history = np.asarray(entry.result.history, float)
-    start = entry.result.start_cost
+    history = -np.asarray(entry.result.history, float)  # cost = minus the tuner's fitness
+    start = None if entry.result.start_fitness is None else -entry.result.start_fitness
     costs = history if start is None else np.concatenate([[start], history])
     return np.arange(len(costs)), costs
 
@@ -44,9 +44,9 @@ def write_convergence(entries: list[SweepEntry], out: Path) -> list[Path]:
         out / "convergence.csv",
         ["target", "controller", "population", "iteration", "best_cost"],
         (
-            [e.target, e.kind, e.population, i, f"{c:.5f}"]
+            [e.target, e.kind, e.population, i, f"{-f:.5f}"]
             for e in entries
-            for i, c in enumerate(e.result.history)
+            for i, f in enumerate(e.result.history)
         ),
     )
     paths = []
@@ -99,9 +99,8 @@ def table_ii(entries: list[SweepEntry]) -> str:
     for e in entries:
         if e.kind == "fuzzy":
             mf = ", ".join(f"{v:.3f}" for v in e.result.best_vector[:7])
-            lines.append(
-                f"  {e.target:8s} {e.population:2d} particles: {mf}   cost {e.result.best_cost:.3f}"
-            )
+            cost = -e.result.best_fitness
+            lines.append(f"  {e.target:8s} {e.population:2d} particles: {mf}   cost {cost:.3f}")
     lines.append("Paper's Table II (input MFs, fitness; universes not stated):")
     lines += [f"  {name:3s} {mf}   {fit}" for name, mf, fit in PAPER_TABLE_II]
     return "\n".join(lines)

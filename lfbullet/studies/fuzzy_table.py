@@ -17,13 +17,12 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.metrics import robot_metrics, team_metrics
-from lfbullet.parallel import Backend, evaluate
+from lfbullet.metrics.mission import robot_metrics, team_metrics
+from lfbullet.metrics.step_response import normalised, step_metrics
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.render.topdown import topdown
 from lfbullet.render.video import save_png
-from lfbullet.simulation import Simulation
-from lfbullet.step_response import normalised, step_metrics
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.fuzzy import (
     ROOT,
     TARGETS,
@@ -32,7 +31,8 @@ from lfbullet.studies.fuzzy import (
     with_start_error,
     with_waypoint,
 )
-from lfbullet.tuning import step_responses
+from lfbullet.system.parallel import Backend, evaluate
+from lfbullet.tuning.problem import step_responses
 from lfbullet.world.spec import WorldSpec
 
 # Row name -> (controller, tuned file kind or None for the untuned parameters).

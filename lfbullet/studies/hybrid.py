@@ -2,7 +2,7 @@
 the hybrid and the hybrid with online PSO, in the paper's scene with and without the leader
 failing mid-way, over many seeds, beside the paper's 100 % success, 120 s and path length 202.
 
-Every (world, variant, seed) run goes through :func:`lfbullet.parallel.evaluate`. Output
+Every (world, variant, seed) run goes through :func:`lfbullet.system.parallel.evaluate`. Output
 (``runs/study_hybrid/``): ``runs.csv`` (one row per run), ``table.md`` (per world and variant:
 success rate, time to goal, path length, formation error, collisions by kind, the paper's
 fitness with a 95 % interval, and for the failure world the virtual leader's delay and the
@@ -19,12 +19,12 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.metrics import COLLISION_KINDS
-from lfbullet.parallel import evaluate
-from lfbullet.results import build_results, write_csv
-from lfbullet.simulation import Simulation
+from lfbullet.metrics.mission import COLLISION_KINDS
+from lfbullet.results.document import build_results, write_csv
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.hybrid_metrics import interval95, recovery_time, seed_fitness, shape_error
 from lfbullet.studies.summary import StudySummary
+from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 

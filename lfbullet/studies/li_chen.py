@@ -22,7 +22,7 @@ from lfbullet.planning.polynomial import (
     PolynomialPath,
     make_swarm,
 )
-from lfbullet.results import write_csv
+from lfbullet.results.document import write_csv
 from lfbullet.studies.summary import StudySummary
 
 CONVERGENCE_COLUMNS = (

@@ -23,18 +23,18 @@ from typing import Any
 import numpy as np
 
 from lfbullet.agents.route_driver import LocalizationProbe
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry
+from lfbullet.core.types import Observation, Pose2D
 from lfbullet.estimation import (
     ESTIMATORS,
     EkfEncoderGpsParams,
     KfAccelGpsParams,
     make_estimator,
 )
-from lfbullet.progress import RunCounter
-from lfbullet.results import write_csv
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry
-from lfbullet.simulation import Simulation
+from lfbullet.results.document import write_csv
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.summary import StudySummary
-from lfbullet.types import Observation, Pose2D
+from lfbullet.system.progress import RunCounter
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 

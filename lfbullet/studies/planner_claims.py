@@ -23,12 +23,12 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.parallel import Backend, evaluate
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import VARIANTS
 from lfbullet.planning.route import RoutePlanner
-from lfbullet.simulation import Simulation
-from lfbullet.studies.planners import PLANNERS, REPO, configured
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import VARIANTS
+from lfbullet.simulation.loop import Simulation
+from lfbullet.studies.planner_setup import PLANNERS, REPO, configured
+from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.world import load_world
 
 CAP = 1000  # the paper's "1000 maximum iterations"

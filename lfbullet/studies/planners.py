@@ -1,8 +1,8 @@
 """Tutuko et al. 2019's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
 
 Every bundled Tutuko et al. 2019 world × {opso, gpso, gpso_inertia, dpso} × {geodesic, paper} cost ×
-seeds runs through :func:`lfbullet.parallel.evaluate`; the first seed of each cell is run with
-tracemalloc to measure the planner's peak memory per tick. GPSO appears twice: Krohling's
+seeds runs through :func:`lfbullet.system.parallel.evaluate`; the first seed of each cell is run
+with tracemalloc to measure the planner's peak memory per tick. GPSO appears twice: Krohling's
 (2004) inertia-free Gaussian swarm and the Gaussian swarm with inertia the paper describes.
 Output (``runs/study_planners/``): ``runs.csv`` (one row per run and robot), ``table.md`` (one
 block in the layout of the paper's Table I per cost mode, its figures beside ours, the paper's
@@ -13,21 +13,20 @@ mode), ``sweep.csv`` / the sweep table (swarm sizes 10–50, §IV-C, geodesic co
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from lfbullet.files import DATA_ROOT
-from lfbullet.parallel import Backend, evaluate
 from lfbullet.planning.astar import shortest_path_length
-from lfbullet.results import build_results, write_csv
-from lfbullet.simulation import RunOptions, Simulation
+from lfbullet.results.document import build_results, write_csv
+from lfbullet.simulation.loop import RunOptions, Simulation
+from lfbullet.studies import planner_claims as claims
+from lfbullet.studies.planner_setup import COSTS, PLANNERS, REPO, configured
+from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
 
-REPO = DATA_ROOT  # the checkout (or the installed package) holding worlds/
 WORLDS = (
     "static_simple",
     "rectangular_room",
@@ -43,8 +42,6 @@ WORLDS = (
     "deep_u",
 )
 STATIC = (*WORLDS[:5], "dense_clutter", "deep_u")
-PLANNERS = ("opso", "gpso", "gpso_inertia", "dpso")
-COSTS = ("geodesic", "paper")
 SWEEP_SIZES = (10, 20, 30, 40, 50)
 SWEEP_WORLDS = ("cluttered_2", "u_trap")
 
@@ -92,22 +89,6 @@ COLUMNS = (
     "cpu_ms_per_tick",
     "status",
 )
-
-
-def configured(
-    world: WorldSpec, planner: str, cost: str = "geodesic", particles: int | None = None
-) -> WorldSpec:
-    """The world with the leader's planner variant, cost mode (and swarm size) set."""
-    agents = dict(world.agents)
-    for role, spec in agents.items():
-        if hasattr(spec.params, "planner"):
-            changes: dict[str, Any] = {"planner": planner, "cost": cost}
-            if particles is not None:
-                changes["particles"] = particles
-            agents[role] = dataclasses.replace(
-                spec, params=dataclasses.replace(spec.params, **changes)
-            )
-    return dataclasses.replace(world, agents=agents)
 
 
 def leader_shortest_path(world: WorldSpec) -> float | None:
@@ -331,7 +312,6 @@ def main(
     worlds: tuple[str, ...] = WORLDS,
 ) -> str:
     """The whole study over ``worlds`` (default: all of Table I's); returns table.md's text."""
-    from lfbullet.studies import planner_claims as claims  # it builds on this module
 
     out.mkdir(parents=True, exist_ok=True)
     tasks: list[Task] = [

@@ -27,12 +27,12 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.parallel import Backend
 from lfbullet.render.plots import Series, save_plot
-from lfbullet.results import write_csv
+from lfbullet.results.document import write_csv
 from lfbullet.studies.tuning_scores import hand_vector, score
-from lfbullet.tuner.run import CHECKPOINT, run_tuning
-from lfbullet.tuner.spec import Tuning
+from lfbullet.system.parallel import Backend
+from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.spec import Tuning
 
 RESAMPLES = 10_000
 STATS_SEED = 12

@@ -9,7 +9,7 @@ seeds below it), with every tuned robot running the same parameters:
 - :func:`noise` (``--noise``): noise-resistant vs plain PSO at equal budget over several
   tuning seeds (:mod:`lfbullet.studies.pso_noise`).
 
-Every simulation goes through :func:`lfbullet.parallel.evaluate`; :func:`run` does both and
+Every simulation goes through :func:`lfbullet.system.parallel.evaluate`; :func:`run` does both and
 returns what scripts/study_pso_tuning.py prints.
 """
 
@@ -22,9 +22,8 @@ from typing import Literal
 
 import numpy as np
 
-from lfbullet.parallel import Backend
 from lfbullet.render.plots import Series, save_plot
-from lfbullet.results import write_csv
+from lfbullet.results.document import write_csv
 from lfbullet.studies.pso_noise import hand_scores, noise_report, noise_study, write_noise_outputs
 from lfbullet.studies.summary import StudySummary
 from lfbullet.studies.tuning_scores import (
@@ -34,9 +33,10 @@ from lfbullet.studies.tuning_scores import (
     interval95,
     score,
 )
-from lfbullet.tuner.report import write_convergence, write_tuned_files
-from lfbullet.tuner.run import CHECKPOINT, run_tuning
-from lfbullet.tuner.spec import Tuning, load_tuning, short_world, smoke_tuning
+from lfbullet.system.parallel import Backend
+from lfbullet.tuning.report import write_convergence, write_tuned_files
+from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.spec import Tuning, load_tuning, short_world, smoke_tuning
 from lfbullet.world import WorldSpec, load_world
 
 

@@ -10,8 +10,8 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
   goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
 
-Every run goes through :func:`lfbullet.parallel.evaluate` (``backend``, ``workers``, a progress
-line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
+Every run goes through :func:`lfbullet.system.parallel.evaluate` (``backend``, ``workers``, a
+progress line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
 ``table1.csv`` / ``compare.csv`` / ``acceptance.csv`` (summaries), ``fig4a.png`` / ``fig4b.png``
 (metric over time, mean over seeds), ``table1.png`` and ``summary.md`` (the tables).
 """
@@ -28,11 +28,11 @@ from scipy import stats
 
 from lfbullet.agents.swarm_base import SubsumedParams
 from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
-from lfbullet.parallel import evaluate
-from lfbullet.results import build_results, write_csv
-from lfbullet.simulation import Simulation
+from lfbullet.metrics.swarm import team_series
+from lfbullet.results.document import build_results, write_csv
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.summary import StudySummary
-from lfbullet.swarm_metrics import team_series
+from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, WorldSpec
 

@@ -6,7 +6,7 @@ PD torque control with no learning (``path_follower_pd``) and (c) the adaptive t
 controller of the paper's eqs. (1)–(2) (``path_follower_nn``), each under four conditions:
 nominal, payload (mass and yaw inertia × 1.5), the world's wheel-torque disturbance, and both.
 Every (controller, condition, seed) is one pybullet run through
-:func:`lfbullet.parallel.evaluate`.
+:func:`lfbullet.system.parallel.evaluate`.
 
 Tracking error is the distance from the true tracked point (the robot's centre for the
 kinematic tracker, the point ``lookahead_m`` ahead of the axle for the torque trackers) to the
@@ -30,11 +30,11 @@ from typing import Any
 
 import numpy as np
 
-from lfbullet.parallel import evaluate
-from lfbullet.registry import stacks
-from lfbullet.results import write_csv
-from lfbullet.simulation import Simulation
+from lfbullet.core.registry import stacks
+from lfbullet.results.document import write_csv
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.summary import StudySummary
+from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import PayloadSpec, WorldSpec
 

@@ -13,10 +13,10 @@ import math
 import numpy as np
 from scipy import stats
 
-from lfbullet.parallel import Backend, evaluate
-from lfbullet.tuner.encode import Evaluation, random_spawn, run_evaluation
-from lfbullet.tuner.run import SEED_LIMIT
-from lfbullet.tuner.spec import Tuning, check_tuning, short_world
+from lfbullet.system.parallel import Backend, evaluate
+from lfbullet.tuning.encode import Evaluation, random_spawn, run_evaluation
+from lfbullet.tuning.run import SEED_LIMIT
+from lfbullet.tuning.spec import Tuning, check_tuning, short_world
 from lfbullet.world import WorldSpec
 
 

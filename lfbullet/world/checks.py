@@ -11,10 +11,10 @@ import re
 
 import numpy as np
 
+from lfbullet.core.layout import signed_distance
+from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.core.robot_model import EPUCK, MAX_RAYS
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
-from lfbullet.layout import signed_distance
-from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
-from lfbullet.robot_model import EPUCK, MAX_RAYS
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults

@@ -3,7 +3,7 @@
 One generic converter serves the world spec and every stack's params dataclass, so a new field
 needs no loader code. Supported field types: ``int``, ``float``, ``bool``, ``str``, ``Literal``,
 fixed tuples (``tuple[float, float]``), ``tuple[X, ...]``, ``X | None``, ``dict[str, X]``,
-nested dataclasses, :class:`~lfbullet.types.Pose2D` (from ``[x, y, yaw]``) and
+nested dataclasses, :class:`~lfbullet.core.types.Pose2D` (from ``[x, y, yaw]``) and
 :class:`~lfbullet.world.spec.AgentSpec` (from ``{stack: NAME, estimator: NAME, ...params}``).
 """
 
@@ -18,10 +18,10 @@ import typing
 from collections.abc import Iterable
 from typing import Any, Literal, TypeVar, Union
 
+from lfbullet.core.registry import stacks
+from lfbullet.core.types import Pose2D, wrap_angle
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
-from lfbullet.files import resolve_data_path
-from lfbullet.registry import stacks
-from lfbullet.types import Pose2D, wrap_angle
+from lfbullet.system.files import resolve_data_path
 from lfbullet.world.errors import WorldError
 from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec

@@ -13,8 +13,8 @@ import typing
 from pathlib import Path
 from typing import Any
 
+from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, bundled_stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
-from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, bundled_stacks
 from lfbullet.world import checks
 from lfbullet.world.convert import SPECIAL, describe, input_fields, is_required
 from lfbullet.world.safe_yaml import MAX_EXPANDED_NODES

@@ -11,7 +11,7 @@ import dataclasses
 import os
 from typing import Any
 
-from lfbullet.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError

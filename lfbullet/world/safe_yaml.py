@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-from lfbullet.files import UnreadableFile, read_limited_text
+from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.world.errors import WorldError
 
 MAX_FILE_BYTES = 5_000_000

@@ -11,16 +11,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from lfbullet.core.layout import ArenaSpec, MotionSpec, ObstacleSpec, Vec2
+from lfbullet.core.robot_model import EPUCK, RingSpec
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
-from lfbullet.layout import ArenaSpec, MotionSpec, ObstacleSpec, Vec2
-from lfbullet.robot_model import EPUCK, RingSpec
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D
 
 MAX_TICKS_PER_REV = 1_000_000  # encoder resolution (real ones: up to ~10^5); more overflows
 
-# The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.layout,
-# lfbullet.robot_model) so that on-board planners can take them; re-exported here as part of
+# The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.core.layout,
+# lfbullet.core.robot_model) so that on-board planners can take them; re-exported here as part of
 # the world's schema.
 __all__ = [
     "AccelSpec",

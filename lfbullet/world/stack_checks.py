@@ -9,7 +9,7 @@ load-time errors, not runs that drive nowhere.
 
 from __future__ import annotations
 
-from lfbullet.registry import stacks
+from lfbullet.core.registry import stacks
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import WorldSpec
 

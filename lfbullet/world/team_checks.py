@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from lfbullet.registry import DEFAULT_STACK_FOR_ROLE
+from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import TeamSpec, WorldSpec

@@ -1,7 +1,7 @@
 """Swarm teams of a world: who belongs to which team and what each robot is told about it.
 
 A team (``formation.teams[k]``) is a leader with followers or, without a leader, a flock. Each
-robot's firmware gets a :class:`~lfbullet.types.TeamView` when it is built: its leader, the
+robot's firmware gets a :class:`~lfbullet.core.types.TeamView` when it is built: its leader, the
 graph neighbours whose pings the Laplacian law uses (with the desired ranges B_ij = ||g_i − g_j||
 between their slots, the leader's slot being the origin), its Mataric friend target, its slot and
 the team's migration goal. The leader never takes part in the Laplacian consensus: an edge that
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from lfbullet.types import TeamView
+from lfbullet.core.types import TeamView
 from lfbullet.world.spec import TeamSpec, WorldSpec
 
 DEFAULT_TOLERANCE_M = 0.05

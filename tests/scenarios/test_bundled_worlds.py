@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from lfbullet.results import build_results
+from lfbullet.results.document import build_results
 from lfbullet.world import load_world
 from tests.helpers import run_world
 

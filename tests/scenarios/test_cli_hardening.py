@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from lfbullet.cli import main
-from lfbullet.run_lock import RunDirLock
+from lfbullet.system.run_lock import RunDirLock
 from tests.helpers import default_sigint
 
 REPO = Path(__file__).resolve().parents[2]

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import yaml
 
-from lfbullet.control.drive import load_tuned, save_tuned
 from lfbullet.control.fuzzy import FuzzyConfig
-from lfbullet.simulation import Simulation
-from lfbullet.step_response import slot_responses
+from lfbullet.metrics.step_response import slot_responses
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world.errors import WorldError
 from lfbullet.world.load import world_from_data
+from lfbullet.world.tuned_files import load_tuned, save_tuned
 
 ROOT = Path(__file__).resolve().parents[2]
 

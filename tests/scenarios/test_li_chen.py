@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lfbullet.metrics import clearance, formation_error
+from lfbullet.metrics.mission import clearance, formation_error
 from lfbullet.planning.polynomial import PAPER_A3, PAPER_A5
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world.load import load_world
 
 WORLD = Path(__file__).resolve().parents[2] / "worlds" / "li_chen_2005.yaml"

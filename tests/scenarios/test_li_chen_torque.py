@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lfbullet.metrics import clearance
-from lfbullet.registry import stacks
-from lfbullet.simulation import Simulation
+from lfbullet.core.registry import stacks
+from lfbullet.metrics.mission import clearance
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world.load import load_world
 
 WORLD = Path(__file__).resolve().parents[2] / "worlds" / "li_chen_2005_torque.yaml"

@@ -8,12 +8,12 @@ import typing
 import numpy as np
 import pytest
 
+from lfbullet.core.registry import stacks
+from lfbullet.core.types import Observation, Pose2D
 from lfbullet.estimation import ESTIMATORS
-from lfbullet.registry import stacks
 from lfbullet.sim.interface import TruthState
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from lfbullet.studies import localization
-from lfbullet.types import Observation, Pose2D
 from lfbullet.world import WorldError, load_world
 from lfbullet.world.spec import EncoderSlipSpec
 from tests.helpers import world

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from lfbullet.cli import main
-from lfbullet.results import TIMING_KEYS
+from lfbullet.results.document import TIMING_KEYS
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -9,7 +9,7 @@ import typing
 import pytest
 import yaml
 
-from lfbullet.registry import stacks
+from lfbullet.core.registry import stacks
 from lfbullet.world import WorldError, parse_world
 from lfbullet.world.convert import input_fields
 from tests.helpers import run_world

@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
-from lfbullet.progress import ProgressLine
-from lfbullet.tuner.run import CHECKPOINT, run_tuning, total_rounds
-from lfbullet.tuner.spec import load_tuning
+from lfbullet.system.progress import ProgressLine
+from lfbullet.tuning.run import CHECKPOINT, run_tuning, total_rounds
+from lfbullet.tuning.spec import load_tuning
 from lfbullet.world import WorldError, parse_world
 from tests.helpers import default_sigint, script_main
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from tests.helpers import run_ticks, world
 
 _BASE = """

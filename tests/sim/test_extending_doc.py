@@ -5,8 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from lfbullet.registry import _STACKS
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.registry import _STACKS
+from lfbullet.core.robot_model import EPUCK
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "extending.md"
 

@@ -13,13 +13,13 @@ import pytest
 
 from lfbullet.agents.base import Agent
 from lfbullet.cli import main
-from lfbullet.registry import register_stack
+from lfbullet.core.registry import register_stack
+from lfbullet.core.rng import RngBank
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 from lfbullet.render import style
 from lfbullet.render.topdown import Layout, topdown
-from lfbullet.rng import RngBank
-from lfbullet.robot_model import EPUCK
-from lfbullet.simulation import Simulation, build_agents
-from lfbullet.types import AgentOutput, Observation, WheelCommand
+from lfbullet.simulation.loop import Simulation, build_agents
 from lfbullet.world import WorldError
 from tests.helpers import run_ticks, world
 

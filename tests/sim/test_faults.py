@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import WorldError
 from tests.helpers import run_ticks, world
 

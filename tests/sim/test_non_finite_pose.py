@@ -8,7 +8,7 @@ import math
 
 import pytest
 
-from lfbullet.results import write_run
+from lfbullet.results.document import write_run
 from tests.helpers import run_world, world
 
 

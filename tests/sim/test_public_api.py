@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 import lfbullet
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 
 REPO = Path(__file__).resolve().parents[2]
 WORLD = """

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.rng import RngBank
+from lfbullet.core.rng import RngBank
 from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
 from tests.helpers import world
@@ -95,7 +95,7 @@ def test_seeded_per_robot_and_independent_of_where_others_are() -> None:
 
 
 def test_radio_blackout_silences_a_robot_and_deafens_it() -> None:
-    from lfbullet.simulation import Simulation
+    from lfbullet.simulation.loop import Simulation
     from tests.helpers import run_ticks
 
     text = _world().replace("stack: braitenberg", "stack: test_constant_wheels")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pybullet as pb
 
-from lfbullet.sim.engine import PhysicsEngine
+from lfbullet.sim.dynamic import PhysicsEngine
 from lfbullet.sim.epuck import IR_HEIGHT_M
 from tests.helpers import world
 

@@ -15,10 +15,10 @@ from lfbullet.render.plots import Series, line_plot, nice_ticks
 from lfbullet.render.replay import export_video, parse_size, video_settings
 from lfbullet.render.topdown import run_layout, topdown
 from lfbullet.render.video import NullRecorder, VideoRecorder, open_recorder
-from lfbullet.sim.camera import LID_Z_M, SceneRenderer
 from lfbullet.sim.epuck import BODY_RADIUS_M
+from lfbullet.sim.scene_renderer import LID_Z_M, SceneRenderer
 from lfbullet.sim.sensors import RAY_ORIGIN_M
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import parse_world
 
 WORLD = """
@@ -207,7 +207,7 @@ def test_ring_log_round_trips_through_trajectory_csv_and_is_drawn_for_the_chased
 ):
     from lfbullet.render.overlays import OverlayData, draw
     from lfbullet.render.rundir import read_trajectory
-    from lfbullet.results import trajectory_csv
+    from lfbullet.results.document import trajectory_csv
 
     ring = result.trajectory.ring
     assert ring is not None and np.isfinite(ring[0, 0]).all()  # logged: a small team

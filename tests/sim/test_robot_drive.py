@@ -16,9 +16,9 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.types import wrap_angles
 from lfbullet.sim import epuck, robot
-from lfbullet.types import wrap_angles
 
 PHYSICS_HZ = 240
 R = EPUCK.wheel_radius_m

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.rng import NormalBlocks, RngBank
-from lfbullet.sim.engine import TruthState
+from lfbullet.core.rng import NormalBlocks, RngBank
+from lfbullet.sim.dynamic import TruthState
 from lfbullet.sim.sensors import RAY_ORIGIN_M, Sensors
-from lfbullet.simulation import Simulation
+from lfbullet.simulation.loop import Simulation
 from tests.helpers import run_ticks, world
 
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.simulation import Simulation
-from lfbullet.types import AgentOutput, WheelCommand
+from lfbullet.core.types import AgentOutput, WheelCommand
+from lfbullet.simulation.loop import Simulation
 from tests.helpers import world
 
 # A leader with the route planner (radio, sensors, estimator all in play) and a follower.

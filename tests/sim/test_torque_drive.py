@@ -10,12 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.rng import RngBank
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.rng import RngBank
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.types import TorqueCommand, WheelCommand
 from lfbullet.sim.disturbance import TorqueDisturbance
-from lfbullet.sim.engine import PhysicsEngine
-from lfbullet.simulation import Simulation
-from lfbullet.types import TorqueCommand, WheelCommand
+from lfbullet.sim.dynamic import PhysicsEngine
+from lfbullet.simulation.loop import Simulation
 from tests.helpers import run_ticks, world
 
 R = EPUCK.wheel_radius_m

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
+from lfbullet.core.robot_model import EPUCK
 from lfbullet.planning.astar import astar, free_map, path_length, shortest_path_length
-from lfbullet.robot_model import EPUCK
 from tests.helpers import world
 
 BASE = """

@@ -6,8 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet import batches
 from lfbullet.control.wheels import twist_to_wheels, twists_to_wheels
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.types import EncoderReading, GpsFix, Observation, Pose2D, RangeScan, Twist
 from lfbullet.estimation import make_estimator
 from lfbullet.estimation.batch import BatchEkf, BatchOdometry
 from lfbullet.estimation.kalman import EkfEncoderGpsParams
@@ -20,9 +21,8 @@ from lfbullet.planning.potential import (
     repulsion_rows,
     with_vortex,
 )
-from lfbullet.robot_model import EPUCK
-from lfbullet.simulation import Simulation
-from lfbullet.types import EncoderReading, GpsFix, Observation, Pose2D, RangeScan, Twist
+from lfbullet.simulation import batch_groups as batches
+from lfbullet.simulation.loop import Simulation
 from tests.helpers import world
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet import comms
-from lfbullet.comms import Radio
+from lfbullet.sim import radio as comms
+from lfbullet.sim.radio import Radio
 from lfbullet.world.spec import RadioSpec
 
 NAMES = ["a", "b", "c"]

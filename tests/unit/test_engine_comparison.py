@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from lfbullet.studies.engines import PATH_AGREEMENT_PCT, RUNS, per_world
+from lfbullet.studies.engine_fidelity import PATH_AGREEMENT_PCT, RUNS, per_world
 
 
 def _rows(world: str, paths: list[tuple[float, float, float]], collisions=(0, 0, 0)):

@@ -7,6 +7,8 @@ import math
 import numpy as np
 import pytest
 
+from lfbullet.core.robot_model import EPUCK, DiffDriveGeometry
+from lfbullet.core.types import Observation, Pose2D, wrap_angles
 from lfbullet.estimation import (
     ESTIMATORS,
     PAPER_PRESETS,
@@ -20,8 +22,6 @@ from lfbullet.estimation.synthetic import (
     run_estimator,
     synthesize,
 )
-from lfbullet.robot_model import EPUCK, DiffDriveGeometry
-from lfbullet.types import Observation, Pose2D, wrap_angles
 
 DT = 0.05
 START = Pose2D(0.3, -0.2, 2.0)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from lfbullet.core.types import Pose2D
 from lfbullet.estimation import ESTIMATORS, make_estimator
 from lfbullet.estimation.synthetic import (
     SyntheticSensors,
@@ -12,7 +13,6 @@ from lfbullet.estimation.synthetic import (
     run_estimator,
     synthesize,
 )
-from lfbullet.types import Pose2D
 
 DT = 0.05
 START = Pose2D(-0.5, 0.4, 0.0)

@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.recorder import Contact, Trajectory
 from lfbullet.render import style
 from lfbullet.render.panels import side_by_side
 from lfbullet.render.plots import Series, line_plot
 from lfbullet.render.topdown import topdown
+from lfbullet.simulation.recorder import Contact, Trajectory
 from lfbullet.world import parse_world
 
 NAMES = ["leader", "follower_left_wing", "follower_right_wing", "scout_with_a_long_name", "f4"]

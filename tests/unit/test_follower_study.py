@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from lfbullet.files import bundled_worlds
 from lfbullet.studies.followers import NONE, OWN, table, tasks_for, touched
+from lfbullet.system.files import bundled_worlds
 from lfbullet.world import load_world
 from tests.helpers import script_main
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from lfbullet.agents.formation_follower import Trail
-from lfbullet.types import Pose2D
+from lfbullet.core.types import Pose2D
 
 
 def test_point_behind_follows_the_bend_not_the_straight_line():

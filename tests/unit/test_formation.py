@@ -11,11 +11,11 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.control.drive import make_error_controller
 from lfbullet.control.formation import CartesianLaw, ProportionalController, slot_reference
 from lfbullet.control.fuzzy import FuzzyConfig
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
-from lfbullet.types import Pose2D, Twist
+from lfbullet.core.types import Pose2D, Twist
+from lfbullet.world.tuned_files import make_error_controller
 
 DT = 0.05
 LEADER_V = 0.06

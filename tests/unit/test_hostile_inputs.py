@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from lfbullet.results import json_text
+from lfbullet.results.document import json_text
 from lfbullet.world import WorldError, load_world, parse_world
 from lfbullet.world.safe_yaml import MAX_FILE_BYTES
 

@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.agents.team import TeamParams, TeamView
+from lfbullet.agents.team_radio import TeamParams, TeamRadio
 from lfbullet.control.offset_point import heading, offset_point_rates, slot_target
+from lfbullet.core.types import Message, Pose2D, Twist
 from lfbullet.planning.potential import (
     PotentialParams,
     repulsion_from_points,
     saturated_magnitude,
     with_vortex,
 )
-from lfbullet.types import Message, Pose2D, Twist
 
 
 def test_offset_point_error_decays_exponentially_at_the_gains():
@@ -68,8 +68,8 @@ def _message(sender: str, t: float, xy, v: float = 0.07, slot=(0.0, 0.0), **extr
     return Message(sender, t, payload | extra)
 
 
-def _view(name: str = "b", **params) -> TeamView:
-    return TeamView(name, (2.0, 0.0), TeamParams(**params), 0.05, 2.0, 2.5, 0.1)
+def _view(name: str = "b", **params) -> TeamRadio:
+    return TeamRadio(name, (2.0, 0.0), TeamParams(**params), 0.05, 2.0, 2.5, 0.1)
 
 
 def test_the_robot_nearest_the_goal_is_elected_by_every_robot():
@@ -158,7 +158,7 @@ def test_recovery_time_is_when_the_error_is_back_and_stays():
 
 
 def test_study_table_round_trips_through_its_csv(tmp_path):
-    from lfbullet.results import write_csv
+    from lfbullet.results.document import write_csv
     from lfbullet.studies.hybrid import COLUMNS, load_rows, table
 
     base = {c: 0 for c in COLUMNS if c.startswith("collisions_")}

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from lfbullet.sim import contact
-from lfbullet.sim.engines import make_engine
 from lfbullet.sim.epuck import AXLE_M, BODY_RADIUS_M, MAX_WHEEL_ACCEL, WHEEL_RADIUS_M
+from lfbullet.sim.factory import make_engine
 from lfbullet.sim.kinematic import KinematicEngine
 from lfbullet.world import WorldError, load_world
 from tests.helpers import world

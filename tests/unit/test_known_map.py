@@ -7,11 +7,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from lfbullet.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.layout import ArenaSpec, ObstacleSpec
+from lfbullet.core.rng import RngBank
+from lfbullet.core.types import Pose2D
 from lfbullet.planning.route import RouteParams, RoutePlanner
-from lfbullet.rng import RngBank
-from lfbullet.simulation import build_agents
-from lfbullet.types import Pose2D
+from lfbullet.simulation.loop import build_agents
 from lfbullet.world.load import load_world
 
 WALL = ObstacleSpec(shape="box", center=(0.0, 0.0), size=(0.04, 0.8))

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet import metrics
-from lfbullet.recorder import Contact, Trajectory
+from lfbullet.metrics import mission as metrics
+from lfbullet.simulation.recorder import Contact, Trajectory
 from lfbullet.world import parse_world
 
 

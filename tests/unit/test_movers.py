@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.planning.movers import MoverParams, MoverTracker
+from lfbullet.core.types import Pose2D, RangeScan
+from lfbullet.perception.movers import MoverParams, MoverTracker
 from lfbullet.planning.velocity_obstacle import Motion, Surroundings, choose_motion
-from lfbullet.types import Pose2D, RangeScan
 
 RAYS = np.linspace(-math.pi, math.pi, 16, endpoint=False)
 ORIGIN, RANGE = 0.037, 0.3

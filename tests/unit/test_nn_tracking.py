@@ -13,7 +13,7 @@ import pytest
 from lfbullet.control.nn_tracking import TorqueGains, input_matrix, rotation
 from lfbullet.control.reference import MovingReference
 from lfbullet.control.tracking import Polyline
-from lfbullet.robot_model import EPUCK
+from lfbullet.core.robot_model import EPUCK
 from tests.unicycle import li_chen_path, loop_path, run
 
 R = EPUCK.wheel_radius_m

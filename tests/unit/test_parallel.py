@@ -7,7 +7,7 @@ import io
 
 import pytest
 
-from lfbullet.parallel import (
+from lfbullet.system.parallel import (
     EvaluationError,
     TaskFailure,
     add_parallel_arguments,

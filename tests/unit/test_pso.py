@@ -7,8 +7,8 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import (
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import (
     DPSO,
     GPSO,
     OPSO,

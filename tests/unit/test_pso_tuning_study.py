@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.planning.pso import Swarm
+from lfbullet.pso.swarm import Swarm
 from lfbullet.studies.pso_noise import spread, spread_difference
 from lfbullet.studies.tuning_scores import held_back_seeds, interval95
-from lfbullet.tuner.run import SEED_LIMIT, CourseVariant, pbest_spread
+from lfbullet.tuning.run import SEED_LIMIT, CourseVariant, pbest_spread
 from tests.helpers import script_main
 
 main = script_main("study_pso_tuning")

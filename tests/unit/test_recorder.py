@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.recorder import Recorder
+from lfbullet.core.types import AgentOutput, Pose2D, WheelCommand
 from lfbullet.sim.interface import ContactEvent, TruthState
-from lfbullet.types import AgentOutput, Pose2D, WheelCommand
+from lfbullet.simulation.recorder import Recorder
 
 
 def _feed(recorder: Recorder, ticks: range, rng: np.random.Generator) -> None:

@@ -8,10 +8,10 @@ import tracemalloc
 import numpy as np
 import pytest
 
+from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.grid import GridParams
 from lfbullet.planning.route import RouteParams, RoutePlanner
 from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
-from lfbullet.types import Pose2D, RangeScan
 
 RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
 

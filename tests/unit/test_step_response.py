@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.step_response import itae, step_metrics
+from lfbullet.metrics.step_response import itae, step_metrics
 
 T = np.linspace(0.0, 20.0, 200_001)
 

@@ -7,8 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from lfbullet.planning.pso import Swarm
-from lfbullet.planning.pso_variants import DPSO, OPSO
+from lfbullet.pso.swarm import Swarm
+from lfbullet.pso.variants import DPSO, OPSO
 
 
 def _swarm(variant, seed: int, topology: str, noise: bool) -> Swarm:

@@ -21,7 +21,7 @@ from lfbullet.control.flocking import (
     velocity_to_twist,
 )
 from lfbullet.control.mataric import FriendLaw, MataricGains, npi_weight
-from lfbullet.types import Pose2D
+from lfbullet.core.types import Pose2D
 
 
 def range_bearing(pose: np.ndarray, other: np.ndarray) -> tuple[float, float]:

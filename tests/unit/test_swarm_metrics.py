@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lfbullet.swarm_metrics import V_MAX_MPS, flocking_series, formation_series
+from lfbullet.metrics.swarm import V_MAX_MPS, flocking_series, formation_series
 
 
 def test_flocking_metric_by_hand() -> None:

@@ -9,7 +9,7 @@ import pytest
 
 from lfbullet.control.tracking import PathTracker, Polyline
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
-from lfbullet.types import Pose2D, Twist
+from lfbullet.core.types import Pose2D, Twist
 
 DT, SPEED, RADIUS = 0.05, 0.06, 0.4
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from lfbullet.control.fuzzy import FuzzyConfig, FuzzyController, repair
-from lfbullet.step_response import slot_responses
+from lfbullet.metrics.step_response import slot_responses
 from lfbullet.studies.fuzzy import (
     FOLLOWER_STARTS,
     SYMMETRIC_LOWER,
@@ -20,7 +20,7 @@ from lfbullet.studies.fuzzy import (
     tuning_scenarios,
     with_waypoint,
 )
-from lfbullet.tuning import RoleOverride, evaluate_vectors, tune
+from lfbullet.tuning.problem import RoleOverride, evaluate_vectors, tune
 
 
 def short(world, seconds=1.5):
@@ -32,8 +32,8 @@ def test_tuning_improves_on_its_start_and_is_deterministic():
     problem = make_problem("leader", "proportional", (short(step_world("leader")),))
     runs = [tune(problem, 4, 2, seed=3, backend="serial") for _ in range(2)]
     first, again = runs
-    assert first.best_cost < first.start_cost
-    assert np.all(np.diff(first.history) <= 0.0)
+    assert first.best_fitness > first.start_fitness
+    assert np.all(np.diff(first.history) >= 0.0)
     np.testing.assert_array_equal(first.best_vector, again.best_vector)
     np.testing.assert_array_equal(first.history, again.history)
     assert first.simulations == 4 * 3
@@ -99,8 +99,8 @@ def test_cost_is_the_mean_over_scenarios():
 
 def test_overshoot_hinge_per_axis_charges_each_axis_its_own_slope():
     """An (x, y, θ) hinge slope adds up axis by axis to the one-slope cost (hinge always on)."""
-    from lfbullet.simulation import Simulation
-    from lfbullet.tuning import StepCost
+    from lfbullet.simulation.loop import Simulation
+    from lfbullet.tuning.problem import StepCost
 
     with Simulation(short(step_world("leader"), 1.0)) as sim:
         result = sim.run()

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lfbullet.tuner.spec import load_tuning
+from lfbullet.tuning.spec import load_tuning
 from lfbullet.world import WorldError
 from tests.helpers import script_main
 

@@ -10,9 +10,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lfbullet.recorder import Trajectory
-from lfbullet.tuner.fitness import FITNESSES, IR_FALLOFF_M, floreano_mondada
-from lfbullet.tuner.spec import load_tuning
+from lfbullet.simulation.recorder import Trajectory
+from lfbullet.tuning.fitness import FITNESSES, IR_FALLOFF_M, floreano_mondada
+from lfbullet.tuning.spec import load_tuning
 from lfbullet.world import parse_world
 
 ROOT = Path(__file__).resolve().parents[2]

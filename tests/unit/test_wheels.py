@@ -8,8 +8,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
-from lfbullet.robot_model import EPUCK
-from lfbullet.types import Twist, wrap_angle
+from lfbullet.core.robot_model import EPUCK
+from lfbullet.core.types import Twist, wrap_angle
 
 
 def test_inverse_below_the_limit():

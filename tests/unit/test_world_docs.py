@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import typing
 
-from lfbullet.registry import bundled_stacks
+from lfbullet.core.registry import bundled_stacks
 from lfbullet.world.convert import SPECIAL, input_fields
 from lfbullet.world.docs import DOC_PATH, main, render
 from lfbullet.world.spec import WorldSpec

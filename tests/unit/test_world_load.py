@@ -8,9 +8,9 @@ from typing import Literal
 
 import pytest
 
-from lfbullet.registry import stacks
-from lfbullet.schema import spec_field
-from lfbullet.types import Pose2D
+from lfbullet.core.registry import stacks
+from lfbullet.core.schema import spec_field
+from lfbullet.core.types import Pose2D
 from lfbullet.world import (
     AgentSpec,
     ArenaSpec,

@@ -1,0 +1,6 @@
+"""The loop: observe -> decide -> act over an engine, the batches of robots it runs together,
+and the recorder of every tick (docs/architecture.md §1)."""
+
+from lfbullet.simulation.loop import RunOptions, RunResult, Simulation
+
+__all__ = ["RunOptions", "RunResult", "Simulation"]

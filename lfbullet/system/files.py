@@ -1,0 +1,121 @@
+"""Reading user-named files safely, and where the package's bundled data lives.
+
+A world file, or a file it references, is read only if it is a regular file, and at most
+``limit`` bytes of it: a FIFO, a device such as ``/dev/zero`` or a directory is refused before
+anything blocks or fills memory (the FIFO is opened non-blocking, so even opening cannot hang).
+
+The bundled data (``urdf/`` and ``worlds/``) sits at the top level of a checkout; an installed
+wheel carries the same folders inside the package (``pyproject.toml`` maps them there), so
+:data:`DATA_ROOT` is whichever of the two holds them.
+
+Outputs are written atomically (a uniquely named temp file beside the target, then a rename, so
+two writers never share a temp file) with the permissions the umask gives (0644 under the usual
+022), not the 0600 of a bare ``mkstemp``.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import tempfile
+from pathlib import Path
+
+_PACKAGE = Path(__file__).resolve().parents[1]  # lfbullet/
+DATA_ROOT = _PACKAGE if (_PACKAGE / "worlds").is_dir() else _PACKAGE.parent
+WORLDS_DIR = DATA_ROOT / "worlds"
+URDF_DIR = DATA_ROOT / "urdf"
+DEFAULT_WORLD = WORLDS_DIR / "default.yaml"  # the world the command line runs when none is named
+
+_KINDS = (
+    (stat.S_ISDIR, "a directory"),
+    (stat.S_ISFIFO, "a FIFO"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+class UnreadableFile(ValueError):
+    """A file that cannot or must not be read; ``str()`` is one line saying why."""
+
+
+def read_limited_text(path: str | os.PathLike[str], limit: int) -> str:
+    """The UTF-8 text of the regular file ``path``; anything else, or over ``limit`` bytes, is
+    refused with :class:`UnreadableFile`."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError as exc:
+        raise UnreadableFile(f"cannot read file: {exc.strerror or exc}") from None
+    try:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            what = next((name for test, name in _KINDS if test(mode)), "not a regular file")
+            raise UnreadableFile(f"cannot read file: it is {what}, not a regular file")
+        chunks, size = [], 0
+        while size <= limit:
+            chunk = os.read(fd, min(1 << 20, limit + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    except OSError as exc:
+        raise UnreadableFile(f"cannot read file: {exc.strerror or exc}") from None
+    finally:
+        os.close(fd)
+    if size > limit:
+        raise UnreadableFile(f"file is larger than {limit} bytes")
+    try:
+        return b"".join(chunks).decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise UnreadableFile(f"cannot read file: not UTF-8 text ({exc.reason})") from None
+
+
+def resolve_data_path(path: str | os.PathLike[str]) -> Path:
+    """The file ``path`` names: absolute, else from the current directory, else from the bundled
+    data (so ``worlds/tuned/fuzzy_follower.yaml`` works from any directory, installed or not)."""
+    p = Path(path)
+    if p.is_absolute() or p.exists():
+        return p
+    return DATA_ROOT / p
+
+
+def write_text_atomic(path: str | os.PathLike[str], text: str) -> None:
+    """Write ``text`` to ``path`` via a unique temp file in the same folder and a rename."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+        os.chmod(tmp, 0o666 & ~current_umask())
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def current_umask() -> int:
+    """The process's umask (read by setting it and setting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def bundled_worlds() -> dict[str, Path]:
+    """The bundled world files by name (``u_trap`` -> ``worlds/u_trap.yaml``)."""
+    return {path.stem: path for path in sorted(WORLDS_DIR.glob("*.yaml"))}
+
+
+def world_summary(path: Path, width: int = 100) -> str:
+    """A world file's comment header (what the world shows) on one line of at most ``width``."""
+    try:
+        lines = read_limited_text(path, 1 << 20).splitlines()
+    except UnreadableFile:
+        return ""
+    header = []
+    for line in lines:
+        if not line.startswith("#"):
+            break
+        header.append(line.lstrip("#").strip())
+    text = " ".join(" ".join(header).split()).removeprefix(f"{path.stem}:").strip()
+    return text if len(text) <= width else text[: width - 1].rstrip() + "…"
