@@ -36,10 +36,9 @@ from lfbullet.world import WorldError, load_world
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import one_line
 from lfbullet.world.safe_yaml import MAX_FILE_BYTES
-from lfbullet.world.spec import WorldSpec
+from lfbullet.world.spec import MAX_DURATION_S, WorldSpec
 from lfbullet.world.stack_checks import world_warnings
 
-MAX_DURATION_S = 1e5
 EXIT_INTERRUPTED = 130  # the shell's convention for a process ended by SIGINT (128 + 2)
 
 

@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from lfbullet.cli import run_study  # noqa: E402
-from lfbullet.studies import engines  # noqa: E402
+from lfbullet.studies import engine_fidelity as engines  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 QUICK_DURATION_S = 2.0

@@ -11,10 +11,10 @@ from lfbullet.core.registry import register_stack
 from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 
 
-@register_stack("braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance")
+@register_stack(
+    "braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance", needs=("ir",)
+)  # needs: steers by its IR ring alone
 class Braitenberg(Agent):
-    needs = ("ir",)  # steers by its IR ring alone
-
     def tick(self, obs: Observation) -> AgentOutput:
         if obs.ir is None:
             return AgentOutput(WheelCommand(0.0, 0.0), mode="no_ir")

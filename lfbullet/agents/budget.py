@@ -60,7 +60,7 @@ class Budget:
         return output
 
     def measure_batch(self, names: list[str], tick: Callable[[], T]) -> T:
-        """Account one tick of a batched batch: its CPU time shared equally by its robots."""
+        """Account one tick of a batch of robots: its CPU time shared equally by its robots."""
         start = time.perf_counter()
         result = tick()
         share = (time.perf_counter() - start) / len(names)

@@ -162,10 +162,9 @@ class Trail:
     "formation_follower",
     FormationFollowerParams,
     doc="follower: §5.2 leader–follower law on the radioed leader state, ring avoidance",
-)
+    needs=("leader",),
+)  # needs: keeps its slot relative to the one leader
 class FormationFollower(Agent):
-    needs = ("leader",)  # keeps its slot relative to the one leader
-
     def __init__(self, context: AgentContext, params: FormationFollowerParams) -> None:
         super().__init__(context, params)
         self.estimator = context.new_estimator()

@@ -6,7 +6,7 @@ heading follows the sum of the goal's attraction and the sensed obstacles' repul
 the
 goal tolerance.
 
-The firmware is written over rows of robots (:class:`GoToGoalBatch`, the batched batch path of
+The firmware is written over rows of robots (:class:`GoToGoalBatch`, the batched path of
 :mod:`lfbullet.agents.batched`); one robot's agent is that code with one row.
 """
 

@@ -1,4 +1,4 @@
-"""``path_follower``: the Li & Chen 2005 leader (Li & Chen 2005), planning and tracking its own
+"""``path_follower``: the leader of Li & Chen 2005, planning and tracking its own
 path.
 
 ``path_follower`` plans once, on board, at its first tick: a Li–Chen quintic (docs/algorithms.md
@@ -107,10 +107,9 @@ def plan_path(
     "path_follower",
     PathFollowerParams,
     doc="plan a Li-Chen PSO polynomial path at start, track it (Kanayama), broadcast pose",
-)
+    needs=("goal",),
+)  # needs: plans one path to the goal at start
 class PathFollower(Agent):
-    needs = ("goal",)  # plans one path to the goal at start
-
     def __init__(self, context: AgentContext, params: PathFollowerParams) -> None:
         super().__init__(context, params)
         if context.goal is None:

@@ -84,11 +84,12 @@ def front_range(scan: RangeScan, half_width: float = 0.8) -> float:
 
 
 @register_stack(
-    "route_planner", RoutePlannerParams, doc="leader: on-board OPSO/GPSO/DPSO route planning"
-)
+    "route_planner",
+    RoutePlannerParams,
+    doc="leader: on-board OPSO/GPSO/DPSO route planning",
+    needs=("goal", "ring"),
+)  # needs: plans to the goal around what its ring has seen
 class RoutePlannerAgent(Agent):
-    needs = ("goal", "ring")  # plans to the goal around what its ring has seen
-
     def __init__(self, context: AgentContext, params: RoutePlannerParams) -> None:
         super().__init__(context, params)
         if context.goal is None:

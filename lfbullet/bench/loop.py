@@ -1,4 +1,4 @@
-"""Real-time factor of the full control loop against bare pybullet stepping (issue 2, item 9).
+"""Real-time factor of the full control loop against bare pybullet stepping.
 
 N go-to-goal robots with a 16-ray ring each drive across an empty arena for a fixed sim time.
 The baseline ("bare") rebuilds the same world and replays the full run's recorded wheel commands

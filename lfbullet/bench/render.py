@@ -1,4 +1,4 @@
-"""Video export speed against bare ``getCameraImage`` (issue 3, item 5).
+"""Video export speed against bare ``getCameraImage`` (the renderer's own cost per frame).
 
 A run of the default world (two robots, two obstacles) is recorded once; it is then exported
 at 320x240 and 640x480, 30 fps, overhead camera, with the default worker count, and with
@@ -19,7 +19,7 @@ import numpy as np
 
 from lfbullet.render import style
 from lfbullet.render.camera import parse_camera, track
-from lfbullet.render.replay import default_workers, export_video, video_settings
+from lfbullet.render.replay import export_video, render_workers, video_settings
 from lfbullet.sim.scene_renderer import SceneRenderer
 from lfbullet.simulation.loop import Simulation
 from lfbullet.system.files import DEFAULT_WORLD
@@ -64,7 +64,7 @@ def run(quick: bool) -> str:
     with Simulation(world) as sim:
         result = sim.run()
     renderers = ["tiny"] + (["egl"] if _egl_available(world) else [])
-    workers = default_workers()
+    workers = render_workers()
     rows = [
         "## Video export vs bare getCameraImage",
         "",

@@ -15,14 +15,20 @@ import numpy as np
 from lfbullet.core.schema import spec_field
 
 Vec2 = tuple[float, float]
+MAX_ARENA_SIDE_M = 1000.0
 
 
 @dataclass(frozen=True)
 class ArenaSpec:
-    size: Vec2 = spec_field(doc="arena width (x) and depth (y), centred on the origin", unit="m")
+    size: Vec2 = spec_field(
+        doc="arena width (x) and depth (y), centred on the origin",
+        unit="m",
+        gt=0.0,
+        le=MAX_ARENA_SIDE_M,
+    )
     walls: bool = spec_field(True, doc="surround the arena with walls")
-    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m", le=1.0)
-    wall_height: float = spec_field(0.1, doc="height of walls", unit="m", le=10.0)
+    wall_thickness: float = spec_field(0.02, doc="thickness of each wall", unit="m", gt=0.0, le=1.0)
+    wall_height: float = spec_field(0.1, doc="height of walls", unit="m", gt=0.0, le=10.0)
 
 
 @dataclass(frozen=True)
@@ -30,7 +36,7 @@ class MotionSpec:
     waypoints: tuple[Vec2, ...] = spec_field(
         doc="points the obstacle's centre moves through (at least two)", unit="m"
     )
-    speed_mps: float = spec_field(doc="constant speed along the waypoints", unit="m/s")
+    speed_mps: float = spec_field(doc="constant speed along the waypoints", unit="m/s", gt=0.0)
     mode: Literal["loop", "pingpong"] = spec_field(
         "pingpong", doc="loop: back to the first waypoint; pingpong: reverse at the ends"
     )
@@ -44,10 +50,10 @@ class ObstacleSpec:
         doc="centre (required unless motion is given; then it starts at waypoints[0])",
         unit="m",
     )
-    size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m")
-    radius: float | None = spec_field(None, doc="cylinder: radius", unit="m")
+    size: Vec2 | None = spec_field(None, doc="box: extent along its x and y axes", unit="m", gt=0.0)
+    radius: float | None = spec_field(None, doc="cylinder: radius", unit="m", gt=0.0)
     yaw: float = spec_field(0.0, doc="box: rotation about z", unit="rad")
-    height: float = spec_field(0.1, doc="height", unit="m", le=10.0)
+    height: float = spec_field(0.1, doc="height", unit="m", gt=0.0, le=10.0)
     motion: MotionSpec | None = spec_field(None, doc="makes the obstacle move along waypoints")
 
 

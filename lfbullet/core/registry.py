@@ -33,22 +33,47 @@ class StackInfo:
     build: Callable[[Any, Any], Any]
     doc: str
     drive: str = "velocity"  # the robots[i].drive its commands are for: velocity or torque
+    needs: tuple[str, ...] = ()  # what the world must give it (NEEDS); checked at load
 
+
+# What a stack may declare it cannot run without; the world loader refuses a world that lacks it.
+NEEDS = {
+    "goal": "the world's goal (or its team's)",
+    "ring": "a ranging ring on the role's robots",
+    "ir": "an IR ring on the role's robots",
+    "leader": "exactly one robot with role leader",
+}
 
 _STACKS: dict[str, StackInfo] = {}
 
 
 def register_stack(
-    name: str, params: type, doc: str, drive: str = "velocity"
+    name: str,
+    params: type,
+    doc: str,
+    drive: str = "velocity",
+    needs: tuple[str, ...] = (),
 ) -> Callable[[AgentClass], AgentClass]:
     """Class decorator: make an Agent subclass available to world files as ``stack: name``.
 
     ``drive`` says which wheel commands the stack sends: ``velocity`` (WheelCommand) or
-    ``torque`` (TorqueCommand); a world must give its robots the matching ``drive``.
+    ``torque`` (TorqueCommand); a world must give its robots the matching ``drive``. ``needs``
+    names what the stack cannot run without (keys of :data:`NEEDS`): a world lacking one is
+    refused at load. A name already taken by another class is refused (ValueError naming both).
     """
+    unknown = [n for n in needs if n not in NEEDS]
+    if unknown:
+        raise ValueError(f"stack '{name}': unknown needs {unknown}; known: {sorted(NEEDS)}")
 
     def decorate(cls: AgentClass) -> AgentClass:
-        _STACKS[name] = StackInfo(name=name, params=params, build=cls, doc=doc, drive=drive)
+        where = f"{cls.__module__}.{cls.__qualname__}"
+        old = _STACKS.get(name)
+        if old is not None and f"{old.build.__module__}.{old.build.__qualname__}" != where:
+            raise ValueError(
+                f"stack '{name}' is registered twice: by {old.build.__module__}."
+                f"{old.build.__qualname__} and by {where} (choose another name)"
+            )
+        _STACKS[name] = StackInfo(name, params, cls, doc, drive, tuple(needs))
         return cls
 
     return decorate

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 from lfbullet.core.schema import spec_field
 
+FULL_TURN = 6.283185307179586  # 2π
+
 
 @dataclass(frozen=True, slots=True)
 class DiffDriveGeometry:
@@ -46,11 +48,17 @@ MAX_RAYS = 4096  # rays of one ranging ring (a lidar has a few thousand)
 # fields, so the class has no docstring of its own).
 @dataclass(frozen=True)
 class RingSpec:
-    rays: int = spec_field(16, doc="number of rays, evenly spread over fov", le=MAX_RAYS)
-    fov: float = spec_field(6.283185307179586, doc="angular spread of the rays", unit="rad")
+    rays: int = spec_field(16, doc="number of rays, evenly spread over fov", gt=0, le=MAX_RAYS)
+    fov: float = spec_field(
+        6.283185307179586,
+        doc="angular spread of the rays",
+        unit="rad",
+        gt=0.0,
+        le=6.283185307179587,
+    )
     angles: tuple[float, ...] | None = spec_field(
         None, doc="explicit ray yaws in the robot frame (overrides rays and fov)", unit="rad"
     )
-    range_m: float = spec_field(0.5, doc="maximum range", unit="m")
-    noise_std: float = spec_field(0.005, doc="Gaussian range noise", unit="m")
-    rate_hz: float = spec_field(20.0, doc="scan rate (at most control_hz)", unit="Hz")
+    range_m: float = spec_field(0.5, doc="maximum range", unit="m", gt=0.0)
+    noise_std: float = spec_field(0.005, doc="Gaussian range noise", unit="m", ge=0.0)
+    rate_hz: float = spec_field(20.0, doc="scan rate (at most control_hz)", unit="Hz", gt=0.0)

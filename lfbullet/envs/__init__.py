@@ -13,7 +13,7 @@ from typing import Any
 
 import gymnasium
 
-from lfbullet.envs.core import formation_error, formation_reward, stop_condition
+from lfbullet.envs.core import formation_reward, slot_distance, stop_condition
 from lfbullet.envs.gym_env import WorldEnv
 from lfbullet.envs.parallel import WorldParallelEnv
 from lfbullet.world import WorldSpec
@@ -24,7 +24,7 @@ __all__ = [
     "ENV_ID",
     "WorldEnv",
     "WorldParallelEnv",
-    "formation_error",
+    "slot_distance",
     "formation_reward",
     "parallel_env",
     "register_envs",

@@ -33,7 +33,7 @@ RewardFn = Callable[[Simulation, str], float]
 TerminationFn = Callable[[Simulation], tuple[bool, bool]]
 
 
-def formation_error(sim: Simulation, name: str) -> float | None:
+def slot_distance(sim: Simulation, name: str) -> float | None:
     """How far (m, ground truth) follower ``name`` is from its slot, None if it has none: the
     slot is the world's ``formation.offsets[name]`` in the leader's frame."""
     world = sim.world
@@ -50,12 +50,12 @@ def formation_error(sim: Simulation, name: str) -> float | None:
 def formation_reward(sim: Simulation, name: str) -> float:
     """The default reward: minus the robot's distance to its slot (m) for a follower, minus the
     followers' mean distance for the leader (it is scored on keeping its team), else 0."""
-    own = formation_error(sim, name)
+    own = slot_distance(sim, name)
     if own is not None:
         return -own
     if sim.world.robot(name).role != "leader":
         return 0.0
-    errors = [e for n in sim.names if (e := formation_error(sim, n)) is not None]
+    errors = [e for n in sim.names if (e := slot_distance(sim, n)) is not None]
     return -float(np.mean(errors)) if errors else 0.0
 
 
@@ -66,7 +66,7 @@ def stop_condition(sim: Simulation) -> tuple[bool, bool]:
 
 
 @dataclass(frozen=True)
-class Layout:
+class ObservationLayout:
     """Where each on-board quantity sits in a robot's observation vector, and its bounds."""
 
     names: tuple[str, ...]
@@ -104,7 +104,7 @@ class Driver:
         self._gps: dict[str, tuple[float, float, float]] = {}
         self._heard: dict[str, dict[str, np.ndarray]] = {}
 
-    def _layout(self, name: str) -> Layout:
+    def _layout(self, name: str) -> ObservationLayout:
         world, role = self.world, self.world.robot(name).role
         suite = world.sensors_for(role)
         half = 0.5 * np.asarray(world.arena.size) + 1.0
@@ -131,7 +131,7 @@ class Driver:
                 (f"{mate}_omega", -20.0, 20.0),
                 (f"{mate}_age", 0.0, span),
             ]
-        return Layout(
+        return ObservationLayout(
             names=tuple(p[0] for p in parts),
             low=np.array([p[1] for p in parts], np.float32),
             high=np.array([p[2] for p in parts], np.float32),

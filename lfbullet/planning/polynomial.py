@@ -1,4 +1,4 @@
-"""Fifth-order polynomial path planning with PSO (Li & Chen 2005, Li & Chen 2005;
+"""Fifth-order polynomial path planning with PSO (Li & Chen 2005;
 docs/algorithms.md §6).
 
 The path lives in a frame whose x axis runs from the start (x = 0) to the goal (x = L):

@@ -1,4 +1,4 @@
-"""Render a run's video from its recorded trajectory, in worker processes (issue 3, item 5).
+"""Render a run's video from its recorded trajectory, in worker processes.
 
 A 640x480 TinyRenderer frame costs about 0.1 s, so frames are not rendered inside the control
 loop. After a run, each worker rebuilds the scene once
@@ -161,7 +161,7 @@ def _render_chunk(bounds: tuple[int, int]) -> tuple[str, np.ndarray]:
     return _WORKER.render(*bounds)
 
 
-def default_workers() -> int:
+def render_workers() -> int:
     return max(1, min(2, os.cpu_count() or 1))
 
 
@@ -234,7 +234,7 @@ def export_video(
     chunks = [
         (lo, min(lo + CHUNK_FRAMES, frames.frames)) for lo in range(0, frames.frames, CHUNK_FRAMES)
     ]
-    workers = min(workers or default_workers(), len(chunks))
+    workers = min(workers or render_workers(), len(chunks))
     recorder: VideoRecorder | NullRecorder = open_recorder(path, settings.fps, settings.size)
     interrupted, renderer = False, "none"
     with recorder:

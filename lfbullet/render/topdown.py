@@ -5,7 +5,7 @@ milliseconds): arena and walls, obstacles (moving ones with the path they took),
 true path in its own colour (its estimated path lighter and thinner), start and end poses, the
 goal with its tolerance, collision points, a metre grid with a scale bar, a legend and a title
 with the world, planner and seed. The subtitle and the legend wrap onto as many lines as the
-picture's width needs, so nothing is cut off at the right edge. :class:`Layout` maps world
+picture's width needs, so nothing is cut off at the right edge. :class:`TopdownLayout` maps world
 metres to pixels, so tests and callers can find anything the world places.
 """
 
@@ -31,7 +31,7 @@ SIDE_PX = 24
 
 
 @dataclass(frozen=True)
-class Layout:
+class TopdownLayout:
     """World (x east, y north, metres) to image pixels (u right, v down)."""
 
     arena: tuple[float, float]
@@ -46,7 +46,7 @@ class Layout:
         long_side_px: int = 900,
         title_px: int = TITLE_PX,
         footer_px: int = FOOTER_PX,
-    ) -> Layout:
+    ) -> TopdownLayout:
         w, h = world.arena.size
         s = long_side_px / max(w, h)
         pad = max(SIDE_PX, int(math.ceil(world.arena.wall_thickness * s)) + 8)
@@ -93,7 +93,7 @@ def _obstacle_polygon(o: ObstacleSpec, center: tuple[float, float]) -> np.ndarra
     return corners @ np.array([[c, s], [-s, c]]) + np.asarray(center)
 
 
-def _draw_obstacle(img: np.ndarray, lay: Layout, o: ObstacleSpec, center, color) -> None:  # noqa: ANN001
+def _draw_obstacle(img: np.ndarray, lay: TopdownLayout, o: ObstacleSpec, center, color) -> None:  # noqa: ANN001
     if o.shape == "box":
         cv2.fillPoly(img, [lay.ipx(_obstacle_polygon(o, center))], color, cv2.LINE_AA)
     else:
@@ -101,7 +101,7 @@ def _draw_obstacle(img: np.ndarray, lay: Layout, o: ObstacleSpec, center, color)
         cv2.circle(img, tuple(lay.ipx(center)[0]), lay.metres(o.radius), color, -1, cv2.LINE_AA)
 
 
-def _arena(img: np.ndarray, lay: Layout, world: WorldSpec) -> None:
+def _arena(img: np.ndarray, lay: TopdownLayout, world: WorldSpec) -> None:
     w, h = world.arena.size
     nw, se = lay.ipx([(-0.5 * w, 0.5 * h), (0.5 * w, -0.5 * h)])
     cv2.rectangle(img, tuple(nw), tuple(se), style.FLOOR, -1)
@@ -118,7 +118,7 @@ def _arena(img: np.ndarray, lay: Layout, world: WorldSpec) -> None:
         cv2.rectangle(img, tuple(nw - off), tuple(se + off), style.WALL, max(2, t))
 
 
-def _paths(img: np.ndarray, lay: Layout, traj: Trajectory, n: int) -> None:
+def _paths(img: np.ndarray, lay: TopdownLayout, traj: Trajectory, n: int) -> None:
     for i in range(n):
         color = style.robot_color(i)
         est = traj.estimate[:, i, :2]
@@ -128,7 +128,7 @@ def _paths(img: np.ndarray, lay: Layout, traj: Trajectory, n: int) -> None:
         cv2.polylines(img, [lay.ipx(traj.pose[:, i, :2])], False, color, 2, cv2.LINE_AA)
 
 
-def _markers(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) -> None:
+def _markers(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, traj: Trajectory) -> None:
     r = max(5, lay.metres(ROBOT_RADIUS_M))
     for i, robot in enumerate(world.robots):
         color = style.robot_color(i)
@@ -159,7 +159,7 @@ def _markers(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) -
     _faults(img, lay, world, traj)
 
 
-def _faults(img: np.ndarray, lay: Layout, world: WorldSpec, traj: Trajectory) -> None:
+def _faults(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, traj: Trajectory) -> None:
     """A triangle where each faulted robot was when its fault began, labelled kind and time."""
     names = [r.name for r in world.robots]
     for fault in world.faults:
@@ -232,7 +232,7 @@ def _scale_bar_m(world: WorldSpec) -> float:
     return 1.0 if span >= 4.0 else nice_length(span)
 
 
-def _footer(img: np.ndarray, lay: Layout, world: WorldSpec, rows) -> None:  # noqa: ANN001
+def _footer(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, rows) -> None:  # noqa: ANN001
     h_m = world.arena.size[1]
     y = lay.origin[1] + lay.metres(h_m) + (lay.image_size[1] - lay.origin[1] - lay.metres(h_m)) // 2
     y -= (len(rows) - 1) * LEGEND_ROW_PX // 2
@@ -249,7 +249,7 @@ def _footer(img: np.ndarray, lay: Layout, world: WorldSpec, rows) -> None:  # no
             style.text(img, label, (x + 28, y + r * LEGEND_ROW_PX + 5), LEGEND_SCALE)
 
 
-def _text_blocks(world: WorldSpec, traj: Trajectory, lay: Layout):  # noqa: ANN202
+def _text_blocks(world: WorldSpec, traj: Trajectory, lay: TopdownLayout):  # noqa: ANN202
     """The subtitle's lines and the legend's rows, wrapped to the picture's width."""
     inner = lay.image_size[0] - 2 * lay.origin[0]  # text runs between the side margins
     sub = f"{float(traj.t[-1]):.1f} s sim;  {len(traj.contacts)} collision(s)"
@@ -260,11 +260,11 @@ def _text_blocks(world: WorldSpec, traj: Trajectory, lay: Layout):  # noqa: ANN2
     return sub_lines, _legend_rows(_legend_items(world, traj), x0, lay.origin[0] + inner)
 
 
-def run_layout(world: WorldSpec, traj: Trajectory, long_side_px: int = 900) -> Layout:
+def run_layout(world: WorldSpec, traj: Trajectory, long_side_px: int = 900) -> TopdownLayout:
     """The layout :func:`topdown` draws ``traj`` with: the arena's scale and offsets once the
     subtitle and legend are wrapped (their line counts set the header and footer heights)."""
-    sub_lines, rows = _text_blocks(world, traj, Layout.fit(world, long_side_px))
-    return Layout.fit(
+    sub_lines, rows = _text_blocks(world, traj, TopdownLayout.fit(world, long_side_px))
+    return TopdownLayout.fit(
         world,
         long_side_px,
         TITLE_PX + SUBTITLE_LINE_PX * (len(sub_lines) - 1),

@@ -1,4 +1,4 @@
-"""Off-screen pybullet frames of a world placed from recorded poses (issue 3, item 1).
+"""Off-screen pybullet frames of a world placed from recorded poses.
 
 A :class:`SceneRenderer` owns its own DIRECT client with the walls, obstacles and robots of a
 world, but steps no physics: every frame it puts the bodies where a recorded trajectory says

@@ -36,6 +36,16 @@ from lfbullet.world.teams import leader_goals, team_view
 
 # Stop reason of a run whose true pose became NaN or infinite (the run failed; exit 1).
 NON_FINITE = "non_finite_pose"
+# Every stop_reason a run can end with (docs/results.md lists them; a test checks).
+STOP_REASONS = (
+    "leader_at_goal",
+    "all_at_goal",
+    "any_at_goal",
+    "duration",
+    "agent_failed",
+    NON_FINITE,
+    "interrupted",
+)
 
 
 @dataclass(frozen=True)

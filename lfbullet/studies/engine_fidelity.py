@@ -34,8 +34,8 @@ from lfbullet.metrics.mission import robot_metrics
 from lfbullet.results.document import write_csv
 from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.planners import WORLDS  # the route-planner reproduction's worlds
+from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
-from lfbullet.studies.tuning_scores import interval95
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec

@@ -58,7 +58,7 @@ CONTACT_COLUMNS = ("world", "planner", "cost", "seed", "t_s", "robot", "touched"
 
 
 @dataclass(frozen=True)
-class Task:
+class FollowerRun:
     """One run: the world file, the leader's planner and cost mode (or ``own``) and the seed."""
 
     world: str
@@ -86,7 +86,7 @@ def follower_worlds() -> dict[str, Path]:
 
 def tasks_for(
     worlds: dict[str, Path], seeds: int, planners: Sequence[str], costs: Sequence[str]
-) -> list[Task]:
+) -> list[FollowerRun]:
     """Every world × seed, × planners × costs where the world's leader plans a route (``own``:
     the world file's value)."""
     out = []
@@ -100,7 +100,11 @@ def tasks_for(
                 for p in planners
                 for c in costs
             ]
-        out += [Task(str(path), p, c, s) for p, c in dict.fromkeys(variants) for s in range(seeds)]
+        out += [
+            FollowerRun(str(path), p, c, s)
+            for p, c in dict.fromkeys(variants)
+            for s in range(seeds)
+        ]
     return out
 
 
@@ -114,7 +118,7 @@ def touched(world: WorldSpec, robot: int, kind: str, other: int) -> str:
     return role if role in ("leader", "follower") else "robot"
 
 
-def run_one(task: Task) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+def run_one(task: FollowerRun) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
     """One run: its rows of COLUMNS (one per robot) and of CONTACT_COLUMNS (one per robot and
     contact episode; a robot–robot contact is listed for both robots)."""
     world = load_world(task.world, task.seed)

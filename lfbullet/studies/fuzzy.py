@@ -5,9 +5,10 @@ Two step worlds (``worlds/step_follower.yaml``: a follower off its slot behind a
 leader; ``worlds/step_leader.yaml``: a leader sent to a waypoint) are the tuning targets. DPSO
 tunes the 28-number fuzzy membership vector (repaired every iteration) with swarm populations
 10–50, and the two proportional gains for the "DPSO-tuned proportional" baseline, maximising
-minus :class:`~lfbullet.tuning.problem.StepCost`. The tuned controllers are written to ``worlds/tuned/``
-as files a world loads with ``tuned_file:``. The comparison (:mod:`lfbullet.studies.fuzzy_table`)
-then measures every controller over seeds that each draw a fresh start error or waypoint.
+minus :class:`~lfbullet.tuning.problem.StepCost`. The tuned controllers are written to
+``worlds/tuned/`` as files a world loads with ``tuned_file:``. The comparison
+(:mod:`lfbullet.studies.fuzzy_table`) then measures every controller over seeds that each draw a
+fresh start error or waypoint.
 
 Each candidate is scored on fixed tuning cases (:func:`tuning_scenarios`; none of them is a
 Table III draw): the follower on four start errors at once (behind or ahead of its slot,

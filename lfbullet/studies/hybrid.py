@@ -22,7 +22,8 @@ import numpy as np
 from lfbullet.metrics.mission import COLLISION_KINDS
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
-from lfbullet.studies.hybrid_metrics import interval95, recovery_time, seed_fitness, shape_error
+from lfbullet.studies.hybrid_metrics import recovery_time, seed_fitness, shape_error
+from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world

@@ -66,16 +66,3 @@ def seed_fitness(time_s: float, control_dt: float, collisions: dict[str, int]) -
     robot = collisions.get("robot", 0)
     obstacle = sum(v for k, v in collisions.items() if k != "robot")
     return time_s / control_dt + COLLISION_WEIGHT * (robot + obstacle)
-
-
-def interval95(values: list[float]) -> tuple[float, float]:
-    """(mean, half-width of the 95 % confidence interval of the mean; Student t)."""
-    from scipy import stats
-
-    x = np.asarray([v for v in values if math.isfinite(v)], dtype=float)
-    if len(x) == 0:
-        return math.nan, math.nan
-    if len(x) == 1:
-        return float(x[0]), math.nan
-    half = stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / math.sqrt(len(x))
-    return float(x.mean()), float(half)

@@ -99,7 +99,7 @@ def replay(log: ProbeLog, name: str, params: Any = None) -> np.ndarray:
     return np.array([(p.x, p.y, p.yaw) for p in poses])
 
 
-def position_error(log: ProbeLog, estimates: np.ndarray) -> np.ndarray:
+def probe_position_error(log: ProbeLog, estimates: np.ndarray) -> np.ndarray:
     """Euclidean position error (m) per tick."""
     return np.hypot(*(estimates[:, 0:2] - log.truth[:, 0:2]).T)
 
@@ -107,7 +107,9 @@ def position_error(log: ProbeLog, estimates: np.ndarray) -> np.ndarray:
 def compare(log: ProbeLog, params: dict[str, Any] | None = None) -> dict[str, np.ndarray]:
     """Position error per tick of every technique (``params`` per name; default params else)."""
     params = params or {}
-    return {name: position_error(log, replay(log, name, params.get(name))) for name in ESTIMATORS}
+    return {
+        name: probe_position_error(log, replay(log, name, params.get(name))) for name in ESTIMATORS
+    }
 
 
 def summarize(errors: dict[str, np.ndarray]) -> dict[str, dict[str, float]]:
@@ -135,7 +137,7 @@ def grid_ekf(
     rows = []
     for b, r, k in itertools.product(bs, rs, ks):
         params = EkfEncoderGpsParams(wheel_radius_m=r, axle_m=b, k=k)
-        error = position_error(log, replay(log, "ekf_encoders_gps", params))
+        error = probe_position_error(log, replay(log, "ekf_encoders_gps", params))
         rows.append((float(error.mean()), b, r, k))
         if progress is not None:
             progress.advance()
@@ -148,7 +150,9 @@ def grid_kf(
     """(mean error, k1, k2) for every grid point, best first."""
     rows = []
     for k1, k2 in itertools.product(k1s, k2s):
-        error = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(k1=k1, k2=k2)))
+        error = probe_position_error(
+            log, replay(log, "kf_accel_gps", KfAccelGpsParams(k1=k1, k2=k2))
+        )
         rows.append((float(error.mean()), k1, k2))
         if progress is not None:
             progress.advance()
@@ -224,8 +228,8 @@ def grid_search(log: ProbeLog, out: Path, quick: bool = False) -> str:
     paper = EkfEncoderGpsParams(
         wheel_radius_m=PAPER_EKF["R"], axle_m=PAPER_EKF["b"], k=PAPER_EKF["k"]
     )
-    paper_ekf = position_error(log, replay(log, "ekf_encoders_gps", paper))
-    paper_kf = position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(**PAPER_KF)))
+    paper_ekf = probe_position_error(log, replay(log, "ekf_encoders_gps", paper))
+    paper_kf = probe_position_error(log, replay(log, "kf_accel_gps", KfAccelGpsParams(**PAPER_KF)))
     best_ekf, best_kf = ekf[0], kf[0]
     lines = [
         f"Grid search ({len(ekf)} EKF and {len(kf)} KF parameter sets, mean error over the run).",

@@ -25,12 +25,12 @@ import numpy as np
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results.document import write_csv
 from lfbullet.studies.pso_noise import hand_scores, noise_report, noise_study, write_noise_outputs
+from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.studies.tuning_scores import (
     adjusted_tuning,
     hand_vector,
     held_back_seeds,
-    interval95,
     score,
 )
 from lfbullet.system.parallel import Backend

@@ -24,13 +24,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy import stats
 
 from lfbullet.agents.swarm_base import SubsumedParams
 from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
 from lfbullet.metrics.swarm import team_series
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
+from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
@@ -126,15 +126,6 @@ def _controller(world: WorldSpec) -> str:
     return getattr(gains, "controller", "")
 
 
-def mean_interval(values: list[float]) -> tuple[float, float]:
-    """Mean and the half-width of its 95 % Student-t interval (0 for one value)."""
-    x = np.asarray(values, dtype=float)
-    if len(x) < 2:
-        return float(x.mean()), 0.0
-    half = stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
-    return float(x.mean()), float(half)
-
-
 def experiments(
     seeds: int,
     duration_s: float | None = None,
@@ -189,7 +180,7 @@ def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]])
             groups.setdefault((task.world, _label(name, row)), []).append(row["metric"])
     out = []
     for (world, label), values in groups.items():
-        mean, half = mean_interval(values)
+        mean, half = interval95(values, single_half=0.0)
         entry = {"experiment": name, "world": world, "variant": label, "runs": len(values),
                  "mean": round(mean, 4), "ci95": round(half, 4)}  # fmt: skip
         if name == "table1":

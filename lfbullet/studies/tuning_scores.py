@@ -8,10 +8,8 @@ start for every parameter set scored on that seed (paired comparisons).
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
-from scipy import stats
 
 from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.tuning.encode import Evaluation, random_spawn, run_evaluation
@@ -23,15 +21,6 @@ from lfbullet.world import WorldSpec
 def held_back_seeds(n: int) -> list[int]:
     """Seeds no tuning run ever draws (tuning seeds are below ``SEED_LIMIT``)."""
     return [SEED_LIMIT + k for k in range(n)]
-
-
-def interval95(values: np.ndarray) -> tuple[float, float]:
-    """(mean, half-width of the 95 % Student-t interval of the mean)."""
-    v = np.asarray(values, dtype=float)
-    if v.size < 2:
-        return float(v.mean()), float("nan")
-    half = stats.t.ppf(0.975, v.size - 1) * v.std(ddof=1) / math.sqrt(v.size)
-    return float(v.mean()), float(half)
 
 
 def score(

@@ -6,6 +6,7 @@ saying what is wrong and what would be right. Geometry checks are vectorised ove
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 
@@ -15,7 +16,7 @@ from lfbullet.core.layout import signed_distance
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.core.robot_model import EPUCK, MAX_RAYS
 from lfbullet.estimation.registry import ESTIMATORS, make_estimator
-from lfbullet.world.convert import did_you_mean
+from lfbullet.world.convert import check_bounds, did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults
 from lfbullet.world.spec import (
@@ -23,7 +24,6 @@ from lfbullet.world.spec import (
     AgentSpec,
     ArenaSpec,
     ObstacleSpec,
-    RadioSpec,
     SensorSuiteSpec,
     SimSpec,
     WorldSpec,
@@ -31,11 +31,8 @@ from lfbullet.world.spec import (
 from lfbullet.world.team_checks import check_teams
 
 ROBOT_RADIUS_M = EPUCK.body_radius_m  # e-puck body diameter 0.074 m (docs/architecture.md §4)
-MAX_DURATION_S = 1e5
 MAX_ROBOTS = 1000
 MAX_KINEMATIC_ROBOTS = 20_000  # sim.engine: kinematic is built for swarms
-MAX_PHYSICS_HZ = 10_000
-MAX_ARENA_SIDE_M = 1000.0
 _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
 _EPS = 1e-9
 
@@ -43,10 +40,10 @@ _EPS = 1e-9
 def check_world(world: WorldSpec) -> None:
     """Raise :class:`WorldError` for the first semantic problem found in ``world``."""
     _name(world.name, "name")
+    check_declared_bounds(world)
     if world.seed < 0:
         raise WorldError("seed", f"must be a non-negative integer, got {world.seed}")
     _check_sim(world.sim)
-    _check_arena(world.arena)
     for i, obstacle in enumerate(world.obstacles):
         _check_obstacle(obstacle, world.arena, f"obstacles[{i}]")
     _check_robots(world)
@@ -64,23 +61,12 @@ def check_world(world: WorldSpec) -> None:
         _check_sensors(suite, world.sim.control_hz, f"sensors.{role}")
     for role, agent in world.agents.items():
         _check_estimator(agent, world.sensors_for(role), f"agents.{role}")
-    _check_radio(world.radio)
     check_faults(world)
-
-
-def _positive(value: float, path: str) -> None:
-    if not value > 0:
-        raise WorldError(path, f"must be positive, got {value:g}")
 
 
 def _non_negative(value: float, path: str) -> None:
     if value < 0:
         raise WorldError(path, f"must not be negative, got {value:g}")
-
-
-def _at_most(value: float, limit: float, path: str, why: str) -> None:
-    if value > limit:
-        raise WorldError(path, f"{value:g} is absurd: at most {limit:g} ({why})")
 
 
 def _name(value: str, path: str) -> None:
@@ -92,26 +78,36 @@ def _name(value: str, path: str) -> None:
         )
 
 
+def check_declared_bounds(value: object, path: str = "") -> None:
+    """Every field's declared bounds (``spec_field(gt=, ge=, le=)``) on ``value`` and all that
+    it holds — nested specs, tuples of them, stacks' params by role — so a world built in code
+    is held to the bounds a world file is (WorldError naming the field)."""
+    if not dataclasses.is_dataclass(value) or isinstance(value, type):
+        return
+    for f in dataclasses.fields(value):
+        item, where = getattr(value, f.name), f"{path}.{f.name}" if path else f.name
+        check_bounds(f, item, where)
+        _check_held(item, where)
+
+
+def _check_held(item: object, where: str) -> None:
+    if isinstance(item, tuple):
+        for i, sub in enumerate(item):
+            check_declared_bounds(sub, f"{where}[{i}]")
+    elif isinstance(item, dict):
+        for key, sub in item.items():
+            _check_held(sub, f"{where}.{key}")
+    else:
+        check_declared_bounds(item, where)
+
+
 def _check_sim(sim: SimSpec) -> None:
-    _positive(sim.physics_hz, "sim.physics_hz")
-    _positive(sim.control_hz, "sim.control_hz")
-    _positive(sim.duration_s, "sim.duration_s")
-    _at_most(sim.physics_hz, MAX_PHYSICS_HZ, "sim.physics_hz", "physics steps per second")
-    _at_most(sim.duration_s, MAX_DURATION_S, "sim.duration_s", "seconds of sim time")
     if sim.physics_hz % sim.control_hz:
         raise WorldError(
             "sim.physics_hz",
             f"{sim.physics_hz} Hz is not a multiple of control_hz {sim.control_hz} Hz "
             "(each control tick must be a whole number of physics steps)",
         )
-
-
-def _check_arena(arena: ArenaSpec) -> None:
-    for i, side in enumerate(arena.size):
-        _positive(side, f"arena.size[{i}]")
-        _at_most(side, MAX_ARENA_SIDE_M, f"arena.size[{i}]", "metres per side")
-    _positive(arena.wall_thickness, "arena.wall_thickness")
-    _positive(arena.wall_height, "arena.wall_height")
 
 
 def _half_extent(obstacle: ObstacleSpec) -> tuple[float, float]:
@@ -139,15 +135,11 @@ def _check_obstacle(obstacle: ObstacleSpec, arena: ArenaSpec, path: str) -> None
             raise WorldError(f"{path}.size", "a box needs size: [x, y]")
         if obstacle.radius is not None:
             raise WorldError(f"{path}.radius", "a box has no radius (give size: [x, y])")
-        for i, side in enumerate(obstacle.size):
-            _positive(side, f"{path}.size[{i}]")
     else:
         if obstacle.radius is None:
             raise WorldError(f"{path}.radius", "a cylinder needs radius")
         if obstacle.size is not None:
             raise WorldError(f"{path}.size", "a cylinder has no size (give radius)")
-        _positive(obstacle.radius, f"{path}.radius")
-    _positive(obstacle.height, f"{path}.height")
     places = [(f"{path}.center", obstacle.center)] if obstacle.center is not None else []
     motion = obstacle.motion
     if motion is None and obstacle.center is None:
@@ -156,7 +148,6 @@ def _check_obstacle(obstacle: ObstacleSpec, arena: ArenaSpec, path: str) -> None
         wp = motion.waypoints
         if len(wp) < 2:
             raise WorldError(f"{path}.motion.waypoints", f"needs at least two, got {len(wp)}")
-        _positive(motion.speed_mps, f"{path}.motion.speed_mps")
         for i in range(1, len(wp)):
             if math.dist(wp[i - 1], wp[i]) < _EPS:
                 raise WorldError(f"{path}.motion.waypoints[{i}]", f"repeats waypoints[{i - 1}]")
@@ -282,7 +273,6 @@ def _check_goal(world: WorldSpec) -> None:
     goal = world.goal
     if goal is None:
         return
-    _positive(goal.tolerance, "goal.tolerance")
     half = 0.5 * np.asarray(world.arena.size)
     position = np.asarray(goal.position)
     if (np.abs(position) > half).any():
@@ -334,31 +324,16 @@ def _check_formation(world: WorldSpec) -> None:
 def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:
     if suite.ring is not None:
         ring, p = suite.ring, f"{path}.ring"
-        if ring.angles is None:
-            _positive(ring.rays, f"{p}.rays")
-            _positive(ring.fov, f"{p}.fov")
-            if ring.fov > 2 * math.pi + _EPS:
-                raise WorldError(f"{p}.fov", f"{ring.fov:g} rad is more than a full turn")
-        elif not ring.angles:
+        if ring.angles is not None and not ring.angles:
             raise WorldError(f"{p}.angles", "needs at least one angle (or omit it)")
-        elif len(ring.angles) > MAX_RAYS:
+        if ring.angles is not None and len(ring.angles) > MAX_RAYS:
             raise WorldError(f"{p}.angles", f"{len(ring.angles)} rays: at most {MAX_RAYS}")
-        _positive(ring.range_m, f"{p}.range_m")
-        _non_negative(ring.noise_std, f"{p}.noise_std")
         _rate(ring.rate_hz, control_hz, f"{p}.rate_hz")
-    if suite.ir is not None:
-        _positive(suite.ir.range_m, f"{path}.ir.range_m")
-        _non_negative(suite.ir.noise_std, f"{path}.ir.noise_std")
-    _positive(suite.encoders.ticks_per_rev, f"{path}.encoders.ticks_per_rev")
     for i, slip in enumerate(suite.encoders.slip):
         p = f"{path}.encoders.slip[{i}]"
-        _non_negative(slip.factor, f"{p}.factor")
         _window(slip.start_s, slip.end_s, f"{p}.start_s", f"{p}.end_s")
-    if suite.accelerometer is not None:
-        _non_negative(suite.accelerometer.noise_std, f"{path}.accelerometer.noise_std")
     if suite.gps is not None:
         _rate(suite.gps.rate_hz, control_hz, f"{path}.gps.rate_hz")
-        _non_negative(suite.gps.noise_std, f"{path}.gps.noise_std")
         for i, (start, end) in enumerate(suite.gps.outages):
             p = f"{path}.gps.outages[{i}]"
             _window(start, end, f"{p}[0]", f"{p}[1]")
@@ -387,17 +362,9 @@ def _check_estimator(agent: AgentSpec, suite: SensorSuiteSpec, path: str) -> Non
 
 
 def _rate(rate_hz: float, control_hz: int, path: str) -> None:
-    _positive(rate_hz, path)
     if rate_hz > control_hz:
         raise WorldError(
             path,
             f"{rate_hz:g} Hz is faster than control_hz {control_hz} Hz (sensors are read "
             "once per control tick)",
         )
-
-
-def _check_radio(radio: RadioSpec) -> None:
-    _positive(radio.range_m, "radio.range_m")
-    if not 0.0 <= radio.drop_prob <= 1.0:
-        raise WorldError("radio.drop_prob", f"{radio.drop_prob:g} is not a probability in [0, 1]")
-    _non_negative(radio.latency_s, "radio.latency_s")

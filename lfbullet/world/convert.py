@@ -124,7 +124,7 @@ def from_mapping(cls: type[T], data: Any, path: str = "") -> T:
     for name, f in fields.items():
         if name in data:
             values[name] = convert(hints[name], data[name], join(path, name))
-            _check_bounds(f, values[name], join(path, name))
+            check_bounds(f, values[name], join(path, name))
             if f.metadata.get("file") is not None and values[name] is not None:
                 load_referenced(values[name], f.metadata["file"], join(path, name))
         elif is_required(f):
@@ -149,12 +149,12 @@ def load_referenced(name: str, schema: type[T], path: str) -> T:
         raise WorldError(path, f"{name}: {exc}") from None
 
 
-def _check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
+def check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
     """The field's own bounds (``spec_field(gt=..., ge=...)``) on a number from the file, or on
     each number of a tuple of them (``initial_var: [1, 1, 0.01]``)."""
     if isinstance(value, tuple):
         for i, item in enumerate(value):
-            _check_bounds(f, item, f"{path}[{i}]")
+            check_bounds(f, item, f"{path}[{i}]")
         return
     if not isinstance(value, int | float) or isinstance(value, bool):
         return

@@ -13,12 +13,13 @@ import typing
 from pathlib import Path
 from typing import Any
 
+from lfbullet.core.layout import MAX_ARENA_SIDE_M
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, bundled_stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.world import checks
 from lfbullet.world.convert import SPECIAL, describe, input_fields, is_required
 from lfbullet.world.safe_yaml import MAX_EXPANDED_NODES
-from lfbullet.world.spec import WorldSpec
+from lfbullet.world.spec import MAX_DURATION_S, MAX_PHYSICS_HZ, WorldSpec
 
 DOC_PATH = Path(__file__).resolve().parents[2] / "docs" / "world_format.md"
 
@@ -232,9 +233,9 @@ def render() -> str:
     """The full text of docs/world_format.md."""
     intro = string.Template(_INTRO).substitute(
         max_nodes=MAX_EXPANDED_NODES,
-        max_hz=checks.MAX_PHYSICS_HZ,
-        max_duration=f"{checks.MAX_DURATION_S:g}",
-        max_side=f"{checks.MAX_ARENA_SIDE_M:g}",
+        max_hz=MAX_PHYSICS_HZ,
+        max_duration=f"{MAX_DURATION_S:g}",
+        max_side=f"{MAX_ARENA_SIDE_M:g}",
         max_robots=checks.MAX_ROBOTS,
         max_kinematic_robots=checks.MAX_KINEMATIC_ROBOTS,
         radius=checks.ROBOT_RADIUS_M,

@@ -18,6 +18,8 @@ from lfbullet.core.types import Pose2D
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
 
 MAX_TICKS_PER_REV = 1_000_000  # encoder resolution (real ones: up to ~10^5); more overflows
+MAX_DURATION_S = 1e5
+MAX_PHYSICS_HZ = 10_000
 
 # The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.core.layout,
 # lfbullet.core.robot_model) so that on-board planners can take them; re-exported here as part of
@@ -51,11 +53,15 @@ __all__ = [
 
 @dataclass(frozen=True)
 class SimSpec:
-    physics_hz: int = spec_field(240, doc="physics steps per second", unit="Hz")
-    control_hz: int = spec_field(
-        20, doc="control ticks per second; must divide physics_hz exactly", unit="Hz"
+    physics_hz: int = spec_field(
+        240, doc="physics steps per second", unit="Hz", gt=0, le=MAX_PHYSICS_HZ
     )
-    duration_s: float = spec_field(60.0, doc="longest a run may last (sim time)", unit="s")
+    control_hz: int = spec_field(
+        20, doc="control ticks per second; must divide physics_hz exactly", unit="Hz", gt=0
+    )
+    duration_s: float = spec_field(
+        60.0, doc="longest a run may last (sim time)", unit="s", gt=0.0, le=MAX_DURATION_S
+    )
     stop: Literal["leader_at_goal", "all_at_goal", "any_at_goal", "duration"] = spec_field(
         "leader_at_goal",
         doc="when a run ends before duration_s: leader_at_goal (with formation teams: every team "
@@ -84,7 +90,7 @@ class SimSpec:
 class GoalSpec:
     position: Vec2 = spec_field(doc="goal position in the world frame", unit="m")
     tolerance: float = spec_field(
-        0.05, doc="a robot is at the goal when its centre is this close", unit="m"
+        0.05, doc="a robot is at the goal when its centre is this close", unit="m", gt=0.0
     )
 
 
@@ -227,8 +233,8 @@ class FormationSpec:
 @dataclass(frozen=True)
 class IrSpec:
     preset: Literal["epuck"] = spec_field("epuck", doc="the e-puck's 8 IR sensors ps0..ps7")
-    range_m: float = spec_field(0.07, doc="maximum range", unit="m")
-    noise_std: float = spec_field(0.002, doc="Gaussian range noise", unit="m")
+    range_m: float = spec_field(0.07, doc="maximum range", unit="m", gt=0.0)
+    noise_std: float = spec_field(0.002, doc="Gaussian range noise", unit="m", ge=0.0)
 
 
 @dataclass(frozen=True)
@@ -252,7 +258,8 @@ class EncoderSlipSpec:
 
     wheel: Literal["left", "right"] = spec_field(doc="the slipping wheel: left or right")
     factor: float = spec_field(
-        doc="ticks counted per tick of real rotation (1.1 = reads 10 % too much, 0 = stalled)"
+        doc="ticks counted per tick of real rotation (1.1 = reads 10 % too much, 0 = stalled)",
+        ge=0.0,
     )
     start_s: float = spec_field(doc="when the slip starts (sim time)", unit="s")
     end_s: float = spec_field(doc="when it ends (sim time, after start_s)", unit="s")
@@ -261,7 +268,7 @@ class EncoderSlipSpec:
 @dataclass(frozen=True)
 class EncoderSpec:
     ticks_per_rev: int = spec_field(
-        1000, doc="encoder steps per wheel revolution", le=MAX_TICKS_PER_REV
+        1000, doc="encoder steps per wheel revolution", gt=0, le=MAX_TICKS_PER_REV
     )
     slip: tuple[EncoderSlipSpec, ...] = spec_field(
         (), doc="encoder slip faults: a wheel's ticks scaled during a time window"
@@ -270,7 +277,7 @@ class EncoderSpec:
 
 @dataclass(frozen=True)
 class AccelSpec:
-    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m/s^2")
+    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m/s^2", ge=0.0)
     bias: Vec2 = spec_field((0.0, 0.0), doc="bias at t = 0 (forward, lateral)", unit="m/s^2")
     bias_drift: Vec2 = spec_field(
         (0.0, 0.0),
@@ -281,8 +288,8 @@ class AccelSpec:
 
 @dataclass(frozen=True)
 class GpsSpec:
-    rate_hz: float = spec_field(1.0, doc="fix rate", unit="Hz")
-    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m")
+    rate_hz: float = spec_field(1.0, doc="fix rate", unit="Hz", gt=0.0)
+    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m", ge=0.0)
     outages: tuple[Vec2, ...] = spec_field(
         (), doc="fault: [start_s, end_s) windows with no fix (sim time)", unit="s"
     )
@@ -304,9 +311,13 @@ class SensorSuiteSpec:
 
 @dataclass(frozen=True)
 class RadioSpec:
-    range_m: float = spec_field(10.0, doc="messages reach robots within this distance", unit="m")
-    drop_prob: float = spec_field(0.0, doc="probability a message is lost")
-    latency_s: float = spec_field(0.0, doc="delivery delay (rounded up to control ticks)", unit="s")
+    range_m: float = spec_field(
+        10.0, doc="messages reach robots within this distance", unit="m", gt=0.0
+    )
+    drop_prob: float = spec_field(0.0, doc="probability a message is lost", ge=0.0, le=1.0)
+    latency_s: float = spec_field(
+        0.0, doc="delivery delay (rounded up to control ticks)", unit="s", ge=0.0
+    )
 
 
 RAYS_AUTO_MAX_ROBOTS = 32  # beyond this the ray log would dominate a swarm run's trajectory

@@ -1,10 +1,10 @@
 """What a world's stacks need from the world, checked at load time (after default stacks are
 filled in), and warnings for set-ups a user could mean but probably does not.
 
-A stack class says what it cannot run without in ``needs`` (a tuple of ``"goal"``, ``"ring"``,
-``"ir"``, ``"leader"``): a route planner with no goal or no ring, Braitenberg avoidance with no IR
-ring, a follower with no leader (or with several, none of them singled out by a formation) are
-load-time errors, not runs that drive nowhere.
+A stack says what it cannot run without in ``register_stack(..., needs=...)`` (keys of
+:data:`lfbullet.core.registry.NEEDS`): a route planner with no goal or no ring, Braitenberg
+avoidance with no IR ring, a follower with no leader (or with several, none of them singled out by
+a formation) are load-time errors, not runs that drive nowhere.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ DEFAULT_SLOT_M = (-0.15, 0.0)  # formation_follower's slot when the formation gi
 
 
 def needs(stack: str) -> tuple[str, ...]:
-    """What ``stack`` cannot run without (its class's ``needs``; none by default)."""
-    return tuple(getattr(stacks()[stack].build, "needs", ()))
+    """What ``stack`` cannot run without (its registration's ``needs``)."""
+    return stacks()[stack].needs
 
 
 def check_stacks(world: WorldSpec) -> None:

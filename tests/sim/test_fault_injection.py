@@ -18,7 +18,7 @@ from lfbullet.core.rng import RngBank
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 from lfbullet.render import style
-from lfbullet.render.topdown import Layout, topdown
+from lfbullet.render.topdown import TopdownLayout, topdown
 from lfbullet.simulation.loop import Simulation, build_agents
 from lfbullet.world import WorldError
 from tests.helpers import run_ticks, world
@@ -185,7 +185,7 @@ def test_faults_are_logged_in_results_and_drawn_in_topdown(tmp_path):
     sim.close()
     traj = sim.recorder.trajectory()
     image = topdown(spec, traj)
-    lay = Layout.fit(spec)
+    lay = TopdownLayout.fit(spec)
     u, v = lay.ipx(traj.pose[20, 0, :2])[0]
     patch = image[v - 12 : v + 12, u - 12 : u + 12].reshape(-1, 3)
     assert np.any(np.all(patch == style.FAULT, axis=1))

@@ -51,7 +51,9 @@ def _refused(path: Path | str) -> str:
 
 
 def test_the_bundled_tuned_file_loads(tmp_path):
-    load_world(_world_file(tmp_path, str(GOOD_TUNED)))
+    world = load_world(_world_file(tmp_path, str(GOOD_TUNED)))
+    params = world.agents["solo"].params
+    assert params.controller == "fuzzy" and params.tuned_file == str(GOOD_TUNED)
 
 
 ALIAS_BOMB = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from lfbullet.agents.messages import TeamMessage
 from lfbullet.agents.team_radio import TeamParams, TeamRadio
 from lfbullet.control.offset_point import heading, offset_point_rates, slot_target
 from lfbullet.core.types import Message, Pose2D, Twist
@@ -63,9 +64,11 @@ def test_vortex_broadcasts_row_by_row():
     np.testing.assert_allclose(with_vortex(push, toward, 0.6), rows)
 
 
-def _message(sender: str, t: float, xy, v: float = 0.07, slot=(0.0, 0.0), **extra) -> Message:
-    payload = {"pose": [xy[0], xy[1], 0.0], "twist": [v, 0.0], "slot": list(slot), "cruise": 0.07}
-    return Message(sender, t, payload | extra)
+def _message(
+    sender: str, t: float, xy, v: float = 0.07, slot=(0.0, 0.0), leader=None, failed=()
+) -> Message:
+    pose, twist = Pose2D(xy[0], xy[1], 0.0), Twist(v, 0.0)
+    return Message(sender, t, TeamMessage(pose, twist, slot, 0.07, leader, tuple(failed)))
 
 
 def _view(name: str = "b", **params) -> TeamRadio:

@@ -360,6 +360,13 @@ def test_architecture_doc_shows_the_layer_table():
     assert layers.layer_table() in doc, "regenerate: python -m lfbullet.core.layers"
 
 
+def test_no_two_modules_differ_only_by_a_plural_s():
+    stems = {p.with_suffix("").relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")}
+    stems |= {d.relative_to(PACKAGE).as_posix() for d in PACKAGE.rglob("*") if d.is_dir()}
+    names = {s.rsplit("/", 1)[-1] for s in stems}
+    assert sorted(n for n in names if n.endswith("s") and n[:-1] in names) == []
+
+
 def test_no_public_class_name_is_defined_twice():
     defined: dict[str, list[str]] = {}
     for _path, module, _, tree in _parsed(PACKAGE):

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy import integrate
 
 from lfbullet.planning.polynomial import (
     LI_CHEN_OBSTACLES,
@@ -56,7 +57,10 @@ def test_path_energy_matches_quadrature():
 def test_fitness_terms_at_paper_solution():
     problem = LiChenProblem(LI_CHEN_OBSTACLES)
     fp, fc, fo = problem.terms(problem.particle(PAPER_A5, PAPER_A3))
-    assert fp[0] == pytest.approx(0.2557, abs=1e-4)  # docs/algorithms.md §6.3, BC-consistent curve
+    # F_path = ∫₀ᴸ P(x)² dx of the paper's curve (docs/algorithms.md §6.3), by adaptive quadrature
+    curve = PolynomialPath(PAPER_A5, PAPER_A3, problem.length)
+    energy, _ = integrate.quad(lambda x: float(curve.y(np.array([x]))[0]) ** 2, 0, problem.length)
+    assert fp[0] == pytest.approx(energy, rel=1e-9)
     assert fc[0] < 1e-9  # cross points on the normal feet
     assert 0.0 < fo[0] < 0.01  # obstacles 2 and 3 sit just inside rho_eff = 0.557
 

@@ -10,7 +10,8 @@ import pytest
 
 from lfbullet.pso.swarm import Swarm
 from lfbullet.studies.pso_noise import spread, spread_difference
-from lfbullet.studies.tuning_scores import held_back_seeds, interval95
+from lfbullet.studies.statistics import interval95
+from lfbullet.studies.tuning_scores import held_back_seeds
 from lfbullet.tuning.run import SEED_LIMIT, CourseVariant, pbest_spread
 from tests.helpers import script_main
 
