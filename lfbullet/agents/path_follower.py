@@ -146,6 +146,7 @@ class PathFollower(Agent):
             stats = self.plan_stats()
         assert self.tracker is not None
         goal = self.context.goal
+        assert goal is not None  # registered with needs=("goal",)
         near = np.hypot(goal[0] - pose.x, goal[1] - pose.y) <= 0.5 * self.context.goal_tolerance
         if self.tracker.finished and near:
             command, mode = STOP, "at_goal"

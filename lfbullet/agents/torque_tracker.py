@@ -83,6 +83,7 @@ class TorquePathFollower(PathFollower):
         ref = self.reference.advance(obs.dt)
         step = self.torque.step(np.array([pose.x, pose.y, pose.yaw]), v, omega, ref, obs.dt)
         goal = self.context.goal
+        assert goal is not None  # the tracker drives its planned path to the goal
         near = np.hypot(goal[0] - pose.x, goal[1] - pose.y) <= 0.5 * self.context.goal_tolerance
         mode = "at_goal" if self.reference.finished and near else "track"
         w_norm, v_norm = step.weight_norms

@@ -30,7 +30,7 @@ def _scans(n: int) -> tuple[list[Pose2D], list[RangeScan]]:
     poses = [
         Pose2D(-0.3 + 0.1 * math.sin(0.1 * k), 0.2 * math.cos(0.13 * k), 0.0) for k in range(n)
     ]
-    scans = []
+    scans: list[RangeScan] = []
     for q in poses:
         c = np.cos(RAYS + q.yaw)
         with np.errstate(divide="ignore", invalid="ignore"):

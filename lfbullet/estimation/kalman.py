@@ -126,6 +126,8 @@ class KfAccelGps(AccelDeadReckoning):
 class _ArcEKF(ExtendedKalmanFilter):
     """filterpy's EKF with the arc-increment model as its state propagation."""
 
+    x: np.ndarray  # the state (3, 1), set by filterpy's constructor
+
     def __init__(self, axle_m: float) -> None:
         super().__init__(dim_x=3, dim_z=2)
         self.axle_m = axle_m

@@ -207,6 +207,7 @@ class SensedGrid:
         if b is None or b[0].shape[0] != rays or b[0].shape[1] < samples:
             self._allocate_scan(rays, samples)
             b = self._scan_buffers
+        assert b is not None
         return b
 
     def integrate(self, pose: Pose2D, scan: RangeScan, ignore: np.ndarray | None = None) -> bool:

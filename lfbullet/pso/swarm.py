@@ -229,6 +229,7 @@ class Swarm:
     def _apply_reinit(self) -> None:
         """Re-initialise a fraction of the particles, never the best (docs/algorithms.md §1.3)."""
         spec = self.variant.reinit
+        assert spec is not None  # only variants with a re-initialisation rule get here
         k = max(1, round(spec.fraction * (self.n - 1)))
         idx = self.rng.choice(self.n - 1, size=k, replace=False)
         idx[idx >= self.gbest_index] += 1
@@ -282,11 +283,10 @@ class Swarm:
             self._pbest_count.fill(1.0)
             self._started = True
         else:
-            if with_best:
-                ref = self.gbest_f
-                changed = bool(
-                    abs(f[m - 1] - ref) > self.variant.reinit.change_tol * max(1, abs(ref))
-                )
+            if with_best:  # asked only when the variant detects changes (it has a reinit rule)
+                ref, spec = self.gbest_f, self.variant.reinit
+                assert spec is not None
+                changed = bool(abs(f[m - 1] - ref) > spec.change_tol * max(1, abs(ref)))
             if with_pbest:
                 self._update_pbest_values(f[n : 2 * n])
             mask = np.less(fx, self.pbest_f, out=self._mask)
@@ -333,6 +333,7 @@ class Swarm:
 
     def _track_stagnation(self, changed: bool) -> None:
         spec = self.variant.reinit
+        assert spec is not None  # called only for variants with a re-initialisation rule
         if changed:
             self.changes += 1
             self._reeval = True

@@ -43,9 +43,15 @@ class Reinit:
 class Variant(Protocol):
     """What the swarm core needs from a variant."""
 
-    gaussian: bool
-    vmax_frac: float | None
-    reinit: Reinit | None
+    @property
+    def gaussian(self) -> bool: ...
+
+    @property
+    def vmax_frac(self) -> float | None: ...
+
+    @property
+    def reinit(self) -> Reinit | None: ...
+
     time_varying: ClassVar[bool]
     """False when coefficients() does not depend on s (the core then computes it once)."""
 

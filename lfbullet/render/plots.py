@@ -86,11 +86,11 @@ def _vertical_text(image: np.ndarray, label: str, center: tuple[int, int]) -> No
     w, h = style.text_size(label, 0.5)
     patch = np.full((h + 10, w + 4, 3), 255, np.uint8)
     style.text(patch, label, (2, h + 3), 0.5, halo=None)
-    patch = cv2.rotate(patch, cv2.ROTATE_90_COUNTERCLOCKWISE)
-    ph, pw = patch.shape[:2]
+    turned = cv2.rotate(patch, cv2.ROTATE_90_COUNTERCLOCKWISE)
+    ph, pw = turned.shape[:2]
     y0, x0 = max(0, center[1] - ph // 2), max(0, center[0] - pw // 2)
     region = image[y0 : y0 + ph, x0 : x0 + pw]
-    region[:] = np.minimum(region, patch[: region.shape[0], : region.shape[1]])
+    region[:] = np.minimum(region, turned[: region.shape[0], : region.shape[1]])
 
 
 def line_plot(

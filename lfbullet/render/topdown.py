@@ -154,8 +154,8 @@ def _markers(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, traj: Trajec
         cv2.circle(img, g, max(4, r // 2), style.GOAL, -1, cv2.LINE_AA)
         cv2.drawMarker(img, g, style.INK, cv2.MARKER_CROSS, 2 * r + 6, 1, cv2.LINE_AA)
     for contact in traj.contacts:
-        p = tuple(lay.ipx(contact.xy)[0])
-        cv2.drawMarker(img, p, style.COLLISION, cv2.MARKER_TILTED_CROSS, 14, 2, cv2.LINE_AA)
+        spot = tuple(lay.ipx(contact.xy)[0])
+        cv2.drawMarker(img, spot, style.COLLISION, cv2.MARKER_TILTED_CROSS, 14, 2, cv2.LINE_AA)
     _faults(img, lay, world, traj)
 
 

@@ -63,7 +63,7 @@ class _OpenCvEncoder:
         # FFmpeg's WebM muxer takes no codec tags and says so on stderr for every writer.
         with quiet_output(2):
             self._writer = cv2.VideoWriter(
-                str(path), cv2.VideoWriter_fourcc(*self.FOURCC[codec]), fps, size
+                str(path), cv2.VideoWriter.fourcc(*self.FOURCC[codec]), fps, size
             )
         if not self._writer.isOpened():
             raise OSError(f"cannot open a {codec} video writer for {path}")

@@ -276,7 +276,8 @@ def _near(
     if len(shape_xy) == 0 or len(xy) == 0:
         return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
     gap = np.hypot(*(xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
-    return np.nonzero(gap <= reach[:, None] + shape_r[None, :])
+    robots, shapes = np.nonzero(gap <= reach[:, None] + shape_r[None, :])
+    return robots, shapes
 
 
 def _bounds(shapes: Circles | Boxes) -> tuple[np.ndarray, np.ndarray]:

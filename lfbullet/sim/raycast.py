@@ -101,7 +101,8 @@ def _near_pairs(
     """
     if len(owner_xy) * len(shape_xy) <= _DENSE_PAIRS:
         gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
-        return np.nonzero(gap <= reach[:, None] + shape_r[None, :])
+        robots, shapes = np.nonzero(gap <= reach[:, None] + shape_r[None, :])
+        return robots, shapes
     near = cKDTree(owner_xy).sparse_distance_matrix(
         cKDTree(shape_xy), float(reach.max() + shape_r.max()), output_type="ndarray"
     )

@@ -68,21 +68,29 @@ def urdf_frames() -> dict[str, Frame]:
     """The fixed child frames of the base link in the URDF (ps0..ps7, camera), by link name."""
     frames = {}
     for joint in _frame_joints(ET.parse(URDF_PATH).getroot()):
-        origin = joint.find("origin")
+        origin = _child(joint, "origin")
         xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()]
         rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()]
         # The base link's origin is at axle height; frames are reported above the floor.
-        frames[joint.find("child").get("link")] = Frame(
+        frames[_child(joint, "child").get("link", "")] = Frame(
             xyz=(xyz[0], xyz[1], xyz[2] + WHEEL_RADIUS_M), yaw=rpy[2]
         )
     return frames
+
+
+def _child(element: ET.Element, tag: str) -> ET.Element:
+    """``element``'s child ``tag``; the bundled URDF has every one this module reads."""
+    found = element.find(tag)
+    if found is None:
+        raise ValueError(f"{URDF_PATH}: <{element.tag}> has no <{tag}>")
+    return found
 
 
 def _frame_joints(root: ET.Element) -> list[ET.Element]:
     return [
         j
         for j in root.iter("joint")
-        if j.get("type") == "fixed" and j.find("parent").get("link") == "base_link"
+        if j.get("type") == "fixed" and _child(j, "parent").get("link") == "base_link"
     ]
 
 
@@ -92,7 +100,7 @@ def physics_urdf() -> Path:
     text = URDF_PATH.read_bytes()
     root = ET.fromstring(text)
     for joint in _frame_joints(root):
-        child = joint.find("child").get("link")
+        child = _child(joint, "child").get("link")
         root.remove(joint)
         root.remove(next(link for link in root.iter("link") if link.get("name") == child))
     digest = hashlib.sha256(text).hexdigest()[:12]

@@ -96,20 +96,22 @@ class Sensors:
             return NormalBlocks([rngs.get(f"sensors/{names[i]}/{sensor}") for i in robots], widths)
 
         control_hz = world.sim.control_hz
-        ring_robots = [i for i, s in enumerate(suites) if s.ring is not None]
+        rings = {i: s.ring for i, s in enumerate(suites) if s.ring is not None}
+        ring_robots = list(rings)
         self.ring = _RayGroup(
             ring_robots,
-            [ring_yaws(suites[i].ring) for i in ring_robots],
-            [suites[i].ring.range_m for i in ring_robots],
-            [suites[i].ring.noise_std for i in ring_robots],
-            [max(1, round(control_hz / suites[i].ring.rate_hz)) for i in ring_robots],
+            [ring_yaws(ring) for ring in rings.values()],
+            [ring.range_m for ring in rings.values()],
+            [ring.noise_std for ring in rings.values()],
+            [max(1, round(control_hz / ring.rate_hz)) for ring in rings.values()],
         )
-        ir_robots = [i for i, s in enumerate(suites) if s.ir is not None]
+        irs = {i: s.ir for i, s in enumerate(suites) if s.ir is not None}
+        ir_robots = list(irs)
         self.ir = _RayGroup(
             ir_robots,
             [np.array(IR_YAWS_RAD) for _ in ir_robots],
-            [suites[i].ir.range_m for i in ir_robots],
-            [suites[i].ir.noise_std for i in ir_robots],
+            [ir.range_m for ir in irs.values()],
+            [ir.noise_std for ir in irs.values()],
             [1 for _ in ir_robots],
         )
         everyone = list(range(len(suites)))

@@ -10,6 +10,7 @@ stacked from the robots' own observations, so each row holds that robot's readin
 from __future__ import annotations
 
 from collections.abc import Collection, Sequence
+from functools import partial
 
 from lfbullet.agents.base import Agent
 from lfbullet.agents.batched import BatchEstimator, BatchObservation, BatchStack, batch_form
@@ -74,10 +75,12 @@ def tick_batches(
     """
     outputs: dict[int, AgentOutput] = {}
     for batch in batches:
-        obs = BatchObservation.of([observations[i] for i in batch.rows], batch.rays)
-        result = budget.measure_batch(
-            batch.names, lambda batch=batch, obs=obs: batch.stack.tick(obs)
-        )
+        rows = [observations[i] for i in batch.rows]
+        present = [o for o in rows if o is not None]
+        if len(present) != len(rows):  # batches are built only for worlds without faults
+            raise RuntimeError("a robot of a batch was removed; batches run only without faults")
+        obs = BatchObservation.of(present, batch.rays)
+        result = budget.measure_batch(batch.names, partial(batch.stack.tick, obs))
         for i, name, out in zip(batch.rows, batch.names, result.rows(), strict=True):
             if name not in external:
                 outputs[i] = out

@@ -132,11 +132,11 @@ def run_one(task: FollowerRun) -> tuple[list[dict[str, Any]], list[dict[str, Any
     contacts = []
     for c in result.trajectory.contacts:
         pairs = [(c.robot, c.other)] + ([(c.other, c.robot)] if c.kind == "robot" else [])
-        for robot, other in pairs:
-            what = touched(world, robot, c.kind, other)
-            counts[robot][what] += 1
+        for index, other in pairs:
+            what = touched(world, index, c.kind, other)
+            counts[index][what] += 1
             place = {"x": round(c.xy[0], 3), "y": round(c.xy[1], 3)}
-            name = world.robots[robot].name
+            name = world.robots[index].name
             contacts.append({**key, "t_s": round(c.t, 3), "robot": name, "touched": what, **place})
     rows = []
     for i, robot in enumerate(world.robots):

@@ -24,6 +24,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -68,7 +69,7 @@ LEADER_WAYPOINTS = ((0.19, -0.45),)
 # leader's heading to close e_y), so its θ hinge is softer (0.3 s per %: ~18 s at 60 %, which
 # still makes a turn-harder controller pay for its extra θ overshoot). The leader can reach its
 # waypoint without turning past its final heading, so its hinge is steep on every axis.
-COST = {
+COST: dict[str, dict[str, Any]] = {
     "follower": {"free_pct": 0.5, "excess_s_per_pct": (1.0, 1.0, 0.3), "itae_per_s": 0.5},
     "leader": {"free_pct": 0.5, "excess_s_per_pct": 0.5, "itae_per_s": 0.5},
 }
@@ -113,6 +114,7 @@ def step_world(target: str) -> WorldSpec:
 def with_start_error(world: WorldSpec, error: tuple[float, float, float]) -> WorldSpec:
     """The follower step world with f1 started ``error`` (e_x, e_y, e_θ) off its slot."""
     leader = world.robots[0].pose
+    assert world.formation is not None  # the follower step world has f1's slot
     ox, oy = world.formation.offsets["f1"]
     ex, ey, et = error
     x, y = to_world(leader, ox + ex, oy + ey)
@@ -219,6 +221,7 @@ def tune_target(
         label=f"tuning {kind} {target}, population {population}",
     )
     wall = time.perf_counter() - start
+    controller: FuzzyConfig | ProportionalController
     if kind == "fuzzy":
         controller = replace(
             fuzzy_config(world, target), params=tuple(float(x) for x in result.best_vector)
@@ -249,6 +252,11 @@ def tune_target(
     )
     path = save_tuned(tuned_file(target, kind, population, out_dir), controller, info, header)
     return SweepEntry(target, kind, population, result, wall, path)
+
+
+def _shown_cost(fitness: float | None) -> str:
+    """The step cost (s), minus the tuner's fitness, for a progress line."""
+    return "-" if fitness is None else f"{-fitness:.3f}"
 
 
 def _round(x: float | None) -> float | None:
@@ -287,9 +295,9 @@ def sweep(
                 r = entry.result
                 if report is not None:
                     report(
-                        f"{target:8s} {kind:12s} population {n:2d}: cost {-r.start_fitness:.3f} "
-                        f"-> {-r.best_fitness:.3f} ({r.simulations} simulations, "
-                        f"{entry.wall_s:.0f} s)"
+                        f"{target:8s} {kind:12s} population {n:2d}: cost "
+                        f"{_shown_cost(r.start_fitness)} -> {_shown_cost(r.best_fitness)} "
+                        f"({r.simulations} simulations, {entry.wall_s:.0f} s)"
                     )
                 mine.append(entry)
             best = max(mine, key=lambda e: e.result.best_fitness)

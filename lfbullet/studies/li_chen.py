@@ -95,7 +95,8 @@ def run(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     write_csv(out / "convergence.csv", CONVERGENCE_COLUMNS, rows)
-    ours = PolynomialPath(*map(float, stats.best_position[:2]), problem.length)
+    a5, a3 = (float(v) for v in stats.best_position[:2])
+    ours = PolynomialPath(a5, a3, problem.length)
     paper = PolynomialPath(PAPER_A5, PAPER_A3, problem.length)
     x = np.linspace(0.0, problem.length, 401)
     paths = np.c_[x, ours.y(x), paper.y(x)]

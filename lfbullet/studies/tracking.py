@@ -106,8 +106,8 @@ def run_task(task: TrackingTask) -> dict[str, Any]:
         while (reason := sim.stop_reason()) is None:
             out = sim.step()[index]
             st = out.stats
-            tau = (out.command.left, out.command.right) if torque else (np.nan, np.nan)
-            rows.append((st["ref_x"], st["ref_y"], st["error_m"], *tau,
+            wheels = (out.command.left, out.command.right) if torque else (np.nan, np.nan)
+            rows.append((st["ref_x"], st["ref_y"], st["error_m"], *wheels,
                          st.get("w_norm", np.nan), st.get("v_norm", np.nan)))  # fmt: skip
         trajectory = sim.recorder.trajectory()
         cpu_ms = sim.budget.per_agent[world.robots[index].name].summary()["cpu_ms_per_tick"]

@@ -203,7 +203,8 @@ def _spec(data: Any) -> TuningSpec:
 
 def check_tuning(spec: TuningSpec, world: WorldSpec) -> tuple[Dimension, ...]:
     """The parameters as swarm dimensions; WorldError (field path) for the first problem."""
-    dims, seen = [], {}
+    dims: list[Dimension] = []
+    seen: dict[str, int] = {}  # parameter path -> index of the entry that tunes it
     for i, p in enumerate(spec.parameters):
         where = f"parameters[{i}]"
         if p.path in seen:

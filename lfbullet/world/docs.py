@@ -135,7 +135,7 @@ def _default(f: dataclasses.Field[Any]) -> str:
 
 def _nested(tp: Any) -> type | None:
     """The dataclass a field holds (directly, in a list, a mapping or an optional)."""
-    if dataclasses.is_dataclass(tp) and tp not in SPECIAL:
+    if isinstance(tp, type) and dataclasses.is_dataclass(tp) and tp not in SPECIAL:
         return tp
     for arg in typing.get_args(tp):
         if arg is not Ellipsis and (found := _nested(arg)) is not None:
