@@ -1,18 +1,34 @@
 """What one robot knows about its team from the radio: leader election, failure detection and
 the virtual leader of the hybrid formation (docs/hybrid.md).
 
-Every robot broadcasts a :class:`~lfbullet.agents.messages.TeamMessage` each tick. From its own
-inbox alone a robot keeps each team mate's last state and decides:
+Every robot broadcasts a :class:`~lfbullet.agents.messages.TeamMessage` each tick (its heartbeat,
+naming whom it takes for the leader). From its own inbox alone a robot keeps each team mate's
+last state and decides:
 
-- **election**: the robot with the shortest horizontal (plan-view) distance to the goal leads,
-  computed by everyone from the same broadcasts (a robot uses its own *broadcast* pose too, so
-  all agree); ties go to the smaller name;
-- **failure** of a mate: silent on the radio for ``timeout_s``, or commanding at least
-  ``stall_speed_mps`` while its broadcast pose has moved less than ``stall_m`` for
-  ``stall_s`` (its motors stopped). Nothing here reads ground truth or the world's faults;
+- **failure** of a mate: *silent* on the radio for ``timeout_s`` (it counts again as soon as it
+  is heard), or *stalled*: commanding at least ``stall_speed_mps`` while its broadcast pose has
+  moved less than ``stall_m`` for ``stall_s`` (its motors stopped; kept until it has moved
+  ``recover_m`` from where it stalled). Nothing here reads ground truth or the world's faults;
+- **first election**: the robot with the shortest horizontal (plan-view) distance to the goal
+  leads (the paper's rule), computed by everyone from the same broadcasts (a robot uses its own
+  *broadcast* pose too, so all agree); ties go to the smaller name;
+- **lease**: a leader keeps the lead while it is heard and not stalled (no re-election because
+  another robot came nearer the goal: hysteresis), and every robot claiming the lead names
+  itself in its heartbeat;
+- **bully rule** (Garcia-Molina 1982, "Elections in a distributed computing system", IEEE Trans.
+  Computers C-31(1)): when two live robots claim the lead (after a partition or blackout
+  heals), the smaller name wins, the other stands down; every robot follows the smallest-named
+  live claimant it hears. Names are static, so every robot that hears the same claimants picks
+  the same leader on the same tick;
 - **virtual leader**: when the leader fails, a point takes its place — from where the leader was
-  last seen, at its cruise speed, heading for the goal with the leader's turn-rate limit — and
-  the formation is kept on it for ``virtual_s``; then the nearest live robot is elected.
+  last seen, at its cruise speed, heading for the goal with the leader's turn-rate limit — for
+  ``virtual_s``; then the live robot nearest the goal is elected (paper's rule, ties by name; if
+  the elected robot does not claim within ``timeout_s`` the smallest live name claims);
+- **hearing nobody**: a follower that hears no mate at all keeps the virtual leader (it cannot
+  tell a radio outage from the loss of its team; the virtual leader continues the leader's
+  plan) until the virtual leader reaches the goal, and only then leads alone; a leader that
+  hears nobody keeps leading. So an outage costs a follower two mode changes (follow →
+  virtual → follow) and no leader is elected during it.
 """
 
 from __future__ import annotations
@@ -48,8 +64,14 @@ class TeamParams:
         unit="s",
         ge=0.0,
     )
+    recover_m: float = spec_field(
+        0.03, doc="a stalled mate counts again once it moved this far", unit="m", gt=0.0
+    )
     election_s: float = spec_field(
-        0.1, doc="the first election, once every mate has been heard", unit="s", gt=0.0
+        0.1,
+        doc="the first election, and any after an outage, once mates were heard this long",
+        unit="s",
+        gt=0.0,
     )
 
 
@@ -65,6 +87,10 @@ class Mate:
     anchor: tuple[float, float]
     anchor_t: float
     failed: bool = False
+    silent: bool = False
+    stalled: bool = False
+    stall_xy: tuple[float, float] = (0.0, 0.0)
+    claim: str | None = None  # whom its last heartbeat named leader
 
 
 @dataclass(frozen=True)
@@ -116,20 +142,26 @@ class TeamRadio:
         self._virtual_twist = Twist(0.0, 0.0)
         self._own: TeamMessage | None = None
         self.radio = RadioWarnings("hybrid_formation")
-        self._told: str | None = None  # a leader mates name while they count this robot failed
+        self.told_failed = False  # a heard mate counts this robot stalled (never claims then)
+        self._elected: str | None = None  # whom this robot's election chose, until it claims
+        self._elected_t = -math.inf
+        self._heard_since = -math.inf  # since when it hears at least one mate (after silence)
+        self._started = False  # the first election is done
         self.events: list[tuple[float, str]] = []
 
     # -- radio ---------------------------------------------------------------------------
     def broadcast(
         self, pose: Pose2D, twist: Twist, slot: tuple[float, float], cruise: float
     ) -> TeamMessage:
-        """The message this robot sends (remembered: the election uses it for this robot)."""
-        failed = tuple(sorted(n for n, m in self.mates.items() if m.failed))
+        """The message this robot sends (remembered: the election uses it for this robot).
+        ``failed`` lists the mates it counts stalled (a silent one cannot hear it anyway)."""
+        failed = tuple(sorted(n for n, m in self.mates.items() if m.stalled))
         self._own = TeamMessage(pose, twist, (slot[0], slot[1]), cruise, self.leader, failed)
         return self._own
 
     def hear(self, inbox: tuple[Message, ...], t: float) -> None:
         p = self.params
+        told = False
         for message in inbox:
             payload = message.payload
             if not isinstance(payload, TeamMessage):
@@ -149,65 +181,159 @@ class TeamRadio:
                 )
                 self.mates[message.sender] = mate
             mate.pose, mate.twist, mate.heard_t = pose, twist, message.sent_t
-            mate.slot, mate.cruise = payload.slot, payload.cruise
+            mate.slot, mate.cruise, mate.claim = payload.slot, payload.cruise, payload.leader
             if math.hypot(pose.x - mate.anchor[0], pose.y - mate.anchor[1]) > p.stall_m:
                 mate.anchor, mate.anchor_t = (pose.x, pose.y), message.sent_t
             if abs(twist.v) < p.stall_speed_mps:
                 mate.anchor_t = message.sent_t  # not commanded to move: no evidence of a stall
-            if self.name in payload.failed and payload.leader:
-                self._told = payload.leader
+            told = told or self.name in payload.failed
+        if inbox:
+            self.told_failed = told
 
-    def _has_failed(self, mate: Mate, t: float) -> bool:
+    def _silent(self, mate: Mate, t: float) -> bool:
+        return t - mate.heard_t > self.params.timeout_s + 1e-9
+
+    def _watch(self, mate: Mate, t: float) -> None:
+        """Update a mate's stall (kept until it moved ``recover_m``) and its failed flag."""
         p = self.params
-        return mate.failed or t - mate.heard_t > p.timeout_s or mate.anchor_t < t - p.stall_s
+        if mate.stalled:
+            if math.hypot(mate.pose.x - mate.stall_xy[0], mate.pose.y - mate.stall_xy[1]) > (
+                p.recover_m
+            ):
+                mate.stalled = False
+        elif mate.anchor_t < mate.heard_t - p.stall_s:  # judged on what was heard
+            mate.stalled, mate.stall_xy = True, (mate.pose.x, mate.pose.y)
+        mate.silent = self._silent(mate, t)
+        mate.failed = mate.stalled or mate.silent
 
     # -- decisions -----------------------------------------------------------------------
     def update(self, t: float) -> None:
-        """Mark failed mates; elect, or replace a failed leader by the virtual leader."""
+        """Mark failed mates; elect, keep the lease, settle rival claims (bully), or replace a
+        failed leader by the virtual leader."""
         if self.params.detect_failures:
             for mate in self.mates.values():
-                mate.failed = self._has_failed(mate, t)
-        if self._told is not None and self.leader == self.name:
-            # The team counts this robot failed (it stalled while leading) and follows another.
-            self.events.append((t, f"stood down for {self._told}"))
-            self.leader = self._told
-        self._told = None
-        if self.leader is None and self.virtual is None:
-            if t + 1e-9 >= self.params.election_s:
-                self._elect(t)
+                self._watch(mate, t)
+        heard = [n for n, m in self.mates.items() if not self._silent(m, t)]
+        if not heard:
+            self._heard_since = math.inf
+        elif self._heard_since == math.inf or self._heard_since == -math.inf:
+            self._heard_since = t
+        if not self._started:
+            if t + 1e-9 >= self.params.election_s and self._own is not None:
+                self._elect(t, first=True)
+                self._started = self.leader is not None
+            return
+        claimants = sorted(
+            n for n in heard if self.mates[n].claim == n and not self.mates[n].failed
+        )
+        if self.leader == self.name:
+            if self.told_failed and self.params.detect_failures:
+                self._stand_down(t, claimants, "counted failed")
+            elif claimants and claimants[0] < self.name:
+                self._stand_down(t, claimants, f"bully: {claimants[0]} outranks")
+            return
+        if claimants:  # follow the smallest-named live claimant (joins, or settles rivals)
+            if self.leader != claimants[0]:
+                self._follow(t, claimants[0])
             return
         if self.virtual is not None:
             self._advance_virtual()
-            if t + 1e-9 >= self.virtual_since + self.params.virtual_s:
-                self._elect(t)
+            self._virtual_decision(t, heard)
             return
-        leader = self.mates.get(self.leader) if self.leader != self.name else None
-        if leader is not None and leader.failed:
+        leader = self.mates.get(self.leader) if self.leader is not None else None
+        if leader is None or (leader.failed and self.params.detect_failures):
             self._start_virtual(leader, t)
+
+    def _follow(self, t: float, leader: str) -> None:
+        if self.virtual is not None:
+            self.events.append((t, f"follows {leader}"))
+        elif self.leader is not None and self.leader != leader:
+            self.events.append((t, f"follows {leader} (was {self.leader})"))
+        self.leader, self.virtual, self._elected = leader, None, None
+
+    def _stand_down(self, t: float, claimants: list[str], why: str) -> None:
+        self.events.append((t, f"stood down ({why})"))
+        if claimants:
+            self.leader = claimants[0]
+        else:
+            self.leader = None
+            self._start_virtual(None, t)
+
+    def _virtual_decision(self, t: float, heard: list[str]) -> None:
+        """While the virtual leader leads: elect once ``virtual_s`` is over (among the mates
+        heard for ``election_s``); hearing nobody, lead alone once the virtual leader is at the
+        goal."""
+        p = self.params
+        if t + 1e-9 < self.virtual_since + p.virtual_s:
+            return
+        if not heard:
+            v = self.virtual
+            assert v is not None
+            if math.hypot(self.goal[0] - v.x, self.goal[1] - v.y) <= 0.5 * self.goal_tolerance:
+                self._claim(t, "alone, the virtual leader is at the goal")
+            return
+        if t + 1e-9 < self._heard_since + p.election_s:
+            return
+        if self._elected is None:
+            self._elect(t)
+        elif t - self._elected_t > p.timeout_s:
+            # The elected robot did not claim (the mates' views differed): the smallest live
+            # name claims (bully), the same on every robot.
+            candidates = [n for n in heard if not self.mates[n].failed]
+            if not self.told_failed:
+                candidates.append(self.name)
+            if candidates and min(candidates) == self.name:
+                self._claim(t, "bully: no claimant")
+
+    def _claim(self, t: float, why: str) -> None:
+        self.events.append((t, f"leads ({why})"))
+        self.leader, self.virtual, self._elected = self.name, None, None
 
     def alive(self) -> dict[str, Mate]:
         return {n: m for n, m in self.mates.items() if not m.failed}
 
-    def _elect(self, t: float) -> None:
+    def stalled(self) -> dict[str, Mate]:
+        """Mates counted stalled that are still heard: bodies standing where they radio."""
+        return {n: m for n, m in self.mates.items() if m.stalled and not m.silent}
+
+    def _elect(self, t: float, first: bool = False) -> None:
+        """The live robot nearest the goal (broadcast poses, ties by name)."""
         candidates = {n: m.pose for n, m in self.alive().items()}
-        if self._own is not None:
+        if self._own is not None and not (self.told_failed and self.params.detect_failures):
             candidates[self.name] = self._own.pose
+        if not candidates:
+            return
         gx, gy = self.goal
-        self.leader = min(
+        chosen = min(
             candidates, key=lambda n: (math.hypot(gx - candidates[n].x, gy - candidates[n].y), n)
         )
-        if self.virtual is not None:
-            self.events.append((t, f"elected {self.leader}"))
-        self.virtual = None
+        if first:
+            self.leader = chosen
+        elif chosen == self.name:
+            self._claim(t, "elected")
+        else:
+            self._elected, self._elected_t = chosen, t
+            self.events.append((t, f"elected {chosen}"))
 
-    def _start_virtual(self, leader: Mate, t: float) -> None:
+    def _start_virtual(self, leader: Mate | None, t: float) -> None:
         """The virtual leader starts where the leader was last seen (carried on if it went
-        silent while moving, where it stopped if it stalled)."""
-        silent = t - leader.heard_t > self.params.timeout_s
-        start = carried(leader.pose, leader.twist, t - leader.heard_t) if silent else leader.pose
-        self.failed_leader, self.leader = self.leader, None
+        silent while moving, where it stopped if it stalled); with no leader known (a robot
+        standing down), where this robot stands, at its own cruise speed."""
+        if leader is None:
+            own = self._own
+            assert own is not None
+            start, cruise, slot = own.pose, own.cruise, own.slot
+        else:
+            silent = t - leader.heard_t > self.params.timeout_s
+            start = (
+                carried(leader.pose, leader.twist, t - leader.heard_t) if silent else leader.pose
+            )
+            cruise, slot = leader.cruise, leader.slot
+        if self.leader is not None and self.leader != self.name:
+            self.failed_leader = self.leader
+        self.leader, self._elected = None, None
         self.virtual, self.virtual_since = start, t
-        self.virtual_cruise, self.virtual_slot = leader.cruise, leader.slot
+        self.virtual_cruise, self.virtual_slot = cruise, slot
         self.events.append((t, f"virtual leader for {self.failed_leader}"))
 
     def _advance_virtual(self) -> None:

@@ -17,10 +17,16 @@ from tests.helpers import run_world, world
 FAULT_S = 2.0
 
 
-def _team(fault: str, strategy: str = "hybrid", obstacle: str = "", pso: bool = False) -> WorldSpec:
+def _team(
+    fault: str,
+    strategy: str = "hybrid",
+    obstacle: str = "",
+    pso: bool = False,
+    engine: str = "dynamic",
+) -> WorldSpec:
     return world(f"""
 name: hybrid_test
-sim: {{duration_s: 25, stop: any_at_goal}}
+sim: {{duration_s: 25, stop: any_at_goal, engine: {engine}}}
 arena: {{size: [3.0, 1.6]}}
 goal: {{position: [0.3, 0.0], tolerance: 0.1}}
 obstacles: [{obstacle}]
@@ -88,3 +94,38 @@ def test_members_keep_clear_of_each_other_through_the_leader_hand_over():
         (c.t, c.robot, c.kind) for c in result.trajectory.contacts if c.kind != "moving_obstacle"
     ]
     assert touched == []
+
+
+def _leaders(modes: np.ndarray, working: list[int]) -> np.ndarray:
+    """(T,) how many working robots lead (or stand at the goal as leader) at each tick."""
+    return np.isin(modes[:, working], ("lead", "at_goal")).sum(axis=1)
+
+
+@pytest.mark.parametrize(
+    "faults, working",
+    [
+        ("{kind: radio_blackout, start_s: 2.0, end_s: 6.5}", [0, 1, 2]),  # everyone, long
+        ("{kind: radio_blackout, start_s: 2.0, end_s: 2.3}", [0, 1, 2]),  # everyone, short
+        ("{kind: radio_blackout, robot: r1, start_s: 1.5, end_s: 6.0}", [0, 1, 2]),  # the leader
+        (  # everyone deaf while a follower's motors stop
+            "{kind: radio_blackout, start_s: 2.0, end_s: 5.0}, "
+            "{kind: motor_failure, robot: r3, start_s: 3.0}",
+            [0, 1],
+        ),
+    ],
+)
+def test_after_a_blackout_one_leader_within_a_second_and_few_mode_changes(faults, working):
+    """Before the election settled (bully rule, lease, virtual leader while hearing nobody),
+    a blackout of everyone longer than timeout_s made each robot count every mate failed for
+    good: all led at once, then cycled virtual / lead every 3 s (19–58 mode changes)."""
+    spec = _team(faults, engine="kinematic")
+    result = run_world(spec)
+    traj = result.trajectory
+    modes = np.array(traj.modes)[:-1]  # the last row is the end marker
+    t = traj.t[: len(modes)]
+    back = max(f.end_s or 0.0 for f in spec.faults if f.kind == "radio_blackout")
+    after = t >= back + 1.0
+    assert np.all(_leaders(modes, working)[after] == 1)
+    changes = (modes[1:] != modes[:-1]).sum(axis=0)
+    assert changes.max() <= 12
+    assert result.stop_reason == "any_at_goal"

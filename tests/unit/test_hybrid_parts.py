@@ -111,7 +111,10 @@ def test_a_failed_leader_is_replaced_by_a_virtual_leader_then_by_an_election(fai
     # Silent: carried on from its last message at its radioed speed; stalled: where it stopped.
     carried = 0.07 * (detected - last_sent) if failure == "silent" else 0.0
     assert start.x == pytest.approx(leader_x + carried, abs=1e-6)
-    assert view.leader == "c"  # the nearest live robot after virtual_s; a stays failed
+    # The nearest live robot after virtual_s; a stays failed. c never claims in this inbox, so
+    # b (the smaller live name) claims itself after timeout_s (bully).
+    assert any(e == "elected c" for _, e in view.events)
+    assert view.leader == "b"
     assert view.mates["a"].failed
 
 
@@ -191,3 +194,81 @@ def test_study_table_round_trips_through_its_csv(tmp_path):
     assert "| paper (Fig. 3) |" in text
     line = next(x for x in text.splitlines() if "| hybrid_formation_leader_failure | hybrid |" in x)
     assert "| 2 | 50 |" in line and "1/2 within 10 s" in line  # success % and recoveries
+
+
+def _tick(
+    views: dict[str, TeamRadio],
+    poses: dict[str, tuple[float, float]],
+    t: float,
+    dt: float,
+    radio: bool = True,
+) -> None:
+    """One tick of a team of views: each broadcasts, then hears the others' last broadcasts."""
+    sent = {}
+    for name, view in views.items():
+        sent[name] = view.broadcast(Pose2D(*poses[name], 0.0), Twist(0.07, 0.0), (0.0, 0.0), 0.07)
+    for name, view in views.items():
+        inbox = tuple(Message(n, t, m) for n, m in sent.items() if n != name) if radio else ()
+        view.hear(inbox, t + dt)
+        view.update(t + dt)
+
+
+def _team_views(**params) -> dict[str, TeamRadio]:
+    return {n: TeamRadio(n, (2.0, 0.0), TeamParams(**params), 0.05, 2.0, 2.5, 0.1) for n in "abc"}
+
+
+def test_a_blackout_of_everyone_leaves_one_leader_and_two_mode_changes():
+    """Everyone deaf for 2 s (longer than timeout_s and virtual_s): followers keep the virtual
+    leader while they hear nobody (no robot claims the lead), the leader keeps leading, and
+    when the radio is back all follow the leader they had (before: every robot counted every
+    mate failed for good, elected itself, and the team cycled virtual / lead)."""
+    views = _team_views(virtual_s=1.0)
+    poses = {"a": (1.0, 0.0), "b": (0.8, 0.2), "c": (0.8, -0.2)}
+    t, dt = 0.0, 0.05
+    roles: list[tuple[str | None, ...]] = []
+    while t < 6.0:
+        _tick(views, poses, t, dt, radio=not 2.0 <= t < 4.0)
+        t = round(t + dt, 10)
+        roles.append(tuple(v.leader if v.virtual is None else "virtual" for v in views.values()))
+        poses = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+    assert roles[-1] == ("a", "a", "a")
+    for i, name in enumerate(views):
+        changes = sum(1 for k in range(1, len(roles)) if roles[k][i] != roles[k - 1][i])
+        assert changes <= (1 if name == "a" else 3)  # None → a (→ virtual → a)
+    assert all(r[1] != "b" and r[2] != "c" for r in roles)  # nobody claimed during the outage
+
+
+def test_rival_leaders_settle_on_the_smaller_name_on_the_first_tick_they_hear_each_other():
+    """a deaf for a while (b took over), then heard again: b stands down for a (bully rule)
+    and c follows a, one tick after the radio is back."""
+    views = _team_views(virtual_s=0.5)
+    poses = {"a": (1.0, 0.0), "b": (0.9, 0.2), "c": (0.8, -0.2)}
+    t, dt = 0.0, 0.05
+    for _ in range(10):
+        _tick(views, poses, t, dt)
+        t = round(t + dt, 10)
+        poses = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+    views["a"].mates.clear()  # a is cut off: the others stop hearing it
+    cut = {n: v for n, v in views.items() if n != "a"}
+    for _ in range(40):
+        _tick(cut, poses, t, dt)
+        t = round(t + dt, 10)
+        poses = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+    assert views["b"].leader == "b" and views["c"].leader == "b"
+    _tick(views, poses, t, dt)  # everyone hears everyone again
+    t = round(t + dt, 10)
+    _tick(views, poses, t, dt)
+    assert [v.leader for v in views.values()] == ["a", "a", "a"]
+
+
+def test_silence_is_not_taken_for_a_stall_and_a_heard_mate_counts_again():
+    view = _view("b", timeout_s=0.5, stall_s=0.75)
+    view.broadcast(Pose2D(0.0, 0.3, 0.0), Twist(0.0, 0.0), (-0.2, 0.3), 0.07)
+    view.hear((_message("a", 0.0, (1.0, 0.0)),), 0.05)
+    view.update(0.05)
+    view.hear((), 2.0)
+    view.update(2.0)  # silent 2 s while commanding motion: failed, not stalled
+    assert view.mates["a"].failed and not view.mates["a"].stalled
+    view.hear((_message("a", 2.0, (1.2, 0.0)),), 2.05)
+    view.update(2.05)
+    assert not view.mates["a"].failed
