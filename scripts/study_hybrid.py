@@ -2,6 +2,8 @@
 
 nice python scripts/study_hybrid.py [--seeds 20] [--backend process|ray] [--workers 2] [--out DIR]
 [--quick]
+nice python scripts/study_hybrid.py --sweep [--seeds 10] [--ablation-seeds N] [--engine kinematic]
+[--scenarios TEXT ...]   (leader failure at 5..40 s, blackouts of 0.25..5 s; hybrid and paper_only)
 """
 
 from __future__ import annotations
@@ -24,10 +26,26 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
     p.add_argument("--quick", action="store_true", help="smoke run: one 20 s seed per cell")
     p.add_argument("--report", action="store_true", help="only re-make table.md from runs.csv")
+    p.add_argument("--sweep", action="store_true", help="the fault sweep (sweep_table.md)")
+    p.add_argument("--engine", choices=("dynamic", "kinematic"), default=None)
+    p.add_argument("--ablation-seeds", type=int, default=None, help="seeds of paper_only rows")
+    p.add_argument("--scenarios", nargs="+", default=None, help="sweep scenarios containing")
     add_parallel_arguments(p, workers=2)
     a = p.parse_args(argv)
     if a.report:
         print(hybrid.remake_table(a.out))
+        return 0
+    if a.sweep:
+        summary = hybrid.run_sweep(
+            a.out,
+            a.seeds,
+            a.backend,
+            a.workers,
+            engine=a.engine,
+            ablation_seeds=a.ablation_seeds,
+            scenarios=tuple(a.scenarios) if a.scenarios else None,
+        )
+        print(summary)
         return 0
     worlds, variants = tuple(a.worlds), tuple(a.variants)
     print(hybrid.run(a.out, a.seeds, a.backend, a.workers, worlds, variants, a.quick))

@@ -103,6 +103,23 @@ class HybridParams:
         0.02, doc="ring range ahead where the leader stops", unit="m", ge=0.0
     )
     slow_m: float = spec_field(0.1, doc="ring range ahead where the leader slows", unit="m", gt=0.0)
+    detour: bool = spec_field(
+        True,
+        doc="hybrid followers: shift slots off a stalled mate's body, and go round whatever "
+        "holds them still for stuck_s",
+    )
+    stuck_s: float = spec_field(
+        3.0, doc="a follower held this long short of its slot takes the way round", unit="s", gt=0.0
+    )
+    stuck_m: float = spec_field(
+        0.03, doc="moving less than this over stuck_s counts as held", unit="m", gt=0.0
+    )
+    detour_s: float = spec_field(
+        6.0,
+        doc="longest a follower drives round before it heads for its slot again",
+        unit="s",
+        gt=0.0,
+    )
     barrier: BarrierParams = spec_field(
         factory=BarrierParams, doc="hybrid: safety barrier certificates on every command"
     )
@@ -147,10 +164,16 @@ class HybridFormation(Agent):
         self._points = np.zeros((0, 2))
         self._side = np.zeros(2)  # world-frame side the field's vortex last turned to
         self._last_u = np.zeros(2)  # the offset point's last commanded velocity (barrier)
+        self._bodies = np.zeros((0, 2))  # stalled mates' radioed positions (obstacles)
+        self._track: list[tuple[float, float, float]] = []  # (t, x, y) over stuck_s
+        self._detour: tuple[np.ndarray, float] | None = None  # (waypoint, until t)
 
     # -- sensing -------------------------------------------------------------------------
     def _sense(self, obs: Observation, pose: Pose2D) -> None:
-        """Ring repulsion (alive mates' hits removed) and the hit points, world frame."""
+        """Ring repulsion (alive mates' hits removed: a failed mate's body stays in view) and
+        the hit points, world frame; the stalled mates' radioed positions."""
+        bodies = [(m.pose.x, m.pose.y) for m in self.team.stalled().values()]
+        self._bodies = np.array(bodies, dtype=float).reshape(-1, 2)
         if obs.ring is None:
             return
         mates = [(m.pose.x, m.pose.y) for m in self.team.alive().values()]
@@ -214,6 +237,8 @@ class HybridFormation(Agent):
         else:
             twist, mode = self._follow(pose, reference, obs.t), reference.kind
             mode = "follow" if mode == "leader" else mode
+            if self._detour is not None:
+                mode = "detour"
         if twist.v == 0.0 and twist.omega == 0.0 and mode in ("lead", "field"):
             mode = "at_goal"
         broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps)
@@ -274,6 +299,8 @@ class HybridFormation(Agent):
         )
         extra = None
         limit = p.follower_speed_mps
+        if p.strategy == "hybrid" and p.detour and not self.team.told_failed:
+            target, velocity = self._free_target(pose, target, velocity, t)
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
             point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
@@ -299,6 +326,70 @@ class HybridFormation(Agent):
         omega = max(-p.max_turn_rate, min(p.max_turn_rate, float(omega)))
         return Twist(v, omega)
 
+    def _free_target(
+        self, pose: Pose2D, target: np.ndarray, velocity: np.ndarray, t: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The slot's point moved off any stalled mate's body (radially out to a clearance);
+        while a detour runs, its waypoint instead. A follower held still for ``stuck_s`` while
+        short of its slot starts a detour: a waypoint beside what holds it (the nearest stalled
+        body, else the nearest ring hit), on its own side of the line to the slot, kept for
+        ``detour_s`` or until reached."""
+        p = self.params
+        d, r = p.law.d_m, self.context.geometry.body_radius_m
+        clearance = 2.0 * r + d + p.barrier.margin_m + 0.03
+        target = np.asarray(target, dtype=float)
+        if len(self._bodies):
+            rel = target - self._bodies
+            dist = np.hypot(rel[:, 0], rel[:, 1])
+            k = int(np.argmin(dist))
+            if dist[k] < clearance:
+                away = rel[k] / dist[k] if dist[k] > 1e-9 else pose.xy - self._bodies[k]
+                away = away / max(float(np.hypot(*away)), 1e-9)
+                target = self._bodies[k] + clearance * away
+        point = pose.xy + d * heading(np.array(pose.yaw))
+        self._track.append((t, float(pose.x), float(pose.y)))
+        while self._track and self._track[0][0] < t - p.stuck_s - 1e-9:
+            self._track.pop(0)
+        if self._detour is not None:
+            waypoint, until = self._detour
+            if t > until or float(np.hypot(*(waypoint - point))) < 0.04:
+                self._detour, self._track = None, [self._track[-1]]
+            else:
+                return waypoint, np.zeros(2)
+        first = self._track[0]
+        held = (
+            t - first[0] >= p.stuck_s - 1e-6
+            and math.hypot(pose.x - first[1], pose.y - first[2]) < p.stuck_m
+            and float(np.hypot(*(target - point))) > 0.1
+        )
+        if held:
+            waypoint = self._way_round(point, target, clearance)
+            if waypoint is not None:
+                self._detour = (waypoint, t + p.detour_s)
+                return waypoint, np.zeros(2)
+        return target, np.asarray(velocity, dtype=float)
+
+    def _way_round(
+        self, point: np.ndarray, target: np.ndarray, clearance: float
+    ) -> np.ndarray | None:
+        """A waypoint beside the nearest blocker (stalled body, else ring hit), on the side of
+        the line to ``target`` with fewer ring hits, a little past it towards the target."""
+        blockers = np.vstack([self._bodies, self._points])
+        if not len(blockers):
+            return None
+        k = int(np.argmin(np.hypot(*(blockers - point).T)))
+        q = blockers[k]
+        if k >= len(self._bodies):
+            clearance = clearance + 0.05  # a ring hit is on a surface of unknown extent
+        way = target - q
+        way = way / max(float(np.hypot(*way)), 1e-9)
+        normal = np.array([-way[1], way[0]])
+        near = self._points[np.hypot(*(self._points - q).T) < 0.3] if len(self._points) else []
+        crowd = float(np.sum((np.asarray(near).reshape(-1, 2) - q) @ normal))
+        own = float((point - q) @ normal)
+        side = -1.0 if crowd > 0.0 or (crowd == 0.0 and own < 0.0) else 1.0
+        return q + clearance * (side * normal + 0.5 * way)
+
     def _safe(self, pose: Pose2D, v: float, omega: float, max_v: float, t: float) -> Twist:
         """(v, ω) through the barrier certificates on the offset point
         (:mod:`lfbullet.control.barrier`): the ring's hit points (a failed leader's body among
@@ -323,6 +414,7 @@ class HybridFormation(Agent):
         rows = [(a, b)]
         for others, clearance, share, velocity in (
             (self._points, r + d + barrier.margin_m, 1.0, np.zeros_like(self._points)),
+            (self._bodies, 2.0 * r + d + barrier.margin_m, 1.0, np.zeros_like(self._bodies)),
             (mate_points, 2.0 * (r + d) + barrier.margin_m, 0.5, mean.reshape(-1, 2)),
         ):
             near = np.hypot(*(others - point).T) < clearance + barrier.reach_m

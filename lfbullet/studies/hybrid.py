@@ -27,13 +27,18 @@ from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
-from lfbullet.world.spec import WorldSpec
+from lfbullet.world.spec import FaultSpec, WorldSpec
 
 REPO = Path(__file__).resolve().parents[2]
 WORLDS = ("hybrid_formation", "hybrid_formation_leader_failure")
-VARIANTS = ("leader_following", "potential_field", "hybrid", "hybrid_pso")
+VARIANTS = ("leader_following", "potential_field", "hybrid", "hybrid_pso", "paper_only")
 PAPER = {"success_pct": 100.0, "time_s": 120.0, "path_length": 202.0}  # units of 202 not given
 FAILING = frozenset({"motor_failure", "robot_removed"})
+LEADS = ("lead", "at_goal")
+SWEEP_FAILURE_S = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0)  # leader r1's motors stop
+SWEEP_BLACKOUT_S = (0.25, 0.5, 1.0, 2.0, 3.0, 5.0)  # every robot deaf and mute from 10 s
+SWEEP_BLACKOUT_START_S = 10.0
+SWEEP_VARIANTS = ("hybrid", "paper_only")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,14 +49,22 @@ class Task:
 
 
 def variant_world(world: WorldSpec, variant: str, seed: int) -> WorldSpec:
-    """``world`` with every hybrid_formation role set to ``variant`` and root seed ``seed``."""
+    """``world`` with every hybrid_formation role set to ``variant`` and root seed ``seed``.
+    ``paper_only``: the hybrid with the safety barrier off, no vortex, no wait_gain and no
+    detours (the paper's leader-following + saturated field + speed-up + virtual leader)."""
     agents = {}
     for role, spec in world.agents.items():
         params = spec.params
         if spec.stack == "hybrid_formation":
-            strategy = "hybrid" if variant.startswith("hybrid") else variant
+            paper = variant == "paper_only"
+            strategy = "hybrid" if variant.startswith("hybrid") or paper else variant
             pso = dataclasses.replace(params.pso, enabled=variant == "hybrid_pso")
             params = dataclasses.replace(params, strategy=strategy, pso=pso)
+            if paper:  # the paper's components alone: none of the product's additions
+                barrier = dataclasses.replace(params.barrier, enabled=False)
+                params = dataclasses.replace(
+                    params, barrier=barrier, vortex_share=0.0, wait_gain=0.0, detour=False
+                )
         agents[role] = dataclasses.replace(spec, params=params)
     return dataclasses.replace(world, agents=agents, seed=seed)
 
@@ -69,6 +82,8 @@ def run_task(task: Task) -> dict[str, Any]:
     traj, names = result.trajectory, [r.name for r in world.robots]
     dt = 1.0 / world.sim.control_hz
     fault = min((f.start_s for f in world.faults if f.kind in FAILING), default=math.inf)
+    blackouts = [f for f in world.faults if f.kind == "radio_blackout"]
+    disturbed = min([fault, *(f.start_s for f in blackouts)])
     failed = {f.robot for f in world.faults if f.kind in FAILING}
     working = np.ones((len(traj.t), len(names)), dtype=bool)
     for i, name in enumerate(names):
@@ -90,6 +105,7 @@ def run_task(task: Task) -> dict[str, Any]:
         "success": success,
         "time_s": round(float(time_s), 3),
         "path_length_m": doc["robots"][arrived[0]]["path_length_m"] if success else math.nan,
+        "path_ratio": _path_ratio(world, doc, arrived[0]) if success else math.nan,
         "formation_error_m": round(float(np.mean(error)), 5),
         "fitness": round(
             seed_fitness(
@@ -104,13 +120,42 @@ def run_task(task: Task) -> dict[str, Any]:
     }
     for kind in COLLISION_KINDS:
         row[f"collisions_{kind}"] = team["collisions"][kind]
+    modes = np.array(traj.modes, dtype=object)[:-1]  # the last row is the end marker
+    row["max_mode_changes"] = int((modes[1:] != modes[:-1]).sum(axis=0).max())
     if math.isfinite(fault):
         k = next((k for k, m in enumerate(traj.modes) if "virtual" in m), None)
         row["virtual_delay_s"] = round(float(traj.t[k]) - fault, 3) if k is not None else math.inf
-        recovery, before = recovery_time(traj.t, error, fault, dt)
+    if math.isfinite(disturbed):
+        recovery, before = recovery_time(traj.t, error, disturbed, dt)
         row["recovery_s"] = round(recovery, 3)
         row["formation_error_before_m"] = round(before, 5)
+    if blackouts:
+        back = max(f.end_s if f.end_s is not None else math.inf for f in blackouts)
+        alive = working[: len(modes)]
+        leaders = (np.isin(modes, LEADS) & alive).sum(axis=1)
+        row["leader_settle_s"] = round(settle_time(traj.t[: len(modes)], leaders, back), 3)
     return row
+
+
+def settle_time(t: np.ndarray, leaders: np.ndarray, back_s: float) -> float:
+    """Seconds after ``back_s`` (the radio back) from which exactly one working robot leads on
+    every tick to the run's end; 0 if the run ended first, inf if never."""
+    after = np.flatnonzero(t >= back_s - 1e-9)
+    if not len(after):
+        return 0.0
+    wrong = after[leaders[after] != 1]
+    if not len(wrong):
+        return 0.0
+    last = int(wrong[-1])
+    return math.inf if last + 1 >= len(t) else float(t[last + 1] - back_s)
+
+
+def _path_ratio(world: WorldSpec, doc: dict[str, Any], name: str) -> float:
+    """The path of robot ``name`` over the straight line from its start to the goal."""
+    robot = next(r for r in world.robots if r.name == name)
+    goal = world.goal.position if world.goal is not None else (0.0, 0.0)
+    straight = math.hypot(goal[0] - robot.pose.x, goal[1] - robot.pose.y)
+    return round(float(doc["robots"][name]["path_length_m"]) / max(straight, 1e-9), 4)
 
 
 COLUMNS = (
@@ -120,6 +165,7 @@ COLUMNS = (
     "success",
     "time_s",
     "path_length_m",
+    "path_ratio",
     "formation_error_m",
     *(f"collisions_{k}" for k in COLLISION_KINDS),
     "fitness",
@@ -128,6 +174,9 @@ COLUMNS = (
     "virtual_delay_s",
     "recovery_s",
     "formation_error_before_m",
+    "max_mode_changes",
+    "leader_settle_s",
+    "scenario",
 )
 
 
@@ -152,11 +201,12 @@ def load_rows(path: Path) -> list[dict[str, Any]]:
     import csv
 
     def typed(key: str, text: str) -> Any:
-        if key in ("world", "variant") or text == "":
+        if key in ("world", "variant", "scenario") or text == "":
             return text if text != "" else math.nan
         if key == "success":
             return text == "True"
-        return int(text) if key == "seed" or key.startswith("collisions_") else float(text)
+        ints = key in ("seed", "max_mode_changes") or key.startswith("collisions_")
+        return int(text) if ints else float(text)
 
     with path.open(encoding="utf-8") as handle:
         return [{k: typed(k, v) for k, v in row.items()} for row in csv.DictReader(handle)]
@@ -165,13 +215,14 @@ def load_rows(path: Path) -> list[dict[str, Any]]:
 def table(rows: list[dict[str, Any]]) -> str:
     """The study's markdown table: one line per world and variant, the paper's figures first."""
     head = (
-        "| world | variant | runs | success % | time s | path m | formation error m | "
+        "| world | variant | runs | success % | time s | path m | path / straight line | "
+        "formation error m | "
         "collisions robot / obstacle / wall / moving | fitness | virtual delay s | "
         "formation back |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
         f"| paper (Fig. 3) | hybrid + online PSO | – | {PAPER['success_pct']:.0f} | "
-        f"{PAPER['time_s']:.0f} | {PAPER['path_length']:.0f} (units not given) "
-        "| – | – | – | – | – |\n"
+        f"{PAPER['time_s']:.0f} (scene not given) | {PAPER['path_length']:.0f} (no unit) "
+        "| – | – | – | – | – | – |\n"
     )
     lines = []
     for world in WORLDS:
@@ -188,6 +239,7 @@ def table(rows: list[dict[str, Any]]) -> str:
                 f"| {world} | {variant} | {len(cell)} | {100.0 * len(ok) / len(cell):.0f} | "
                 f"{_cell([r['time_s'] for r in ok])} | "
                 f"{_cell([r['path_length_m'] for r in ok], 2)} | "
+                f"{_cell([r.get('path_ratio', math.nan) for r in ok], 2)} | "
                 f"{_cell([r['formation_error_m'] for r in cell], 3)} | {collisions} | "
                 f"{_cell([r['fitness'] for r in cell], 0)} | "
                 f"{_cell([r.get('virtual_delay_s', math.nan) for r in cell], 2)} | "
@@ -274,3 +326,121 @@ def remake_table(out: Path) -> StudySummary:
     text = table(load_rows(out / "runs.csv"))
     (out / "table.md").write_text(text, encoding="utf-8")
     return StudySummary(text, (out / "table.md",))
+
+
+# -- the fault sweep (issue 26) -------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepTask:
+    world: WorldSpec
+    variant: str
+    seed: int
+    scenario: str
+
+
+def sweep_scenarios() -> list[tuple[str, tuple[FaultSpec, ...]]]:
+    """(name, faults) of the sweep: the leader r1's motors stopping at each of
+    :data:`SWEEP_FAILURE_S`, and every robot's radio out from :data:`SWEEP_BLACKOUT_START_S`
+    for each of :data:`SWEEP_BLACKOUT_S`."""
+    out = [
+        (f"leader motors stop at {t:g} s", (FaultSpec("motor_failure", t, robot="r1"),))
+        for t in SWEEP_FAILURE_S
+    ]
+    start = SWEEP_BLACKOUT_START_S
+    out += [
+        (f"blackout of all, {d:g} s", (FaultSpec("radio_blackout", start, start + d),))
+        for d in SWEEP_BLACKOUT_S
+    ]
+    return out
+
+
+def run_sweep_task(task: SweepTask) -> dict[str, Any]:
+    row = run_task(Task(task.world, task.variant, task.seed))
+    row["scenario"] = task.scenario
+    return row
+
+
+def sweep_table(rows: list[dict[str, Any]], within_s: float = 10.0) -> str:
+    """One line per sweep scenario and variant, and the pooled line per variant."""
+    head = (
+        "| scenario | variant | runs | success % | time s | path / straight line | "
+        "contacts robot / obstacle+wall+moving | formation back within 10 s | "
+        "one leader within 1 s of the radio back | mode changes per robot (max) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n"
+    )
+    lines = []
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows)) + ["all"]
+    for scenario in scenarios:
+        for variant in SWEEP_VARIANTS:
+            cell = [
+                r for r in rows if r["variant"] == variant and scenario in ("all", r["scenario"])
+            ]
+            if not cell:
+                continue
+            ok = [r for r in cell if r["success"]]
+            robot = np.mean([r["collisions_robot"] for r in cell])
+            other = np.mean(
+                [
+                    r["collisions_obstacle"]
+                    + r["collisions_wall"]
+                    + r["collisions_moving_obstacle"]
+                    for r in cell
+                ]
+            )
+            back = [r.get("recovery_s", math.nan) for r in cell]
+            back = [b for b in back if isinstance(b, float) and not math.isnan(b)]
+            settle = [r.get("leader_settle_s", math.nan) for r in cell]
+            settle = [x for x in settle if isinstance(x, float) and not math.isnan(x)]
+            changes = [int(r["max_mode_changes"]) for r in cell]
+            label = "**all**" if scenario == "all" else scenario
+            lines.append(
+                f"| {label} | {variant} | {len(cell)} | {100.0 * len(ok) / len(cell):.0f} | "
+                f"{_cell([r['time_s'] for r in ok])} | "
+                f"{_cell([r['path_ratio'] for r in ok], 2)} | {robot:.2f} / {other:.2f} | "
+                + (f"{sum(b <= within_s for b in back)}/{len(back)}" if back else "–")
+                + " | "
+                + (f"{sum(x <= 1.0 for x in settle)}/{len(settle)}" if settle else "–")
+                + f" | {np.mean(changes):.1f} ({max(changes)}) |"
+            )
+    return head + "\n".join(lines) + "\n"
+
+
+def run_sweep(
+    out: Path,
+    seeds: int = 10,
+    backend: str = "process",
+    workers: int | None = 2,
+    variants: tuple[str, ...] = SWEEP_VARIANTS,
+    engine: str | None = None,
+    ablation_seeds: int | None = None,
+    scenarios: tuple[str, ...] | None = None,
+) -> StudySummary:
+    """The fault sweep in ``worlds/hybrid_formation.yaml`` (``sweep_runs.csv``,
+    ``sweep_table.md`` under ``out``, rewritten after each scenario). ``engine`` overrides the
+    world's; ``ablation_seeds``: fewer seeds for the paper_only rows."""
+    base = load_world(REPO / "worlds" / "hybrid_formation.yaml")
+    if engine is not None:
+        base = dataclasses.replace(base, sim=dataclasses.replace(base.sim, engine=engine))
+    rows: list[dict[str, Any]] = []
+    columns = ("scenario", *COLUMNS[:-1])
+    for name, faults in sweep_scenarios():
+        if scenarios is not None and not any(s in name for s in scenarios):
+            continue
+        spec = dataclasses.replace(base, faults=faults)
+        tasks = [
+            SweepTask(spec, v, s, name)
+            for v in variants
+            for s in range(seeds if v != "paper_only" else (ablation_seeds or seeds))
+        ]
+        rows += evaluate(
+            run_sweep_task,
+            tasks,
+            backend=backend,  # type: ignore[arg-type]
+            workers=workers,
+            progress=f"study_hybrid sweep {name}",
+            describe=lambda t: f"{t.scenario} {t.variant} seed {t.seed}",
+        )
+        write_csv(out / "sweep_runs.csv", columns, ([r.get(c, "") for c in columns] for r in rows))
+        (out / "sweep_table.md").write_text(sweep_table(rows), encoding="utf-8")
+    return StudySummary(sweep_table(rows), (out / "sweep_runs.csv", out / "sweep_table.md"))

@@ -4,7 +4,8 @@
   after the best rigid fit of the slot pattern onto them (2-D Procrustes, rotation and
   translation), so it needs no leader — the team's leader changes when one fails;
 - recovery time: after a fault, how long until the 1 s mean of the formation error is back
-  under 1.5 × its mean before the fault (from 5 s on) and stays there for ``hold_s``;
+  under 1.5 × its mean before the fault (from 5 s on, or from half the fault time if that
+  is earlier) and stays there for ``hold_s``;
 - the paper's fitness: control steps to the goal + w_rr · robot contacts + w_ro · obstacle,
   wall and moving-obstacle contacts (docs/hybrid.md).
 """
@@ -51,7 +52,7 @@ def recovery_time(
 ) -> tuple[float, float]:
     """(seconds after ``fault_s`` until the error is back under 1.5 × its pre-fault mean and
     stays there for ``hold_s`` or to the run's end, that pre-fault mean); inf if never."""
-    before = (t >= 5.0) & (t < fault_s)
+    before = (t >= min(5.0, 0.5 * fault_s)) & (t < fault_s)
     reference = float(np.mean(error[before])) if np.any(before) else float(np.mean(error))
     bad = moving_mean(error, max(1, int(round(1.0 / dt)))) > 1.5 * reference
     hold = max(1, int(round(hold_s / dt)))

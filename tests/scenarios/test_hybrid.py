@@ -129,3 +129,32 @@ def test_after_a_blackout_one_leader_within_a_second_and_few_mode_changes(faults
     changes = (modes[1:] != modes[:-1]).sum(axis=0)
     assert changes.max() <= 12
     assert result.stop_reason == "any_at_goal"
+
+
+def test_a_column_gets_past_its_stopped_leader_without_touching_it():
+    """An unseen scene: a column of three, the front robot's motors stop at 3 s right in the
+    way. r2 (now nearest the goal) leads round it; r3's slot behind r2 swings across the
+    stopped body — it is shifted off the body and r3 goes round (the body stays in the ring's
+    view once failed). Nobody touches anything; the team reaches the goal."""
+    spec = world("""
+name: hybrid_column
+sim: {duration_s: 45, stop: any_at_goal, engine: kinematic}
+arena: {size: [3.0, 1.6]}
+goal: {position: [0.6, 0.0], tolerance: 0.1}
+robots:
+  - {name: r1, role: member, pose: [-0.6, 0.0, 0.0]}
+  - {name: r2, role: member, pose: [-0.8, 0.0, 0.0]}
+  - {name: r3, role: member, pose: [-1.0, 0.0, 0.0]}
+formation: {offsets: {r1: [0.0, 0.0], r2: [-0.2, 0.0], r3: [-0.4, 0.0]}}
+agents:
+  member: {stack: hybrid_formation}
+sensors: {member: {ring: {rays: 16, range_m: 0.3}}}
+faults: [{kind: motor_failure, robot: r1, start_s: 3.0}]
+""")
+    result = run_world(spec)
+    assert result.stop_reason == "any_at_goal"
+    assert [(c.t, c.robot, c.kind) for c in result.trajectory.contacts] == []
+    modes = np.array(result.trajectory.modes)[:-1]
+    assert np.any(modes[:, 1] == "lead")
+    changes = (modes[1:] != modes[:-1]).sum(axis=0)
+    assert changes[1:].max() <= 12

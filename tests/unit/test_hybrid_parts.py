@@ -177,6 +177,7 @@ def test_study_table_round_trips_through_its_csv(tmp_path):
             "success": ok,
             "time_s": 50.0 + s,
             "path_length_m": 3.0,
+            "path_ratio": 1.25,
             "formation_error_m": 0.1,
             "fitness": 1000.0 + s,
             "pso_iterations": 0,
@@ -184,6 +185,9 @@ def test_study_table_round_trips_through_its_csv(tmp_path):
             "virtual_delay_s": 0.8,
             "recovery_s": recovery,
             "formation_error_before_m": 0.05,
+            "max_mode_changes": 4,
+            "leader_settle_s": 0.05,
+            "scenario": "x",
         }
         for s, (ok, recovery) in enumerate([(True, 2.0), (False, math.inf)])
     ]
@@ -272,3 +276,48 @@ def test_silence_is_not_taken_for_a_stall_and_a_heard_mate_counts_again():
     view.hear((_message("a", 2.0, (1.2, 0.0)),), 2.05)
     view.update(2.05)
     assert not view.mates["a"].failed
+
+
+def _follower():
+    from lfbullet.agents.base import AgentContext
+    from lfbullet.agents.hybrid import HybridFormation, HybridParams
+
+    context = AgentContext(
+        "r3",
+        "member",
+        0.05,
+        Pose2D(0.0, 0.0, 0.0),
+        np.random.default_rng(0),
+        goal=(2.0, 0.0),
+        formation_offset=(-0.2, 0.0),
+    )
+    return HybridFormation(context, HybridParams())
+
+
+def test_a_slot_on_a_stalled_mates_body_is_shifted_off_it_and_a_held_follower_goes_round():
+    agent = _follower()
+    body = np.array([0.3, 0.0])
+    agent._bodies = body[None]  # a stalled mate radioing this position
+    pose = Pose2D(0.0, 0.0, 0.0)
+    target, _ = agent._free_target(pose, body + [0.01, 0.0], np.zeros(2), 0.0)
+    d, r = agent.params.law.d_m, agent.context.geometry.body_radius_m
+    assert np.hypot(*(target - body)) >= 2 * r + d - 1e-9  # off the body, on the far side
+    assert target[0] > body[0]
+    # Held still short of that target for stuck_s: a waypoint beside the body, not behind it.
+    t = 0.0
+    while t < agent.params.stuck_s + 0.1:
+        t = round(t + 0.05, 10)
+        waypoint, velocity = agent._free_target(pose, body + [0.2, 0.0], np.zeros(2), t)
+    assert agent._detour is not None
+    assert abs(waypoint[1]) >= 2 * r + d  # beside the body
+    assert not np.any(velocity)
+
+
+def test_settle_time_is_from_the_radio_back_to_one_leader_for_good():
+    from lfbullet.studies.hybrid import settle_time
+
+    t = np.arange(0.0, 5.0, 0.5)
+    leaders = np.array([1, 1, 0, 0, 2, 1, 2, 1, 1, 1])
+    assert settle_time(t, leaders, 1.0) == pytest.approx(2.5)  # one for good from 3.5 s
+    assert settle_time(t, np.ones(10, dtype=int), 1.0) == 0.0
+    assert settle_time(t, np.r_[np.ones(9, dtype=int), 2], 1.0) == math.inf
