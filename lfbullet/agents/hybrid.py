@@ -363,10 +363,10 @@ class HybridFormation(Agent):
             and float(np.hypot(*(target - point))) > 0.1
         )
         if held:
-            waypoint = self._way_round(point, target, clearance)
-            if waypoint is not None:
-                self._detour = (waypoint, t + p.detour_s)
-                return waypoint, np.zeros(2)
+            way = self._way_round(point, target, clearance)
+            if way is not None:
+                self._detour = (way, t + p.detour_s)
+                return way, np.zeros(2)
         return target, np.asarray(velocity, dtype=float)
 
     def _way_round(

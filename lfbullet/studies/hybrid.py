@@ -343,7 +343,7 @@ def sweep_scenarios() -> list[tuple[str, tuple[FaultSpec, ...]]]:
     """(name, faults) of the sweep: the leader r1's motors stopping at each of
     :data:`SWEEP_FAILURE_S`, and every robot's radio out from :data:`SWEEP_BLACKOUT_START_S`
     for each of :data:`SWEEP_BLACKOUT_S`."""
-    out = [
+    out: list[tuple[str, tuple[FaultSpec, ...]]] = [
         (f"leader motors stop at {t:g} s", (FaultSpec("motor_failure", t, robot="r1"),))
         for t in SWEEP_FAILURE_S
     ]
