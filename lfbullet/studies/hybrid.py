@@ -121,7 +121,9 @@ def run_task(task: Task) -> dict[str, Any]:
     for kind in COLLISION_KINDS:
         row[f"collisions_{kind}"] = team["collisions"][kind]
     modes = np.array(traj.modes, dtype=object)[:-1]  # the last row is the end marker
-    row["max_mode_changes"] = int((modes[1:] != modes[:-1]).sum(axis=0).max())
+    changes = (modes[1:] != modes[:-1]).sum(axis=0)
+    keep = [i for i, n in enumerate(names) if n not in failed and None not in failed]
+    row["max_mode_changes"] = int(changes[keep].max()) if keep else 0  # working robots
     if math.isfinite(fault):
         k = next((k for k, m in enumerate(traj.modes) if "virtual" in m), None)
         row["virtual_delay_s"] = round(float(traj.t[k]) - fault, 3) if k is not None else math.inf
@@ -343,16 +345,26 @@ def sweep_scenarios() -> list[tuple[str, tuple[FaultSpec, ...]]]:
     """(name, faults) of the sweep: the leader r1's motors stopping at each of
     :data:`SWEEP_FAILURE_S`, and every robot's radio out from :data:`SWEEP_BLACKOUT_START_S`
     for each of :data:`SWEEP_BLACKOUT_S`."""
-    out: list[tuple[str, tuple[FaultSpec, ...]]] = [
+    failures: list[tuple[str, tuple[FaultSpec, ...]]] = [
         (f"leader motors stop at {t:g} s", (FaultSpec("motor_failure", t, robot="r1"),))
         for t in SWEEP_FAILURE_S
     ]
     start = SWEEP_BLACKOUT_START_S
-    out += [
+    blackouts: list[tuple[str, tuple[FaultSpec, ...]]] = [
         (f"blackout of all, {d:g} s", (FaultSpec("radio_blackout", start, start + d),))
         for d in SWEEP_BLACKOUT_S
     ]
-    return out
+    # Interleaved, so that a sweep cut short still has both kinds.
+    out = [x for pair in zip(failures, blackouts, strict=False) for x in pair]
+    return out + failures[len(blackouts) :]
+
+
+def _scenario_key(name: str) -> tuple[str, float]:
+    kind, _, number = name.rpartition(" ")[0].rpartition(" ")
+    try:
+        return kind, float(number)
+    except ValueError:
+        return name, 0.0
 
 
 def run_sweep_task(task: SweepTask) -> dict[str, Any]:
@@ -370,7 +382,7 @@ def sweep_table(rows: list[dict[str, Any]], within_s: float = 10.0) -> str:
         "|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
-    scenarios = list(dict.fromkeys(r["scenario"] for r in rows)) + ["all"]
+    scenarios = sorted(dict.fromkeys(r["scenario"] for r in rows), key=_scenario_key) + ["all"]
     for scenario in scenarios:
         for variant in SWEEP_VARIANTS:
             cell = [
