@@ -158,3 +158,28 @@ faults: [{kind: motor_failure, robot: r1, start_s: 3.0}]
     assert np.any(modes[:, 1] == "lead")
     changes = (modes[1:] != modes[:-1]).sum(axis=0)
     assert changes[1:].max() <= 12
+
+
+@pytest.mark.parametrize(
+    "faults, working",
+    [
+        ("{kind: motor_failure, robot: r3, start_s: 2.0}", [0, 1]),  # a follower's motors
+        (  # the leader taken out while a follower's ring reads nothing
+            "{kind: robot_removed, robot: r1, start_s: 3.0}, "
+            "{kind: sensor_dropout, robot: r2, sensor: ring, start_s: 2.5, end_s: 5.0}",
+            [1, 2],
+        ),
+        (  # the leader's motors stop while everyone is deaf
+            "{kind: radio_blackout, start_s: 0.5, end_s: 3.0}, "
+            "{kind: motor_failure, robot: r1, start_s: 1.0}",
+            [1, 2],
+        ),
+    ],
+)
+def test_other_and_combined_faults_end_with_one_leader_at_the_goal_untouched(faults, working):
+    result = run_world(_team(faults, engine="kinematic"))
+    assert result.stop_reason == "any_at_goal"
+    assert [(c.t, c.robot, c.kind) for c in result.trajectory.contacts] == []
+    modes = np.array(result.trajectory.modes)[:-1]
+    assert _leaders(modes, working)[-1] == 1
+    assert (modes[1:] != modes[:-1]).sum(axis=0)[working].max() <= 12
