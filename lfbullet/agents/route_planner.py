@@ -7,7 +7,9 @@ and a heading controller (or the fuzzy one, ``controller: fuzzy``) drives to the
 for obstacles straight ahead, which the ring sees, and near the goal). The fuzzy controller's
 heading error is bent away from ring hits closer than ``keep_m``
 (:func:`~lfbullet.world.tuned_files.repelled_heading_error`), so its rules turn and slow the leader
-beside an obstacle instead of grazing it. The leader broadcasts
+beside an obstacle instead of grazing it; with ``cost: global`` the proportional controller's error
+is bent the same way (the reactive rule for what the route's map lacks: a mover, a wall not yet
+sensed). The leader broadcasts
 a ``StateMessage`` (pose estimate, command) every tick for its followers; team mates' broadcast
 poses are ignored in the obstacle memory.
 """
@@ -66,7 +68,8 @@ class RoutePlannerParams(RouteParams):
     )
     keep_m: float = spec_field(
         0.09,
-        doc="fuzzy driving: ring hits closer than this bend the heading error away (0: off)",
+        doc="fuzzy driving and cost: global: ring hits closer than this bend the heading error"
+        " away (0: off)",
         unit="m",
         ge=0.0,
     )
@@ -147,6 +150,8 @@ class RoutePlannerAgent(Agent):
         error = wrap_angle(math.atan2(wy - pose.y, wx - pose.x) - pose.yaw)
         clear = max(0.0, min(1.0, (self._front - p.stop_m) / (p.slow_m - p.stop_m)))
         if self._fuzzy is None:
+            if p.cost == "global":  # the reactive sensor rule for what the map lacks
+                error = repelled_heading_error(error, obs.ring, p.keep_m)
             omega = p.heading_gain * error
             speed = p.speed_mps * max(0.0, math.cos(error)) ** 2 * clear
         else:  # the fuzzy rates on (distance, heading error), forward only, at most cruise speed

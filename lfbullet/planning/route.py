@@ -28,6 +28,20 @@ kind of fitness instead (:mod:`lfbullet.planning.scan_cost`): Euclidean distance
 plus an obstacle penalty, no memory, no geodesic. It reproduces the paper's experiment, local
 minima included; the geodesic cost (default) is the product planner.
 
+With ``cost: global`` (:mod:`lfbullet.planning.global_route`) a particle is a whole route instead:
+K via-points anywhere in the map's box (the known arena, else the obstacle memory's square), the
+route start → via-points → goal scored by its cost on the obstacle memory (the known map when the
+world gives one, what the ring has sensed otherwise). The swarm plans in *events*: one begins on
+the first tick and whenever a map change makes the rest of the followed route dearer by
+``global_route.replan_m``; it runs ``iterations_per_tick`` iterations a tick until its best route
+has not improved by ``converge_m`` for ``patience`` iterations or ``global_route.iterations``
+(1000, the paper's maximum) are spent; then the swarm rests and the leader follows the route (a
+carrot ``step_radius_m`` ahead on it, pulled nearer if the straight move to it is blocked). While an
+event runs the leader follows the best route so far. Each event restarts the variant's schedule and
+re-evaluates the swarm's bests on the new problem; DPSO also re-initialises 30 % of its particles
+uniformly over the whole box (its change response), OPSO and the Gaussian swarms keep theirs.
+:class:`PlanningEvents` counts events, their iterations and their iterations to convergence.
+
 The warm start keeps the swarm in world coordinates and clips it into the moved box; particles
 the box leaves behind land on its trailing edge, which keeps some spread for OPSO (w = 1) and
 DPSO (re-initialisation). Keeping the swarm in robot coordinates instead (moving it with the
@@ -61,13 +75,20 @@ from lfbullet.core.layout import ArenaSpec, ObstacleSpec
 from lfbullet.core.robot_model import RingSpec
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import Pose2D, RangeScan
+from lfbullet.planning.global_route import (
+    GlobalRouteParams,
+    RouteCost,
+    along,
+    project,
+    remaining_length,
+)
 from lfbullet.planning.grid import GridParams, SensedGrid
 from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
 from lfbullet.pso.swarm import Swarm
 from lfbullet.pso.variants import VARIANTS
 
 PlannerName = Literal["opso", "gpso", "gpso_inertia", "dpso"]
-CostName = Literal["geodesic", "paper"]
+CostName = Literal["geodesic", "paper", "global"]
 _SAMPLES = 4  # points checked along the straight move to a candidate waypoint
 _UNREACHABLE_M = 1.0  # cost-to-goal excess given to candidates the geodesic cannot reach
 
@@ -80,8 +101,10 @@ class RouteParams:
     )
     cost: CostName = spec_field(
         "geodesic",
-        doc="waypoint cost: geodesic (obstacle memory, cost-to-goal) or paper (distance to the"
-        " goal plus a penalty from the latest scan, no memory: Tutuko et al. 2019's experiment)",
+        doc="waypoint cost: geodesic (obstacle memory, cost-to-goal), paper (distance to the"
+        " goal plus a penalty from the latest scan, no memory: Tutuko et al. 2019's experiment"
+        " read as a per-step search) or global (each particle a whole route of via-points over"
+        " the map, planned in events of up to global_route.iterations iterations)",
     )
     particles: int = spec_field(30, doc="swarm size", ge=2, le=10_000)
     iterations_per_tick: int = spec_field(
@@ -111,13 +134,41 @@ class RouteParams:
     stuck_m: float = spec_field(
         0.1, doc="report failure after stall_s within this distance of one point", unit="m", ge=0.0
     )
-    grid: GridParams = spec_field(factory=GridParams, doc="obstacle memory (cost: geodesic)")
+    grid: GridParams = spec_field(
+        factory=GridParams, doc="obstacle memory (cost: geodesic and global)"
+    )
     paper: ScanCostParams = spec_field(
         factory=ScanCostParams, doc="per-step fitness of cost: paper"
+    )
+    global_route: GlobalRouteParams = spec_field(
+        factory=GlobalRouteParams, doc="whole-route fitness and planning events of cost: global"
     )
     map_known: bool = spec_field(
         False, doc="start with the world's static obstacles and walls in the obstacle memory"
     )
+
+
+@dataclass(slots=True)
+class PlanningEvents:
+    """``cost: global``'s planning events: how many began, how many ended (converged or out of
+    budget), the iterations the ended ones ran and the iteration each last improved by
+    ``converge_m`` (its iterations to convergence)."""
+
+    started: int = 0
+    ended: int = 0
+    iterations: int = 0
+    to_convergence: int = 0
+
+    def finished(self, iterations: int, converged_at: int) -> None:
+        self.ended += 1
+        self.iterations += iterations
+        self.to_convergence += converged_at
+
+    def per_event(self) -> tuple[float, float]:
+        """Mean iterations per ended event and mean iterations to convergence (NaN: none)."""
+        if not self.ended:
+            return math.nan, math.nan
+        return self.iterations / self.ended, self.to_convergence / self.ended
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,14 +209,32 @@ class RoutePlanner:
                 self.grid.preload(*known)
             if ring is not None:
                 self.grid.reserve_scan(rays, ring.range_m)
-        self._lo, self._hi = np.empty(2), np.empty(2)
-        self._set_box(start)
+        self.route_cost: RouteCost | None = None
+        self.events = PlanningEvents()
+        dims = 2 * p.global_route.via_points if p.cost == "global" else 2
+        self._lo, self._hi = np.empty(dims), np.empty(dims)
+        if p.cost == "global":
+            assert self.grid is not None
+            self._global_box(known[0] if known is not None else None)
+        else:
+            self._set_box(start)
         variant = VARIANTS[p.planner]()
         self.swarm = Swarm(
             variant, self._lo, self._hi, p.particles, rng, budget=p.schedule_iterations
         )
         if p.cost == "paper":
             self.scan_cost = ScanCost(p.paper, rays, self.swarm.max_rows)
+        if p.cost == "global":
+            assert self.grid is not None
+            self.route_cost = RouteCost(p.global_route, self.grid, self.swarm.max_rows)
+        k = p.global_route.via_points
+        self._start = np.array([start.x, start.y])
+        self._goal = np.array(goal, dtype=float)
+        self._route = np.empty((k + 2, 2))  # the route followed: start, via-points, goal
+        self._segment = 0
+        self._planning = False
+        self._event_iters = self._event_last = 0
+        self._event_best = math.inf
         self._frac = (np.arange(1, _SAMPLES + 1) / _SAMPLES)[None, :]
         self._pose = start
         self._prev_bearing = start.yaw
@@ -183,6 +252,21 @@ class RoutePlanner:
         self._lo[:] = pose.x - r, pose.y - r
         self._hi[:] = pose.x + r, pose.y + r
 
+    def _global_box(self, arena: ArenaSpec | None) -> None:
+        """The whole search space: the known arena (inset by the inflation radius), else the
+        obstacle memory's square; the same box for every via-point."""
+        grid = self.grid
+        assert grid is not None
+        if arena is not None:
+            inset = grid.params.block_m
+            half = np.array(arena.size, dtype=float) / 2.0 - inset
+            lo, hi = -half, half
+        else:
+            lo, hi = grid.origin, grid.origin + grid.n * grid.cell
+        k = self.params.global_route.via_points
+        self._lo[:] = np.tile(lo, k)
+        self._hi[:] = np.tile(hi, k)
+
     @property
     def box(self) -> tuple[np.ndarray, np.ndarray]:
         """The swarm's current search box (lower, upper corners; world frame, read-only use)."""
@@ -197,7 +281,10 @@ class RoutePlanner:
         return dx * scale, dy * scale
 
     def cost(self, x: np.ndarray) -> np.ndarray:
-        """J (or the paper's f) of candidate waypoints (rows of x), see the module docstring."""
+        """J (or the paper's f) of candidate waypoints (rows of x), see the module docstring;
+        with ``cost: global`` the rows are whole routes from the planning event's start."""
+        if self.route_cost is not None:
+            return self.route_cost(x, self._start, self._goal)
         if self.scan_cost is not None:
             return self.scan_cost(x, self._pose, self.goal, self._radius)
         p, pose, grid = self.params, self._pose, self.grid
@@ -228,6 +315,8 @@ class RoutePlanner:
         """One control tick (see the module docstring); ``ignore`` as in SensedGrid.integrate."""
         p, grid, swarm = self.params, self.grid, self.swarm
         self._pose = pose
+        if self.route_cost is not None:
+            return self._step_global(pose, scan, ignore)
         if grid is None:  # cost: paper — this scan only, Euclidean progress
             assert self.scan_cost is not None
             changed = scan is not None and self.scan_cost.update(pose, scan, ignore)
@@ -256,6 +345,114 @@ class RoutePlanner:
             failed=stalled or stuck,
             map_changed=changed,
         )
+
+    # -- cost: global ------------------------------------------------------------------------
+    def _step_global(
+        self, pose: Pose2D, scan: RangeScan | None, ignore: np.ndarray | None
+    ) -> RouteStep:
+        """Sense; start a planning event (first tick, or the map change made the rest of the
+        route dearer); run this tick's share of the event; follow the best route."""
+        p, g, grid, swarm = self.params, self.params.global_route, self.grid, self.swarm
+        rc = self.route_cost
+        assert grid is not None and rc is not None
+        here = (pose.x, pose.y)
+        rest_before = self._rest_cost(here) if self.events.started else math.inf
+        changed = scan is not None and grid.integrate(pose, scan, ignore)
+        replan = not self.events.started
+        if changed and self._planning:
+            swarm.notify_change()  # the map moved under the event: re-evaluate, re-diversify
+            self._event_best, self._event_last = math.inf, self._event_iters
+        elif changed and self._rest_cost(here) > rest_before + g.replan_m:
+            replan = True
+        if replan:
+            self._start_event(pose)
+        ran = 0
+        if self._planning:
+            ran = min(p.iterations_per_tick, g.iterations - self._event_iters)
+            for _ in range(ran):
+                swarm.tell(self.cost(swarm.ask()))
+                self._event_iters += 1
+                if swarm.gbest_f < self._event_best - g.converge_m:
+                    self._event_best, self._event_last = swarm.gbest_f, self._event_iters
+            self._set_route()
+            if (
+                self._event_iters - self._event_last >= g.patience
+                or self._event_iters >= g.iterations
+            ):
+                self._planning = False
+                self.events.finished(self._event_iters, self._event_last)
+        route = self._route
+        segment, t = project(route, 0 if self._planning else self._segment, here)
+        if not self._planning:
+            self._segment = segment
+        self._d_here = remaining_length(route, segment, t) + math.dist(
+            here, tuple(route[segment] + t * (route[segment + 1] - route[segment]))
+        )
+        arc = p.step_radius_m
+        waypoint = along(route, segment, t, arc)
+        for _ in range(3):  # the straight move to the waypoint must stay free
+            if not rc.blocked(here, waypoint):
+                break
+            arc *= 0.5
+            waypoint = along(route, segment, t, arc)
+        stalled, stuck = self._stalled(replan), self._stuck(pose)
+        return RouteStep(
+            waypoint=waypoint,
+            cost=float(swarm.gbest_f),
+            distance_to_goal=self._d_here,
+            iterations=ran,
+            failed=stalled or stuck,
+            map_changed=changed,
+        )
+
+    def _start_event(self, pose: Pose2D) -> None:
+        """A new planning event from the robot's position: the schedule restarts and the
+        swarm's bests are re-evaluated on the new problem (DPSO re-initialises part of its
+        swarm over the whole space, its response to a change)."""
+        self._start[:] = pose.x, pose.y
+        self.swarm.notify_change(restart_schedule=True)
+        self.events.started += 1
+        self._planning = True
+        self._event_iters = self._event_last = 0
+        self._event_best = math.inf
+        self._segment = 0
+        if self.swarm.rounds == 0:  # the route the first tick follows: straight to the goal
+            self._route[0] = self._start
+            self._route[1:] = self._goal
+
+    def _set_route(self) -> None:
+        """The followed route := the event's start, the swarm's best via-points, the goal."""
+        k = self.params.global_route.via_points
+        self._route[0] = self._start
+        self._route[1 : k + 1] = self.swarm.gbest.reshape(k, 2)
+        self._route[k + 1] = self._goal
+
+    def _rest_cost(self, here: tuple[float, float]) -> float:
+        """J of the rest of the followed route: from here through the via-points still ahead."""
+        assert self.route_cost is not None
+        ahead = self._route[self._segment + 1 :]
+        vertices = np.empty((len(ahead) + 1, 2))
+        vertices[0] = here
+        vertices[1:] = ahead
+        return self.route_cost.route_cost(vertices)
+
+    def state_bytes(self) -> int:
+        """Bytes of the numpy arrays the planner keeps between ticks (swarm, obstacle memory,
+        work buffers): its fixed state, beside the per-tick peak that tracemalloc reports."""
+        seen: set[int] = set()
+        total = 0
+        for owner in (self, self.swarm, self.grid, self.scan_cost, self.route_cost):
+            if owner is None:
+                continue
+            for value in vars(owner).values():
+                arrays = value if isinstance(value, list | tuple) else (value,)
+                for a in arrays:
+                    if isinstance(a, np.ndarray):
+                        base = a if a.base is None else a.base
+                        if isinstance(base, np.ndarray) and id(base) not in seen:
+                            seen.add(id(base))
+                            total += base.nbytes
+        return total
 
     def arrived(self) -> None:
         """The robot is at its goal (and not stepping the planner): restart both failure clocks."""
