@@ -3,7 +3,8 @@
 
 nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend process|ray]
     [--sweep-seeds 3]
-    [--probe-seeds 2] [--no-panels] [--worlds a,b] [--out DIR]
+    [--probe-seeds 2] [--no-panels] [--worlds a,b] [--costs geodesic,paper,global,global_sensed]
+    [--planners opso,dpso] [--out DIR]
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import planners  # noqa: E402
+from lfbullet.studies.planner_setup import PLANNERS  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
@@ -27,6 +29,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--probe-seeds", type=int, default=2, help="runs probed for convergence")
     p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
     p.add_argument("--worlds", help="comma-separated subset of the study's worlds")
+    p.add_argument(
+        "--costs",
+        help="comma-separated cost modes (default geodesic,paper,global; global_sensed: cost"
+        " global on the sensed obstacle memory)",
+    )
+    p.add_argument("--planners", help="comma-separated subset of opso,gpso,gpso_inertia,dpso")
     p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
     p.add_argument(
         "--quick", action="store_true", help="smoke run: static_simple, one seed, no sweep/panels"
@@ -37,6 +45,13 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         known = ", ".join(planners.WORLDS)
         p.error(f"--worlds: unknown {', '.join(unknown)} (the study's worlds: {known})")
+    costs = tuple(a.costs.split(",")) if a.costs else planners.COSTS
+    bad = [c for c in costs if c not in planners.MODES]
+    if bad:
+        p.error(f"--costs: unknown {', '.join(bad)} (one of {', '.join(planners.MODES)})")
+    chosen = tuple(a.planners.split(",")) if a.planners else PLANNERS
+    if set(chosen) - set(PLANNERS):
+        p.error(f"--planners: unknown {', '.join(sorted(set(chosen) - set(PLANNERS)))}")
     if a.quick:
         a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 1, True
         worlds = ("static_simple",)
@@ -50,6 +65,8 @@ def main(argv: list[str] | None = None) -> int:
             with_panels=not a.no_panels,
             backend=a.backend,
             worlds=worlds,
+            costs=costs,
+            planners=chosen,
         )
     )
 

@@ -122,7 +122,9 @@ def claims_table(
     rows: list[dict[str, Any]], probes: list[dict[str, Any]], static: tuple[str, ...]
 ) -> str:
     """Markdown: iterations to converge per variant and mode; DPSO's path and smoothness."""
-    costs = sorted({r["cost"] for r in rows}, key=["geodesic", "paper"].index)
+    order = ["geodesic", "paper", "global", "global_sensed"]
+    costs = sorted({r["cost"] for r in rows} & {r["cost"] for r in probes}, key=order.index)
+    costs_paired = sorted({r["cost"] for r in rows}, key=order.index)
     out = [
         "## The paper's other claims",
         "",
@@ -161,10 +163,153 @@ def claims_table(
         "| cost | against | pairs | path length | smoothness (rad/m) |",
         "|---|---|---:|---:|---:|",
     ]
-    for cost in costs:
+    for cost in costs_paired:
         for other in (p for p in PLANNERS if p != "dpso"):
             length, n = _paired(rows, cost, other, "path_length_m")
             smooth, _ = _paired(rows, cost, other, "smoothness_rad_per_m")
             if n:
                 out.append(f"| {cost} | {other} | {n} | {length:+.1%} | {smooth:+.1%} |")
+    return "\n".join(out) + "\n"
+
+
+def _leader_mean(rows: list[dict[str, Any]], key: str, **match: Any) -> float:
+    values = [
+        float(r[key])
+        for r in rows
+        if r["role"] == "leader"
+        and r["reached_goal"]
+        and r[key] != ""
+        and all((r[k] in v) if isinstance(v, tuple) else r[k] == v for k, v in match.items())
+    ]
+    return float(np.mean(values)) if values else float("nan")
+
+
+def _rate(rows: list[dict[str, Any]], **match: Any) -> float:
+    picked = [
+        bool(r["success"])
+        for r in rows
+        if r["role"] == "leader"
+        and all((r[k] in v) if isinstance(v, tuple) else r[k] == v for k, v in match.items())
+    ]
+    return float(np.mean(picked)) if picked else float("nan")
+
+
+def _hits(rows: list[dict[str, Any]], kinds: tuple[str, ...], **match: Any) -> int:
+    return sum(
+        int(r[f"collisions_{k}"])
+        for r in rows
+        for k in kinds
+        if all((r[q] in v) if isinstance(v, tuple) else r[q] == v for q, v in match.items())
+    )
+
+
+def _fmt(x: float, spec: str = ".2f") -> str:
+    return "–" if x != x else format(x, spec)
+
+
+def claims_by_mode(
+    rows: list[dict[str, Any]],
+    probes: list[dict[str, Any]],
+    costs: tuple[str, ...],
+    table_worlds: tuple[str, ...],
+    static: tuple[str, ...],
+) -> str:
+    """Markdown: which of the paper's claims each cost mode reproduces, with the measured values.
+
+    Verdicts are mechanical (yes / no / "–" when the runs needed were not made); the reasons
+    where a claim fails are in docs/route_planning.md.
+    """
+    trap = ("u_trap",)
+    gauss = ("gpso", "gpso_inertia")
+    header = "| claim (paper) | " + " | ".join(costs) + " |"
+    out = ["## Which of the paper's claims each cost mode reproduces", "", header]
+    out.append("|---|" + "---|" * len(costs))
+
+    def row(label: str, cells: list[str]) -> None:
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+
+    cells = []
+    for c in costs:
+        o = _rate(rows, world=trap, cost=c, planner="opso")
+        cells.append("–" if o != o else f"OPSO {o:.2f} at goal: {'yes' if o == 0 else 'no'}")
+    row("OPSO stops in the U-trap (Figs 3a/d, 5j)", cells)
+    cells = []
+    for c in costs:
+        g = max(_rate(rows, world=trap, cost=c, planner=p) for p in gauss)
+        d = _rate(rows, world=trap, cost=c, planner="dpso")
+        ok = g > 0 and d > 0
+        cells.append("–" if d != d else f"GPSO {_fmt(g)}, DPSO {_fmt(d)}: {'yes' if ok else 'no'}")
+    row("GPSO and DPSO leave the U-trap (Fig. 5k/l)", cells)
+    cells = []
+    for c in costs:
+        t_o = _leader_mean(rows, "time_to_goal_s", world=table_worlds, cost=c, planner="opso")
+        best = None
+        for p in gauss:
+            t_g = _leader_mean(rows, "time_to_goal_s", world=table_worlds, cost=c, planner=p)
+            hits = _hits(rows, ("obstacle", "wall"), world=table_worlds, cost=c, planner=p)
+            if t_g == t_g and (best is None or t_g < best[1]):
+                best = (p, t_g, hits)
+        if best is None or t_o != t_o:
+            cells.append("–")
+            continue
+        ok = best[1] < t_o and best[2] > 0
+        cells.append(
+            f"{best[0]} {best[1]:.1f} s vs OPSO {t_o:.1f} s, {best[2]} static hits: "
+            + ("yes" if ok else "no")
+        )
+    row("GPSO faster than OPSO but hits walls (Fig. 3b/e)", cells)
+    cells = []
+    for c in costs:
+        times = {
+            p: _leader_mean(rows, "time_to_goal_s", world=table_worlds, cost=c, planner=p)
+            for p in PLANNERS
+        }
+        known = {p: t for p, t in times.items() if t == t}
+        if "dpso" not in known:
+            cells.append("–")
+            continue
+        fastest = min(known, key=known.__getitem__)
+        cells.append(
+            f"DPSO {known['dpso']:.1f} s, fastest {fastest} {known[fastest]:.1f} s: "
+            + ("yes" if fastest == "dpso" else "no")
+        )
+    row("DPSO fastest (Table I)", cells)
+    cells = []
+    for c in costs:
+        n = _hits(rows, ("obstacle", "wall", "moving_obstacle"), cost=c, planner="dpso")
+        runs = sum(1 for r in rows if r["cost"] == c and r["planner"] == "dpso")
+        cells.append("–" if not runs else f"{n} hits: {'yes' if n == 0 else 'no'}")
+    row("DPSO collision-free, leader and follower", cells)
+    cells = []
+    for c in costs:
+        length, n = _paired(rows, c, "opso", "path_length_m")
+        smooth, _ = _paired(rows, c, "opso", "smoothness_rad_per_m")
+        if not n:
+            cells.append("–")
+            continue
+        ok = length <= CLAIM_PATH / 2 and smooth <= CLAIM_SMOOTH / 2
+        cells.append(f"{length:+.1%} / {smooth:+.1%} ({n} pairs): {'yes' if ok else 'no'}")
+    row("DPSO path −4 % / smoothness −13 % vs OPSO (half the size counts)", cells)
+    cells = []
+    for c in costs:
+        parts = []
+        for kind, bound in CLAIM_ITERATIONS.items():
+            worlds = tuple(
+                w for w in {r["world"] for r in rows} if (w in static) == (kind == "static")
+            )
+            if c.startswith("global"):
+                v = _leader_mean(rows, "event_convergence", world=worlds, cost=c, planner="dpso")
+            else:
+                its = [
+                    r["iterations"]
+                    for r in probes
+                    if r["cost"] == c and r["planner"] == "dpso" and r["world"] in worlds
+                ]
+                ok_its = [i for i in its if i is not None]
+                v = float(np.median(ok_its)) if ok_its else float("nan")
+            if v == v:
+                parts.append(f"{kind} {v:.0f} {'≤' if v <= bound else '>'} {bound}")
+        verdict = all("≤" in q for q in parts)
+        cells.append(("; ".join(parts) + f": {'yes' if verdict else 'no'}") if parts else "–")
+    row("DPSO converges in < 150 (static) / < 200 (moving) iterations", cells)
     return "\n".join(out) + "\n"

@@ -1,13 +1,23 @@
 """Tutuko et al. 2019's comparison of OPSO, GPSO and DPSO route planning for a leader–follower team.
 
-Every bundled Tutuko et al. 2019 world × {opso, gpso, gpso_inertia, dpso} × {geodesic, paper} cost ×
-seeds runs through :func:`lfbullet.system.parallel.evaluate`; the first seed of each cell is run
-with tracemalloc to measure the planner's peak memory per tick. GPSO appears twice: Krohling's
-(2004) inertia-free Gaussian swarm and the Gaussian swarm with inertia the paper describes.
+Every bundled Tutuko et al. 2019 world × {opso, gpso, gpso_inertia, dpso} × cost mode {geodesic,
+paper, global (known static map); optionally global_sensed} × seeds runs through
+:func:`lfbullet.system.parallel.evaluate`; the first seed of each cell is run with tracemalloc to
+measure the per-tick peak memory, and the leader planner's fixed state (the arrays it keeps
+between ticks) is read off every run. The paper-local and global modes use the paper's 50
+particles, geodesic the world's swarm. GPSO appears twice: Krohling's (2004) inertia-free
+Gaussian swarm and the Gaussian swarm with inertia the paper describes.
+
+Iterations are counted as the paper's Table I counts them, per planning event: in the global
+mode an event is one route search (up to 1000 iterations, ended by convergence), in the geodesic
+and paper modes every tick is a planning event of ``iterations_per_tick`` iterations, whose
+iterations to convergence come from the frozen-problem probes
+(:mod:`lfbullet.studies.planner_claims`).
+
 Output (``runs/study_planners/``): ``runs.csv`` (one row per run and robot), ``table.md`` (one
-block in the layout of the paper's Table I per cost mode, its figures beside ours, the paper's
-other claims (:mod:`lfbullet.studies.planner_claims`), then one row per world, planner and
-mode), ``sweep.csv`` / the sweep table (swarm sizes 10–50, §IV-C, geodesic cost) and
+block in the layout of the paper's Table I per cost mode, its figures beside ours, which of the
+paper's claims each mode reproduces, the paper's other claims, then one row per world, planner
+and mode), ``sweep.csv`` / the sweep table (swarm sizes 10–50, §IV-C, geodesic cost) and
 ``panels/<cost>_<world>.png`` (the variants side by side, top-down).
 """
 
@@ -19,10 +29,19 @@ from typing import Any
 import numpy as np
 
 from lfbullet.planning.astar import shortest_path_length
+from lfbullet.planning.route import RoutePlanner
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import RunOptions, Simulation
 from lfbullet.studies import planner_claims as claims
-from lfbullet.studies.planner_setup import COSTS, PLANNERS, REPO, configured
+from lfbullet.studies.planner_setup import (
+    COSTS,
+    GLOBAL_ITERATIONS_PER_TICK,
+    GLOBAL_SENSED,
+    PAPER_PARTICLES,
+    PLANNERS,
+    REPO,
+    configured,
+)
 from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
@@ -77,6 +96,11 @@ COLUMNS = (
     "reached_goal",
     "time_to_goal_s",
     "planner_iterations",
+    "iterations_per_tick",
+    "plan_events",
+    "event_iterations",
+    "event_convergence",
+    "state_kb",
     "path_length_m",
     "shortest_m",
     "path_ratio",
@@ -109,9 +133,21 @@ Task = tuple[str, str, str, int, int | None, bool]
 def run_one(task: Task) -> list[dict[str, Any]]:
     """One run: rows of COLUMNS, one per robot (planner columns taken from the leader)."""
     name, planner, cost, seed, particles, trace = task
+    if particles is None and cost != "geodesic":
+        particles = PAPER_PARTICLES
     world = configured(load_world(REPO / "worlds" / f"{name}.yaml", seed), planner, cost, particles)
+    leader_index = next(i for i, r in enumerate(world.robots) if r.role == "leader")
     with Simulation(world, RunOptions(trace_memory=trace)) as sim:
         result = sim.run()
+        route = getattr(sim.agents[leader_index], "planner", None)
+    events = per_event = converged = state_kb = ""
+    if isinstance(route, RoutePlanner):
+        state_kb = round(route.state_bytes() / 1024.0, 1)
+        if route.route_cost is not None:
+            events = route.events.started
+            if route.events.ended:
+                per_event, converged = (round(v, 1) for v in route.events.per_event())
+    leader_params = world.agents[world.robots[leader_index].role].params
     doc = build_results(result, {"planner": planner})
     shortest = leader_shortest_path(world)
     leader_entry = next(e for e in doc["robots"].values() if e["role"] == "leader")
@@ -133,6 +169,11 @@ def run_one(task: Task) -> list[dict[str, Any]]:
                 "reached_goal": e.get("reached_goal", False),
                 "time_to_goal_s": e.get("time_to_goal_s", ""),
                 "planner_iterations": iterations,
+                "iterations_per_tick": getattr(leader_params, "iterations_per_tick", ""),
+                "plan_events": events,
+                "event_iterations": per_event,
+                "event_convergence": converged,
+                "state_kb": state_kb if e["role"] == "leader" else "",
                 "path_length_m": length,
                 "shortest_m": round(shortest, 4) if shortest else "",
                 "path_ratio": round(length / shortest, 4) if shortest else "",
@@ -168,7 +209,38 @@ def _cell(rows: list[dict[str, Any]]) -> dict[str, float]:
         "robot_hits": float(sum(int(r["collisions_robot"]) for r in rows)),
         "kb": _mean(rows, "peak_memory_kb"),
         "cpu": _mean(rows, "cpu_ms_per_tick"),
+        "state": _mean(rows, "state_kb"),
+        "events": _mean(rows, "plan_events", True),
+        "per_event": _mean(rows, "event_iterations", True),
+        "converged": _mean(rows, "event_convergence", True),
+        "per_tick": _mean(rows, "iterations_per_tick"),
     }
+
+
+def _probe_median(
+    probes: list[dict[str, Any]], worlds: tuple[str, ...], cost: str, p: str
+) -> float:
+    """Median iterations to converge of the frozen per-tick problems (NaN: none converged)."""
+    its = [
+        r["iterations"]
+        for r in probes
+        if r["world"] in worlds
+        and r["cost"] == cost
+        and r["planner"] == p
+        and r["iterations"] is not None
+    ]
+    return float(np.median(its)) if its else float("nan")
+
+
+def _data_cell(cell: dict[str, float], probe: float, cost: str) -> str:
+    """Iterations per planning event / to convergence: a global event, or one tick's search."""
+    if cost.startswith("global"):
+        per_event, converged = cell["per_event"], cell["converged"]
+    else:
+        per_event, converged = cell["per_tick"], probe
+    if per_event != per_event:
+        return "–"
+    return f"{per_event:.0f} / {cell_text(converged, 0)}"
 
 
 def cell_text(x: float, digits: int = 2) -> str:
@@ -188,10 +260,17 @@ def _select(rows: list[dict[str, Any]], **match: Any) -> list[dict[str, Any]]:
     return out
 
 
-def table_i(rows: list[dict[str, Any]], cost: str) -> str:
-    """Markdown in the layout of Tutuko et al. 2019 Table I for one cost mode, with theirs."""
+def table_i(rows: list[dict[str, Any]], cost: str, probes: list[dict[str, Any]] = ()) -> str:
+    """Markdown in the layout of Tutuko et al. 2019 Table I for one cost mode, with theirs.
+
+    Data is iterations per planning event / iterations to convergence (the paper's "Data
+    (iteration)" beside it); the run's total iterations and planning events are rows of their
+    own. Resource is the per-tick peak (tracemalloc), State the arrays the leader's planner keeps.
+    """
     out = [f"## Table I layout, cost: {cost} — ours (paper)", ""]
     for block, worlds in BLOCKS.items():
+        if not _select(rows, world=worlds, cost=cost):
+            continue
         out += [
             f"### {block.replace('_', ' ')} obstacles ({', '.join(worlds)})",
             "",
@@ -205,10 +284,14 @@ def table_i(rows: list[dict[str, Any]], cost: str) -> str:
             for p in PLANNERS
             for role in ("leader", "follower")
         }
+        probe = {p: _probe_median(list(probes), worlds, cost, p) for p in PLANNERS}
         for label, key, digits in (
-            ("Resource (kB)", "kb", 1),
+            ("Resource (kB per tick)", "kb", 1),
+            ("State (kB, leader planner)", "state", 0),
             ("Time (s)", "time", 2),
-            ("Data (iterations)", "iters", 0),
+            ("Data (iterations per planning event / to convergence)", "iters", 0),
+            ("Planning events per run", "events", 1),
+            ("Iterations per run", "run_iters", 0),
             ("Success rate", "success", 2),
             ("Static hits", "static_hits", 0),
             ("Moving-obstacle hits", "moving_hits", 0),
@@ -217,22 +300,67 @@ def table_i(rows: list[dict[str, Any]], cost: str) -> str:
             for p in PLANNERS:
                 paper = PAPER_TABLE_I[(block, PAPER_COLUMN.get(p, p))].get(key)
                 for i, role in enumerate(("leader", "follower")):
-                    ours = cell_text(cells[(p, role)][key], digits)
+                    c = cells[(p, role)]
+                    if key == "iters":
+                        ours = _data_cell(c, probe[p], cost) if role == "leader" else "–"
+                    elif key == "run_iters":
+                        ours = cell_text(c["iters"], 0) if role == "leader" else "–"
+                    elif key in ("state", "events"):
+                        ours = cell_text(c[key], digits) if role == "leader" else "–"
+                    else:
+                        ours = cell_text(c[key], digits)
                     line += f" {ours} ({paper[i]}) |" if paper else f" {ours} |"
             out.append(line)
         out.append("")
     return "\n".join(out)
 
 
+MODES = (*COSTS, GLOBAL_SENSED)
+
+
+def _modes(rows: list[dict[str, Any]]) -> tuple[str, ...]:
+    present = {r["cost"] for r in rows}
+    return tuple(m for m in MODES if m in present)
+
+
+def ratio_table(rows: list[dict[str, Any]], worlds: tuple[str, ...]) -> str:
+    """Leader successes / runs and the range of path / A* shortest, per world, mode, variant."""
+    out = [
+        "## Leader success and path / A* shortest",
+        "",
+        "Each cell: runs at the goal / runs, then the range (mean) of the leader's path over A*'s "
+        "shortest path among them.",
+        "",
+        "| world | cost | " + " | ".join(PLANNERS) + " |",
+        "|---|---|" + "---:|" * len(PLANNERS),
+    ]
+    for w in worlds:
+        for cost in _modes(rows):
+            cells = []
+            for p in PLANNERS:
+                picked = _select(rows, world=w, cost=cost, planner=p, role="leader")
+                if not picked:
+                    cells.append("–")
+                    continue
+                ok = [float(r["path_ratio"]) for r in picked if r["success"] and r["path_ratio"]]
+                cell = f"{len(ok)}/{len(picked)}"
+                if ok:
+                    cell += f", {min(ok):.3f}–{max(ok):.3f} ({np.mean(ok):.3f})"
+                cells.append(cell)
+            if any(c != "–" for c in cells):
+                out.append(f"| {w} | {cost} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
 def per_world(rows: list[dict[str, Any]], worlds: tuple[str, ...] = WORLDS) -> str:
     head = (
-        "| world | cost | planner | role | success | time (s) | iterations | path (m) "
-        "| path/shortest | smoothness (rad/m) | static hits | moving hits | robot hits "
-        "| peak kB/tick | ms/tick |"
+        "| world | cost | planner | role | success | time (s) | iterations | events | per event "
+        "| path (m) | path/shortest | smoothness (rad/m) | static hits | moving hits | robot hits "
+        "| peak kB/tick | state kB | ms/tick |"
     )
-    out = ["## Per world", "", head, "|---|---|---|---|" + "---:|" * 11]
+    out = ["## Per world", "", head, "|---|---|---|---|" + "---:|" * 14]
     for w in worlds:
-        for cost in COSTS:
+        for cost in _modes(rows):
             for p in PLANNERS:
                 for role in ("leader", "follower"):
                     c = _cell(_select(rows, world=w, cost=cost, planner=p, role=role))
@@ -241,12 +369,15 @@ def per_world(rows: list[dict[str, Any]], worlds: tuple[str, ...] = WORLDS) -> s
                     values = [w, cost, p, role, cell_text(c["success"]), cell_text(c["time"])]
                     values += [
                         cell_text(c["iters"], 0),
+                        cell_text(c["events"], 1),
+                        cell_text(c["per_event"], 0),
                         cell_text(c["length"]),
                         cell_text(c["ratio"], 3),
                     ]
                     values += [cell_text(c["smooth"])]
                     values += [f"{c[k]:.0f}" for k in ("static_hits", "moving_hits", "robot_hits")]
-                    values += [cell_text(c["kb"], 1), cell_text(c["cpu"])]
+                    values += [cell_text(c["kb"], 1), cell_text(c["state"], 0)]
+                    values += [cell_text(c["cpu"])]
                     out.append("| " + " | ".join(values) + " |")
     return "\n".join(out) + "\n"
 
@@ -310,15 +441,18 @@ def main(
     with_panels: bool = True,
     backend: Backend = "process",
     worlds: tuple[str, ...] = WORLDS,
+    costs: tuple[str, ...] = COSTS,
+    planners: tuple[str, ...] = PLANNERS,
 ) -> str:
-    """The whole study over ``worlds`` (default: all of Table I's); returns table.md's text."""
+    """The whole study over ``worlds`` (default: all of Table I's) and cost modes (``costs``,
+    COSTS and optionally global_sensed); returns table.md's text."""
 
     out.mkdir(parents=True, exist_ok=True)
     tasks: list[Task] = [
         (w, p, c, s, None, s == 0)
         for w in worlds
-        for c in COSTS
-        for p in PLANNERS
+        for c in costs
+        for p in planners
         for s in range(seeds)
     ]
     runs = evaluate(run_one, tasks, backend, workers, progress="study_planners runs")
@@ -334,18 +468,26 @@ def main(
     swept = evaluate(run_one, sweep, backend, workers, progress="study_planners sweep")
     sweep_rows = [row for result in swept for row in result]
     write_csv(out / "sweep.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in sweep_rows))
-    probes = claims.probe_all(worlds, COSTS, probe_seeds, workers, backend)
+    # Per-tick modes are probed on frozen tick problems; a global event counts its own.
+    local = tuple(c for c in costs if not c.startswith("global"))
+    probes = claims.probe_all(worlds, local, probe_seeds, workers, backend) if local else []
+    table_worlds = tuple(w for ws in BLOCKS.values() for w in ws)
     text = "\n".join(
         [
             "# OPSO / GPSO / DPSO route planning for a leader–follower pair (Tutuko et al. 2019)",
             "",
-            f"{seeds} seeds per world, planner and cost mode; memory measured with tracemalloc "
-            "on seed 0 of each; paper figures in parentheses. GPSO is Krohling's (2004) "
-            "inertia-free Gaussian swarm, GPSO_INERTIA the Gaussian swarm with inertia the "
-            "paper describes; both are set beside the paper's GPSO column.",
+            f"{seeds} seeds per world, planner and cost mode; per-tick memory measured with "
+            "tracemalloc on seed 0 of each; paper figures in parentheses. GPSO is Krohling's "
+            "(2004) inertia-free Gaussian swarm, GPSO_INERTIA the Gaussian swarm with inertia "
+            "the paper describes; both are set beside the paper's GPSO column. Swarm: "
+            f"{PAPER_PARTICLES} particles in the paper and global modes, the world's in "
+            f"geodesic; global runs {GLOBAL_ITERATIONS_PER_TICK} iterations a tick on the "
+            "known static map (global_sensed: on the sensed obstacle memory).",
             "",
-            *(table_i(rows, cost) for cost in COSTS),
+            *(table_i(rows, cost, probes) for cost in _modes(rows)),
+            claims.claims_by_mode(rows, probes, _modes(rows), table_worlds, STATIC),
             claims.claims_table(rows, probes, STATIC),
+            ratio_table(rows, worlds),
             per_world(rows, worlds),
             sweep_table(sweep_rows) if sweep_rows else "",
         ]
