@@ -235,10 +235,12 @@ def claims_by_mode(
     row("OPSO stops in the U-trap (Figs 3a/d, 5j)", cells)
     cells = []
     for c in costs:
-        g = max(_rate(rows, world=trap, cost=c, planner=p) for p in gauss)
+        rates = [_rate(rows, world=trap, cost=c, planner=p) for p in gauss]
+        g = max((r for r in rates if r == r), default=float("nan"))
         d = _rate(rows, world=trap, cost=c, planner="dpso")
         ok = g > 0 and d > 0
-        cells.append("–" if d != d else f"GPSO {_fmt(g)}, DPSO {_fmt(d)}: {'yes' if ok else 'no'}")
+        verdict = "–" if g != g else ("yes" if ok else "no")
+        cells.append("–" if d != d else f"GPSO {_fmt(g)}, DPSO {_fmt(d)}: {verdict}")
     row("GPSO and DPSO leave the U-trap (Fig. 5k/l)", cells)
     cells = []
     for c in costs:
@@ -309,7 +311,7 @@ def claims_by_mode(
                 v = float(np.median(ok_its)) if ok_its else float("nan")
             if v == v:
                 parts.append(f"{kind} {v:.0f} {'≤' if v <= bound else '>'} {bound}")
-        verdict = all("≤" in q for q in parts)
-        cells.append(("; ".join(parts) + f": {'yes' if verdict else 'no'}") if parts else "–")
+        within = all("≤" in q for q in parts)
+        cells.append(("; ".join(parts) + f": {'yes' if within else 'no'}") if parts else "–")
     row("DPSO converges in < 150 (static) / < 200 (moving) iterations", cells)
     return "\n".join(out) + "\n"

@@ -140,7 +140,10 @@ def run_one(task: Task) -> list[dict[str, Any]]:
     with Simulation(world, RunOptions(trace_memory=trace)) as sim:
         result = sim.run()
         route = getattr(sim.agents[leader_index], "planner", None)
-    events = per_event = converged = state_kb = ""
+    events: int | str = ""
+    per_event: float | str = ""
+    converged: float | str = ""
+    state_kb: float | str = ""
     if isinstance(route, RoutePlanner):
         state_kb = round(route.state_bytes() / 1024.0, 1)
         if route.route_cost is not None:
@@ -260,7 +263,9 @@ def _select(rows: list[dict[str, Any]], **match: Any) -> list[dict[str, Any]]:
     return out
 
 
-def table_i(rows: list[dict[str, Any]], cost: str, probes: list[dict[str, Any]] = ()) -> str:
+def table_i(
+    rows: list[dict[str, Any]], cost: str, probes: list[dict[str, Any]] | None = None
+) -> str:
     """Markdown in the layout of Tutuko et al. 2019 Table I for one cost mode, with theirs.
 
     Data is iterations per planning event / iterations to convergence (the paper's "Data
@@ -284,7 +289,7 @@ def table_i(rows: list[dict[str, Any]], cost: str, probes: list[dict[str, Any]] 
             for p in PLANNERS
             for role in ("leader", "follower")
         }
-        probe = {p: _probe_median(list(probes), worlds, cost, p) for p in PLANNERS}
+        probe = {p: _probe_median(probes or [], worlds, cost, p) for p in PLANNERS}
         for label, key, digits in (
             ("Resource (kB per tick)", "kb", 1),
             ("State (kB, leader planner)", "state", 0),
