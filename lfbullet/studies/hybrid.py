@@ -286,6 +286,8 @@ ORDER = (
     ("hybrid_formation", "potential_field"),
     ("hybrid_formation_leader_failure", "potential_field"),
     ("hybrid_formation_leader_failure", "hybrid_pso"),
+    ("hybrid_formation_leader_failure", "paper_only"),
+    ("hybrid_formation", "paper_only"),
 )
 
 
