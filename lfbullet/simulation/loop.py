@@ -31,6 +31,7 @@ from lfbullet.sim.radio import Radio
 from lfbullet.sim.sensors import Sensors, ring_yaws
 from lfbullet.simulation.batch_groups import build_batches, tick_batches
 from lfbullet.simulation.recorder import Recorder, Trajectory
+from lfbullet.world.load import checked_world
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.teams import leader_goals, team_view
 
@@ -46,6 +47,10 @@ STOP_REASONS = (
     NON_FINITE,
     "interrupted",
 )
+
+
+class SimulationClosed(ValueError):
+    """observe(), decide(), act(), step() or run() on a Simulation after its close()."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +113,9 @@ class Simulation:
     """One world, one seed: physics, sensors, radio, agents and the recorder."""
 
     def __init__(self, world: WorldSpec, options: RunOptions = RunOptions()) -> None:
+        # Held to the world file's checks: a world built in code with control_hz 0 or a NaN
+        # pose is a WorldError (a ValueError) naming the field, never a crash or a NaN run.
+        world = checked_world(world)
         self.world = world
         self.options = options
         self.control_dt = world.sim.control_dt
@@ -155,10 +163,9 @@ class Simulation:
         tick's start state and the radio messages delivered to it, as the world's faults let
         its firmware see them (None for a removed robot). Calling it again in the same tick
         returns the same observations (sensors are read once per tick)."""
+        engine = self._live("observe")
         if self._observed is not None:
             return self._observed
-        engine = self.engine
-        assert engine is not None
         self.faults.begin_tick(self.t)
         for index in self.faults.removals():
             engine.remove_robot(index)
@@ -198,7 +205,15 @@ class Simulation:
         by the budget, or for a robot named in ``external`` the output given there (its own
         agent does not tick); a removed robot (observation None) outputs nothing. Robots that
         run as one batch tick together (the same outputs as ticking one by one)."""
+        self._live("decide")
         external = external or {}
+        if len(observations) != len(self.names):
+            raise ValueError(
+                f"decide() needs {len(self.names)} observations, got {len(observations)}"
+            )
+        unknown = sorted(set(external) - set(self.names))
+        if unknown:
+            raise ValueError(f"decide(external=...) names no robot of the world: {unknown}")
         batched = tick_batches(self.batches, observations, external, self.budget)
         outputs = []
         for i, (name, agent, obs) in enumerate(
@@ -219,8 +234,7 @@ class Simulation:
         faults), radio broadcasts, status; record the tick, then step physics one control
         period. Observes first if the program has not (sensors keep their once-per-tick
         rhythm)."""
-        engine = self.engine
-        assert engine is not None
+        engine = self._live("act")
         if len(outputs) != len(self.names):
             raise ValueError(f"act() needs {len(self.names)} outputs, got {len(outputs)}")
         self.observe()
@@ -302,6 +316,7 @@ class Simulation:
 
     def run(self, progress: Callable[[float, float], None] | None = None) -> RunResult:
         """Step until the stop condition; Ctrl-C ends the run early but keeps its results."""
+        self._live("run")
         start = time.perf_counter()
         interrupted = False
         reason = None
@@ -339,6 +354,15 @@ class Simulation:
             radio={"sent": self.radio.sent, "dropped": self.radio.dropped},
             warnings=tuple(self.warnings),
         )
+
+    def _live(self, call: str) -> Engine:
+        """The engine, or :class:`SimulationClosed` when close() has released it."""
+        if self.engine is None:
+            raise SimulationClosed(
+                f"{call}() on a closed Simulation of world '{self.world.name}': "
+                "reset(seed) rebuilds it, or make a new Simulation"
+            )
+        return self.engine
 
     def close(self) -> None:
         """Release the physics client (idempotent)."""

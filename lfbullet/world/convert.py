@@ -158,6 +158,8 @@ def check_bounds(f: dataclasses.Field[Any], value: Any, path: str) -> None:
         return
     if not isinstance(value, int | float) or isinstance(value, bool):
         return
+    if not math.isfinite(value):  # a file cannot hold one (_float); a world built in code can
+        raise WorldError(path, f"expected a finite number, got {value}")
     gt, ge, le = (f.metadata.get(key) for key in ("gt", "ge", "le"))
     if gt is not None and not value > gt:
         raise WorldError(path, f"must be > {gt:g}, got {value:g}")

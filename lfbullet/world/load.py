@@ -20,7 +20,7 @@ from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec, WorldSpec
 from lfbullet.world.stack_checks import check_stacks
 
-__all__ = ["WorldError", "load_world", "parse_world", "world_from_data"]
+__all__ = ["WorldError", "checked_world", "load_world", "parse_world", "world_from_data"]
 
 
 def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -> WorldSpec:
@@ -82,6 +82,31 @@ def _build(data: Any, source: str, seed_override: int | None) -> WorldSpec:
     world = dataclasses.replace(world, agents=_with_default_agents(world), source=source)
     check_stacks(world)  # what each stack needs, once every role has its stack
     check_estimate(world)
+    return world
+
+
+def checked_world(world: WorldSpec) -> WorldSpec:
+    """``world`` held to every check a world file is (declared bounds, cross-field checks, what
+    the stacks need, the load-time estimate), with omitted roles given their default stack.
+
+    For worlds built or changed in code (``dataclasses.replace``, a WorldSpec written by hand):
+    :class:`lfbullet.simulation.loop.Simulation` calls it on what it is given, so
+    ``control_hz: 0`` or a NaN pose is a :class:`WorldError` (a ValueError) naming the field,
+    not a ZeroDivisionError or a NaN run.
+    """
+    if not isinstance(world, WorldSpec):
+        raise TypeError(f"a Simulation needs a WorldSpec (see load_world), got {kind(world)}")
+    source = world.source or "<world built in code>"
+    try:
+        check_world(world)
+        if any(r.role not in world.agents for r in world.robots):
+            world = dataclasses.replace(world, agents=_with_default_agents(world))
+        check_stacks(world)
+        check_estimate(world)
+    except WorldError as exc:
+        raise exc.in_source(source) from None
+    except (TypeError, AttributeError) as exc:  # a field of the wrong kind (a str for a float)
+        raise WorldError("", f"not a valid world: {exc}", source) from None
     return world
 
 
