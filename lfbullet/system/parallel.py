@@ -308,9 +308,7 @@ def join_ray_cluster(address: str) -> None:
             f"unset {RAY_ADDRESS_VARIABLE} (or drop --ray-address) for a local instance"
         )
     try:
-        ray.init(
-            address=address, log_to_driver=False, runtime_env={"py_modules": [_PACKAGE_DIR]}
-        )
+        ray.init(address=address, log_to_driver=False, runtime_env={"py_modules": [_PACKAGE_DIR]})
     except Exception as exc:  # noqa: BLE001 - whatever Ray raises, the user gets one line
         raise RayClusterError(
             f"--backend ray: cannot join the Ray cluster at {address!r} ({_first_line(exc)}); "
@@ -372,8 +370,8 @@ def _check_cluster(fn_ref: Any) -> None:
     if problems:
         more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
         raise RayClusterError(
-            f"--backend ray: the cluster at {address!r} cannot run this evaluation: {problems[0]}{more}"
-            " (install lfbullet's dependencies on every node: docs/parallel.md)"
+            f"--backend ray: the cluster at {address!r} cannot run this evaluation: "
+            f"{problems[0]}{more} (install lfbullet's dependencies on every node: docs/parallel.md)"
         )
     _checked_clusters.add(address)
 
