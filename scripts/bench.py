@@ -5,19 +5,23 @@ Each suite measures itself against its baseline in the same run; paste the outpu
 BENCHMARKS.md together with the machine it ran on.
 """
 
-import argparse
+import os
+import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 import importlib
 import platform
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.bench import SUITES  # noqa: E402
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = script_parser(description=__doc__)
     parser.add_argument("suites", nargs="*", help=f"any of {', '.join(SUITES)} (default: all)")
     parser.add_argument("--quick", action="store_true", help="fewer seeds and shorter runs")
     args = parser.parse_args()
@@ -35,4 +39,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)

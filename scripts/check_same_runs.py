@@ -13,16 +13,21 @@ process and writes DIR/<world>/results.json (normalised) and DIR/<world>/traject
 
 from __future__ import annotations
 
-import argparse
+import os
+import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+
+exit_on_interrupt(__name__)
+
 import json
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
 from lfbullet.system.parallel import add_parallel_arguments, evaluate  # noqa: E402
 
 # Fields that differ between two runs of the same code (wall clock) or two commits (version).
@@ -81,12 +86,12 @@ def compare(a: Path, b: Path) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap = script_parser(description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
     snap = sub.add_parser("snapshot", help="run every bundled world into DIR")
     snap.add_argument("out", type=Path)
-    snap.add_argument("--seed", type=int, default=1)
-    snap.add_argument("--duration", type=float, default=5.0)
+    snap.add_argument("--seed", type=count(least=0, most=2**63 - 1), default=1)
+    snap.add_argument("--duration", type=seconds(), default=5.0)
     add_parallel_arguments(snap)
     cmp = sub.add_parser("compare", help="compare two snapshots")
     cmp.add_argument("a", type=Path)
@@ -104,4 +109,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -8,13 +8,18 @@ nice python scripts/compare_engines.py [--seeds 5] [--workers 2] [--backend proc
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
 from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import engine_fidelity as engines  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
@@ -23,9 +28,9 @@ QUICK_DURATION_S = 2.0
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap = script_parser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=Path("runs/engines.csv"), help="CSV written here")
-    ap.add_argument("--seeds", type=int, default=1, help="seeds 0 … N-1 per world (default 1)")
+    ap.add_argument("--seeds", type=count(), default=1, help="seeds 0 … N-1 per world (default 1)")
     ap.add_argument("--worlds", help="comma-separated subset of the worlds (default: all)")
     quick = f"smoke run: static_simple, one seed, every run {QUICK_DURATION_S:g} s long"
     ap.add_argument("--quick", action="store_true", help=quick)
@@ -49,4 +54,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -2,19 +2,23 @@
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 
 from lfbullet.studies import li_chen  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--iterations", type=int, default=1200)
+    ap = script_parser(description=__doc__)
+    ap.add_argument("--seed", type=count(least=0, most=2**63 - 1), default=0)
+    ap.add_argument("--iterations", type=count(), default=1200)
     ap.add_argument("--out", default="runs/li_chen")
     ap.add_argument(
         "--crosspoints",
@@ -30,4 +34,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -7,11 +7,17 @@ nice python scripts/study_followers.py [--seeds 10] [--worlds moving_1,moving_2]
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
+import argparse
+from pathlib import Path
 
 from lfbullet.studies import followers  # noqa: E402
 from lfbullet.studies.planner_setup import COSTS, PLANNERS  # noqa: E402
@@ -29,8 +35,8 @@ def _names(text: str, choices: tuple[str, ...], what: str) -> tuple[str, ...]:
 
 
 def parse(argv: list[str] | None = None) -> argparse.Namespace:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--seeds", type=int, default=10)
+    p = script_parser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=count(), default=10)
     p.add_argument(
         "--worlds",
         help="comma-separated bundled worlds (default: every one with a formation follower)",
@@ -90,4 +96,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)

@@ -5,14 +5,19 @@ Writes runs/study_fuzzy/.
 
 from __future__ import annotations
 
-import argparse
+import os
+import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+
+exit_on_interrupt(__name__)
+
 import json
 import math
-import sys
 import time
 from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.studies.fuzzy import TARGETS  # noqa: E402
 from lfbullet.studies.fuzzy_report import format_table_iii  # noqa: E402
@@ -29,10 +34,12 @@ from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def study_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Tutuko et al. 2019 Table III, Fig. 9 and Fig. 10")
-    ap.add_argument("--seeds", type=int, default=10, help="step-response seeds 0..N-1")
+    ap = script_parser(description="Tutuko et al. 2019 Table III, Fig. 9 and Fig. 10")
+    ap.add_argument("--seeds", type=count(), default=10, help="step-response seeds 0..N-1")
     ap.add_argument("--targets", nargs="*", default=list(TARGETS), choices=list(TARGETS))
-    ap.add_argument("--step-duration", type=float, default=None, help="Table III record length (s)")
+    ap.add_argument(
+        "--step-duration", type=seconds(), default=None, help="Table III record length (s)"
+    )
     ap.add_argument(
         "--fig10-worlds",
         nargs="+",
@@ -43,7 +50,7 @@ def study_main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--quick", action="store_true", help="smoke run: one seed, the leader, one Fig. 10 world"
     )
-    ap.add_argument("--fig10-seeds", type=int, default=1)
+    ap.add_argument("--fig10-seeds", type=count(), default=1)
     ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
     add_parallel_arguments(ap)
     args = ap.parse_args(argv)
@@ -100,4 +107,4 @@ def _json(value: object) -> object:
 
 
 if __name__ == "__main__":
-    raise SystemExit(study_main())
+    run(study_main)

@@ -8,19 +8,24 @@ nice python scripts/study_hybrid.py --sweep [--seeds 10] [--ablation-seeds N] [-
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
+from pathlib import Path
 
 from lfbullet.studies import hybrid  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--seeds", type=int, default=20)
+    p = script_parser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=count(), default=20)
     p.add_argument("--worlds", nargs="+", choices=hybrid.WORLDS, default=list(hybrid.WORLDS))
     p.add_argument("--variants", nargs="+", choices=hybrid.VARIANTS, default=list(hybrid.VARIANTS))
     p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
@@ -53,4 +58,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -6,21 +6,28 @@ See lfbullet/studies/localization.py.
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
 from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import localization  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__)
+    ap = script_parser(description=__doc__)
     ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "localization.yaml"))
-    ap.add_argument("--seed", type=int, help="root seed (overrides the world's)")
+    ap.add_argument(
+        "--seed", type=count(least=0, most=2**63 - 1), help="root seed (overrides the world's)"
+    )
     ap.add_argument(
         "--out",
         help="output directory (default runs/localization; with --clean runs/localization_clean)",
@@ -38,4 +45,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -9,11 +9,16 @@ nice python scripts/study_planners.py [--seeds 10] [--workers 2] [--backend proc
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
+from pathlib import Path
 
 from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import planners  # noqa: E402
@@ -22,11 +27,13 @@ from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--seeds", type=int, default=10)
-    p.add_argument("--sweep-seeds", type=int, default=3)
+    p = script_parser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=count(), default=10)
+    p.add_argument("--sweep-seeds", type=count(least=0), default=3)
     add_parallel_arguments(p, workers=2)
-    p.add_argument("--probe-seeds", type=int, default=2, help="runs probed for convergence")
+    p.add_argument(
+        "--probe-seeds", type=count(least=0), default=2, help="runs probed for convergence"
+    )
     p.add_argument("--no-panels", action="store_true", help="skip the top-down panels")
     p.add_argument("--worlds", help="comma-separated subset of the study's worlds")
     p.add_argument(
@@ -72,4 +79,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -7,18 +7,25 @@ nice python scripts/study_pso_tuning.py [--seeds 10] [--noise] [--workers 2] [--
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, script_parser, seconds
+from scripts._support import run as run_script
+
+exit_on_interrupt(__name__)
+
+import argparse
+from pathlib import Path
 
 from lfbullet.studies.pso_tuning import SETUPS, NoiseBudget, run  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(description="PSO tuning study: Fig. 5 and noise resistance")
+    ap = script_parser(description="PSO tuning study: Fig. 5 and noise resistance")
     ap.add_argument(
         "--setups",
         nargs="*",
@@ -26,19 +33,27 @@ def _parser() -> argparse.ArgumentParser:
         choices=list(SETUPS),
         help="setups for Fig. 5 (none: skip it)",
     )
-    ap.add_argument("--seeds", type=int, default=10, help="held-back seeds per bar (>= 10)")
-    ap.add_argument("--iterations", type=int, help="Fig. 5: override the files' iterations")
-    ap.add_argument("--particles", type=int, help="Fig. 5: override the files' swarm size")
+    ap.add_argument(
+        "--seeds", type=count(least=2), default=10, help="held-back seeds per bar (>= 10)"
+    )
+    ap.add_argument("--iterations", type=count(), help="Fig. 5: override the files' iterations")
+    ap.add_argument(
+        "--particles", type=count(least=2), help="Fig. 5: override the files' swarm size"
+    )
     ap.add_argument("--noise", action="store_true", help="run the noise-resistance study")
     ap.add_argument("--noise-setup", default="flocking", choices=list(SETUPS))
-    ap.add_argument("--tuning-seeds", type=int, default=8, help="noise study: tuning seeds")
+    ap.add_argument(
+        "--tuning-seeds", type=count(least=2), default=8, help="noise study: tuning seeds"
+    )
     ap.add_argument(
         "--noise-iterations",
-        type=int,
+        type=count(),
         default=8,
         help="noise study: noise-resistant iterations (plain PSO makes twice as many)",
     )
-    ap.add_argument("--noise-particles", type=int, default=6, help="noise study swarm size")
+    ap.add_argument(
+        "--noise-particles", type=count(least=2), default=6, help="noise study swarm size"
+    )
     ap.add_argument(
         "--noise-spawn",
         choices=("random", "fixed"),
@@ -46,7 +61,7 @@ def _parser() -> argparse.ArgumentParser:
         help="noise study spawn mode (random: the noisy evaluations of the course project)",
     )
     ap.add_argument(
-        "--noise-duration", type=float, default=10.0, help="noise study world length [s]"
+        "--noise-duration", type=seconds(), default=10.0, help="noise study world length [s]"
     )
     ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
     ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
@@ -95,4 +110,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run_script(main)

@@ -8,11 +8,16 @@ nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+
+exit_on_interrupt(__name__)
+
+from pathlib import Path
 
 from lfbullet.studies import swarm  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
@@ -22,15 +27,17 @@ QUICK_DURATION_S = 2.0
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--seeds", type=int, default=10, help="seeds per variant (default 10)")
+    p = script_parser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=count(), default=10, help="seeds per variant (default 10)")
     add_parallel_arguments(p, workers=2)
     p.add_argument("--only", nargs="+", choices=EXPERIMENTS, default=(), help="experiments to run")
     p.add_argument(
-        "--acceptance-seeds", type=int, help="seeds of the worlds no figure uses (default --seeds)"
+        "--acceptance-seeds",
+        type=count(),
+        help="seeds of the worlds no figure uses (default --seeds)",
     )
     p.add_argument(
-        "--duration", type=float, help="run the figure and table runs exactly this long (s)"
+        "--duration", type=seconds(), help="run the figure and table runs exactly this long (s)"
     )
     p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))
     quick = f"smoke run: one seed, every run {QUICK_DURATION_S:g} s long"
@@ -57,4 +64,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -6,22 +6,27 @@ nice python scripts/study_tracking.py [--seeds 10] [--workers 2] [--backend proc
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
 from lfbullet.cli import run_study  # noqa: E402
 from lfbullet.studies import tracking  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = script_parser(description=__doc__.splitlines()[0])
     ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "li_chen_2005_torque.yaml"))
-    ap.add_argument("--seeds", type=int, default=10, help="seeds per controller and condition")
+    ap.add_argument("--seeds", type=count(), default=10, help="seeds per controller and condition")
     ap.add_argument("--out", default="runs/study_tracking", help="output directory")
     ap.add_argument("--controllers", nargs="+", choices=tuple(tracking.CONTROLLERS),
                     default=tuple(tracking.CONTROLLERS))  # fmt: skip
@@ -40,4 +45,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -11,13 +11,19 @@ one-line error and exit code 2; an interrupted run exits with 130.
 
 from __future__ import annotations
 
+import os
+import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 import argparse
 import signal
-import sys
 from pathlib import Path
 from types import FrameType
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 from lfbullet.tuning.run import run_tuning  # noqa: E402
@@ -39,7 +45,7 @@ class _StopFlag:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = script_parser(
         prog="tune.py", description="Tune a stack's parameters with (noise-resistant) PSO"
     )
     p.add_argument("tuning", nargs="?", help="tuning YAML file (e.g. worlds/tuning/avoidance.yaml)")
@@ -86,4 +92,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -4,12 +4,17 @@ CSV / PNG and tuned input MFs under --out (lfbullet.studies.fuzzy runs the sweep
 
 from __future__ import annotations
 
-import argparse
+import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 import time
 from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from lfbullet.studies.fuzzy import BUNDLED_TUNED, POPULATIONS, TARGETS, sweep  # noqa: E402
 from lfbullet.studies.fuzzy_report import (  # noqa: E402
@@ -21,17 +26,20 @@ from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
 def tune_main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Fuzzy-DPSO tuning sweep (Tutuko et al. 2019 Fig. 8)")
+    ap = script_parser(description="Fuzzy-DPSO tuning sweep (Tutuko et al. 2019 Fig. 8)")
     ap.add_argument("--targets", nargs="+", default=list(TARGETS), choices=list(TARGETS))
     ap.add_argument(
         "--kinds", nargs="+", default=["fuzzy", "proportional"], choices=["fuzzy", "proportional"]
     )
-    ap.add_argument("--populations", nargs="+", type=int, default=list(POPULATIONS))
-    ap.add_argument("--proportional-population", type=int, default=20)
+    ap.add_argument("--populations", nargs="+", type=count(least=2), default=list(POPULATIONS))
+    ap.add_argument("--proportional-population", type=count(least=2), default=20)
     ap.add_argument(
-        "--iterations", type=int, default=None, help="DPSO moves (default: per target, ITERATIONS)"
+        "--iterations",
+        type=count(),
+        default=None,
+        help="DPSO moves (default: per target, ITERATIONS)",
     )
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--seed", type=count(least=0, most=2**63 - 1), default=0)
     add_parallel_arguments(ap)
     ap.add_argument(
         "--out", type=Path, default=Path("runs/study_fuzzy"), help="everything is written here"
@@ -81,4 +89,4 @@ def tune_main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(tune_main())
+    run(tune_main)

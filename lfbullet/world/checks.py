@@ -37,8 +37,10 @@ _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
 _EPS = 1e-9
 
 
-def check_world(world: WorldSpec) -> None:
-    """Raise :class:`WorldError` for the first semantic problem found in ``world``."""
+def check_world(world: WorldSpec, in_code: bool = False) -> None:
+    """Raise :class:`WorldError` for the first semantic problem found in ``world``. ``in_code``
+    (a world built or changed by a program): what is only a likely slip in a file and harmless
+    in a run (a fault after the end of a shortened run) is let through."""
     _name(world.name, "name")
     check_declared_bounds(world)
     if world.seed < 0:
@@ -61,7 +63,7 @@ def check_world(world: WorldSpec) -> None:
         _check_sensors(suite, world.sim.control_hz, f"sensors.{role}")
     for role, agent in world.agents.items():
         _check_estimator(agent, world.sensors_for(role), f"agents.{role}")
-    check_faults(world)
+    check_faults(world, late_ok=in_code)
 
 
 def _non_negative(value: float, path: str) -> None:

@@ -22,20 +22,24 @@ _NEEDS: dict[str, tuple[str, ...]] = {
 _OPTIONS = ("sensor", "wheel", "factor")
 
 
-def check_faults(world: WorldSpec) -> None:
-    """Raise :class:`WorldError` for the first bad entry of ``world.faults``."""
+def check_faults(world: WorldSpec, late_ok: bool = False) -> None:
+    """Raise :class:`WorldError` for the first bad entry of ``world.faults``. ``late_ok``: a
+    fault that starts after the run ends is no error (a world file's slip, but what a program
+    gets by shortening a world's sim.duration_s)."""
     names = {r.name for r in world.robots}
     for i, fault in enumerate(world.faults):
-        _check_fault(fault, world, names, f"faults[{i}]")
+        _check_fault(fault, world, names, f"faults[{i}]", late_ok)
 
 
-def _check_fault(fault: FaultSpec, world: WorldSpec, names: set[str], path: str) -> None:
+def _check_fault(
+    fault: FaultSpec, world: WorldSpec, names: set[str], path: str, late_ok: bool = False
+) -> None:
     if fault.robot is not None and fault.robot not in names:
         raise WorldError(
             f"{path}.robot", f"no robot is named '{fault.robot}'{did_you_mean(fault.robot, names)}"
         )
     duration = world.sim.duration_s
-    if fault.start_s >= duration:
+    if fault.start_s >= duration and not late_ok:
         raise WorldError(
             f"{path}.start_s",
             f"starts at {fault.start_s:g} s, after the run ends (sim.duration_s = {duration:g})",

@@ -98,7 +98,7 @@ def checked_world(world: WorldSpec) -> WorldSpec:
         raise TypeError(f"a Simulation needs a WorldSpec (see load_world), got {kind(world)}")
     source = world.source or "<world built in code>"
     try:
-        check_world(world)
+        check_world(world, in_code=True)
         if any(r.role not in world.agents for r in world.robots):
             world = dataclasses.replace(world, agents=_with_default_agents(world))
         check_stacks(world)

@@ -1,0 +1,187 @@
+"""What every script under scripts/ shares: its argument parser and argument types, and how it
+ends on Ctrl-C or SIGTERM.
+
+The promise of README "Exit codes", for scripts: a bad option is one line and exit 2 (the
+parser's error, no usage block); NaN, infinite, zero or absurd durations and counts are bad
+options (``--duration nan`` would run forever, ``--seeds 10**9`` would allocate before any
+work); Ctrl-C or SIGTERM ends the script with exit 130 and one line, no traceback, keeping what
+it wrote — also in the first seconds, while numpy, pybullet and lfbullet import.
+
+This module uses the standard library only, because a script imports it before lfbullet::
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+
+    exit_on_interrupt(__name__)  # before the slow imports
+
+    from lfbullet.studies import swarm  # noqa: E402
+    ...
+    if __name__ == "__main__":
+        run(main)
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+
+EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # the shell's convention for a process ended by SIGINT (128 + 2)
+
+
+def _program() -> str:
+    return os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else "script"
+
+
+def _say(line: str) -> None:
+    try:
+        sys.stderr.write(f"{_program()}: {line}\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):  # stderr closed: the exit code still says it
+        pass
+
+
+def _raise_interrupt(signum, frame) -> None:  # type: ignore[no-untyped-def]
+    """SIGTERM ends the script as Ctrl-C does: a KeyboardInterrupt, so ``finally`` blocks run
+    and what the script wrote is kept (or completed, as a tuner's checkpoint is)."""
+    raise KeyboardInterrupt
+
+
+def _exit_now(signum, frame) -> None:  # type: ignore[no-untyped-def]
+    """A second Ctrl-C / SIGTERM while the script is already stopping: out at once."""
+    os._exit(EXIT_INTERRUPTED)
+
+
+def _excepthook(kind, value, tb) -> None:  # type: ignore[no-untyped-def]
+    """A KeyboardInterrupt nothing caught (Ctrl-C while modules import, before ``run``): one
+    line and exit 130 (nothing was written yet); anything else as Python reports it."""
+    if issubclass(kind, KeyboardInterrupt):
+        _say("interrupted")
+        os._exit(EXIT_INTERRUPTED)
+    sys.__excepthook__(kind, value, tb)
+
+
+def exit_on_interrupt(module_name: str) -> None:
+    """Make Ctrl-C and SIGTERM end this script with exit 130 and one line, from now on —
+    call it first thing, before the slow imports. Does nothing unless ``module_name`` is
+    ``"__main__"`` (a test that loads a script to call its main keeps its own handlers)."""
+    if module_name != "__main__":
+        return
+    signal.signal(signal.SIGTERM, _raise_interrupt)
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:  # a background job keeps ignoring
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    sys.excepthook = _excepthook
+
+
+def _started_as_a_script() -> bool:
+    """Whether the running program is a script of this folder (not a test importing one)."""
+    main_file = getattr(sys.modules.get("__main__"), "__file__", None) or ""
+    here = os.path.dirname(os.path.abspath(__file__))
+    return os.path.dirname(os.path.abspath(main_file)) == here
+
+
+# At once, before this module's own imports: the window a Ctrl-C lands in unhandled is only
+# the interpreter's start and the script's first lines.
+if _started_as_a_script():
+    exit_on_interrupt("__main__")
+
+import argparse  # noqa: E402
+import math  # noqa: E402
+from collections.abc import Callable  # noqa: E402
+from typing import NoReturn  # noqa: E402
+
+MAX_COUNT = 100_000  # seeds, runs, particles, iterations: far above any study, far below a hang
+MAX_SECONDS = 1e6  # about 11.6 days of simulated time
+
+
+def _usage_errors() -> tuple[type[BaseException], ...]:
+    """lfbullet's one-line bad-input errors, once lfbullet is imported (never imports it)."""
+    errors: list[type[BaseException]] = []
+    for module, name in (
+        ("lfbullet.world.errors", "WorldError"),
+        ("lfbullet.system.parallel", "RayClusterError"),
+        ("lfbullet.system.run_lock", "RunDirBusy"),
+    ):
+        loaded = sys.modules.get(module)
+        if loaded is not None and hasattr(loaded, name):
+            errors.append(getattr(loaded, name))
+    return tuple(errors)
+
+
+def run(main: Callable[[], int | None]) -> NoReturn:
+    """``sys.exit(main())``, ending as the README promises: Ctrl-C or SIGTERM → ``interrupted``
+    and exit 130; a bad world file, an unreachable Ray cluster or a busy output folder that
+    ``main`` did not report itself → one line and exit 2; stdout closed early (``| head``) →
+    exit 0."""
+    try:
+        code = main()
+    except KeyboardInterrupt:
+        signal.signal(signal.SIGINT, _exit_now)
+        signal.signal(signal.SIGTERM, _exit_now)
+        _say("interrupted (what was written is kept)")
+        code = EXIT_INTERRUPTED
+    except BrokenPipeError:
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keep interpreter shutdown quiet
+        code = 0
+    except Exception as error:
+        if not isinstance(error, _usage_errors()):
+            raise
+        _say(" ".join(str(error).split()))
+        code = EXIT_USAGE
+    sys.exit(code)
+
+
+class ScriptParser(argparse.ArgumentParser):
+    """argparse with one-line errors: ``prog: --seeds: must be at least 1, got 0 (see --help)``
+    and exit 2, no usage block."""
+
+    def error(self, message: str) -> NoReturn:
+        text = " ".join(message.split())
+        self.exit(EXIT_USAGE, f"{self.prog}: {text} (see {self.prog} --help)\n")
+
+
+def script_parser(description: str, prog: str | None = None) -> ScriptParser:
+    """The parser of a script (its one-line errors, its ``--help`` from ``description``)."""
+    return ScriptParser(description=description, prog=prog)
+
+
+def count(least: int = 1, most: int = MAX_COUNT) -> Callable[[str], int]:
+    """An argparse type: a whole number in [least, most] (seeds, runs, particles, iterations).
+    ``nan``, ``inf``, ``1.5``, ``0`` (for least 1) and ``10**9`` are usage errors."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text.strip())
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+        if value < least:
+            raise argparse.ArgumentTypeError(f"must be at least {least}, got {value}")
+        if value > most:
+            raise argparse.ArgumentTypeError(f"must be at most {most}, got {value}")
+        return value
+
+    parse.__name__ = "count"  # argparse names the type in "invalid count value"
+    return parse
+
+
+def seconds(most: float = MAX_SECONDS) -> Callable[[str], float]:
+    """An argparse type: a finite duration in seconds, > 0 and at most ``most``. ``nan`` (which
+    compares false with every bound and so ran forever), ``inf``, ``0`` and ``-1`` are usage
+    errors."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected seconds, got {text!r}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"expected a finite number of seconds, got {text!r}")
+        if value <= 0:
+            raise argparse.ArgumentTypeError(f"must be more than 0 s, got {value:g}")
+        if value > most:
+            raise argparse.ArgumentTypeError(f"must be at most {most:g} s, got {value:g}")
+        return value
+
+    parse.__name__ = "seconds"
+    return parse
