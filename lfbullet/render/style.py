@@ -7,6 +7,7 @@ when writing files.
 from __future__ import annotations
 
 import contextlib
+import unicodedata
 from collections.abc import Iterator
 
 import cv2
@@ -48,6 +49,58 @@ def lighter(color: Color, amount: float = 0.5) -> Color:
     return r, g, b
 
 
+MAX_LABEL_CHARS = 2000  # far more than any picture shows; a megabyte description is cut here
+
+# Characters OpenCV's Hershey fonts lack whose ASCII spelling reads the same (NFKD then does
+# the accents: é -> e, ﬁ -> fi, ² -> 2). Greek letters are spelled out, as in a formula.
+_ASCII_SPELLING = str.maketrans(
+    {
+        "ß": "ss", "æ": "ae", "Æ": "AE", "ø": "o", "Ø": "O", "œ": "oe", "Œ": "OE", "đ": "d",
+        "Đ": "D", "ł": "l", "Ł": "L", "þ": "th", "Þ": "Th", "ð": "d", "Ð": "D", "ı": "i",
+        "–": "-", "—": "-", "‒": "-", "−": "-", "‐": "-", "‑": "-", "‘": "'", "’": "'",
+        "‚": ",", "“": '"', "”": '"', "„": '"', "«": '"', "»": '"', "‹": "<", "›": ">",
+        "…": "...", "•": "*", "·": ".", "×": "x", "÷": "/", "±": "+/-", "≤": "<=", "≥": ">=",
+        "≠": "!=", "≈": "~", "→": "->", "←": "<-", "↔": "<->", "⇒": "=>", "°": " deg",
+        "µ": "u", "€": "EUR", "£": "GBP", "¥": "JPY", "©": "(c)", "®": "(R)", "™": "TM",
+        "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "Δ": "Delta", "ε": "eps",
+        "θ": "theta", "λ": "lambda", "μ": "mu", "π": "pi", "σ": "sigma", "Σ": "Sigma",
+        "τ": "tau", "φ": "phi", "ψ": "psi", "ω": "omega", "Ω": "Omega",
+    }
+)  # fmt: skip
+
+
+def drawable(label: object) -> str:
+    """``label`` as OpenCV can draw it: printable ASCII only, and never more than
+    :data:`MAX_LABEL_CHARS`.
+
+    OpenCV's Hershey fonts know ASCII only, and cv2.getTextSize crashes the process (SIGSEGV)
+    on a string Python cannot encode to UTF-8 — a lone UTF-16 surrogate such as the ``"\\ud800"``
+    a YAML escape gives. So every label goes through here: accented and other letters with an
+    ASCII spelling are drawn readable (``Größe`` -> ``Grosse``, ``é`` -> ``e``, ``ω`` ->
+    ``omega``, ``–`` -> ``-``), line breaks, tabs and control characters as spaces, and
+    whatever is left (``日本``, a surrogate) as ``?``. results.json keeps the original text.
+    """
+    value = str(label)
+    if len(value) > MAX_LABEL_CHARS:
+        value = value[: MAX_LABEL_CHARS - 3] + "..."
+    if value.isascii() and value.isprintable():
+        return value
+    out = []
+    for ch in value.translate(_ASCII_SPELLING):
+        if ch.isascii():
+            out.append(ch if ch.isprintable() else " ")
+            continue
+        if 0xD800 <= ord(ch) <= 0xDFFF:  # a lone surrogate: no character at all
+            out.append("?")
+            continue
+        if unicodedata.category(ch) in ("Zs", "Zl", "Zp", "Cc"):
+            out.append(" ")
+            continue
+        base = unicodedata.normalize("NFKD", ch).encode("ascii", "ignore").decode("ascii")
+        out.append(base if base and base.isprintable() else "?")
+    return "".join(out)
+
+
 def text(
     image: np.ndarray,
     label: str,
@@ -59,10 +112,11 @@ def text(
 ) -> None:
     """Antialiased text with its baseline-left corner at ``org``; a halo keeps it legible.
 
-    OpenCV's Hershey fonts are ASCII only; other characters are shown as '?'. Text that would
-    run off the image is reported to :func:`clipped_text` recorders (figures must fit).
+    OpenCV's Hershey fonts are ASCII only: the label is drawn in its :func:`drawable` form. Text
+    that would run off the image is reported to :func:`clipped_text` recorders (figures must
+    fit).
     """
-    label = label.encode("ascii", "replace").decode("ascii")
+    label = drawable(label)
     if _CLIP_RECORDERS:
         (w, h), base = cv2.getTextSize(label, FONT, scale, thickness + (2 if halo else 0))
         x, y = org
@@ -115,7 +169,7 @@ def wrap(label: str, max_width: int, scale: float, thickness: int = 1) -> list[s
 
 def text_size(label: str, scale: float = 0.45, thickness: int = 1) -> tuple[int, int]:
     """(width, height) in pixels of ``label`` drawn by :func:`text`."""
-    (w, h), _ = cv2.getTextSize(label, FONT, scale, thickness)
+    (w, h), _ = cv2.getTextSize(drawable(label), FONT, scale, thickness)
     return w, h
 
 
