@@ -58,7 +58,8 @@ class FlockerParams(FlockingParams):
     "flocking",
     FlockerParams,
     doc="Reynolds flocking + migration, Braitenberg avoidance by motor schema",
-)
+    needs=("range_bearing", "team"),
+)  # needs: hears its flock mates' pings, and has mates
 class Flocker(Agent):
     def __init__(self, context: AgentContext, params: FlockerParams) -> None:
         super().__init__(context, params)

@@ -41,7 +41,8 @@ def _lost() -> AgentOutput:
     "laplacian_follower",
     LaplacianFollowerParams,
     doc="formation follower: Laplacian consensus on range and bearing; Braitenberg subsumption",
-)
+    needs=("range_bearing", "team_leader"),
+)  # needs: hears its graph neighbours' pings, its team's leader among them
 class LaplacianFollower(SubsumedAgent):
     def __init__(self, context: AgentContext, params: LaplacianFollowerParams) -> None:
         super().__init__(context, params)
@@ -64,7 +65,8 @@ class LaplacianFollower(SubsumedAgent):
     "mataric_follower",
     MataricFollowerParams,
     doc="formation follower: Mataric friend law (P, PI, NPI); Braitenberg subsumption",
-)
+    needs=("range_bearing", "team_leader"),
+)  # needs: hears its friend's pings; its friend chain ends at its team's leader
 class MataricFollower(SubsumedAgent):
     def __init__(self, context: AgentContext, params: MataricFollowerParams) -> None:
         super().__init__(context, params)

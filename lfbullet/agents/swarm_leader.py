@@ -61,7 +61,8 @@ def _oncoming(ping: RangeBearing | None, within: float) -> bool:
     "swarm_leader",
     SwarmLeaderParams,
     doc="formation leader: migrates to the team goal on its estimate; Braitenberg subsumption",
-)
+    needs=("team_goal", "leads"),
+)  # needs: a goal to migrate to (it idles without); one leader per team
 class SwarmLeader(SubsumedAgent):
     def __init__(self, context: AgentContext, params: SwarmLeaderParams) -> None:
         super().__init__(context, params)

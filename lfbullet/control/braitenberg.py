@@ -14,6 +14,7 @@ import numpy as np
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import RangeScan, WheelCommand
 
+IR_SENSORS = 8  # the e-puck's ps0..ps7 (sensors.ROLE.ir, preset epuck)
 COURSE_WEIGHTS = (17, 29, 34, 10, 8, -38, -56, -76, -72, -58, -36, 8, 10, 36, 28, 18)
 
 
@@ -34,6 +35,15 @@ class BraitenbergParams:
     )
     max_intensity: float = spec_field(4095.0, doc="IR reading at contact", ge=0.0)
     falloff_m: float = spec_field(0.012, doc="IR intensity e-folding distance", unit="m", gt=0.0)
+
+    def __post_init__(self) -> None:
+        # Two weights per IR sensor (right wheel, then left): a vector of another length would
+        # only fail at the first tick that sees something (a shape error, exit 1).
+        if len(self.weights) != 2 * IR_SENSORS:
+            raise ValueError(
+                f"weights: needs {2 * IR_SENSORS} numbers (right wheel from ps0..ps7, then left "
+                f"wheel from ps0..ps7), got {len(self.weights)}"
+            )
 
 
 def ir_intensity(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:

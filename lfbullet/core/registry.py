@@ -42,6 +42,11 @@ NEEDS = {
     "ring": "a ranging ring on the role's robots",
     "ir": "an IR ring on the role's robots",
     "leader": "exactly one robot with role leader",
+    "range_bearing": "a range_bearing sensor on the role's robots (it hears its mates' pings)",
+    "team": "each of the role's robots in a team (formation.teams)",
+    "team_leader": "each of the role's robots in a formation team led by another robot",
+    "team_goal": "a goal for each of the role's robots: its team's goal, or the world's",
+    "leads": "each of the role's robots the leader of its team, if it is in one",
 }
 
 _STACKS: dict[str, StackInfo] = {}

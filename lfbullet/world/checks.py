@@ -272,22 +272,29 @@ def _check_drives(world: WorldSpec) -> None:
 
 
 def _check_goal(world: WorldSpec) -> None:
-    goal = world.goal
-    if goal is None:
-        return
+    if world.goal is not None:
+        _check_reachable_point(world, world.goal.position, "goal.position")
+    teams = world.formation.teams if world.formation else ()
+    for k, team in enumerate(teams):
+        if team.goal is not None:
+            _check_reachable_point(world, team.goal, f"formation.teams[{k}].goal")
+
+
+def _check_reachable_point(world: WorldSpec, point: tuple[float, float], path: str) -> None:
+    """A goal inside the arena and outside every static obstacle."""
     half = 0.5 * np.asarray(world.arena.size)
-    position = np.asarray(goal.position)
+    position = np.asarray(point)
     if (np.abs(position) > half).any():
         raise WorldError(
-            "goal.position",
-            f"{_xy(goal.position)} is outside the arena (x within ±{half[0]:g} m, "
+            path,
+            f"{_xy(point)} is outside the arena (x within ±{half[0]:g} m, "
             f"y within ±{half[1]:g} m)",
         )
     for k, obstacle in enumerate(world.obstacles):
         if obstacle.motion is None and clearance(position[None, :], obstacle)[0] <= 0:
             raise WorldError(
-                "goal.position",
-                f"{_xy(goal.position)} is inside obstacles[{k}] (a {obstacle.shape} at "
+                path,
+                f"{_xy(point)} is inside obstacles[{k}] (a {obstacle.shape} at "
                 f"{_xy(start_center(obstacle))})",
             )
 
@@ -305,7 +312,8 @@ def _check_formation(world: WorldSpec) -> None:
             "formation", f"needs at most one robot with role leader, found {len(leaders)}"
         )
     # Without a leader role the team elects its leader on board: every robot has a slot in the
-    # formation's frame, and slots must be a robot diameter apart.
+    # formation's frame. Slots (the leader's at the origin) must be a robot diameter apart: two
+    # followers given one slot would fight over it for the whole run.
     names = {r.name for r in world.robots}
     taken: dict[str, tuple[float, float]] = {"the leader": (0.0, 0.0)} if leaders else {}
     for name, offset in formation.offsets.items():
@@ -319,8 +327,7 @@ def _check_formation(world: WorldSpec) -> None:
                 raise WorldError(
                     path, f"{_xy(offset)} is closer to {other} than one robot diameter"
                 )
-        if not leaders:
-            taken[f"'{name}'s slot"] = offset
+        taken[f"'{name}'s slot"] = offset
 
 
 def _check_sensors(suite: SensorSuiteSpec, control_hz: int, path: str) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 from lfbullet.core.registry import stacks
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import WorldSpec
+from lfbullet.world.teams import team_goal, team_of
 
 DEFAULT_SLOT_M = (-0.15, 0.0)  # formation_follower's slot when the formation gives it none
 
@@ -49,6 +50,57 @@ def check_stacks(world: WorldSpec) -> None:
                 where,
                 f"'{agent.stack}' follows the one robot with role leader, found {found}",
             )
+        if "range_bearing" in wanted and suite.range_bearing is None:
+            raise WorldError(
+                f"sensors.{role}.range_bearing",
+                f"'{agent.stack}' ({where}) steers by its mates' range-and-bearing pings, but "
+                f"role '{role}' has no range_bearing sensor (add range_bearing: {{}})",
+            )
+        _check_team_needs(world, role, agent.stack, wanted)
+
+
+def _check_team_needs(world: WorldSpec, role: str, stack: str, wanted: tuple[str, ...]) -> None:
+    """The team needs of ``stack``, robot by robot of ``role`` (issue 25: set-ups that ran with
+    exit 0 and did nothing sensible: a follower with no team leader to follow, two leaders in
+    one team, a leader with no goal anywhere)."""
+    if not {"team", "team_leader", "team_goal", "leads"} & set(wanted):
+        return
+    teams = world.formation.teams if world.formation else ()
+    for i, robot in enumerate(world.robots):
+        if robot.role != role:
+            continue
+        team = team_of(world, robot.name)
+        k = teams.index(team) if team is not None else -1
+        where = f"formation.teams[{k}]" if team is not None else f"robots[{i}]"
+        if team is None and ("team" in wanted or "team_leader" in wanted):
+            raise WorldError(
+                where,
+                f"'{robot.name}' runs '{stack}' (agents.{role}.stack), which needs a team, but it "
+                "is in none of formation.teams",
+            )
+        if team is not None and "team_leader" in wanted and team.leader in (None, robot.name):
+            why = "has no leader" if team.leader is None else "is led by this robot itself"
+            raise WorldError(
+                f"{where}.leader",
+                f"'{robot.name}' runs the follower '{stack}' (agents.{role}.stack), but team "
+                f"'{team.name}' {why}: name its leader, a robot running a leader stack",
+            )
+        if team is not None and "leads" in wanted and team.leader != robot.name:
+            led = f"is led by '{team.leader}'" if team.leader else "is a leaderless flock"
+            raise WorldError(
+                f"{where}.leader",
+                f"'{robot.name}' runs the leader '{stack}' (agents.{role}.stack), but its team "
+                f"'{team.name}' {led}: one leader per team",
+            )
+        if "team_goal" in wanted:
+            goal = team_goal(world, team)[0] if team is not None else None
+            if goal is None and world.goal is None:
+                raise WorldError(
+                    f"{where}.goal" if team is not None else "goal",
+                    f"'{robot.name}' runs '{stack}' (agents.{role}.stack), which migrates to a "
+                    "goal, but neither its team nor the world has one (add goal: [x, y] to the "
+                    "team, or goal: {position: [x, y]})",
+                )
 
 
 def world_warnings(world: WorldSpec) -> tuple[str, ...]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE
+from lfbullet.core.robot_model import EPUCK
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import TeamSpec, WorldSpec
@@ -95,6 +96,7 @@ def _check_formation_team(world: WorldSpec, team: TeamSpec, path: str) -> None:
             raise WorldError(
                 f"{path}.slots", f"follower '{name}' has no slot (its place relative to the leader)"
             )
+    _distinct_slots(team, path)
     if team.edges:
         _connected(team, path)
     for name in followers:
@@ -110,6 +112,23 @@ def _check_formation_team(world: WorldSpec, team: TeamSpec, path: str) -> None:
         if name == team.leader:
             raise WorldError(f"{path}.friends.{name}", "the leader follows no friend")
         _friend_chain(team, name, f"{path}.friends.{name}")
+
+
+def _distinct_slots(team: TeamSpec, path: str) -> None:
+    """Slots (the leader's at the origin) a robot diameter apart: two followers given one slot
+    would push each other for the whole run."""
+    diameter = 2 * EPUCK.body_radius_m
+    taken: list[tuple[str, tuple[float, float]]] = [(f"the leader '{team.leader}'", (0.0, 0.0))]
+    for name, slot in team.slots.items():
+        for other, theirs in taken:
+            gap = math.dist(slot, theirs)
+            if gap < diameter:
+                raise WorldError(
+                    f"{path}.slots.{name}",
+                    f"({slot[0]:g}, {slot[1]:g}) is {gap:.3g} m from the slot of {other}, less "
+                    f"than one robot diameter ({diameter:g} m): give each follower its own place",
+                )
+        taken.append((f"'{name}'", slot))
 
 
 def _connected(team: TeamSpec, path: str) -> None:

@@ -35,6 +35,7 @@ formation:
 agents:
   leader: {stack: swarm_leader}
   follower: {stack: laplacian_follower}
+sensors: {follower: {range_bearing: {}}}  # the followers' laws steer by mates' pings
 """
 FILE = "worlds/team.yaml"
 
