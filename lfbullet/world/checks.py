@@ -287,8 +287,7 @@ def _check_reachable_point(world: WorldSpec, point: tuple[float, float], path: s
     if (np.abs(position) > half).any():
         raise WorldError(
             path,
-            f"{_xy(point)} is outside the arena (x within ±{half[0]:g} m, "
-            f"y within ±{half[1]:g} m)",
+            f"{_xy(point)} is outside the arena (x within ±{half[0]:g} m, y within ±{half[1]:g} m)",
         )
     for k, obstacle in enumerate(world.obstacles):
         if obstacle.motion is None and clearance(position[None, :], obstacle)[0] <= 0:
