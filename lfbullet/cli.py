@@ -252,7 +252,7 @@ def run_world(args: argparse.Namespace) -> int:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise UsageError(f"--out: cannot create {out_dir}: {error.strerror}") from error
-    with RunDirLock(out_dir):
+    with RunDirLock(out_dir, kind="run"):  # never into a tuning's folder (issue 25)
         return _run_locked(args, world, world_file, settings, out_dir)
 
 

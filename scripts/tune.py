@@ -25,14 +25,17 @@ import signal
 from pathlib import Path
 from types import FrameType
 
-from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
-from lfbullet.tuning.run import run_tuning  # noqa: E402
-from lfbullet.tuning.session import finish_run, interrupted_line, open_run  # noqa: E402
-from lfbullet.world import WorldError  # noqa: E402
+from lfbullet.system.parallel import RayClusterError, add_parallel_arguments, resolve_workers
+from lfbullet.system.run_lock import RunDirBusy
+from lfbullet.tuning.run import TuningFailed, run_tuning
+from lfbullet.tuning.session import finish_run, interrupted_line, open_run
+from lfbullet.tuning.spec import tuning_estimate
+from lfbullet.world import WorldError
 
 
 class _StopFlag:
-    """First Ctrl-C: finish the iteration, then stop; second: abort at once."""
+    """First Ctrl-C (or SIGTERM): finish the iteration, then stop; second: abort at once (the
+    checkpoint of the last finished iteration is kept either way)."""
 
     def __init__(self) -> None:
         self.requested = False
@@ -41,7 +44,9 @@ class _StopFlag:
         if self.requested:
             raise KeyboardInterrupt
         self.requested = True
-        print("\nstopping after this iteration (Ctrl-C again to abort)", file=sys.stderr)
+        print(
+            "\nstopping after this iteration (Ctrl-C again to abort)", file=sys.stderr, flush=True
+        )
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -61,12 +66,27 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        tuning, out = open_run(args.tuning, args.resume, args.out, args.quick)
-    except (WorldError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        tuning, out, lock = open_run(args.tuning, args.resume, args.out, args.quick)
+    except (WorldError, RunDirBusy, OSError) as exc:
+        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
+    try:  # the lock is held to the end: a second tune.py into this --out is refused
+        return _tune(args, tuning, out)
+    finally:
+        lock.__exit__(None, None, None)
+
+
+def _tune(args, tuning, out: Path) -> int:  # noqa: ANN001
+    simulations, core_s = tuning_estimate(tuning)
+    workers = resolve_workers(args.workers) if args.backend == "process" else args.workers or 1
+    print(
+        f"{tuning.spec.name}: about {simulations} simulations, {core_s / 3600:.2g} h of one core "
+        f"(estimate; {args.backend}, {workers} worker(s)) into {out}",
+        file=sys.stderr,
+        flush=True,
+    )
     flag = _StopFlag()
-    previous = signal.signal(signal.SIGINT, flag)
+    previous = {s: signal.signal(s, flag) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
         outcome = run_tuning(
             tuning,
@@ -76,11 +96,18 @@ def main(argv: list[str] | None = None) -> int:
             resume=args.resume is not None,
             stop=lambda: flag.requested,
         )
-    except WorldError as exc:  # e.g. no free random spawn
-        print(f"error: {exc}", file=sys.stderr)
+    except (WorldError, RayClusterError) as exc:  # a bad checkpoint, no free random spawn, ...
+        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
+    except TuningFailed as exc:
+        print(f"error: {tuning.spec.name}: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:  # a second Ctrl-C / SIGTERM: the last checkpoint is kept
+        print(f"error: aborted; resume with: scripts/tune.py --resume {out}", file=sys.stderr)
+        return 130
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
     if not outcome.finished:
         print(interrupted_line(tuning, out, outcome), file=sys.stderr)
         return 130

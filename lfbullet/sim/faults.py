@@ -7,7 +7,13 @@ The loop asks this layer, each control tick, what the faults change (docs/hybrid
   counts), a ``radio_blackout`` empties the inbox, a removed robot observes nothing;
 - on what its motors do (:meth:`FaultLayer.wheels`): ``motor_failure`` stops both wheels,
   ``wheel_failure`` scales one wheel's commanded speed (0: stuck), ``speed_limit`` scales both
-  wheels down together (the arc is kept) so neither exceeds a share of the top speed;
+  wheels down together (the arc is kept) so neither exceeds a share of the top speed. On a
+  robot with ``drive: torque`` (its commands are torques) the same faults act on the torques:
+  a stopped or stuck wheel is braked (a torque up to the motor bound against its turning), a
+  weakened wheel gets ``factor`` of its torque, and ``speed_limit`` is the battery's sagging
+  back-EMF limit: the driving torque falls linearly to zero as the wheel reaches the capped
+  speed, τ ← τ·max(0, 1 − |ω|/ω_cap) while τ drives the wheel the way it turns (braking is not
+  limited), and a wheel already faster than ω_cap is braked back to it;
 - on the radio (:meth:`FaultLayer.can_send`): a blacked-out or removed robot sends nothing;
 - on the world (:meth:`FaultLayer.removals`): ``robot_removed`` takes the body out.
 
@@ -27,6 +33,7 @@ from lfbullet.core.types import EncoderReading, Observation
 from lfbullet.world.spec import FaultSpec, WorldSpec
 
 _EPS = 1e-9
+BRAKE_RAMP_RAD_S = 12.0  # braking torque = bound × ω / this: a damper the 20 Hz loop holds steady
 
 
 class FaultLayer:
@@ -49,6 +56,10 @@ class FaultLayer:
         self._held: list[EncoderReading | None] = [None] * n
         self._now = np.zeros(f, dtype=bool)
         self._masks: dict[tuple[str, str | None, Any], np.ndarray] = {}  # this tick's, by query
+        self._torque = np.array([r.drive == "torque" for r in world.robots], dtype=bool)
+        self._motor_kinds = np.isin(self._kind, ["motor_failure", "wheel_failure", "speed_limit"])
+        self._angles: np.ndarray | None = None  # wheel angles at the previous call (torque)
+        self._t = 0.0
 
     def begin_tick(self, t: float) -> None:
         """Evaluate which faults are active during the control tick starting at ``t``."""
@@ -103,8 +114,21 @@ class FaultLayer:
     def can_send(self, index: int) -> bool:
         return not (self._removed[index] or self._robots("radio_blackout")[index])
 
-    def wheels(self, left: np.ndarray, right: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The wheel speeds (rad/s, all robots) the motors deliver for the commanded ones."""
+    def wheels(
+        self,
+        left: np.ndarray,
+        right: np.ndarray,
+        wheel_angles: np.ndarray | None = None,
+        t: float = 0.0,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The wheel speeds (rad/s, all robots) the motors deliver for the commanded ones — or,
+        for torque-driven robots, the torques (N m). ``wheel_angles`` (N, 2) at sim time ``t``
+        (the tick's truth) give the torque-driven wheels' speeds."""
+        torque = self._torque
+        if torque.any() and self.faults:
+            speeds = self._wheel_speeds(wheel_angles, t)
+            if (self._now & self._motor_kinds).any():
+                return self._torques(left, right, speeds)
         wheels = np.column_stack([left, right]).astype(float)
         for k in np.flatnonzero(self._now & (self._kind == "wheel_failure")):
             fault = self.faults[k]
@@ -116,6 +140,56 @@ class FaultLayer:
             wheels[self._hits[k]] *= scale[self._hits[k], None]
         wheels[self._robots("motor_failure") | self._removed] = 0.0
         return wheels[:, 0], wheels[:, 1]
+
+    def _wheel_speeds(self, angles: np.ndarray | None, t: float) -> np.ndarray:
+        """(N, 2) wheel speeds (rad/s) from the change of the wheel angles since the last call."""
+        if angles is None:
+            return np.zeros((self._n, 2))
+        angles = np.asarray(angles, dtype=float)
+        previous, dt = self._angles, t - self._t
+        self._angles, self._t = angles.copy(), t
+        if previous is None or dt <= _EPS:
+            return np.zeros_like(angles)
+        turned = np.remainder(angles - previous + np.pi, 2 * np.pi) - np.pi  # angles may wrap
+        return turned / dt
+
+    def _torques(
+        self, left: np.ndarray, right: np.ndarray, speeds: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Commands with the motor faults applied: speeds for velocity-driven robots (as in
+        :meth:`wheels`), torques for torque-driven ones (see the module docstring)."""
+        command = np.column_stack([left, right]).astype(float)
+        torque = self._torque
+        limit = EPUCK.max_wheel_torque_nm
+        # Brake: the most the motor can give against the turning, ramped in near standstill.
+        brake = -limit * np.clip(speeds / BRAKE_RAMP_RAD_S, -1.0, 1.0)
+        stuck = np.zeros_like(command, dtype=bool)
+        for k in np.flatnonzero(self._now & (self._kind == "wheel_failure")):
+            fault = self.faults[k]
+            side = 0 if fault.wheel == "left" else 1
+            command[self._hits[k], side] *= fault.factor
+            if fault.factor == 0.0:
+                stuck[self._hits[k] & torque, side] = True
+        for k in np.flatnonzero(self._now & (self._kind == "speed_limit")):
+            hit = self._hits[k]
+            cap = float(self.faults[k].factor) * EPUCK.max_wheel_speed
+            peak = np.max(np.abs(command), axis=1)
+            scale = np.where(peak > cap, cap / np.maximum(peak, _EPS), 1.0)
+            velocity = hit & ~torque
+            command[velocity] *= scale[velocity, None]
+            driving = (command * speeds > 0) & (hit & torque)[:, None]
+            back_emf = np.clip(1.0 - np.abs(speeds) / max(cap, _EPS), 0.0, 1.0)
+            command = np.where(driving, command * back_emf, command)
+            # Past the cap (it was faster when the fault began, or rolls downhill) the motor
+            # brakes back to it, as a motor driven past its no-load speed does.
+            over = np.clip((np.abs(speeds) - cap) / BRAKE_RAMP_RAD_S, 0.0, 1.0)
+            slowing = -limit * np.sign(speeds) * over
+            command = np.where((hit & torque)[:, None] & (over > 0), slowing, command)
+        stopped = self._robots("motor_failure") | self._removed
+        stuck |= (stopped & torque)[:, None]
+        command[stopped & ~torque] = 0.0
+        command = np.where(stuck, brake, command)
+        return command[:, 0], command[:, 1]
 
 
 def fault_log(faults: tuple[FaultSpec, ...]) -> list[dict[str, Any]]:

@@ -242,6 +242,8 @@ class Simulation:
         left, right = self.faults.wheels(
             np.array([o.command.left for o in outputs]),
             np.array([o.command.right for o in outputs]),
+            truth.wheel_angles,
+            self.t,
         )
         engine.apply_commands(
             [

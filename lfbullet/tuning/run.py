@@ -34,6 +34,7 @@ import numpy as np
 
 from lfbullet.pso.swarm import Swarm
 from lfbullet.results.document import atomic_write
+from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.system.parallel import Backend, TaskFailure, evaluate
 from lfbullet.system.progress import ProgressLine, clock
 from lfbullet.tuning.encode import Evaluation, random_spawn, run_evaluation, split_role
@@ -231,18 +232,126 @@ def save_checkpoint(out: Path, tuning: Tuning, swarm: Swarm, state: TuningState)
     atomic_write(out / CHECKPOINT, json.dumps(data))
 
 
+MAX_CHECKPOINT_BYTES = 200_000_000  # 1000 particles x 10^4 numbers, as JSON, with room
+
+
+class TuningFailed(RuntimeError):
+    """Every simulation of a round failed (or the result is not a number): nothing was learnt,
+    no tuned file is written; ``str()`` is one line."""
+
+
 def load_checkpoint(out: Path, tuning: Tuning, swarm: Swarm) -> TuningState:
-    """The state saved in ``out``; WorldError if it belongs to another tuning or version."""
+    """The state saved in ``out``, checked before anything is resumed from it: WorldError (one
+    line naming the file) for a checkpoint that cannot be read, is truncated or not a JSON
+    object, belongs to another tuning or version, or holds arrays of the wrong shape, NaN or
+    values no run writes."""
     path = out / CHECKPOINT
-    data = json.loads(path.read_text(encoding="utf-8"))
+    try:
+        text = read_limited_text(path, MAX_CHECKPOINT_BYTES)
+    except UnreadableFile as exc:
+        raise WorldError("", str(exc), str(path)) from None
+    try:
+        data = json.loads(text, parse_constant=_no_nan)
+    except (json.JSONDecodeError, ValueError) as exc:
+        why = f"{exc.msg} at line {exc.lineno}" if isinstance(exc, json.JSONDecodeError) else exc
+        raise _bad(path, f"truncated or not JSON ({why})") from None
+    if not isinstance(data, dict):
+        raise _bad(path, f"the top level is {type(data).__name__}, not an object")
     if data.get("version") != CHECKPOINT_VERSION or data.get("tuning") != fingerprint(tuning):
         raise WorldError(
             "",
             "was written by a different tuning (settings or world changed): start anew",
             str(path),
         )
-    swarm.restore(data["swarm"])
-    return TuningState(**data["state"])
+    swarm_state, state = data.get("swarm"), data.get("state")
+    if not isinstance(swarm_state, dict) or not isinstance(state, dict):
+        raise _bad(path, "'swarm' and 'state' must be objects")
+    _check_swarm_state(path, swarm, swarm_state)
+    checked = _check_state(path, tuning, state)
+    try:
+        swarm.restore(swarm_state)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise _bad(path, f"swarm: {type(exc).__name__}: {exc}") from None
+    return checked
+
+
+def _no_nan(constant: str) -> float:
+    if constant == "NaN":
+        raise ValueError("it holds NaN")
+    return float(constant)  # Infinity: an unevaluated or failed personal best
+
+
+def _bad(path: Path, why: str) -> WorldError:
+    return WorldError(
+        "", f"is not a usable checkpoint: {why}; start anew (or restore a good copy)", str(path)
+    )
+
+
+def _check_swarm_state(path: Path, swarm: Swarm, state: dict) -> None:
+    for key in swarm._ARRAYS:
+        expected = getattr(swarm, key)
+        try:
+            value = np.asarray(state[key], dtype=float)
+        except KeyError:
+            raise _bad(path, f"swarm.{key} is missing") from None
+        except (TypeError, ValueError):
+            raise _bad(path, f"swarm.{key} is not an array of numbers") from None
+        if value.shape != expected.shape:
+            raise _bad(path, f"swarm.{key} has shape {value.shape}, expected {expected.shape}")
+        finite_only = key in ("x", "v", "pbest", "gbest", "_pbest_count")
+        if (finite_only and not np.isfinite(value).all()) or np.isnan(value).any():
+            raise _bad(path, f"swarm.{key} holds NaN or infinite values")
+        if key == "_pbest_count" and ((value < 0).any() or (value != np.round(value)).any()):
+            raise _bad(path, "swarm._pbest_count must hold whole numbers >= 0")
+    for key in swarm._SCALARS:
+        scalar = state.get(key)
+        kind = type(getattr(swarm, key))
+        if kind in (int, float) and (
+            isinstance(scalar, bool) or not isinstance(scalar, int | float) or math.isnan(scalar)
+        ):
+            raise _bad(path, f"swarm.{key} must be a number, got {scalar!r:.40}")
+        if kind is int and (not isinstance(scalar, int) or scalar < -1):
+            raise _bad(path, f"swarm.{key} must be a whole number, got {scalar!r:.40}")
+    if not isinstance(state.get("rng"), dict):
+        raise _bad(path, "swarm.rng must be the generator's state (an object)")
+
+
+def _check_state(path: Path, tuning: Tuning, state: dict) -> TuningState:
+    names = {f.name for f in dataclasses.fields(TuningState)}
+    if set(state) != names:
+        odd = sorted(set(state) ^ names)
+        raise _bad(path, f"state has unknown or missing keys {odd}")
+    rounds = total_rounds(tuning)
+    for key in ("round", "evaluations", "simulations", "failures"):
+        value = state[key]
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise _bad(path, f"state.{key} must be a whole number >= 0, got {value!r:.40}")
+    if state["round"] > rounds:
+        raise _bad(path, f"state.round is {state['round']}, but the tuning has {rounds} rounds")
+    for key in ("history", "round_best", "pbest_spread"):
+        values = state[key]
+        if not isinstance(values, list) or len(values) != state["round"]:
+            raise _bad(path, f"state.{key} must list one number per round done")
+        if any(isinstance(v, bool) or not isinstance(v, int | float) for v in values):
+            raise _bad(path, f"state.{key} must hold numbers only")
+    final = state["final"]
+    if final is not None:
+        vector = final.get("vector") if isinstance(final, dict) else None
+        fitness = final.get("fitness") if isinstance(final, dict) else None
+        try:
+            array = np.asarray(vector, dtype=float)
+        except (TypeError, ValueError):
+            array = np.zeros(0)
+        if (
+            array.shape != (tuning.size,)
+            or not np.isfinite(array).all()
+            or isinstance(fitness, bool)
+            or not isinstance(fitness, int | float)
+            or not math.isfinite(fitness)
+            or state["round"] != rounds
+        ):
+            raise _bad(path, "state.final must hold the finished run's vector and its fitness")
+    return TuningState(**state)
 
 
 @dataclass(frozen=True)
@@ -286,6 +395,13 @@ def run_tuning(
             progress=status.runs if status.line.enabled else None,
             failures=failures,
         )
+        if sims and len(failures) >= sims:  # nothing was learnt: stop before the checkpoint
+            _log_failures(out, failures)
+            status.line.close()
+            raise TuningFailed(
+                f"every one of the {sims} simulations of iteration {state.round} failed "
+                f"({failures[0].error}); see {out / 'failures.txt'}; no tuned file written"
+            )
         swarm.tell(-fitness)
         state.round += 1
         state.evaluations += len(positions)
@@ -305,6 +421,11 @@ def run_tuning(
     if state.final is None:
         vector, value = _select(tuning, plan, swarm, backend, workers, failures)
         _log_failures(out, failures)
+        if not math.isfinite(value):
+            raise TuningFailed(
+                f"the result's fitness is {value} (its simulations failed; see "
+                f"{out / 'failures.txt'}); no tuned file written"
+            )
         state.final = {"vector": vector.tolist(), "fitness": value}
         save_checkpoint(out, tuning, swarm, state)
     return TuningOutcome(np.array(state.final["vector"]), state.final["fitness"], state, True)

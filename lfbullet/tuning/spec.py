@@ -30,12 +30,22 @@ from typing import Any, Literal
 import numpy as np
 
 from lfbullet.core.schema import spec_field
+from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.tuning.fitness import FITNESSES
 from lfbullet.world import WorldError, WorldSpec, parse_world
 from lfbullet.world.convert import did_you_mean, from_mapping, kind
-from lfbullet.world.safe_yaml import parse_yaml
+from lfbullet.world.estimate import estimate
+from lfbullet.world.safe_yaml import MAX_FILE_BYTES, parse_yaml, read_yaml_text
 
 Strategy = Literal["individual_heterogeneous", "group_homogeneous"]
+
+# Every size of a tuning has its bound, as every size of a world has (docs/world_format.md);
+# their product is bounded by the estimate (:func:`check_tuning_estimate`).
+MAX_PARTICLES = 1000
+MAX_ITERATIONS = 10_000
+MAX_RUNS = 1000  # runs_per_evaluation and final_runs
+MAX_PARAMETERS = 10_000  # swarm dimensions (a list parameter counts each element)
+MAX_TUNING_CORE_SECONDS = 7 * 86400.0  # a week of one core for the whole tuning, as for one run
 
 
 @dataclass(frozen=True)
@@ -59,7 +69,9 @@ class PsoSpec:
     neighbourhood_weight: float = spec_field(
         2.0, doc="pull to the ring neighbourhood's best, times U(0,1) (course NBWEIGHT)", ge=0.0
     )
-    neighbours: int = spec_field(1, doc="ring neighbours on each side (course NB)", ge=1)
+    neighbours: int = spec_field(
+        1, doc="ring neighbours on each side (course NB)", ge=1, le=MAX_PARTICLES
+    )
     initial_velocity: float = spec_field(
         0.2,
         doc="initial velocities are uniform in ±this × (upper − lower) (course VMAX); later "
@@ -80,15 +92,19 @@ class TuningSpec:
         doc="group_homogeneous: every robot of the tuned role runs one candidate, team fitness; "
         "individual_heterogeneous: each robot runs its own candidate, scored by its own fitness",
     )
-    particles: int = spec_field(8, doc="swarm size", ge=2)
+    particles: int = spec_field(8, doc="swarm size", ge=2, le=MAX_PARTICLES)
     iterations: int = spec_field(
         10,
         doc="PSO iterations with noise resistance on; without it the swarm makes twice as many "
         "(course ITS_COEFF), so both spend the same number of evaluations",
         ge=1,
+        le=MAX_ITERATIONS,
     )
     runs_per_evaluation: int = spec_field(
-        1, doc="simulations (each with its own seed) averaged into one fitness value", ge=1
+        1,
+        doc="simulations (each with its own seed) averaged into one fitness value",
+        ge=1,
+        le=MAX_RUNS,
     )
     spawn: Literal["fixed", "random"] = spec_field(
         "fixed",
@@ -111,6 +127,7 @@ class TuningSpec:
         doc="the result is the personal best with the highest mean over this many fresh "
         "simulations (course SELECT); 0: the swarm's best as it stands",
         ge=0,
+        le=MAX_RUNS,
     )
     seed: int = spec_field(0, doc="root seed of the swarm, the spawns and the run seeds", ge=0)
     pso: PsoSpec = spec_field(factory=PsoSpec, doc="PSO coefficients")
@@ -164,10 +181,7 @@ def load_tuning(
     """Read and check the tuning file at ``path`` and its world (``world_text``, if given,
     replaces the world file: a resumed run uses the copy it saved)."""
     source = os.fspath(path)
-    try:
-        text = Path(source).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise WorldError("", f"cannot read the tuning file: {exc}", source) from None
+    text = read_yaml_text(source, source)  # a regular file within the size limit, or one line
     try:
         spec = _spec(parse_yaml(text))
     except WorldError as exc:
@@ -175,15 +189,55 @@ def load_tuning(
     world_path = Path(source).parent / spec.world
     if world_text is None:
         try:
-            world_text = world_path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise WorldError("world", f"cannot read {spec.world!r}: {exc}", source) from None
+            world_text = read_limited_text(world_path, MAX_FILE_BYTES)
+        except UnreadableFile as exc:
+            raise WorldError("world", f"{spec.world!r}: {exc}", source) from None
     world = parse_world(world_text, world_source or os.fspath(world_path))
     try:
         dimensions = check_tuning(spec, world)
+        tuning = Tuning(spec, world, dimensions, source, world_text)
+        check_tuning_estimate(tuning)
     except WorldError as exc:
         raise exc.in_source(source) from None
-    return Tuning(spec, world, dimensions, source, world_text)
+    return tuning
+
+
+def tuning_estimate(tuning: Tuning) -> tuple[int, float]:
+    """(simulations, seconds of one core) the whole tuning takes, by the load-time estimate of
+    its world's runs (lfbullet.world.estimate): every evaluation of every round, each
+    runs_per_evaluation times, and the final selection."""
+    spec = tuning.spec
+    rounds = spec.iterations * (1 if spec.noise_resistant else 2)
+    evaluations = spec.particles + rounds * spec.particles * (2 if spec.noise_resistant else 1)
+    simulations = evaluations * spec.runs_per_evaluation + spec.particles * spec.final_runs
+    world = tuning.world
+    per_tick = sum(c.seconds for c in estimate(world))
+    run_s = per_tick * world.sim.duration_s * world.sim.control_hz
+    return simulations, simulations * run_s
+
+
+def check_tuning_estimate(tuning: Tuning) -> None:
+    """Refuse a tuning whose sizes multiply into more than :data:`MAX_TUNING_CORE_SECONDS`."""
+    spec = tuning.spec
+    if tuning.size > MAX_PARAMETERS:
+        raise WorldError(
+            "parameters", f"{tuning.size} tuned numbers in all: at most {MAX_PARAMETERS}"
+        )
+    simulations, seconds = tuning_estimate(tuning)
+    if seconds > MAX_TUNING_CORE_SECONDS:
+        sizes = {
+            "particles": spec.particles,
+            "iterations": spec.iterations,
+            "runs_per_evaluation": spec.runs_per_evaluation,
+        }
+        worst = max(sizes, key=lambda k: sizes[k])
+        raise WorldError(
+            worst,
+            f"the tuning would run about {simulations:.3g} simulations ({spec.particles} "
+            f"particles, {spec.iterations} iterations, {spec.runs_per_evaluation} runs per "
+            f"evaluation, {spec.final_runs} final runs), about {seconds / 86400:.3g} days of one "
+            f"core; at most {MAX_TUNING_CORE_SECONDS / 86400:g} days",
+        )
 
 
 def _spec(data: Any) -> TuningSpec:
