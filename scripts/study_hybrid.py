@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--report", action="store_true", help="only re-make table.md from runs.csv")
     p.add_argument("--sweep", action="store_true", help="the fault sweep (sweep_table.md)")
     p.add_argument("--engine", choices=("dynamic", "kinematic"), default=None)
-    p.add_argument("--ablation-seeds", type=int, default=None, help="seeds of paper_only rows")
+    p.add_argument("--ablation-seeds", type=count(), default=None, help="seeds of paper_only rows")
     p.add_argument("--scenarios", nargs="+", default=None, help="sweep scenarios containing")
     add_parallel_arguments(p, workers=2)
     a = p.parse_args(argv)
