@@ -9,7 +9,9 @@ import math
 import pytest
 
 from lfbullet.results.document import write_run
-from tests.helpers import run_world, world
+from lfbullet.simulation.loop import Simulation
+from lfbullet.world import WorldError
+from tests.helpers import world
 
 
 def test_a_non_finite_pose_fails_the_run_and_results_hold_null(tmp_path):
@@ -24,7 +26,11 @@ agents: {probe: {stack: test_constant_wheels, left: 1.0, right: 1.0}}
     )
     agent = spec.agents["probe"]
     broken = dataclasses.replace(agent, params=dataclasses.replace(agent.params, left=math.nan))
-    result = run_world(dataclasses.replace(spec, agents={"probe": broken}))
+    with pytest.raises(WorldError, match="finite"):  # a NaN built into the world is refused
+        Simulation(dataclasses.replace(spec, agents={"probe": broken}))
+    with Simulation(spec) as sim:  # so the NaN comes from the firmware at run time
+        sim.agents[0].params = broken.params
+        result = sim.run()
     assert result.stop_reason == "non_finite_pose"
     assert not result.completed
     assert result.sim_time_s < 0.5  # stopped at once, not after the full 2 s
