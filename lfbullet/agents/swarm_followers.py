@@ -16,7 +16,7 @@ import numpy as np
 
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
-from lfbullet.control.consensus import LaplacianGains, laplacian_command
+from lfbullet.control.consensus import LaplacianGains, displacement_command, laplacian_command
 from lfbullet.control.mataric import FriendLaw, MataricGains
 from lfbullet.core.registry import register_stack
 from lfbullet.core.schema import spec_field
@@ -48,17 +48,27 @@ class LaplacianFollower(SubsumedAgent):
         super().__init__(context, params)
         team = context.team
         self.neighbours = team.neighbours if team is not None else ()
+        self.offsets = {n: (dx, dy) for n, dx, dy in team.neighbour_offsets} if team else {}
+        # the displacement form needs the own heading: the role's estimator (encoders + GPS EKF)
+        self.displacement = params.gains.form == "displacement"
+        self.estimator = context.new_estimator() if self.displacement else None
 
     def tick(self, obs: Observation) -> AgentOutput:
+        gains = self.params.gains
+        pose = self.estimator.update(obs) if self.estimator is not None else None
         pings = heard(obs)
-        known = [(pings[name], desired) for name, desired in self.neighbours if name in pings]
+        known = [(pings[name], name, desired) for name, desired in self.neighbours if name in pings]
         if not known:
             return _lost()
-        ranges = np.array([ping.range_m for ping, _ in known])
-        bearings = np.array([ping.bearing for ping, _ in known])
-        desired = np.array([d for _, d in known])
-        u, omega = laplacian_command(ranges, bearings, desired, self.params.gains)
-        return self.arbitrate(obs, Twist(float(u), float(omega)), "formation")
+        ranges = np.array([ping.range_m for ping, _, _ in known])
+        bearings = np.array([ping.bearing for ping, _, _ in known])
+        if pose is not None:
+            offsets = np.array([self.offsets[name] for _, name, _ in known])
+            u, omega = displacement_command(ranges, bearings, offsets, pose.yaw, gains)
+        else:
+            desired = np.array([d for _, _, d in known])
+            u, omega = laplacian_command(ranges, bearings, desired, gains)
+        return self.arbitrate(obs, Twist(float(u), float(omega)), "formation", pose)
 
 
 @register_stack(

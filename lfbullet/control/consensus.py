@@ -14,16 +14,34 @@ desired range B_ij (−L_ij = 1 for a neighbour):
     u = K_u Δr cos Δθ,     ω = K_ω Δθ
 
 (each neighbour pulls the robot towards itself when too far and pushes it away when too close).
-c = 1/(|N_i| + 1) in the paper's equation; the course code computes it but does not apply it
-(``normalise``, default off). The paper writes u = K_u Δr; the cos Δθ factor (Falconi et al.)
-makes the robot back up rather than drive away while it turns towards a target behind it.
-Course gains K_u = 0.3, K_ω = 0.4 in its units; its wheel mapping (7.84 m/s per unit) gives the
-SI defaults K_u = 2.35 1/s, K_ω = 3.14 1/s.
+c = 1/(|N_i| + 1) in the paper's equation and in the group's obstacle-world follower
+(obstacle_follower_laplacian.c, the code of Fig. 4b; its crossing follower computes c and does
+not apply it): ``normalise``, default off. The paper and that code write u = K_u Δr; the
+cos Δθ factor (Falconi et al.; ``cos_factor``, default on) makes the robot back up rather than
+drive away while it turns towards a target behind it. Course gains K_u = 0.3, K_ω = 0.4 in its
+units; its wheel mapping (7.84 m/s per unit) gives the SI defaults K_u = 2.35 1/s, K_ω = 3.14 1/s.
+
+This distance form (the paper's, and its code's) only fixes the distances along the edges: on a
+graph that is not rigid (a path, a tree) the formation can fold, and any formation may rotate
+about the leader. The displacement form (``form: displacement``; Olfati-Saber & Murray 2004;
+Ren & Beard, *Distributed consensus in multi-vehicle cooperative control*, Springer 2008,
+ch. 2) uses the relative positions themselves. Robot i turns each ping into the world-frame
+offset z_ij = R(ψ̂_i) e_ij (cos α_ij, sin α_ij) with its own heading estimate ψ̂_i, and with the
+desired offset d_ij = g_j − g_i between the slots (world frame):
+
+    e_i = c Σ_j (z_ij − d_ij)                     (world frame; zero exactly on the shape)
+    (e_x, e_y) = R(ψ̂_i)ᵀ e_i                      (back into the robot frame)
+
+and the same Δr, Δθ, u, ω as above. Any slot pattern on any connected graph that reaches the
+leader is the only equilibrium (the leader is a fixed reference, the followers' errors are
+consensus errors with biases), at the price of needing a heading estimate: an error δψ in ψ̂_i
+rotates the robot's target by δψ about its neighbours.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -40,7 +58,16 @@ class LaplacianGains:
         3.14, doc="turn gain K_ω on the consensus direction", unit="1/s", ge=0.0
     )
     normalise: bool = spec_field(
-        False, doc="divide the error by |N_i| + 1 (the paper's equation; the code does not)"
+        False,
+        doc="divide the error by |N_i| + 1 (the paper's equation and its obstacle-world code)",
+    )
+    cos_factor: bool = spec_field(
+        True, doc="u = K_u Δr cos Δθ (off: u = K_u Δr, the paper's and its code's)"
+    )
+    form: Literal["distance", "displacement"] = spec_field(
+        "distance",
+        doc="distance: range errors along the bearings (the paper's code); displacement: "
+        "relative positions in the world frame of the own heading estimate (holds any shape)",
     )
 
 
@@ -58,11 +85,49 @@ def consensus_error(
     return error
 
 
+def displacement_error(
+    ranges: np.ndarray,
+    bearings: np.ndarray,
+    desired_offsets: np.ndarray,
+    yaw: np.ndarray | float,
+    normalise: bool = False,
+) -> np.ndarray:
+    """(e_x, e_y) (..., 2) in the robot frame: Σ_j (z_ij − d_ij) with z_ij the neighbour's offset
+    rotated into the world frame by the own heading estimate ``yaw`` (...,), and ``desired_offsets``
+    (..., K, 2) the world-frame slot differences g_j − g_i."""
+    yaw = np.asarray(yaw, dtype=float)[..., None]
+    world = np.stack([ranges * np.cos(bearings + yaw), ranges * np.sin(bearings + yaw)], axis=-1)
+    error = np.sum(world - desired_offsets, axis=-2)
+    if normalise:
+        error = error / (ranges.shape[-1] + 1.0)
+    c, s = np.cos(yaw[..., 0]), np.sin(yaw[..., 0])
+    return np.stack(
+        [c * error[..., 0] + s * error[..., 1], -s * error[..., 0] + c * error[..., 1]], axis=-1
+    )
+
+
+def error_to_command(error: np.ndarray, gains: LaplacianGains) -> tuple[np.ndarray, np.ndarray]:
+    """u = K_u Δr (cos Δθ), ω = K_ω Δθ from a robot-frame consensus error (..., 2)."""
+    delta_r = np.hypot(error[..., 0], error[..., 1])
+    delta_theta = wrap_angles(np.arctan2(error[..., 1], error[..., 0]))
+    u = gains.k_u * delta_r * (np.cos(delta_theta) if gains.cos_factor else 1.0)
+    return u, gains.k_omega * delta_theta
+
+
 def laplacian_command(
     ranges: np.ndarray, bearings: np.ndarray, desired: np.ndarray, gains: LaplacianGains
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(u m/s, ω rad/s) of the Laplacian law; batched over leading axes of the (..., K) inputs."""
-    error = consensus_error(ranges, bearings, desired, gains.normalise)
-    delta_r = np.hypot(error[..., 0], error[..., 1])
-    delta_theta = wrap_angles(np.arctan2(error[..., 1], error[..., 0]))
-    return gains.k_u * delta_r * np.cos(delta_theta), gains.k_omega * delta_theta
+    """(u m/s, ω rad/s) of the distance-form law; batched over leading axes of (..., K) inputs."""
+    return error_to_command(consensus_error(ranges, bearings, desired, gains.normalise), gains)
+
+
+def displacement_command(
+    ranges: np.ndarray,
+    bearings: np.ndarray,
+    desired_offsets: np.ndarray,
+    yaw: np.ndarray | float,
+    gains: LaplacianGains,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(u m/s, ω rad/s) of the displacement-form law (see the module docstring)."""
+    error = displacement_error(ranges, bearings, desired_offsets, yaw, gains.normalise)
+    return error_to_command(error, gains)

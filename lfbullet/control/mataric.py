@@ -15,8 +15,11 @@ discharges while the robot is misaligned. Integrals use Tustin's rule
 I += Δt/2 (g_prev + g), as the course code does; the integral term is clipped to ±``i_limit_mps``
 (anti-windup). Course gains K_u = 0.1, K_ω = 0.4 in its units (SI: 0.78 and 3.14 1/s through its
 7.84 m/s-per-unit wheel mapping); s = 10, β = 5, α₀ = π/4. The course integrates Δθ with
-K_I = 0.001; integrating Δr as the paper writes needs a larger K_I to matter within a run
-(default 0.1 1/s²).
+K_I = 0.001 in its units (PI: I += Δt/2 (Δθ_prev + Δθ); NPI: the same on Δθ f(Δθ), with f of the
+signed Δθ); integrating Δr as the paper writes needs a larger K_I to matter within a run (default
+0.1 1/s²). ``integrand: bearing`` is the course code's law: u = u_P + K_I ∫ Δθ (f(Δθ)) dt with
+K_I = 0.001 × 7.84 = 0.00784 m/s per rad·s through its wheel mapping (``COURSE_K_I``); the
+integral then adds forward speed while the friend is off its bearing on the left.
 """
 
 from __future__ import annotations
@@ -30,10 +33,17 @@ import numpy as np
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import wrap_angles
 
+COURSE_K_I = 0.001 * 1000.0 * 6.28 / 801.0  # the course's K_I through its 7.84 m/s-per-unit map
+
 
 @dataclass(frozen=True)
 class MataricGains:
     controller: Literal["P", "PI", "NPI"] = spec_field("PI", doc="forward command: P, PI or NPI")
+    integrand: Literal["range", "bearing"] = spec_field(
+        "range",
+        doc="what PI / NPI integrate: range (the paper's ∫Δr) or bearing (its code's ∫Δθ, "
+        "with k_i = 0.00784 m/(s·rad·s) as the course's 0.001)",
+    )
     k_u: float = spec_field(0.78, doc="forward gain K_u on the range error", unit="1/s", ge=0.0)
     k_omega: float = spec_field(3.14, doc="turn gain K_ω on the bearing error", unit="1/s", ge=0.0)
     k_i: float = spec_field(0.1, doc="integral gain K_I (PI, NPI)", unit="1/s²", ge=0.0)
@@ -75,7 +85,8 @@ class FriendLaw:
         delta_theta = wrap_angles(np.asarray(bearing) - target_bearing)
         u = g.k_u * delta_r * np.cos(delta_theta)
         if g.controller != "P":
-            integrand = delta_r if g.controller == "PI" else delta_r * npi_weight(delta_theta, g)
+            error = delta_r if g.integrand == "range" else delta_theta
+            integrand = error if g.controller == "PI" else error * npi_weight(delta_theta, g)
             self.integral = self.integral + 0.5 * dt * (self._prev + integrand)
             self._prev = integrand
             if g.k_i > 0.0:

@@ -153,6 +153,7 @@ class TeamView:
     goal_tolerance: float = 0.05
     slot: tuple[float, float] | None = None
     neighbours: tuple[tuple[str, float], ...] = ()
+    neighbour_offsets: tuple[tuple[str, float, float], ...] = ()
     friend: tuple[str, float, float] | None = None
     other_leaders: tuple[str, ...] = ()
 

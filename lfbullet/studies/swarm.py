@@ -3,10 +3,14 @@ acceptance checks of every bundled swarm world.
 
 Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 
-- Fig. 4a: Mataric follower, P / PI / NPI, five robots, corridor world;
-- Fig. 4b: Laplacian follower, E = 4 / 8 / 10, five robots, same world;
-- Table I: Mataric PI with N = 3 / 5 / 7, the paper's 0.3687 / 0.2508 / 0.1872 beside ours;
-- Mataric against Laplacian on the crossing and the corridor worlds (each world's own stop rule);
+- Fig. 4a: Mataric follower, P / PI / NPI (and the course code's PI / NPI on the integrated
+  bearing error), five robots, the group's test_obstacles scene (45 s);
+- Fig. 4b: Laplacian follower with the course code's law (÷(|N_i| + 1), u = K_u Δr) on the
+  code's E = 4 / 8 / 10 edge sets, same scene;
+- Table I: Mataric PI with N = 3 / 5 / 7 in the scene at our leader speed (0.06 m/s) and the
+  course's (0.103 m/s), and in the corridor worlds; the paper's 0.3687 / 0.2508 / 0.1872 beside;
+- Mataric against Laplacian on the crossing, the corridor and the scene (each world's own stop
+  rule);
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
   goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
 
@@ -27,6 +31,7 @@ import numpy as np
 
 from lfbullet.agents.swarm_base import SubsumedParams
 from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
+from lfbullet.control.mataric import COURSE_K_I
 from lfbullet.metrics.swarm import team_series
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
@@ -44,6 +49,17 @@ FOLLOWER_PARAMS = {
     "mataric_follower": MataricFollowerParams,
 }
 FLOCK_GOAL_M = 0.3
+# the course leader's top speed: 800 of its 1000 units at 6.28 rad/s per 1000, wheel 0.0205 m
+COURSE_LEADER_SPEED_MPS = 0.8 * 6.28 * 0.0205
+# the group's E = 4 / 8 / 10 edge sets (obstacle_follower_laplacian.c: the first 4, 8 or 10
+# columns of its 5-node incidence matrix; robot k is our r<k>)
+COURSE_EDGES = {
+    "e4": ((1, 3), (0, 1), (0, 2), (2, 4)),
+    "e8": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4)),
+    "e10": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4), (1, 4), (0, 3)),
+}
+SCENE = "swarm/test_obstacles_n"  # + N: the group's test_obstacles scene
+UNTIL_GOAL_S = 150.0  # the scene's acceptance runs: until the leader is at its goal, at most this
 
 
 @dataclass(frozen=True)
@@ -55,6 +71,11 @@ class SwarmRun:
     follower: str | None = None  # swap the follower role's stack (keeps its avoidance settings)
     controller: str | None = None  # Mataric forward command: P, PI or NPI
     duration_s: float | None = None  # run exactly this long (stop: duration)
+    integrand: str | None = None  # Mataric: "bearing" is the course code's PI / NPI
+    leader_speed_mps: float | None = None  # the leader's speed limit
+    edges: str | None = None  # one of COURSE_EDGES: the team's Laplacian graph
+    laplacian: str | None = None  # "course": ÷(|N_i| + 1), u = K_u Δr (obstacle code)
+    until_goal_s: float | None = None  # stop: leader_at_goal, at most this long
 
 
 def configured(task: SwarmRun) -> WorldSpec:
@@ -67,15 +88,36 @@ def configured(task: SwarmRun) -> WorldSpec:
             f.name: getattr(follower.params, f.name) for f in dataclasses.fields(SubsumedParams)
         }
         agents["follower"] = AgentSpec(task.follower, FOLLOWER_PARAMS[task.follower](**shared))
+    gains_change: dict[str, Any] = {}
     if task.controller:
+        gains_change["controller"] = task.controller
+    if task.integrand == "bearing":
+        gains_change.update(integrand="bearing", k_i=COURSE_K_I)
+    if task.laplacian == "course":
+        gains_change.update(normalise=True, cos_factor=False)
+    if gains_change:
         spec = agents["follower"]
-        gains = dataclasses.replace(spec.params.gains, controller=task.controller)
+        gains = dataclasses.replace(spec.params.gains, **gains_change)
         agents["follower"] = dataclasses.replace(
             spec, params=dataclasses.replace(spec.params, gains=gains)
         )
+    if task.leader_speed_mps is not None:
+        spec = agents["leader"]
+        params = dataclasses.replace(spec.params, max_speed_mps=task.leader_speed_mps)
+        agents["leader"] = dataclasses.replace(spec, params=params)
     world = dataclasses.replace(world, agents=agents)
+    if task.edges is not None:
+        assert world.formation is not None
+        edges = tuple((f"r{a}", f"r{b}") for a, b in COURSE_EDGES[task.edges])
+        teams = tuple(dataclasses.replace(t, edges=edges) for t in world.formation.teams)
+        world = dataclasses.replace(
+            world, formation=dataclasses.replace(world.formation, teams=teams)
+        )
     if task.duration_s is not None:
         sim = dataclasses.replace(world.sim, duration_s=task.duration_s, stop="duration")
+        world = dataclasses.replace(world, sim=sim)
+    if task.until_goal_s is not None:
+        sim = dataclasses.replace(world.sim, duration_s=task.until_goal_s, stop="leader_at_goal")
         world = dataclasses.replace(world, sim=sim)
     return world
 
@@ -96,7 +138,10 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
         row = {
             "world": task.world,
             "follower": world.agents["follower"].stack if "follower" in world.agents else "",
-            "controller": _controller(world),
+            "controller": _controller(world) + ("-code" if task.integrand == "bearing" else ""),
+            "leader_speed_mps": world.agents["leader"].params.max_speed_mps,
+            "edges": task.edges or "",
+            "laplacian": task.laplacian or "",
             "seed": task.seed,
             "team": team.name,
             "kind": kind,
@@ -147,18 +192,30 @@ def experiments(
         [p.stem for p in WORLDS.glob("swarm_*.yaml")]
         + [f"swarm/{p.stem}" for p in (WORLDS / "swarm").glob("*.yaml")]
     )
+    scene = [w for w in bundled if w.startswith(SCENE)]
+    five = f"{SCENE}5"
+    lap = "laplacian_follower"
+    fig4a = [(c, None) for c in ("P", "PI", "NPI")] + [("PI", "bearing"), ("NPI", "bearing")]
     return {
-        "fig4a": [SwarmRun("swarm/mataric_n5", k, controller=None if c == "PI" else c,
-                           duration_s=d) for c in ("P", "PI", "NPI") for k in s],
-        "fig4b": [SwarmRun(w, k, duration_s=d)
-                  for w in ("swarm/laplacian_e4", "swarm/laplacian_e8", "swarm_obstacles")
-                  for k in s],
-        "table1": [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d) for n in (3, 5, 7) for k in s],
-        "compare": [SwarmRun(w, k, follower=f, duration_s=own_duration_s)
-                    for w, f in (("swarm_crossing", None), ("swarm_crossing", "laplacian_follower"),
-                                 ("swarm_obstacles", None), ("swarm_obstacles", "mataric_follower"))
+        "fig4a": [SwarmRun(five, k, controller=None if c == "PI" else c, integrand=i,
+                           duration_s=d) for c, i in fig4a for k in s],
+        "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d)
+                  for e in ("e4", "e8", "e10") for k in s],
+        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, leader_speed_mps=v)
+                   for v in (None, COURSE_LEADER_SPEED_MPS) for n in (3, 5, 7) for k in s]
+                  + [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
+                     for n in (3, 5, 7) for k in s],
+        "compare": [SwarmRun(w, k, follower=f, laplacian=law, duration_s=own_duration_s)
+                    for w, f, law in (("swarm_crossing", None, None),
+                                      ("swarm_crossing", lap, None),
+                                      ("swarm_obstacles", None, None),
+                                      ("swarm_obstacles", "mataric_follower", None),
+                                      (five, None, None), (five, lap, None),
+                                      (five, lap, "course"))
                     for k in s],
-        "acceptance": [SwarmRun(w, k, duration_s=own_duration_s)
+        "acceptance": [SwarmRun(w, k, duration_s=own_duration_s,
+                                until_goal_s=UNTIL_GOAL_S if w in scene and not own_duration_s
+                                else None)
                        for w in bundled for k in range(acceptance_seeds or seeds)],
     }  # fmt: skip
 
@@ -167,8 +224,12 @@ def _label(name: str, row: dict[str, Any]) -> str:
     """The variant a row belongs to within experiment ``name``."""
     if name == "fig4a":
         return row["controller"]
+    if name == "fig4b":
+        return row["edges"]
     if name == "compare":
-        return row["follower"]
+        return row["follower"] + (f" ({row['laplacian']})" if row["laplacian"] else "")
+    if name == "table1":
+        return f"leader {row['leader_speed_mps']:.3f} m/s"
     return row["world"].replace("swarm/", "")
 
 
@@ -242,26 +303,29 @@ def _curves_png(path: Path, name: str, runs: list[SwarmRun], rows: dict) -> Path
 def _table1_png(path: Path, summary: list[dict]) -> Path:
     from lfbullet.render.plots import Series, save_plot
 
-    n = np.array([int(r["world"].rsplit("n", 1)[1]) for r in summary], dtype=float)
-    ours = np.array([r["mean"] for r in summary])
-    half = np.array([r["ci95"] for r in summary])
-    paper = np.array([r["paper"] for r in summary])
+    groups: dict[str, list[dict]] = {}
+    for r in summary:
+        family = r["world"].replace("swarm/", "").rsplit("_n", 1)[0]
+        groups.setdefault(f"{family}, {r['variant']}", []).append(r)
+    series = []
+    for label, rows in groups.items():
+        rows = sorted(rows, key=lambda r: int(r["world"].rsplit("n", 1)[1]))
+        n = np.array([int(r["world"].rsplit("n", 1)[1]) for r in rows], dtype=float)
+        series.append(Series(label, n, np.array([r["mean"] for r in rows]), kind="line+markers"))
+    paper = sorted(PAPER_TABLE_I.items())
+    series.append(Series("paper", np.array([k for k, _ in paper], dtype=float),
+                         np.array([v for _, v in paper]), kind="line+markers"))  # fmt: skip
     return save_plot(
-        path,
-        [Series("ours", n, ours, kind="line+markers"),
-         Series("ours - 95 %", n, ours - half, kind="markers"),
-         Series("ours + 95 %", n, ours + half, kind="markers"),
-         Series("paper", n, paper, kind="line+markers")],
-        title="Table I: Mataric PI, formation metric against N", xlabel="N robots",
-        ylabel="formation metric",
-        ylim=(0.0, 0.6),
+        path, series, title="Table I: Mataric PI, formation metric against N",
+        xlabel="N robots", ylabel="formation metric (mean over seeds)", ylim=(0.0, 0.7),
     )  # fmt: skip
 
 
 SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "paper"]
 ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "leader_missed_goal", "left_behind",
                   "flock_far", "passed"]  # fmt: skip
-RUN_COLUMNS = ["world", "follower", "controller", "seed", "team", "kind", "metric",
+RUN_COLUMNS = ["world", "follower", "controller", "leader_speed_mps", "edges", "laplacian",
+               "seed", "team", "kind", "metric",
                "term_distance", "term_velocity", "term_orientation", "robot_contacts",
                "sim_time_s", "leader_reached_goal", "left_behind", "max_place_error_m",
                "flock_goal_distance_m"]  # fmt: skip
@@ -296,8 +360,10 @@ def run(
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
         if name == "acceptance":
+            listed = set(runs)  # the scene's run to the leader's goal; others: any own run
             own = [t for t in unique
-                   if t == SwarmRun(t.world, t.seed, duration_s=own_duration_s)]  # fmt: skip
+                   if t in listed or (t == SwarmRun(t.world, t.seed, duration_s=own_duration_s)
+                                      and not t.world.startswith(SCENE))]  # fmt: skip
             table = acceptance(own, rows)
             columns = ACCEPT_COLUMNS
         else:

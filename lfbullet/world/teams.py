@@ -3,7 +3,8 @@
 A team (``formation.teams[k]``) is a leader with followers or, without a leader, a flock. Each
 robot's firmware gets a :class:`~lfbullet.core.types.TeamView` when it is built: its leader, the
 graph neighbours whose pings the Laplacian law uses (with the desired ranges B_ij = ||g_i − g_j||
-between their slots, the leader's slot being the origin), its Mataric friend target, its slot and
+between their slots, the leader's slot being the origin, and the world-frame slot offsets
+g_j − g_i for the displacement form), its Mataric friend target, its slot and
 the team's migration goal. The leader never takes part in the Laplacian consensus: an edge that
 touches it is heard by the follower only.
 """
@@ -70,11 +71,13 @@ def team_view(world: WorldSpec, name: str) -> TeamView | None:
         return None
     assert world.formation is not None
     slot = team_slot(team, name)
-    neighbours = []
+    neighbours, offsets = [], []
     for other in listened_neighbours(team, name):
         a, b = team_slot(team, name), team_slot(team, other)
         desired = math.dist(a, b) if a is not None and b is not None else 0.0
         neighbours.append((other, desired))
+        if a is not None and b is not None:
+            offsets.append((other, b[0] - a[0], b[1] - a[1]))
     friend = team.friends.get(name)
     goal, tolerance = team_goal(world, team)
     rivals = tuple(t.leader for t in world.formation.teams if t.leader and t is not team)
@@ -86,6 +89,7 @@ def team_view(world: WorldSpec, name: str) -> TeamView | None:
         goal_tolerance=tolerance,
         slot=None if name == team.leader else slot,
         neighbours=tuple(neighbours),
+        neighbour_offsets=tuple(offsets),
         friend=(friend.friend, friend.range_m, friend.bearing) if friend else None,
         other_leaders=rivals,
     )
