@@ -1,10 +1,11 @@
 # swarm_obstacles: Laplacian formation of five (complete graph, E = 10) through a corridor.
-# Reproduces the seed paper's "test_obstacles" world (Fig. 4, Table I, section VI-2) at e-puck
-# scale: a wedge formation (leader r0 at the tip, followers 0.1414 m apart diagonally, slots
-# g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2), (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates
-# 2.7 m east through a corridor of two walls with a post inside it on each side, which the outer
-# followers must avoid (Braitenberg subsumption). The leader steers on its encoder + 1 Hz GPS EKF
-# estimate; followers see only range-and-bearing pings.
+# Our corridor stand-in for the seed paper's "test_obstacles" world (its converted scene is
+# worlds/swarm/test_obstacles_n*.yaml), at e-puck scale: a wedge formation (leader r0 at the
+# tip, followers 0.1414 m apart diagonally, slots g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2),
+# (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates 2.7 m east through a corridor of two walls
+# with a post inside it on each side, which the outer followers must avoid (Braitenberg
+# subsumption). The leader steers on its encoder + 1 Hz GPS EKF estimate; followers see only
+# range-and-bearing pings.
 # The friends block lets the study swap in the Mataric follower (the paper's comparison).
 name: swarm_obstacles
 description: Laplacian wedge of five (E = 10) migrates through a corridor

@@ -16,7 +16,7 @@ import numpy as np
 
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
-from lfbullet.control.consensus import LaplacianGains, displacement_command, laplacian_command
+from lfbullet.control.consensus import DisplacementLaw, LaplacianGains, laplacian_command
 from lfbullet.control.mataric import FriendLaw, MataricGains
 from lfbullet.core.registry import register_stack
 from lfbullet.core.schema import spec_field
@@ -52,6 +52,7 @@ class LaplacianFollower(SubsumedAgent):
         # the displacement form needs the own heading: the role's estimator (encoders + GPS EKF)
         self.displacement = params.gains.form == "displacement"
         self.estimator = context.new_estimator() if self.displacement else None
+        self.law = DisplacementLaw(params.gains)
 
     def tick(self, obs: Observation) -> AgentOutput:
         gains = self.params.gains
@@ -64,7 +65,7 @@ class LaplacianFollower(SubsumedAgent):
         bearings = np.array([ping.bearing for ping, _, _ in known])
         if pose is not None:
             offsets = np.array([self.offsets[name] for _, name, _ in known])
-            u, omega = displacement_command(ranges, bearings, offsets, pose.yaw, gains)
+            u, omega = self.law.step(ranges, bearings, offsets, pose.yaw, obs.dt)
         else:
             desired = np.array([d for _, _, d in known])
             u, omega = laplacian_command(ranges, bearings, desired, gains)

@@ -69,6 +69,16 @@ class LaplacianGains:
         doc="distance: range errors along the bearings (the paper's code); displacement: "
         "relative positions in the world frame of the own heading estimate (holds any shape)",
     )
+    k_i: float = spec_field(
+        0.0,
+        doc="displacement form: gain on the world-frame integral of the error (removes the "
+        "lag v/K_u behind a moving leader; 0: off)",
+        unit="1/s²",
+        ge=0.0,
+    )
+    i_limit_mps: float = spec_field(
+        0.12, doc="the integral term is clipped to this norm (anti-windup)", unit="m/s", ge=0.0
+    )
 
 
 def consensus_error(
@@ -85,6 +95,33 @@ def consensus_error(
     return error
 
 
+def displacement_error_world(
+    ranges: np.ndarray,
+    bearings: np.ndarray,
+    desired_offsets: np.ndarray,
+    yaw: np.ndarray | float,
+    normalise: bool = False,
+) -> np.ndarray:
+    """World-frame e_i = Σ_j (z_ij − d_ij) (..., 2): z_ij the neighbour's offset rotated into the
+    world frame by the own heading estimate ``yaw`` (...,), ``desired_offsets`` (..., K, 2) the
+    world-frame slot differences g_j − g_i."""
+    yaw = np.asarray(yaw, dtype=float)[..., None]
+    world = np.stack([ranges * np.cos(bearings + yaw), ranges * np.sin(bearings + yaw)], axis=-1)
+    error = np.sum(world - desired_offsets, axis=-2)
+    if normalise:
+        error = error / (ranges.shape[-1] + 1.0)
+    return error
+
+
+def world_to_robot(vector: np.ndarray, yaw: np.ndarray | float) -> np.ndarray:
+    """A world-frame vector (..., 2) in the frame of a robot heading ``yaw`` (...,)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.stack(
+        [c * vector[..., 0] + s * vector[..., 1], -s * vector[..., 0] + c * vector[..., 1]],
+        axis=-1,
+    )
+
+
 def displacement_error(
     ranges: np.ndarray,
     bearings: np.ndarray,
@@ -92,26 +129,56 @@ def displacement_error(
     yaw: np.ndarray | float,
     normalise: bool = False,
 ) -> np.ndarray:
-    """(e_x, e_y) (..., 2) in the robot frame: Σ_j (z_ij − d_ij) with z_ij the neighbour's offset
-    rotated into the world frame by the own heading estimate ``yaw`` (...,), and ``desired_offsets``
-    (..., K, 2) the world-frame slot differences g_j − g_i."""
-    yaw = np.asarray(yaw, dtype=float)[..., None]
-    world = np.stack([ranges * np.cos(bearings + yaw), ranges * np.sin(bearings + yaw)], axis=-1)
-    error = np.sum(world - desired_offsets, axis=-2)
-    if normalise:
-        error = error / (ranges.shape[-1] + 1.0)
-    c, s = np.cos(yaw[..., 0]), np.sin(yaw[..., 0])
-    return np.stack(
-        [c * error[..., 0] + s * error[..., 1], -s * error[..., 0] + c * error[..., 1]], axis=-1
-    )
+    """(e_x, e_y) (..., 2) in the robot frame of :func:`displacement_error_world`."""
+    world = displacement_error_world(ranges, bearings, desired_offsets, yaw, normalise)
+    return world_to_robot(world, np.asarray(yaw, dtype=float))
+
+
+def velocity_to_command(
+    velocity: np.ndarray, gains: LaplacianGains
+) -> tuple[np.ndarray, np.ndarray]:
+    """u = ||v|| (cos Δθ), ω = K_ω Δθ, Δθ = atan2(v_y, v_x), from a robot-frame velocity."""
+    speed = np.hypot(velocity[..., 0], velocity[..., 1])
+    delta_theta = wrap_angles(np.arctan2(velocity[..., 1], velocity[..., 0]))
+    u = speed * (np.cos(delta_theta) if gains.cos_factor else 1.0)
+    return u, gains.k_omega * delta_theta
 
 
 def error_to_command(error: np.ndarray, gains: LaplacianGains) -> tuple[np.ndarray, np.ndarray]:
     """u = K_u Δr (cos Δθ), ω = K_ω Δθ from a robot-frame consensus error (..., 2)."""
-    delta_r = np.hypot(error[..., 0], error[..., 1])
-    delta_theta = wrap_angles(np.arctan2(error[..., 1], error[..., 0]))
-    u = gains.k_u * delta_r * (np.cos(delta_theta) if gains.cos_factor else 1.0)
-    return u, gains.k_omega * delta_theta
+    return velocity_to_command(gains.k_u * error, gains)
+
+
+class DisplacementLaw:
+    """The displacement form with its optional world-frame integral (one per robot of a batch):
+    v = K_u e_i + K_I ∫ e_i dt, ||K_I ∫ e_i dt|| ≤ ``i_limit_mps``. Behind a leader moving at a
+    constant velocity the proportional law alone trails by v/K_u per link (more down a chain);
+    the integral holds that velocity instead, so the shape is held exactly."""
+
+    def __init__(self, gains: LaplacianGains, shape: tuple[int, ...] = ()) -> None:
+        self.gains = gains
+        self.integral = np.zeros(shape + (2,))
+
+    def step(
+        self,
+        ranges: np.ndarray,
+        bearings: np.ndarray,
+        desired_offsets: np.ndarray,
+        yaw: np.ndarray | float,
+        dt: float,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(u m/s, ω rad/s) from the neighbours' pings and the own heading estimate."""
+        g = self.gains
+        error = displacement_error_world(ranges, bearings, desired_offsets, yaw, g.normalise)
+        velocity = g.k_u * error
+        if g.k_i > 0.0:
+            self.integral = self.integral + error * dt
+            term = g.k_i * self.integral
+            norm = np.hypot(term[..., 0], term[..., 1])[..., None]
+            scale = np.minimum(1.0, g.i_limit_mps / np.maximum(norm, 1e-12))
+            self.integral = self.integral * scale
+            velocity = velocity + term * scale
+        return velocity_to_command(world_to_robot(velocity, np.asarray(yaw, dtype=float)), g)
 
 
 def laplacian_command(

@@ -12,7 +12,13 @@ import numpy as np
 import pytest
 
 from lfbullet.control.arbitration import Subsumption, motor_schema
-from lfbullet.control.consensus import LaplacianGains, consensus_error, laplacian_command
+from lfbullet.control.consensus import (
+    DisplacementLaw,
+    LaplacianGains,
+    consensus_error,
+    displacement_error,
+    laplacian_command,
+)
 from lfbullet.control.flocking import (
     FlockingParams,
     migration_velocity,
@@ -74,6 +80,87 @@ def test_consensus_error_is_the_sum_of_neighbour_pulls() -> None:
     np.testing.assert_allclose(error, [0.1, -0.1], atol=1e-12)
     halved = consensus_error(ranges, bearings, np.array([0.2, 0.2]), normalise=True)
     np.testing.assert_allclose(halved, error / 3.0)
+
+
+def test_course_laplacian_drops_the_cos_factor() -> None:
+    """The group's obstacle code: u = K_u Δr whatever the direction; ours scales by cos Δθ."""
+    ranges, bearings, desired = np.array([0.3]), np.array([2.0]), np.array([0.1])
+    ours = laplacian_command(ranges, bearings, desired, LaplacianGains())
+    course = laplacian_command(
+        ranges, bearings, desired, LaplacianGains(normalise=True, cos_factor=False)
+    )
+    assert float(course[0]) == pytest.approx(LaplacianGains().k_u * 0.2 / 2.0)
+    assert float(ours[0]) == pytest.approx(LaplacianGains().k_u * 0.2 * math.cos(2.0))
+    assert float(course[1]) == pytest.approx(float(ours[1]))
+
+
+@pytest.mark.parametrize("yaw", [0.0, 1.0, -2.5])
+def test_displacement_error_is_zero_on_the_shape_and_frame_independent(yaw: float) -> None:
+    """Neighbours exactly at their slot offsets give zero error whatever the robot's heading;
+    a neighbour displaced by δ (world) pulls by δ, seen in the robot frame."""
+    offsets = np.array([[0.1, 0.1], [-0.1, -0.1]])
+    pose = np.array([0.3, -0.2, yaw])
+    rb = np.array([range_bearing(pose, pose[:2] + o) for o in offsets])
+    zero = displacement_error(rb[:, 0], rb[:, 1], offsets, yaw)
+    np.testing.assert_allclose(zero, [0.0, 0.0], atol=1e-12)
+    moved = offsets + np.array([[0.05, 0.0], [0.0, 0.0]])
+    rb = np.array([range_bearing(pose, pose[:2] + o) for o in moved])
+    got = displacement_error(rb[:, 0], rb[:, 1], offsets, yaw)
+    expected = [0.05 * math.cos(yaw), -0.05 * math.sin(yaw)]
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+
+
+def test_distance_form_folds_a_path_graph_displacement_form_holds_it() -> None:
+    """An echelon on a path graph L - 1 - 2, started as a column: the distance law only fixes
+    the two edge lengths (any bend satisfies it), the displacement law restores the echelon."""
+    slots = np.array([[0.0, 0.0], [-0.1, -0.1], [-0.2, -0.2]])
+    edges = {1: (0, 2), 2: (1,)}
+    finals = {}
+    for form in ("distance", "displacement"):
+        gains = LaplacianGains(form=form)
+        law = DisplacementLaw(gains)
+        poses = np.array([[0.0, 0.0, 0.0], [-0.14, 0.0, 0.0], [-0.28, 0.0, 0.0]])
+        for _ in range(3000):
+            new = poses.copy()
+            for i, nbrs in edges.items():
+                rb = np.array([range_bearing(poses[i], poses[j]) for j in nbrs])
+                if form == "distance":
+                    desired = np.array([np.hypot(*(slots[j] - slots[i])) for j in nbrs])
+                    u, w = laplacian_command(rb[:, 0], rb[:, 1], desired, gains)
+                else:
+                    offsets = np.array([slots[j] - slots[i] for j in nbrs])
+                    u, w = law.step(rb[:, 0], rb[:, 1], offsets, poses[i, 2], 0.01)
+                new[i] = step(poses[i], float(u), float(w), 0.01)
+            poses = new
+        finals[form] = np.hypot(*(poses[:, :2] - poses[0, :2] - slots).T).max()
+    assert finals["displacement"] < 2e-3
+    assert finals["distance"] > 0.05
+
+
+def test_displacement_integral_removes_the_lag_behind_a_moving_leader() -> None:
+    """A leader at 0.05 m/s along x: P trails by v/K_u, the world-frame integral closes it."""
+    lags = {}
+    for k_i in (0.0, 2.0):
+        law = DisplacementLaw(LaplacianGains(form="displacement", k_i=k_i))
+        leader, pose = np.array([0.1, 0.0]), np.array([0.0, 0.0, 0.0])
+        for _ in range(int(60 / 0.05)):
+            r, b = range_bearing(pose, leader)
+            u, w = law.step(np.array([r]), np.array([b]), np.array([[0.1, 0.0]]), pose[2], 0.05)
+            pose = step(pose, float(u), float(w), 0.05)
+            leader = leader + np.array([0.05 * 0.05, 0.0])
+        lags[k_i] = leader[0] - 0.1 - pose[0]
+    assert lags[0.0] == pytest.approx(0.05 / LaplacianGains().k_u, rel=0.05)
+    assert abs(lags[2.0]) < 0.002
+
+
+def test_friend_law_course_integrand_integrates_the_bearing_error() -> None:
+    """The group's code: PI integrates Δθ (Tustin), not Δr."""
+    dt, n = 0.05, 40
+    law = FriendLaw(MataricGains(controller="PI", integrand="bearing", k_i=0.1, i_limit_mps=10.0))
+    for _ in range(n):
+        u, _ = law.step(0.2, 0.5, 0.1, 0.3, dt)
+    u_p = MataricGains().k_u * 0.1 * math.cos(0.2)
+    assert float(u) == pytest.approx(u_p + 0.1 * dt * (n - 0.5) * 0.2)
 
 
 def test_npi_sigmoid_is_one_at_zero_and_zero_at_alpha0() -> None:

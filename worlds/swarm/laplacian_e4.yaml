@@ -1,12 +1,13 @@
 # laplacian_e4: Laplacian formation, E = 4, the wedge tree r0-r1, r0-r2, r1-r3, r2-r4 (Fig. 4b).
-# Reproduces the seed paper's "test_obstacles" world (Fig. 4, Table I, section VI-2) at e-puck
-# scale: a wedge formation (leader r0 at the tip, followers 0.1414 m apart diagonally, slots
-# g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2), (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates
-# 2.7 m east through a corridor of two walls with a post inside it on each side, which the outer
-# followers must avoid (Braitenberg subsumption). The leader steers on its encoder + 1 Hz GPS EKF
-# estimate; followers see only range-and-bearing pings.
-# The paper's Fig. 2a edge labels are lost; the E = 4 and E = 8 edge sets are our choice
-# (a spanning tree, then the leader's and the rear pair's edges).
+# Our corridor stand-in for the seed paper's "test_obstacles" world (its converted scene is
+# worlds/swarm/test_obstacles_n*.yaml), at e-puck scale: a wedge formation (leader r0 at the
+# tip, followers 0.1414 m apart diagonally, slots g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2),
+# (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates 2.7 m east through a corridor of two walls
+# with a post inside it on each side, which the outer followers must avoid (Braitenberg
+# subsumption). The leader steers on its encoder + 1 Hz GPS EKF estimate; followers see only
+# range-and-bearing pings.
+# The E = 4 and E = 8 edge sets are the group's code's (obstacle_follower_laplacian.c: the first
+# 4 and 8 columns of its incidence matrix, E = 4 = {01, 02, 13, 24}).
 name: laplacian_e4
 description: Laplacian formation (E = 4, the wedge tree r0-r1, r0-r2, r1-r3, r2-r4) through a corridor
 seed: 0

@@ -1,14 +1,15 @@
-# laplacian_e8: Laplacian formation, E = 8, the tree plus r0-r3, r0-r4, r1-r2, r3-r4 (Fig. 4b).
-# Reproduces the seed paper's "test_obstacles" world (Fig. 4, Table I, section VI-2) at e-puck
-# scale: a wedge formation (leader r0 at the tip, followers 0.1414 m apart diagonally, slots
-# g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2), (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates
-# 2.7 m east through a corridor of two walls with a post inside it on each side, which the outer
-# followers must avoid (Braitenberg subsumption). The leader steers on its encoder + 1 Hz GPS EKF
-# estimate; followers see only range-and-bearing pings.
-# The paper's Fig. 2a edge labels are lost; the E = 4 and E = 8 edge sets are our choice
-# (a spanning tree, then the leader's and the rear pair's edges).
+# laplacian_e8: Laplacian formation, E = 8, the tree plus r0-r4, r1-r2, r2-r3, r3-r4 (Fig. 4b).
+# Our corridor stand-in for the seed paper's "test_obstacles" world (its converted scene is
+# worlds/swarm/test_obstacles_n*.yaml), at e-puck scale: a wedge formation (leader r0 at the
+# tip, followers 0.1414 m apart diagonally, slots g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2),
+# (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates 2.7 m east through a corridor of two walls
+# with a post inside it on each side, which the outer followers must avoid (Braitenberg
+# subsumption). The leader steers on its encoder + 1 Hz GPS EKF estimate; followers see only
+# range-and-bearing pings.
+# The E = 4 and E = 8 edge sets are the group's code's (obstacle_follower_laplacian.c: the first
+# 4 and 8 columns of its incidence matrix, E = 8 = {01, 02, 04, 12, 13, 23, 24, 34}).
 name: laplacian_e8
-description: Laplacian formation (E = 8, the tree plus r0-r3, r0-r4, r1-r2, r3-r4) through a corridor
+description: Laplacian formation (E = 8, the group's edge set) through a corridor
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 70, stop: leader_at_goal}
 arena: {size: [4.0, 1.6], walls: true}
@@ -33,7 +34,7 @@ formation:
         r2: [-0.1, 0.1]
         r3: [-0.2, -0.2]
         r4: [-0.2, 0.2]
-      edges: [[r0, r1], [r0, r2], [r1, r3], [r2, r4], [r0, r3], [r0, r4], [r1, r2], [r3, r4]]
+      edges: [[r0, r1], [r0, r2], [r1, r3], [r2, r4], [r0, r4], [r1, r2], [r2, r3], [r3, r4]]
       friends:
         r1: {friend: r0, range_m: 0.1414, bearing: 0.785398}
         r2: {friend: r0, range_m: 0.1414, bearing: -0.785398}

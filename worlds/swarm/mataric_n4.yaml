@@ -1,10 +1,11 @@
 # mataric_n4: Mataric PI formation of 4 (Fig. 4a, Table I).
-# Reproduces the seed paper's "test_obstacles" world (Fig. 4, Table I, section VI-2) at e-puck
-# scale: a wedge formation (leader r0 at the tip, followers 0.1414 m apart diagonally, slots
-# g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2), (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates
-# 2.7 m east through a corridor of two walls with a post inside it on each side, which the outer
-# followers must avoid (Braitenberg subsumption). The leader steers on its encoder + 1 Hz GPS EKF
-# estimate; followers see only range-and-bearing pings.
+# Our corridor stand-in for the seed paper's "test_obstacles" world (its converted scene is
+# worlds/swarm/test_obstacles_n*.yaml), at e-puck scale: a wedge formation (leader r0 at the
+# tip, followers 0.1414 m apart diagonally, slots g = (-0.1, -0.1), (-0.1, 0.1), (-0.2, -0.2),
+# (-0.2, 0.2), (-0.3, -0.1), (-0.3, 0.1) m) migrates 2.7 m east through a corridor of two walls
+# with a post inside it on each side, which the outer followers must avoid (Braitenberg
+# subsumption). The leader steers on its encoder + 1 Hz GPS EKF estimate; followers see only
+# range-and-bearing pings.
 # Friends: r1, r2 -> r0, r3 -> r1, r4 -> r2, r5 -> r3, r6 -> r4, at 0.1414 m and +-pi/4 (the
 # targets that put every robot on its slot; the course code's r5 -> r4, r6 -> r3 does not).
 name: mataric_n4

@@ -6,9 +6,8 @@
 # (a wall at x = -3, two short walls at y = +-0.3). The robots start off their slots, side by
 # side at x = -2.9 facing east;
 # the leader migrates to the course's target (obstacle_leader.c: origin (-2.91, 0) + (4.4, 0)
-# = (1.49, 0)). The
-# paper averages the formation metric over 45 s: the run stops on duration. docs/swarm.md lists
-# what differs from the group's world and code.
+# = (1.49, 0)). The paper averages the formation metric over 45 s: the run stops on duration.
+# docs/swarm.md lists what differs from the group's world and code.
 name: test_obstacles_n3
 description: Mataric PI formation of 3 in the seed group's test_obstacles scene (45 s)
 seed: 0

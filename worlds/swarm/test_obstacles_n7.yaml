@@ -6,9 +6,8 @@
 # (a wall at x = -3, two short walls at y = +-0.3). The robots start off their slots, side by
 # side at x = -2.9 facing east and r5, r6 in front of the line (their slots are at the back);
 # the leader migrates to the course's target (obstacle_leader.c: origin (-2.91, 0) + (4.4, 0)
-# = (1.49, 0)). The
-# paper averages the formation metric over 45 s: the run stops on duration. docs/swarm.md lists
-# what differs from the group's world and code.
+# = (1.49, 0)). The paper averages the formation metric over 45 s: the run stops on duration.
+# docs/swarm.md lists what differs from the group's world and code.
 name: test_obstacles_n7
 description: Mataric PI formation of 7 in the seed group's test_obstacles scene (45 s)
 seed: 0
@@ -61,8 +60,8 @@ formation:
         r2: {friend: r0, range_m: 0.1414, bearing: -0.785398}
         r3: {friend: r1, range_m: 0.1414, bearing: 0.785398}
         r4: {friend: r2, range_m: 0.1414, bearing: -0.785398}
-        r5: {friend: r3, range_m: 0.1414, bearing: 0.785398}
-        r6: {friend: r4, range_m: 0.1414, bearing: -0.785398}
+        r5: {friend: r3, range_m: 0.1414, bearing: -0.785398}
+        r6: {friend: r4, range_m: 0.1414, bearing: 0.785398}
 agents:
   leader:  # enters avoidance at 2.8 cm on any sensor: at the course's 1800 (1 cm, front
     # only) it touched the 0.37 m block on the start line
