@@ -7,9 +7,14 @@ weight grows near the goal so the leader does not crawl in (course: w doubles wi
 again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops within
 half the goal tolerance of the goal on its estimate (a margin for the estimate's error).
 
-Crossing rule (two teams head-on): while another team's leader is heard ahead (|bearing| < π/2)
-closer than ``detour_range_m``, the goal's y is shifted by ``detour_m`` (0: off); once it is
-behind or far, the goal is restored.
+Crossing rule (teams meeting head-on, offset or at an angle): while another team's leader is
+heard ahead (|bearing| < π/2) closer than ``detour_range_m``, the goal is moved ``detour_m``
+sideways of the line to it, away from that leader (right when it is dead ahead:
+:func:`~lfbullet.control.flocking.detour_side`); the side is chosen when the leader is first
+heard close ahead (the temporary goal is fixed then) and kept until it is behind or far, then
+the goal is restored.
+``detour_side: left`` is the old rule (always to the left of the line, +y for a leader heading
+east).
 The paper's MW = 0.03 through the course's leader mapping (u = 0.2 · 6.28 · ||v*||) is
 w = 0.0377 1/s.
 """
@@ -18,10 +23,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 from lfbullet.agents.base import AgentContext
 from lfbullet.agents.swarm_base import SubsumedAgent, SubsumedParams, heard
-from lfbullet.control.flocking import boosted_weight, migration_velocity, velocity_to_twist
+from lfbullet.control.flocking import (
+    boosted_weight,
+    detour_goal,
+    detour_side,
+    migration_velocity,
+    velocity_to_twist,
+)
 from lfbullet.core.registry import register_stack
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import AgentOutput, Observation, RangeBearing, Twist, WheelCommand
@@ -44,8 +56,15 @@ class SwarmLeaderParams(SubsumedParams):
     max_speed_mps: float = spec_field(0.06, doc="forward speed limit", unit="m/s", gt=0.0)
     detour_m: float = spec_field(
         0.0,
-        doc="crossing rule: goal y shift while another leader is close ahead (0: off)",
+        doc="crossing rule: the goal moves this far sideways while another leader is close "
+        "ahead (0: off)",
         unit="m",
+        ge=0.0,
+    )
+    detour_to: Literal["away", "left"] = spec_field(
+        "away",
+        doc="crossing rule side: away from the other leader (right when it is dead ahead), or "
+        "always left of the line to the goal",
     )
     detour_range_m: float = spec_field(
         0.6, doc="crossing rule: another leader closer than this is close", unit="m", ge=0.0
@@ -71,6 +90,7 @@ class SwarmLeader(SubsumedAgent):
         self.goal = team.goal if team is not None and team.goal else context.goal
         self.tolerance = team.goal_tolerance if team is not None else context.goal_tolerance
         self.rivals = team.other_leaders if team is not None else ()
+        self.detour: tuple[float, float] | None = None  # the crossing rule's temporary goal
 
     def tick(self, obs: Observation) -> AgentOutput:
         p = self.params
@@ -79,8 +99,15 @@ class SwarmLeader(SubsumedAgent):
             return AgentOutput(WheelCommand(0.0, 0.0), mode="idle", estimate=pose)
         goal = self.goal
         pings = heard(obs)
-        if p.detour_m and any(_oncoming(pings.get(r), p.detour_range_m) for r in self.rivals):
-            goal = (goal[0], goal[1] + p.detour_m)
+        close = [pings[r] for r in self.rivals if _oncoming(pings.get(r), p.detour_range_m)]
+        if p.detour_m and close:
+            if self.detour is None:
+                nearest = min(close, key=lambda ping: ping.range_m)
+                side = 1.0 if p.detour_to == "left" else detour_side(nearest.bearing)
+                self.detour = detour_goal(pose, goal, p.detour_m, side)
+            goal = self.detour
+        else:
+            self.detour = None
         distance = math.hypot(goal[0] - pose.x, goal[1] - pose.y)
         if distance <= 0.5 * self.tolerance:  # on its estimate: keep a margin
             return self.arbitrate(obs, Twist(0.0, 0.0), "at_goal", pose)

@@ -110,3 +110,25 @@ def velocity_to_twist(velocity: np.ndarray, heading_gain: float) -> Twist:
     bearing = math.atan2(velocity[1], velocity[0])
     speed = math.hypot(velocity[0], velocity[1])
     return Twist(v=speed * math.cos(bearing), omega=heading_gain * bearing)
+
+
+def detour_side(rival_bearing: float, deadband: float = 0.15) -> float:
+    """Which way to pass another team's leader heard at ``rival_bearing`` (robot frame, left
+    positive): +1 left, −1 right. Away from it — right when it is on the left, left when on the
+    right — and right when it is dead ahead (|bearing| < ``deadband``), so two leaders meeting
+    head-on both keep right and pass each other whichever of them applies the rule."""
+    if abs(rival_bearing) < deadband:
+        return -1.0
+    return -1.0 if rival_bearing > 0.0 else 1.0
+
+
+def detour_goal(
+    pose: Pose2D, goal: tuple[float, float], distance_m: float, side: float
+) -> tuple[float, float]:
+    """The goal moved ``distance_m`` sideways of the robot's line to it (``side`` +1: to its
+    left, −1: to its right), the crossing rule's temporary target."""
+    dx, dy = goal[0] - pose.x, goal[1] - pose.y
+    norm = math.hypot(dx, dy)
+    if norm < 1e-9:
+        return goal
+    return (goal[0] - side * distance_m * dy / norm, goal[1] + side * distance_m * dx / norm)

@@ -21,6 +21,8 @@ from lfbullet.control.consensus import (
 )
 from lfbullet.control.flocking import (
     FlockingParams,
+    detour_goal,
+    detour_side,
     migration_velocity,
     relative_positions,
     reynolds_velocity,
@@ -250,3 +252,19 @@ def test_subsumption_enters_and_leaves_with_hysteresis() -> None:
 def test_motor_schema_is_the_weighted_sum() -> None:
     out = motor_schema(np.array([[1.0, 2.0], [3.0, -1.0]]), np.array([0.5, 2.0]))
     np.testing.assert_allclose(out, [6.5, -1.0])
+
+
+@pytest.mark.parametrize(
+    ("bearing", "side"), [(0.6, -1.0), (-0.6, 1.0), (0.05, -1.0), (-0.05, -1.0)]
+)
+def test_detour_side_passes_away_from_the_other_leader(bearing: float, side: float) -> None:
+    """Rival on the left: pass right; on the right: pass left; dead ahead: keep right."""
+    assert detour_side(bearing) == side
+
+
+def test_detour_goal_moves_the_goal_sideways_of_the_line() -> None:
+    """Heading north to (0, 2): left is −x; a leader heading east to (2, 0): left is +y."""
+    north = detour_goal(Pose2D(0.0, 0.0, 0.0), (0.0, 2.0), 0.5, 1.0)
+    assert north == pytest.approx((-0.5, 2.0))
+    east_right = detour_goal(Pose2D(0.0, 0.0, 0.0), (2.0, 0.0), 0.5, -1.0)
+    assert east_right == pytest.approx((2.0, -0.5))
