@@ -139,7 +139,7 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             "world": task.world,
             "follower": world.agents["follower"].stack if "follower" in world.agents else "",
             "controller": _controller(world) + ("-code" if task.integrand == "bearing" else ""),
-            "leader_speed_mps": world.agents["leader"].params.max_speed_mps,
+            "leader_speed_mps": _leader_speed(world),
             "edges": task.edges or "",
             "laplacian": task.laplacian or "",
             "seed": task.seed,
@@ -163,6 +163,11 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             )
         rows.append(row)
     return rows
+
+
+def _leader_speed(world: WorldSpec) -> float | str:
+    leader = world.agents.get("leader")
+    return getattr(leader.params, "max_speed_mps", "") if leader is not None else ""
 
 
 def _controller(world: WorldSpec) -> str:
@@ -229,7 +234,7 @@ def _label(name: str, row: dict[str, Any]) -> str:
     if name == "compare":
         return row["follower"] + (f" ({row['laplacian']})" if row["laplacian"] else "")
     if name == "table1":
-        return f"leader {row['leader_speed_mps']:.3f} m/s"
+        return f"leader {float(row['leader_speed_mps']):.3f} m/s"
     return row["world"].replace("swarm/", "")
 
 
