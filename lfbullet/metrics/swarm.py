@@ -2,7 +2,7 @@
 
 The EPFL Distributed Intelligent Systems course defines them (and the seed group reports them,
 e.g. its Table I); N robots at x_k with headings ψ_k, centroid x̄, control period Δt and the
-e-puck's top speed v_max = 6.28 rad/s × 0.0205 m = 0.1287 m/s:
+e-puck's top speed v_max = 6.28 rad/s × 0.0205 m = 0.1287 m/s (the team's ``metric_v_max_mps``):
 
 Flocking (target distance D between mates, below 1 m):
 
@@ -96,10 +96,11 @@ def team_series(world: WorldSpec, traj: Trajectory, team: TeamSpec) -> SwarmSeri
     index = {r.name: i for i, r in enumerate(world.robots)}
     members = [index[m] for m in team_members(team)]
     xy = traj.pose[:, members, :2]
+    v_max = team.metric_v_max_mps
     if team.leader is None:
-        return flocking_series(traj.t, xy, traj.pose[:, members, 2], team.flock_spacing_m)
+        return flocking_series(traj.t, xy, traj.pose[:, members, 2], team.flock_spacing_m, v_max)
     slots = np.array([team_slot(team, m) for m in team_members(team)], dtype=float)
-    return formation_series(traj.t, xy, 0, slots)
+    return formation_series(traj.t, xy, 0, slots, v_max)
 
 
 def _rounded(value: float) -> float:

@@ -209,10 +209,18 @@ class TeamSpec:
     )
     flock_spacing_m: float = spec_field(
         0.2,
-        doc="flocking metric: target distance between flock mates (below 1 m)",
+        doc="flocking metric: target distance between flock mates (below 1 m; the seed group's "
+        "compute_metrics_flocking.m: 0.082)",
         unit="m",
         gt=0.0,
         le=0.99,
+    )
+    metric_v_max_mps: float = spec_field(
+        EPUCK.max_speed_mps,
+        doc="swarm metrics' top speed v_max in v = ||Δx̄|| / (v_max Δt) (e-puck: 6.28 rad/s × "
+        "0.0205 m; the seed group's formation metric: 6.28 × 0.02 = 0.1256)",
+        unit="m/s",
+        gt=0.0,
     )
 
 

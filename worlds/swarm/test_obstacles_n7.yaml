@@ -47,6 +47,7 @@ formation:
   teams:
     - name: wedge
       leader: r0
+      metric_v_max_mps: 0.1256  # the group's Compute_metrics_formation.m: 6.28 x 0.02
       slots:
         r1: [-0.1, -0.1]
         r2: [-0.1, 0.1]
