@@ -131,3 +131,14 @@ def test_displacement_laplacian_holds_an_echelon_on_a_path_graph_through_a_turn(
     assert errors[t >= 10.0].max() < 0.05
     folded, t, _ = _echelon_errors("distance")
     assert folded[t >= 10.0].max() > 0.1
+
+
+def test_offset_teams_pass_each_other_without_contact() -> None:
+    """Two wedges meeting head-on 0.3 m off each other's line both detour away and pass."""
+    doc = build_results(
+        run_world(load_world(WORLDS / "swarm/crossing_offset.yaml", seed_override=1)), {}
+    )
+    assert doc["team"]["collisions"]["robot"] == 0
+    for team in doc["team"]["formation"].values():
+        assert team["leader_reached_goal"]
+        assert team["left_behind"] == []
