@@ -163,6 +163,7 @@ class Trail:
     FormationFollowerParams,
     doc="follower: §5.2 leader–follower law on the radioed leader state, ring avoidance",
     needs=("leader",),
+    broadcasts=True,
 )  # needs: keeps its slot relative to the one leader
 class FormationFollower(Agent):
     def __init__(self, context: AgentContext, params: FormationFollowerParams) -> None:

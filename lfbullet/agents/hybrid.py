@@ -136,6 +136,7 @@ class HybridParams:
     HybridParams,
     doc="every robot: elected leader, offset-point law + saturated potential field, virtual "
     "leader on failure, optional online PSO",
+    broadcasts=True,
 )
 class HybridFormation(Agent):
     def __init__(self, context: AgentContext, params: HybridParams) -> None:

@@ -108,6 +108,7 @@ def plan_path(
     PathFollowerParams,
     doc="plan a Li-Chen PSO polynomial path at start, track it (Kanayama), broadcast pose",
     needs=("goal",),
+    broadcasts=True,
 )  # needs: plans one path to the goal at start
 class PathFollower(Agent):
     def __init__(self, context: AgentContext, params: PathFollowerParams) -> None:

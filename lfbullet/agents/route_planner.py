@@ -91,6 +91,7 @@ def front_range(scan: RangeScan, half_width: float = 0.8) -> float:
     RoutePlannerParams,
     doc="leader: on-board OPSO/GPSO/DPSO route planning",
     needs=("goal", "ring"),
+    broadcasts=True,
 )  # needs: plans to the goal around what its ring has seen
 class RoutePlannerAgent(Agent):
     def __init__(self, context: AgentContext, params: RoutePlannerParams) -> None:

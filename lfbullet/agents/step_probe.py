@@ -61,7 +61,10 @@ class StepProbeParams:
 
 
 @register_stack(
-    "step_probe", StepProbeParams, doc="step-response leader: to a fixed waypoint, or open loop"
+    "step_probe",
+    StepProbeParams,
+    doc="step-response leader: to a fixed waypoint, or open loop",
+    broadcasts=True,
 )
 class StepProbe(Agent):
     def __init__(self, context: AgentContext, params: StepProbeParams) -> None:

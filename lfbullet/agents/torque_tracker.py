@@ -100,6 +100,7 @@ class TorquePathFollower(PathFollower):
     TorqueNNParams,
     doc="plan a Li-Chen PSO path, track it with the adaptive NN torque controller (drive: torque)",
     drive="torque",
+    broadcasts=True,
 )
 class NNPathFollower(TorquePathFollower):
     law = "nn"
@@ -110,6 +111,7 @@ class NNPathFollower(TorquePathFollower):
     TorquePDParams,
     doc="plan a Li-Chen PSO path, track it with PD torque control, no learning (drive: torque)",
     drive="torque",
+    broadcasts=True,
 )
 class PDPathFollower(TorquePathFollower):
     law = "pd"

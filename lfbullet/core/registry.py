@@ -34,6 +34,7 @@ class StackInfo:
     doc: str
     drive: str = "velocity"  # the robots[i].drive its commands are for: velocity or torque
     needs: tuple[str, ...] = ()  # what the world must give it (NEEDS); checked at load
+    broadcasts: bool = False  # sends a radio message every tick (the load-time estimate counts it)
 
 
 # What a stack may declare it cannot run without; the world loader refuses a world that lacks it.
@@ -58,13 +59,16 @@ def register_stack(
     doc: str,
     drive: str = "velocity",
     needs: tuple[str, ...] = (),
+    broadcasts: bool = False,
 ) -> Callable[[AgentClass], AgentClass]:
     """Class decorator: make an Agent subclass available to world files as ``stack: name``.
 
     ``drive`` says which wheel commands the stack sends: ``velocity`` (WheelCommand) or
     ``torque`` (TorqueCommand); a world must give its robots the matching ``drive``. ``needs``
     names what the stack cannot run without (keys of :data:`NEEDS`): a world lacking one is
-    refused at load. A name already taken by another class is refused (ValueError naming both).
+    refused at load. ``broadcasts`` says the stack's robots radio a message every tick (the
+    load-time estimate counts the messages in flight). A name already taken by another class
+    is refused (ValueError naming both).
     """
     unknown = [n for n in needs if n not in NEEDS]
     if unknown:
@@ -78,7 +82,7 @@ def register_stack(
                 f"stack '{name}' is registered twice: by {old.build.__module__}."
                 f"{old.build.__qualname__} and by {where} (choose another name)"
             )
-        _STACKS[name] = StackInfo(name, params, cls, doc, drive, tuple(needs))
+        _STACKS[name] = StackInfo(name, params, cls, doc, drive, tuple(needs), broadcasts)
         return cls
 
     return decorate

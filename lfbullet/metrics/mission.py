@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from lfbullet.core.layout import signed_distance
 from lfbullet.core.robot_model import EPUCK
@@ -48,6 +49,15 @@ def smoothness(xy: np.ndarray, yaw: np.ndarray) -> tuple[float, float]:
 def clearance(world: WorldSpec, traj: Trajectory, robot: int) -> np.ndarray:
     """Per tick, the gap (m) between robot ``robot``'s body and the nearest other body."""
     xy = traj.pose[:, robot, :2]
+    gaps = _static_gaps(world, traj, xy)
+    for other in range(traj.pose.shape[1]):
+        if other != robot:
+            gaps.append(np.hypot(*(xy - traj.pose[:, other, :2]).T) - EPUCK.body_radius_m)
+    return np.min(np.vstack(gaps), axis=0) - EPUCK.body_radius_m
+
+
+def _static_gaps(world: WorldSpec, traj: Trajectory, xy: np.ndarray) -> list[np.ndarray]:
+    """Per tick, the gaps from centres ``xy`` (T, 2) to every obstacle and the walls."""
     gaps = [np.full(len(xy), np.inf)]
     moving_index = 0
     for obstacle in world.obstacles:
@@ -61,10 +71,36 @@ def clearance(world: WorldSpec, traj: Trajectory, robot: int) -> np.ndarray:
     if world.arena.walls:
         half = 0.5 * np.asarray(world.arena.size)
         gaps.append(np.min(half - np.abs(xy), axis=1))
-    for other in range(traj.pose.shape[1]):
-        if other != robot:
-            gaps.append(np.hypot(*(xy - traj.pose[:, other, :2]).T) - EPUCK.body_radius_m)
-    return np.min(np.vstack(gaps), axis=0) - EPUCK.body_radius_m
+    return gaps
+
+
+def nearest_robot_gaps(traj: Trajectory, ticks: int = 256) -> np.ndarray:
+    """(N,) each robot's smallest centre distance to any other robot over the run, less one
+    body radius (the robot term of :func:`clearance`, for all robots at once).
+
+    A k-d tree per tick finds each robot's nearest mates (O(N log N) per tick instead of the
+    all-pairs O(N²)); the distance is then computed exactly as :func:`clearance` computes it,
+    so the result is the same to the bit. A tick with a non-finite pose gives NaN for every
+    robot, as the all-pairs minimum does. The trajectory is read ``ticks`` ticks at a time.
+    """
+    steps, n = traj.pose.shape[:2]
+    best = np.full(n, np.inf)
+    if n < 2:
+        return best
+    k = min(n, 4)  # the robot itself and its three nearest mates (a tie within an ulp is safe)
+    rows = np.arange(n)[:, None]
+    for start in range(0, steps, ticks):
+        block = np.array(traj.pose[start : start + ticks, :, :2])
+        for xy in block:
+            if not np.isfinite(xy).all():
+                best[:] = np.nan
+                continue
+            _, near = cKDTree(xy).query(xy, k=k)
+            dx = xy[:, None, 0] - xy[near, 0]
+            dy = xy[:, None, 1] - xy[near, 1]
+            gap = np.where(near == rows, np.inf, np.hypot(dx, dy) - EPUCK.body_radius_m)
+            np.fmin(best, gap.min(axis=1), out=best, where=~np.isnan(best))
+    return best
 
 
 def formation_error(
@@ -82,13 +118,79 @@ def _stats(values: np.ndarray) -> dict[str, float]:
 
 def robot_metrics(world: WorldSpec, traj: Trajectory, robot: int) -> dict[str, Any]:
     """The results.json entry of one robot (keys that do not apply are omitted)."""
-    spec = world.robots[robot]
-    xy, yaw = traj.pose[:, robot, :2], traj.pose[:, robot, 2]
-    per_metre, curvature = smoothness(xy, yaw)
+    leader = next((i for i, r in enumerate(world.robots) if r.role == "leader"), None)
     collisions = dict.fromkeys(COLLISION_KINDS, 0)
     for contact in traj.contacts:
         if contact.robot == robot or (contact.kind == "robot" and contact.other == robot):
             collisions[contact.kind] += 1
+    lead = None if leader is None else np.asarray(traj.pose[:, leader])
+    return _robot_entry(
+        world,
+        traj,
+        robot,
+        np.asarray(traj.pose[:, robot]),
+        np.asarray(traj.estimate[:, robot, :2]),
+        float(np.min(clearance(world, traj, robot))),
+        collisions,
+        lead,
+    )
+
+
+def all_robot_metrics(world: WorldSpec, traj: Trajectory) -> list[dict[str, Any]]:
+    """Every robot's results.json entry (world order), the same as :func:`robot_metrics` for
+    each, in time and memory linear in N: the robot term of the clearance comes from
+    :func:`nearest_robot_gaps`, contacts are counted in one pass and the trajectory is read
+    a block of robots at a time (at most about 64 MB of it in memory)."""
+    steps, n = traj.pose.shape[:2]
+    leader = next((i for i, r in enumerate(world.robots) if r.role == "leader"), None)
+    lead = None if leader is None else np.array(traj.pose[:, leader])
+    collisions = [dict.fromkeys(COLLISION_KINDS, 0) for _ in range(n)]
+    for contact in traj.contacts:
+        collisions[contact.robot][contact.kind] += 1
+        if contact.kind == "robot" and contact.other != contact.robot:
+            collisions[contact.other][contact.kind] += 1
+    mates = nearest_robot_gaps(traj)
+    width = max(1, int(64e6 // max(1, steps * 48)))  # pose + estimate: 6 floats per tick
+    out = []
+    for start in range(0, n, width):
+        pose = np.array(traj.pose[:, start : start + width])
+        estimate = np.array(traj.estimate[:, start : start + width, :2])
+        for b in range(pose.shape[1]):
+            robot = start + b
+            xy = pose[:, b, :2]
+            gaps = np.min(np.vstack(_static_gaps(world, traj, xy)), axis=0)
+            nearest = min(float(np.min(gaps)), float(mates[robot]))
+            if np.isnan(mates[robot]) or np.isnan(gaps).any():
+                nearest = np.nan
+            out.append(
+                _robot_entry(
+                    world,
+                    traj,
+                    robot,
+                    pose[:, b],
+                    estimate[:, b],
+                    nearest - EPUCK.body_radius_m,
+                    collisions[robot],
+                    lead,
+                )
+            )
+    return out
+
+
+def _robot_entry(
+    world: WorldSpec,
+    traj: Trajectory,
+    robot: int,
+    pose: np.ndarray,
+    estimate: np.ndarray,
+    min_clearance: float,
+    collisions: dict[str, int],
+    lead: np.ndarray | None,
+) -> dict[str, Any]:
+    """One robot's entry from its (T, 3) true poses and (T, 2) estimates."""
+    spec = world.robots[robot]
+    xy, yaw = pose[:, :2], pose[:, 2]
+    per_metre, curvature = smoothness(xy, yaw)
     out: dict[str, Any] = {"role": spec.role}
     if world.goal is not None:
         distance = np.hypot(*(xy - np.asarray(world.goal.position)).T)
@@ -100,13 +202,12 @@ def robot_metrics(world: WorldSpec, traj: Trajectory, robot: int) -> dict[str, A
     out["path_length_m"] = round(path_length(xy), 6)
     out["smoothness_rad_per_m"] = round(per_metre, 6)
     out["curvature_integral_per_m"] = round(curvature, 6)
-    out["min_clearance_m"] = round(float(np.min(clearance(world, traj, robot))), 6)
+    out["min_clearance_m"] = round(min_clearance, 6)
     out["collisions"] = collisions
     offsets = world.formation.offsets if world.formation else {}
-    leader = next((i for i, r in enumerate(world.robots) if r.role == "leader"), None)
-    if spec.name in offsets and leader is not None:
-        out["formation_error_m"] = _stats(formation_error(traj, leader, robot, offsets[spec.name]))
-    estimate = traj.estimate[:, robot, :2]
+    if spec.name in offsets and lead is not None:
+        x, y = slot_in_world((lead[:, 0], lead[:, 1], lead[:, 2]), offsets[spec.name])
+        out["formation_error_m"] = _stats(np.hypot(pose[:, 0] - x, pose[:, 1] - y))
     known = ~np.isnan(estimate[:, 0])
     if np.any(known):
         out["localization_error_m"] = _stats(np.hypot(*(estimate[known] - xy[known]).T))

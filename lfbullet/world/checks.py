@@ -11,6 +11,7 @@ import math
 import re
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from lfbullet.core.layout import signed_distance
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
@@ -220,15 +221,33 @@ def _check_robots(world: WorldSpec) -> None:
                 f"{_xy(tuple(xy[i]))} overlaps obstacles[{k}] (a {obstacle.shape} at "
                 f"{_xy(start_center(obstacle))}); the robot's radius is {ROBOT_RADIUS_M} m",
             )
-    gap = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
-    close = np.argwhere(np.triu(gap < 2 * ROBOT_RADIUS_M - _EPS, k=1))
-    if close.size:
-        i, j = (int(v) for v in close[np.lexsort((close[:, 0], close[:, 1]))[0]])
+    overlap = first_overlap(xy, 2 * ROBOT_RADIUS_M - _EPS)
+    if overlap is not None:
+        i, j, gap = overlap
         raise WorldError(
             f"robots[{j}].pose",
-            f"overlaps robots[{i}] ('{robots[i].name}'): centres {gap[i, j]:.3g} m apart, "
+            f"overlaps robots[{i}] ('{robots[i].name}'): centres {gap:.3g} m apart, "
             f"robots need at least {2 * ROBOT_RADIUS_M:g} m",
         )
+
+
+def first_overlap(xy: np.ndarray, min_gap: float) -> tuple[int, int, float] | None:
+    """The pair (i, j, distance), i < j, of centres ``xy`` (N, 2) closer than ``min_gap``
+    with the smallest j (then the smallest i), or None: what the all-pairs test finds, through
+    a k-d tree in O(N log N) time and O(N) memory (a world of 10,000 robots loads in a blink).
+    """
+    if len(xy) < 2:
+        return None
+    tree = cKDTree(xy)
+    nearest, _ = tree.query(xy, k=2)
+    # Robots with any mate that close (a hair of slack: the exact test follows).
+    for j in np.flatnonzero(nearest[:, 1] < min_gap + 1e-9).tolist():
+        mates = [i for i in tree.query_ball_point(xy[j], min_gap + 1e-9) if i < j]
+        for i in sorted(mates):
+            gap = float(np.hypot(xy[i, 0] - xy[j, 0], xy[i, 1] - xy[j, 1]))
+            if gap < min_gap:
+                return i, j, gap
+    return None
 
 
 def _check_drives(world: WorldSpec) -> None:

@@ -18,7 +18,7 @@ from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, bundled_stacks
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR, ESTIMATORS
 from lfbullet.world import checks
 from lfbullet.world.convert import SPECIAL, describe, input_fields, is_required
-from lfbullet.world.safe_yaml import MAX_EXPANDED_NODES
+from lfbullet.world.safe_yaml import MAX_ALIAS_NODES, MAX_FILE_BYTES
 from lfbullet.world.spec import MAX_DURATION_S, MAX_PHYSICS_HZ, WorldSpec
 
 DOC_PATH = Path(__file__).resolve().parents[2] / "docs" / "world_format.md"
@@ -72,7 +72,9 @@ worlds/x.yaml: line 4, column 9: invalid YAML: mapping values are not allowed he
 missing required keys, wrong types (a boolean or a string where a number belongs, a float where
 an integer belongs), NaN and infinities are errors. Files are read with a safe YAML loader:
 tags such as `!!python/object` are refused, as are duplicate keys, recursive aliases and
-documents that expand past $max_nodes nodes. `1e-3` is read as a number.
+documents whose aliases add more than $max_nodes nodes (or more nodes than the file writes,
+when that is more) to what the file writes; a file is at most $max_mb MB. `1e-3` is read as a
+number.
 
 Beyond types, the loader checks:
 
@@ -232,7 +234,8 @@ def _estimator_section() -> list[str]:
 def render() -> str:
     """The full text of docs/world_format.md."""
     intro = string.Template(_INTRO).substitute(
-        max_nodes=MAX_EXPANDED_NODES,
+        max_nodes=MAX_ALIAS_NODES,
+        max_mb=f"{MAX_FILE_BYTES / 1e6:g}",
         max_hz=MAX_PHYSICS_HZ,
         max_duration=f"{MAX_DURATION_S:g}",
         max_side=f"{MAX_ARENA_SIDE_M:g}",

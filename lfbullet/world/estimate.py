@@ -17,8 +17,10 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
 from lfbullet.world.errors import WorldError
 from lfbullet.world.spec import WorldSpec
+from lfbullet.world.teams import team_members
 
 MAX_MEMORY_BYTES = 8e9  # a third of the 24 GB machine the project is built for
 MAX_SECONDS_PER_TICK = 10.0  # wall time of one control tick, all robots (firmware: milliseconds)
@@ -33,6 +35,14 @@ CELL_SWEEP_S = 2e-9  # per grid cell and relaxation sweep
 CELL_BYTES = 40.0  # per obstacle-memory cell (evidence, clearance, cost, distance, scratch)
 FUZZY_POINT_S = 5e-8  # per output-grid sample of one fuzzy evaluation
 POINT_BYTES = 64.0  # per point of a stored path or trail
+# Structures that grow with N² (every pair of robots), counted so that thousands of robots that
+# all hear each other are refused here instead of meeting a MemoryError a minute into the run.
+PAIR_BYTES = 120.0  # per (receiver, sender) pair of a tick's range-and-bearing arrays
+PAIR_S = 2e-7  # per such pair: three noise draws, a distance, a bearing, the masks
+PING_S = 1e-6  # per ping heard (one Python value per receiver and sender in range)
+MESSAGE_BYTES = 150.0  # per radio message in flight (one entry per receiver)
+MESSAGE_S = 1e-6  # per radio message delivered
+FLOCK_PAIR_BYTES = 40.0  # per robot pair and tick of a flocking team's metric (results time)
 
 
 @dataclass(frozen=True)
@@ -64,6 +74,7 @@ def estimate(world: WorldSpec) -> list[Cost]:
             steps * n * PHYSICS_S,
         ),
     ]
+    costs += _pair_costs(world, n, ticks)
     span = math.hypot(*world.arena.size)
     for role in sorted({r.role for r in world.robots}):
         count = sum(r.role == role for r in world.robots)
@@ -81,6 +92,68 @@ def estimate(world: WorldSpec) -> list[Cost]:
         agent = world.agents.get(role)
         if agent is not None:
             costs += _stack_costs(agent.params, f"agents.{role}", count, span)
+    return costs
+
+
+def _reach(range_m: float, world: WorldSpec) -> float:
+    """Share of the arena within ``range_m`` of a robot: the share of robots it reaches."""
+    area = world.arena.size[0] * world.arena.size[1]
+    return min(1.0, math.pi * range_m**2 / area)
+
+
+def _pair_costs(world: WorldSpec, n: int, ticks: float) -> list[Cost]:
+    """What grows with N²: range-and-bearing (each receiver against every robot each tick),
+    radio messages in flight (each broadcast copied to every robot in range) and a flocking
+    team's all-pairs metric."""
+    costs = []
+    suites = {r.role: world.sensors_for(r.role).range_bearing for r in world.robots}
+    receivers = [r.role for r in world.robots if suites[r.role] is not None]
+    if receivers:
+        pairs = len(receivers) * n
+        heard = sum(_reach(spec.range_m, world) for spec in suites.values() if spec) / len(
+            [s for s in suites.values() if s]
+        )
+        role = receivers[0]
+        costs.append(
+            Cost(
+                f"sensors.{role}.range_bearing",
+                f"range-and-bearing of {len(receivers)} receivers × {n} robots each tick",
+                pairs * PAIR_BYTES,
+                pairs * (PAIR_S + heard * PING_S),
+            )
+        )
+    registry = stacks()
+    senders = 0
+    for robot in world.robots:
+        agent = world.agents.get(robot.role)
+        name = agent.stack if agent else DEFAULT_STACK_FOR_ROLE.get(robot.role)
+        info = registry.get(name) if name else None
+        senders += bool(info is not None and info.broadcasts)
+    if senders:
+        radio = world.radio
+        delay = max(1, math.ceil(radio.latency_s / world.sim.control_dt - 1e-9))
+        delivered = senders * n * _reach(radio.range_m, world) * (1.0 - radio.drop_prob)
+        costs.append(
+            Cost(
+                "radio.range_m",
+                f"radio messages of {senders} senders to every robot within "
+                f"{radio.range_m:g} m, {delay} ticks in flight",
+                delivered * (delay + 1) * MESSAGE_BYTES,
+                delivered * MESSAGE_S,
+            )
+        )
+    teams = world.formation.teams if world.formation else ()
+    for k, team in enumerate(teams):
+        if team.leader is None:
+            members = len(team_members(team))
+            pairs = members * (members - 1) / 2
+            costs.append(
+                Cost(
+                    f"formation.teams[{k}]",
+                    f"flocking metric of {members} robots' {pairs:.3g} pairs × {ticks:.3g} ticks",
+                    pairs * ticks * FLOCK_PAIR_BYTES,
+                )
+            )
     return costs
 
 

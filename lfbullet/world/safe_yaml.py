@@ -1,9 +1,12 @@
 """Reading a world file's YAML safely: plain data only, bounded size, no surprises.
 
 ``yaml.SafeLoader`` already refuses Python object tags; on top of it this loader refuses
-duplicate keys (PyYAML silently keeps the last one), bounds the document's size *after* alias
-expansion (so a "billion laughs" file is refused before anything walks it), refuses recursive
-aliases, and reads ``1e-3`` as a number (YAML 1.1 would make it a string).
+duplicate keys (PyYAML silently keeps the last one), bounds what aliases add: a document may
+expand (each alias counted as a copy of what it names) by at most MAX_ALIAS_NODES nodes or by as
+many nodes as it writes, whichever is more — so a "billion laughs" file is refused before
+anything walks it, while a large plain file (10,000 robots written out) is not, its size being
+bounded by the byte limit — refuses recursive aliases, and reads ``1e-3`` as a number (YAML 1.1
+would make it a string).
 """
 
 from __future__ import annotations
@@ -17,12 +20,12 @@ from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.world.errors import WorldError
 
 MAX_FILE_BYTES = 5_000_000
-MAX_EXPANDED_NODES = 100_000
+MAX_ALIAS_NODES = 100_000  # nodes aliases may add beyond those written (or as many as written)
 _MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
-class _WorldLoader(yaml.SafeLoader):
-    """SafeLoader that refuses duplicate mapping keys."""
+class _Mapping:
+    """Refuses duplicate mapping keys (mixed into both loaders below)."""
 
     def construct_mapping(self, node: yaml.Node, deep: bool = False) -> dict[Any, Any]:
         if isinstance(node, yaml.MappingNode):
@@ -36,14 +39,29 @@ class _WorldLoader(yaml.SafeLoader):
                         None, None, f"duplicate key '{key_node.value}'", key_node.start_mark
                     )
                 seen.add(key)
-        return super().construct_mapping(node, deep=deep)
+        return super().construct_mapping(node, deep=deep)  # type: ignore[misc]
 
 
-_WorldLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
+class _WorldLoader(_Mapping, yaml.SafeLoader):
+    """SafeLoader that refuses duplicate mapping keys."""
+
+
+# Large files go through libyaml's parser (PyYAML's C extension) when it is there: a
+# 10,000-robot world composes in a fraction of a second instead of several. Small files keep the
+# pure parser, whose error positions the messages were written for.
+_FAST_FROM_BYTES = 200_000
+_FastLoader: type = (
+    type("_FastLoader", (_Mapping, yaml.CSafeLoader), {})
+    if getattr(yaml, "__with_libyaml__", False)
+    else _WorldLoader
 )
+
+for _loader in {_WorldLoader, _FastLoader}:
+    _loader.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+        list("-+0123456789."),
+    )
 
 
 def _where(mark: Any) -> str:
@@ -55,14 +73,15 @@ def _short_tag(tag: str) -> str:
 
 
 def _check_graph(root: yaml.Node) -> None:
-    """Refuse unknown tags, recursive aliases and documents that expand past the node limit."""
+    """Refuse unknown tags, recursive aliases and documents whose aliases expand them past
+    the written size by more than the larger of MAX_ALIAS_NODES and that size."""
     sizes: dict[int, int] = {}
     open_nodes: set[int] = set()
 
     def size(node: yaml.Node) -> int:
         key = id(node)
         if key in sizes:
-            return sizes[key]
+            return sizes[key]  # an alias: counted again in the expanded size, not the written
         if key in open_nodes:
             raise WorldError(_where(node.start_mark), "recursive alias (a node contains itself)")
         if node.tag not in _WorldLoader.yaml_constructors and node.tag != _MERGE_TAG:
@@ -77,16 +96,17 @@ def _check_graph(root: yaml.Node) -> None:
         elif isinstance(node, yaml.MappingNode):
             total += sum(size(k) + size(v) for k, v in node.value)
         open_nodes.discard(key)
-        if total > MAX_EXPANDED_NODES:
-            raise WorldError(
-                _where(node.start_mark),
-                f"document expands to more than {MAX_EXPANDED_NODES} nodes "
-                "(alias bomb or a file far larger than any world)",
-            )
         sizes[key] = total
         return total
 
-    size(root)
+    expanded = size(root)
+    written = len(sizes)
+    if expanded - written > max(MAX_ALIAS_NODES, written):
+        raise WorldError(
+            _where(root.start_mark),
+            f"aliases expand the document from {written} written nodes to {expanded} (more "
+            f"than {max(MAX_ALIAS_NODES, written)} added): an alias bomb",
+        )
 
 
 def read_yaml_text(path: str, source: str) -> str:
@@ -105,7 +125,7 @@ def parse_yaml(text: str) -> Any:
     """
     if len(text) > MAX_FILE_BYTES:
         raise WorldError("", f"file is larger than {MAX_FILE_BYTES} bytes")
-    loader = _WorldLoader(text)
+    loader = (_FastLoader if len(text) >= _FAST_FROM_BYTES else _WorldLoader)(text)
     try:
         node = loader.get_single_node()
         if node is None:
@@ -115,6 +135,8 @@ def parse_yaml(text: str) -> Any:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         problem = exc.problem or exc.context or "invalid YAML"
+        if "nesting depth" in problem:  # libyaml's word for what the pure parser recurses into
+            problem = "nesting too deep"
         raise WorldError(_where(mark), f"invalid YAML: {problem}") from None
     except yaml.YAMLError as exc:
         raise WorldError("", f"invalid YAML: {exc}") from None

@@ -76,7 +76,7 @@ ALIAS_BOMB = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
         ),
         (lambda t: t.replace("grid_points: 201", "grid_points: 1"), "fuzzy.grid_points", "least"),
         (lambda t: t.replace("- -0.16118", "- 5.0", 1), "", "out of order"),
-        (lambda t: ALIAS_BOMB, "", "expands to more than"),
+        (lambda t: ALIAS_BOMB, "", "alias bomb"),
         (lambda t: "controller: [unclosed", "line 1", "invalid YAML"),
     ],
     ids=["nan", "inf", "typo", "missing", "extra", "bound", "unordered", "alias_bomb", "syntax"],
