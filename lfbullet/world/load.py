@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import re
 from typing import Any
 
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
@@ -16,6 +17,7 @@ from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError
 from lfbullet.world.estimate import check_estimate
+from lfbullet.world.groups import expand_groups, group_of
 from lfbullet.world.safe_yaml import parse_yaml, read_yaml_text
 from lfbullet.world.spec import AgentSpec, WorldSpec
 from lfbullet.world.stack_checks import check_stacks
@@ -78,8 +80,12 @@ def _build(data: Any, source: str, seed_override: int | None) -> WorldSpec:
                 "seed", f"--seed must be a non-negative integer, got {seed_override!r}"
             )
         world = dataclasses.replace(world, seed=seed_override)
-    check_world(world)
-    world = dataclasses.replace(world, agents=_with_default_agents(world), source=source)
+    written, world = world, expand_groups(world)
+    try:
+        check_world(world)
+        world = dataclasses.replace(world, agents=_with_default_agents(world), source=source)
+    except WorldError as exc:
+        raise _in_group(exc, written) from None
     check_stacks(world)  # what each stack needs, once every role has its stack
     check_estimate(world)
     return world
@@ -97,6 +103,7 @@ def checked_world(world: WorldSpec) -> WorldSpec:
     if not isinstance(world, WorldSpec):
         raise TypeError(f"a Simulation needs a WorldSpec (see load_world), got {kind(world)}")
     source = world.source or "<world built in code>"
+    world = expand_groups(world)  # a world built in code may still hold its groups
     try:
         check_world(world, in_code=True)
         if any(r.role not in world.agents for r in world.robots):
@@ -108,6 +115,23 @@ def checked_world(world: WorldSpec) -> WorldSpec:
     except (TypeError, AttributeError) as exc:  # a field of the wrong kind (a str for a float)
         raise WorldError("", f"not a valid world: {exc}", source) from None
     return world
+
+
+_ROBOT_PATH = re.compile(r"robots\[(\d+)\]")
+
+
+def _in_group(exc: WorldError, written: WorldSpec) -> WorldError:
+    """``exc`` with each robot a group generated named by its group (the file has no
+    ``robots[k]`` for it): ``groups[0] (robot r17)``."""
+
+    def name(match: re.Match[str]) -> str:
+        found = group_of(written, int(match.group(1)))
+        if found is None:
+            return match.group(0)
+        g, k = found
+        return f"groups[{g}] (robot {written.groups[g].name}{k})"
+
+    return WorldError(_ROBOT_PATH.sub(name, exc.where), _ROBOT_PATH.sub(name, exc.message))
 
 
 def _with_default_agents(world: WorldSpec) -> dict[str, AgentSpec]:

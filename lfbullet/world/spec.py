@@ -43,6 +43,7 @@ __all__ = [
     "RadioSpec",
     "RenderSpec",
     "RingSpec",
+    "RobotGroupSpec",
     "RobotSpec",
     "SensorSuiteSpec",
     "SimSpec",
@@ -160,6 +161,58 @@ class RobotSpec:
         (),
         doc="torque disturbance τ̄d on the wheels: terms summed, |τ̄d| per wheel at most the "
         "motor bound 0.005 N m",
+    )
+
+
+MAX_GROUP_ROBOTS = 20_000  # the kinematic engine's limit (lfbullet.world.checks)
+
+
+@dataclass(frozen=True)
+class RobotGroupSpec:
+    """Many robots of one role in one entry, placed by a layout (IR-SIM's ``number`` +
+    ``distribution``, ARGoS's ``distribute``); expanded into ``robots`` when the world loads."""
+
+    name: str = spec_field(
+        doc="name prefix: the group's robots are <name>0, <name>1, ... (in layout order)"
+    )
+    role: str = spec_field(doc="role of every robot of the group (chooses the agents entry)")
+    count: int = spec_field(doc="number of robots", gt=0, le=MAX_GROUP_ROBOTS)
+    layout: Literal["grid", "random", "circle"] = spec_field(
+        "grid",
+        doc="grid: rows of `columns` robots `spacing_m` apart, centred on `center`, filled from "
+        "the lower left; random: uniform in `region` around `center`, at least `spacing_m` "
+        "between centres and clear of obstacles (fixed by `seed`); circle: evenly on a circle "
+        "of `radius_m` around `center`, the first on its +x side, counter-clockwise",
+    )
+    center: Vec2 = spec_field((0.0, 0.0), doc="centre of the layout", unit="m")
+    spacing_m: float = spec_field(
+        0.1,
+        doc="grid: distance between neighbours; random: least distance between centres",
+        unit="m",
+        gt=0.0,
+        le=1000.0,
+    )
+    columns: int | None = spec_field(
+        None, doc="grid: robots per row (null: the smallest square)", gt=0, le=MAX_GROUP_ROBOTS
+    )
+    region: Vec2 | None = spec_field(
+        None, doc="random: width and height of the region (null: the whole arena)", unit="m"
+    )
+    radius_m: float | None = spec_field(
+        None,
+        doc="circle: radius (null: neighbours `spacing_m` apart along the circle)",
+        unit="m",
+        gt=0.0,
+        le=1000.0,
+    )
+    yaw: float = spec_field(
+        0.0, doc="start heading of every robot (circle: added to the outward direction)", unit="rad"
+    )
+    seed: int = spec_field(
+        0, doc="random: seed of the layout (part of the world, not of the run's --seed)", ge=0
+    )
+    drive: Literal["velocity", "torque"] = spec_field(
+        "velocity", doc="as robots[i].drive, for every robot of the group"
     )
 
 
@@ -414,7 +467,14 @@ class AgentSpec:
 class WorldSpec:
     name: str = spec_field(doc="world name (used in run directory names)")
     arena: ArenaSpec = spec_field(doc="the arena")
-    robots: tuple[RobotSpec, ...] = spec_field(doc="the robots (at least one)")
+    robots: tuple[RobotSpec, ...] = spec_field(
+        (), doc="the robots (at least one here or in groups)"
+    )
+    groups: tuple[RobotGroupSpec, ...] = spec_field(
+        (),
+        doc="robot groups: each expands into robots (after those listed in robots) when the "
+        "world loads; a loaded world lists them in robots and has no groups left",
+    )
     description: str = spec_field("", doc="one line saying what the world shows")
     seed: int = spec_field(0, doc="root seed for every random draw; --seed overrides")
     sim: SimSpec = spec_field(factory=SimSpec, doc="rates, duration and stop condition")
