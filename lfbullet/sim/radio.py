@@ -78,6 +78,11 @@ class Radio:
         pairs = zip(row[delivered].tolist(), receiver[delivered].tolist(), strict=True)
         self._in_flight.extend((due, r, messages[k]) for k, r in pairs)
 
+    @property
+    def idle(self) -> bool:
+        """Nothing in flight (every inbox of the next delivery would be empty)."""
+        return not self._in_flight
+
     def deliver(self, tick: int) -> list[tuple[Message, ...]]:
         """Inboxes for tick ``tick``, one tuple per robot (oldest message first)."""
         inboxes: list[list[Message]] = [[] for _ in self.names]

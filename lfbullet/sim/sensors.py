@@ -41,6 +41,20 @@ class SensorFrame:
     range_bearing: list[tuple[RangeBearing, ...]]
 
 
+@dataclass(frozen=True)
+class ArrayFrame:
+    """The readings of every robot as arrays (row = robot in world order): what batched stacks
+    read (:meth:`Sensors.read_arrays`)."""
+
+    ticks: np.ndarray  # (N, 2) cumulative encoder ticks [left, right]
+    ticks_per_rev: np.ndarray  # (N,)
+    gps: np.ndarray  # (N, 2) m, NaN rows: no fix this tick
+    ring_due: np.ndarray  # (N,) bool: a ring scan this tick
+    ring_ranges: np.ndarray  # (N, R) m (0 where no scan)
+    ring_hits: np.ndarray  # (N, R) bool
+    ring_angles: np.ndarray  # (R,) rad, robot frame (every ring alike)
+
+
 class _RayGroup:
     """The rays of one kind (ring or IR) of all robots that carry that sensor, flattened."""
 
@@ -136,6 +150,7 @@ class Sensors:
         )
         self._tick = 0
         self._range_bearing = RangeBearingSensor(world, rngs)
+        self._any_gps = any(s.gps is not None for s in suites)
 
     def read(self, truth: TruthState, t: float) -> SensorFrame:
         """All robots' readings for the tick at sim time ``t``."""
@@ -154,32 +169,14 @@ class Sensors:
 
     def _scan(self, truth: TruthState) -> tuple[list[RangeScan | None], list[RangeScan | None]]:
         """Ring and IR scans of every robot whose sensor is due, from one batched ray test."""
-        groups = ((self.ring, self._noise_ring), (self.ir, self._noise_ir))
-        due = [g.due_robots(self._tick) for g, _ in groups]
-        ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
-        geometry = [g.geometry(truth) for g, _ in groups]
-        pairs = list(zip(groups, geometry, ray_due, strict=True))
-        fractions = self.engine.cast_rays(
-            np.concatenate([geo[0][m] for _, geo, m in pairs]),
-            np.concatenate([geo[1][m] for _, geo, m in pairs]),
-            np.concatenate([g.length[m] for (g, _), _, m in pairs]),
-            np.concatenate([g.owner[m] for (g, _), _, m in pairs]),
-            truth.xy,
-        )
         out: list[list[RangeScan | None]] = []
-        offset = 0
-        for (group, noise), robot_due, mask in zip(groups, due, ray_due, strict=True):
+        for group, (robot_due, ranges, hits) in zip(
+            (self.ring, self.ir), self._scan_arrays(truth), strict=True
+        ):
             scans: list[RangeScan | None] = [None] * self.engine.n_robots
             out.append(scans)
             if not group.robots:
                 continue
-            count = int(mask.sum())
-            frac = np.ones(len(mask))
-            frac[mask] = fractions[offset : offset + count]
-            offset += count
-            hits = frac < 1.0
-            noisy = frac * group.length + noise.next() * group.noise
-            ranges = np.where(hits, np.clip(noisy, 0.0, group.length), group.length)
             per_robot = zip(
                 group.robots,
                 robot_due,
@@ -194,20 +191,98 @@ class Sensors:
                     scans[robot_index] = RangeScan(yaws, r, h, max_range, RAY_ORIGIN_M)
         return out[0], out[1]
 
+    def _scan_arrays(self, truth: TruthState) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """Per group (ring, IR): which of its robots scan this tick and every ray's range and
+        hit, flat in the group's ray order (rays of robots not due: meaningless)."""
+        groups = ((self.ring, self._noise_ring), (self.ir, self._noise_ir))
+        due = [g.due_robots(self._tick) for g, _ in groups]
+        ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
+        geometry = [g.geometry(truth) for g, _ in groups]
+        pairs = list(zip(groups, geometry, ray_due, strict=True))
+        fractions = self.engine.cast_rays(
+            np.concatenate([geo[0][m] for _, geo, m in pairs]),
+            np.concatenate([geo[1][m] for _, geo, m in pairs]),
+            np.concatenate([g.length[m] for (g, _), _, m in pairs]),
+            np.concatenate([g.owner[m] for (g, _), _, m in pairs]),
+            truth.xy,
+        )
+        out = []
+        offset = 0
+        for (group, noise), robot_due, mask in zip(groups, due, ray_due, strict=True):
+            if not group.robots:
+                out.append((robot_due, np.zeros(0), np.zeros(0, dtype=bool)))
+                continue
+            count = int(mask.sum())
+            frac = np.ones(len(mask))
+            frac[mask] = fractions[offset : offset + count]
+            offset += count
+            hits = frac < 1.0
+            noisy = frac * group.length + noise.next() * group.noise
+            ranges = np.where(hits, np.clip(noisy, 0.0, group.length), group.length)
+            out.append((robot_due, ranges, hits))
+        return out
+
+    def read_arrays(self, truth: TruthState, t: float) -> ArrayFrame:
+        """The readings batched stacks use, as arrays over robots (what :meth:`read` gives,
+        drawn from the same streams in the same order, without one object per robot).
+
+        Only for worlds whose ranging rings all have the same number of rays and whose robots
+        have no range-and-bearing sensor (:meth:`arrays_supported`)."""
+        (ring_due, ring_ranges, ring_hits), _ = self._scan_arrays(truth)
+        ticks = self._encoder_ticks(truth)
+        self._accelerometer_rows(truth, t)  # drawn as read() draws them; no stack here reads it
+        gps = self._gps_rows(truth, t)
+        self._tick += 1
+        self._prev_t = t
+        n, ring = len(self.suites), self.ring
+        rays = int(ring.counts[0]) if len(ring.counts) else 0
+        due = np.zeros(n, dtype=bool)
+        ranges = np.zeros((n, rays))
+        hits = np.zeros((n, rays), dtype=bool)
+        if ring.robots:
+            rows = np.asarray(ring.robots)
+            due[rows] = ring_due
+            ranges[rows] = np.where(ring_due[:, None], ring_ranges.reshape(len(rows), rays), 0.0)
+            hits[rows] = ring_hits.reshape(len(rows), rays) & ring_due[:, None]
+        angles = ring.yaws[0] if ring.robots else np.zeros(0)
+        return ArrayFrame(ticks, self.ticks_per_rev, gps, due, ranges, hits, angles)
+
+    def arrays_supported(self) -> bool:
+        """Whether :meth:`read_arrays` can stand for :meth:`read` in this world."""
+        counts = self.ring.counts
+        same_rings = not len(counts) or (
+            (counts == counts[0]).all()
+            and all(np.array_equal(y, self.ring.yaws[0]) for y in self.ring.yaws)
+        )
+        return bool(same_rings and not len(self._range_bearing.receivers))
+
     def _encoders(self, truth: TruthState) -> list[EncoderReading]:
         """Cumulative ticks of the rotation counted since the first reading (slip scales it)."""
-        if self._prev_wheels is not None:
-            turned = truth.wheel_angles - self._prev_wheels
-            self._counted += turned * self._slip.factors(self._prev_t)
-        self._prev_wheels = truth.wheel_angles.copy()
-        turns = self._counted / (2.0 * math.pi)
-        ticks = np.floor(turns * self.ticks_per_rev[:, None]).astype(int)
+        ticks = self._encoder_ticks(truth)
         return [
             EncoderReading(int(left), int(right), int(tpr))
             for (left, right), tpr in zip(ticks, self.ticks_per_rev, strict=True)
         ]
 
+    def _encoder_ticks(self, truth: TruthState) -> np.ndarray:
+        """(N, 2) cumulative [left, right] encoder ticks."""
+        if self._prev_wheels is not None:
+            turned = truth.wheel_angles - self._prev_wheels
+            self._counted += turned * self._slip.factors(self._prev_t)
+        self._prev_wheels = truth.wheel_angles.copy()
+        turns = self._counted / (2.0 * math.pi)
+        return np.floor(turns * self.ticks_per_rev[:, None]).astype(int)
+
     def _accelerometers(self, truth: TruthState, t: float) -> list[AccelReading | None]:
+        rows = self._accelerometer_rows(truth, t).tolist()
+        fitted = self._accel_specs[0]
+        return [
+            AccelReading(forward=f, lateral=l) if has else None
+            for (f, l), has in zip(rows, fitted, strict=True)
+        ]
+
+    def _accelerometer_rows(self, truth: TruthState, t: float) -> np.ndarray:
+        """(N, 2) [forward, lateral] readings (meaningless where none is fitted)."""
         if self._prev_velocity is None:
             accel_world = np.zeros_like(truth.velocity)
         else:
@@ -218,12 +293,15 @@ class Sensors:
         lateral = -accel_world[:, 0] * s + accel_world[:, 1] * c
         noise = self._noise_accel.next().reshape(-1, 2)
         fitted, bias, drift, std = self._accel_specs
-        reading = np.column_stack([forward, lateral]) + (bias + drift * t) + std[:, None] * noise
-        rows = reading.tolist()
-        return [
-            AccelReading(forward=f, lateral=l) if has else None
-            for (f, l), has in zip(rows, fitted, strict=True)
-        ]
+        return np.column_stack([forward, lateral]) + (bias + drift * t) + std[:, None] * noise
+
+    def _gps_rows(self, truth: TruthState, t: float) -> np.ndarray:
+        """(N, 2) GPS fixes, NaN rows where there is none this tick."""
+        if not self._any_gps:
+            self._noise_gps.next()  # drawn as read() draws it
+            return np.full((len(self.suites), 2), np.nan)
+        fixes = self._gps(truth, t)
+        return np.array([[f.x, f.y] if f else [np.nan, np.nan] for f in fixes]).reshape(-1, 2)
 
     def _gps(self, truth: TruthState, t: float) -> list[GpsFix | None]:
         noise = self._noise_gps.next().reshape(-1, 2)

@@ -12,6 +12,8 @@ from __future__ import annotations
 from collections.abc import Collection, Sequence
 from functools import partial
 
+import numpy as np
+
 from lfbullet.agents.base import Agent
 from lfbullet.agents.batched import BatchEstimator, BatchObservation, BatchStack, batch_form
 from lfbullet.agents.budget import Budget
@@ -26,6 +28,7 @@ class Batch:
 
     def __init__(self, rows: list[int], stack: BatchStack, names: list[str], rays: int) -> None:
         self.rows = rows
+        self.rows_index = np.asarray(rows, dtype=int)
         self.stack = stack
         self.names = names
         self.rays = rays

@@ -20,6 +20,7 @@ from types import TracebackType
 import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext, KnownMap
+from lfbullet.agents.batched import BatchObservation
 from lfbullet.agents.budget import Budget
 from lfbullet.core.registry import stacks
 from lfbullet.core.rng import RngBank
@@ -57,6 +58,15 @@ class SimulationClosed(ValueError):
 class RunOptions:
     gui: bool = False
     trace_memory: bool = False
+
+
+@dataclass(frozen=True)
+class BatchTick:
+    """One tick of :meth:`Simulation.step_arrays`, rows in world order."""
+
+    wheels: np.ndarray  # (N, 2) commanded [left, right] wheel speeds, rad/s
+    estimates: np.ndarray  # (N, 3) pose beliefs (NaN rows: none)
+    modes: np.ndarray  # (N,) mode names
 
 
 @dataclass(frozen=True)
@@ -151,6 +161,19 @@ class Simulation:
         ]
         self._truth = self.engine.truth()
         self._observed: list[Observation | None] | None = None
+        self.arrays = self._arrays_possible()
+
+    def _arrays_possible(self) -> bool:
+        """Whether a tick can pass arrays over robots from the sensors through the batches to
+        the engine and the recorder (:meth:`step_arrays`): every robot runs in a batch, the
+        engine takes wheel speeds as arrays, no faults, sensors the array read covers."""
+        batched = sum(len(b.rows) for b in self.batches)
+        return (
+            batched == len(self.names)
+            and not self.world.faults
+            and hasattr(self.engine, "set_wheel_speeds")
+            and self.sensors.arrays_supported()
+        )
 
     @property
     def truth(self) -> TruthState:
@@ -270,6 +293,52 @@ class Simulation:
         self._truth = engine.truth()  # read once per tick: this tick's end, the next's start
         self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
 
+    def step_arrays(self) -> BatchTick:
+        """One control tick as :meth:`step` runs it, passing arrays over robots instead of one
+        Observation and one AgentOutput per robot (the same readings, the same firmware, the
+        same trajectory to the bit); only where :attr:`arrays` says it can stand for
+        :meth:`step`. Returns the tick's commanded wheels, estimates and modes (world order).
+        """
+        engine = self.engine
+        assert engine is not None and self.arrays and self._observed is None
+        self.faults.begin_tick(self.t)
+        frame = self.sensors.read_arrays(self._truth, self.t)
+        self.recorder.scan_rows(frame.ring_due, frame.ring_ranges)
+        if not self.radio.idle:  # nothing a batch sends; kept for its clock all the same
+            self.radio.deliver(self.tick)
+        n = len(self.names)
+        wheels, estimates = np.zeros((n, 2)), np.full((n, 3), np.nan)
+        modes = np.empty(n, dtype=object)
+        goal = self.world.goal.position if self.world.goal else None
+        for batch in self.batches:
+            rows = batch.rows_index
+            obs = BatchObservation(
+                t=self.t,
+                dt=self.control_dt,
+                ticks=frame.ticks[rows],
+                ticks_per_rev=frame.ticks_per_rev[rows],
+                gps=frame.gps[rows],
+                ring_due=frame.ring_due[rows],
+                ring_ranges=frame.ring_ranges[rows],
+                ring_hits=frame.ring_hits[rows],
+                ring_angles=frame.ring_angles,
+                goal=goal,
+            )
+            out = self.budget.measure_batch(
+                batch.names, lambda batch=batch, obs=obs: batch.stack.tick(obs)
+            )
+            wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
+        left, right = self.faults.wheels(wheels[:, 0], wheels[:, 1])
+        engine.set_wheel_speeds(left, right)  # type: ignore[attr-defined]
+        moving = engine.moving_obstacle_positions()
+        self.recorder.record_arrays(self.t, self._truth, estimates, wheels, modes, moving)
+        engine.step_control_period()
+        self.tick += 1
+        self.t = self.tick * self.control_dt
+        self._truth = engine.truth()
+        self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
+        return BatchTick(wheels, estimates, modes)
+
     def step(self) -> list[AgentOutput]:
         """One control tick: observe all robots, let all agents think, act (step physics)."""
         outputs = self.decide(self.observe())
@@ -327,7 +396,10 @@ class Simulation:
         gc.freeze()
         try:
             while reason is None:
-                self.step()
+                if self.arrays:
+                    self.step_arrays()
+                else:
+                    self.step()
                 reason = self.stop_reason()
                 if progress is not None:
                     progress(self.t, time.perf_counter() - start)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import tempfile
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -122,7 +123,7 @@ class Recorder:
         # One entry per tick, (t, pose, estimate, wheels, mode codes, moving), appended in one
         # step: a Ctrl-C or SIGTERM (raised between any two bytecodes) never leaves a tick
         # recorded in some fields and not in others.
-        self._rows: list[tuple[float, np.ndarray, np.ndarray, np.ndarray, list[int], np.ndarray]]
+        self._rows: list[tuple[float, np.ndarray, np.ndarray, np.ndarray, Any, np.ndarray]]
         self._rows = []
         self._ring: list[np.ndarray] = []
 
@@ -141,6 +142,37 @@ class Recorder:
         self._m = moving.shape[0]
         if len(self._rows) >= self.chunk_ticks:
             self._flush()
+
+    def record_arrays(
+        self,
+        t: float,
+        truth: TruthState,
+        estimates: np.ndarray,
+        wheels: np.ndarray,
+        modes: np.ndarray,
+        moving: np.ndarray,
+    ) -> None:
+        """:meth:`record` from arrays over robots: ``estimates`` (N, 3) with NaN rows for no
+        belief, commanded ``wheels`` (N, 2), ``modes`` (N,) names. Mode codes are given in the
+        order the names first appear, as :meth:`record` gives them."""
+        codes = self._mode_codes
+        names, first, inverse = np.unique(modes.astype(str), return_index=True, return_inverse=True)
+        for k in np.argsort(first, kind="stable").tolist():
+            codes.setdefault(str(names[k]), len(codes))
+        lookup = np.array([codes[str(name)] for name in names.tolist()], dtype=np.int32)
+        pose = np.column_stack([truth.xy, truth.yaw])
+        self._rows.append((t, pose, estimates, wheels, lookup[inverse.ravel()], moving))
+        self._m = moving.shape[0]
+        if len(self._rows) >= self.chunk_ticks:
+            self._flush()
+
+    def scan_rows(self, due: np.ndarray, ranges: np.ndarray) -> None:
+        """:meth:`scans` from arrays: ``due`` (N,) robots that scanned, their ``ranges`` (N, R)."""
+        if not self._ring_width:
+            return
+        row = np.full((self.n, self._ring_width), np.nan, np.float32)
+        row[due, : ranges.shape[1]] = ranges[due]
+        self._ring.append(row)
 
     def _flush(self) -> None:
         if not self._rows:

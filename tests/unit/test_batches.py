@@ -123,3 +123,37 @@ def test_row_helpers_match_the_scalar_helpers():
         assert vortex[k] == pytest.approx(with_vortex(rows[k], pulls[k], 0.7), rel=1e-12, abs=1e-15)
         command = twist_to_wheels(Twist(v[k], omega[k]), EPUCK)
         assert wheels[k] == pytest.approx([command.left, command.right], rel=1e-12)
+
+
+@pytest.mark.parametrize("estimator", ["odometry", "ekf_encoders_gps"])
+def test_the_array_tick_gives_the_object_tick_to_the_bit(estimator, monkeypatch):
+    """step_arrays (arrays from the sensors through the batch to the engine and recorder) is
+    step (one Observation and one AgentOutput per robot) and the per-robot agents, bit for bit,
+    ring log included."""
+    text = _swarm(estimator) + "render: {rays: 'on'}\n"
+    if estimator == "ekf_encoders_gps":
+        text = text.replace("rate_hz: 10}", "rate_hz: 10}, gps: {rate_hz: 5, noise_std: 0.02}")
+    spec = world(text)
+    runs = []
+    for team, arrays in ((2, True), (2, False), (10**9, False)):
+        monkeypatch.setattr(batches, "MIN_BATCH", team)
+        with Simulation(spec) as sim:
+            assert sim.arrays == (team == 2)
+            sim.arrays = arrays
+            runs.append(sim.run().trajectory)
+    first = runs[0]
+    assert first.ring is not None and not np.isnan(first.ring).all()
+    for other in runs[1:]:
+        assert np.array_equal(first.pose, other.pose)
+        assert np.array_equal(first.wheels, other.wheels)
+        assert np.array_equal(first.estimate, other.estimate, equal_nan=True)
+        assert np.array_equal(first.ring, other.ring, equal_nan=True)
+        assert list(first.modes) == list(other.modes)
+
+
+def test_worlds_with_faults_or_unbatched_robots_tick_robot_by_robot():
+    faulted = world(_swarm("odometry") + "faults: [{kind: motor_failure, robot: r3, start_s: 1}]\n")
+    with Simulation(faulted) as sim:
+        assert not sim.arrays
+    with Simulation(world(_swarm("odometry"))) as sim:
+        assert sim.arrays
