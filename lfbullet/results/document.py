@@ -102,7 +102,7 @@ def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence[Any]]) 
     atomic_write(path, buffer.getvalue())
 
 
-_COLUMNS = ("t", "robot", "x", "y", "yaw", "est_x", "est_y", "est_yaw")
+_COLUMNS: tuple[str, ...] = ("t", "robot", "x", "y", "yaw", "est_x", "est_y", "est_yaw")
 _COLUMNS += ("wheel_left", "wheel_right", "mode")
 
 

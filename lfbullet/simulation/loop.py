@@ -15,6 +15,7 @@ import gc
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import partial
 from types import TracebackType
 
 import numpy as np
@@ -324,9 +325,7 @@ class Simulation:
                 ring_angles=frame.ring_angles,
                 goal=goal,
             )
-            out = self.budget.measure_batch(
-                batch.names, lambda batch=batch, obs=obs: batch.stack.tick(obs)
-            )
+            out = self.budget.measure_batch(batch.names, partial(batch.stack.tick, obs))
             wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
         left, right = self.faults.wheels(wheels[:, 0], wheels[:, 1])
         engine.set_wheel_speeds(left, right)  # type: ignore[attr-defined]

@@ -146,12 +146,13 @@ def _pair_costs(world: WorldSpec, n: int, ticks: float) -> list[Cost]:
     for k, team in enumerate(teams):
         if team.leader is None:
             members = len(team_members(team))
-            pairs = members * (members - 1) / 2
+            team_pairs = members * (members - 1) / 2
             costs.append(
                 Cost(
                     f"formation.teams[{k}]",
-                    f"flocking metric of {members} robots' {pairs:.3g} pairs × {ticks:.3g} ticks",
-                    pairs * ticks * FLOCK_PAIR_BYTES,
+                    f"flocking metric of {members} robots' {team_pairs:.3g} pairs × "
+                    f"{ticks:.3g} ticks",
+                    team_pairs * ticks * FLOCK_PAIR_BYTES,
                 )
             )
     return costs
