@@ -184,7 +184,7 @@ def clearance(points: np.ndarray, obstacle: ObstacleSpec) -> np.ndarray:
 def _check_robots(world: WorldSpec) -> None:
     robots = world.robots
     if not robots:
-        raise WorldError("robots", "needs at least one robot")
+        raise WorldError("robots", "required: at least one robot (in robots or groups)")
     limit = MAX_KINEMATIC_ROBOTS if world.sim.engine == "kinematic" else MAX_ROBOTS
     if len(robots) > limit:
         raise WorldError(
