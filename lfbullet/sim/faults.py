@@ -9,8 +9,9 @@ The loop asks this layer, each control tick, what the faults change (docs/hybrid
   ``wheel_failure`` scales one wheel's commanded speed (0: stuck), ``speed_limit`` scales both
   wheels down together (the arc is kept) so neither exceeds a share of the top speed. On a
   robot with ``drive: torque`` (its commands are torques) the same faults act on the torques:
-  a stopped or stuck wheel is braked (a torque up to the motor bound against its turning), a
-  weakened wheel gets ``factor`` of its torque, and ``speed_limit`` is the battery's sagging
+  failed motors give no torque (the wheels roll freely), a stuck wheel (factor 0) is braked (a
+  torque up to the motor bound against its turning), a weakened wheel gets ``factor`` of its
+  torque, and ``speed_limit`` is the battery's sagging
   back-EMF limit: the driving torque falls linearly to zero as the wheel reaches the capped
   speed, τ ← τ·max(0, 1 − |ω|/ω_cap) while τ drives the wheel the way it turns (braking is not
   limited), and a wheel already faster than ω_cap is braked back to it;
@@ -185,10 +186,8 @@ class FaultLayer:
             over = np.clip((np.abs(speeds) - cap) / BRAKE_RAMP_RAD_S, 0.0, 1.0)
             slowing = -limit * np.sign(speeds) * over
             command = np.where((hit & torque)[:, None] & (over > 0), slowing, command)
-        stopped = self._robots("motor_failure") | self._removed
-        stuck |= (stopped & torque)[:, None]
-        command[stopped & ~torque] = 0.0
         command = np.where(stuck, brake, command)
+        command[self._robots("motor_failure") | self._removed] = 0.0  # dead motors: no torque
         return command[:, 0], command[:, 1]
 
 

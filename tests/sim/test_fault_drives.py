@@ -95,9 +95,12 @@ def test_each_motor_fault_acts_on_each_drive_and_engine(drive, engine, fault):
     moved = np.hypot(*(pose[-1, :2] - pose[0, :2]))
     yaw = np.unwrap(pose[:, 2])
     turned = yaw[-1] - yaw[0]  # positive: to the left
-    if fault == "motor_failure":
+    if fault == "motor_failure" and drive == "torque":  # no torque: it rolls, never faster
+        assert clean_speed[-5:].max() > clean_speed[:3].max() + 0.02  # the clean run speeds up
+        assert speed[-5:].max() <= speed[:3].max() + 0.005
+    elif fault == "motor_failure":
         assert moved < 0.25 * travelled, (moved, travelled)
-        assert speed[-5:].max() < 0.01  # stopped, not coasting
+        assert speed[-5:].max() < 0.01  # stopped
     elif fault.startswith("wheel_"):
         assert turned > 0.3, turned  # the weak or stuck left wheel turns it left
     else:
