@@ -128,6 +128,19 @@ class BatchEstimator:
         """Whether ``estimator`` has a batched form (robots with another one run one by one)."""
         return estimator in BATCH_ESTIMATORS
 
+    def reset_rows(self, rows: Sequence[int], starts: Sequence[Pose2D]) -> None:
+        """Restart the estimators of ``rows`` at ``starts``; their encoder ticks must count from
+        zero again (the RL vector env's copies restart this way)."""
+        if not len(rows):
+            return
+        if self._team is not None:
+            start = np.array([[p.x, p.y, p.yaw] for p in starts])
+            self._team.reset_rows(np.asarray(rows), start)
+            return
+        assert self._each is not None
+        for k, pose in zip(rows, starts, strict=True):
+            self._each[k].reset(pose)
+
     def update(self, obs: BatchObservation) -> np.ndarray:
         """(G, 3) pose estimates after this tick's readings."""
         if self._team is not None:

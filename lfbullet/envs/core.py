@@ -1,55 +1,84 @@
 """What the Gymnasium and PettingZoo environments share: one Simulation driven tick by tick,
-each controlled robot's on-board observation as a flat vector, its (v, ω) action, and the
-pluggable reward and termination (a formation-keeping reward by default).
+each controlled robot's normalised on-board observation (:mod:`lfbullet.envs.observation`), its
+normalised action, and the reward (:mod:`lfbullet.envs.rewards`) and episode ends.
 
-Observations hold on-board data only (what the robot's firmware reads: its ring and IR ranges,
-wheel speeds from its encoders, accelerometer, last GPS fix and its age, the mission goal, and the
-latest pose/twist each team mate broadcast with the message's age); rewards may use ground truth
-(they are the experimenter's score, not the robot's knowledge). A program-driven robot keeps
-its on-board estimator and broadcasts its pose and twist as the bundled leaders do.
+Actions are two numbers in [-1, 1]: the forward speed and the turn rate as shares of the robot's
+limits (``EPUCK.max_speed_mps`` = 0.129 m/s, ``EPUCK.max_turn_rate`` = 4.95 rad/s); values
+outside are clipped, NaN or infinite ones refused (:class:`NonFiniteActionError`). The twist
+goes through the one Twist → wheels mapping (``control/wheels.py``), which keeps the curvature
+when a wheel would saturate. A program-driven robot keeps its on-board estimator and broadcasts
+its pose estimate and twist as the bundled leaders do, so its followers can keep formation.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
-from lfbullet.agents.messages import StateMessage, pose_of, twist_of
+from lfbullet.agents.messages import StateMessage
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.core.robot_model import EPUCK
-from lfbullet.core.se2 import slot_in_world
-from lfbullet.core.types import AgentOutput, Observation, Twist
+from lfbullet.core.types import AgentOutput, Observation, Pose2D, Twist
+from lfbullet.envs.errors import (
+    ActionShapeError,
+    EnvClosedError,
+    EnvNotResetError,
+    NonFiniteActionError,
+)
+from lfbullet.envs.observation import ObservationEncoder, ObservationLayout, ObservationOptions
+from lfbullet.envs.rewards import MissionReward, Outcome, contacts_by_robot, slot_distance_at
 from lfbullet.estimation import Estimator
 from lfbullet.simulation.loop import RunOptions, Simulation
-from lfbullet.world import WorldSpec, as_world
+from lfbullet.system.files import bundled_worlds
+from lfbullet.world import WorldSpec, load_world
+from lfbullet.world.spec import RewardSpec, RlSpec
 
 # reward(sim, robot_name) -> float; termination(sim) -> (terminated, truncated)
 RewardFn = Callable[[Simulation, str], float]
 TerminationFn = Callable[[Simulation], tuple[bool, bool]]
 
+MISSION_ENDS = ("leader_at_goal", "all_at_goal", "any_at_goal")
+
+__all__ = [
+    "Driver",
+    "ObservationLayout",
+    "env_world",
+    "formation_reward",
+    "slot_distance",
+    "stop_condition",
+    "to_twist",
+]
+
+
+def env_world(world: WorldSpec | str | os.PathLike[str]) -> WorldSpec:
+    """``world`` itself, the world file at that path, or the bundled world of that name
+    (``"static_simple"`` -> worlds/static_simple.yaml) when no such file exists."""
+    if isinstance(world, WorldSpec):
+        return world
+    text = os.fspath(world)
+    if not os.path.exists(text):
+        bundled = bundled_worlds()
+        if text in bundled:
+            return load_world(bundled[text])
+    return load_world(text)
+
 
 def slot_distance(sim: Simulation, name: str) -> float | None:
     """How far (m, ground truth) follower ``name`` is from its slot, None if it has none: the
     slot is the world's ``formation.offsets[name]`` in the leader's frame."""
-    world = sim.world
-    offsets = world.formation.offsets if world.formation else {}
-    leader = next((i for i, r in enumerate(world.robots) if r.role == "leader"), None)
-    if name not in offsets or leader is None:
-        return None
-    truth, i = sim.truth, sim.names.index(name)
-    leader_pose = (truth.xy[leader][0], truth.xy[leader][1], float(truth.yaw[leader]))
-    x, y = slot_in_world(leader_pose, offsets[name])
-    return float(np.hypot(truth.xy[i][0] - x, truth.xy[i][1] - y))
+    truth = sim.truth
+    return slot_distance_at(sim.world, truth.xy, truth.yaw, name)
 
 
 def formation_reward(sim: Simulation, name: str) -> float:
-    """The default reward: minus the robot's distance to its slot (m) for a follower, minus the
-    followers' mean distance for the leader (it is scored on keeping its team), else 0."""
+    """A formation-keeping reward (the default before the mission reward): minus the robot's
+    distance to its slot (m) for a follower, minus the followers' mean distance for the leader,
+    else 0. Pass it as ``reward=`` to score formation keeping alone."""
     own = slot_distance(sim, name)
     if own is not None:
         return -own
@@ -65,13 +94,41 @@ def stop_condition(sim: Simulation) -> tuple[bool, bool]:
     return reason is not None and reason != "duration", reason == "duration"
 
 
-@dataclass(frozen=True)
-class ObservationLayout:
-    """Where each on-board quantity sits in a robot's observation vector, and its bounds."""
+def to_twist(action: Any) -> Twist:
+    """The Twist of a normalised action (forward speed, turn rate as shares of the limits)."""
+    try:
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise ActionShapeError(f"an action must be two numbers, got {action!r} ({exc})") from None
+    if a.shape != (2,):
+        raise ActionShapeError(f"an action must be two numbers, got shape {np.shape(action)}")
+    if not np.isfinite(a).all():
+        raise NonFiniteActionError(
+            f"action {a.tolist()} is not finite (NaN or infinity); actions are in [-1, 1]"
+        )
+    v, w = np.clip(a, -1.0, 1.0)
+    return Twist(float(v) * EPUCK.max_speed_mps, float(w) * EPUCK.max_turn_rate)
 
-    names: tuple[str, ...]
-    low: np.ndarray
-    high: np.ndarray
+
+def rl_spec(world: WorldSpec, overrides: Mapping[str, Any]) -> RlSpec:
+    """The world's ``rl`` block with make()'s keywords applied: ``reward_weights`` (a dict of
+    :class:`RewardSpec` fields), ``terminate_on_goal``, ``terminate_on_collision``."""
+    spec = world.rl
+    weights = dict(overrides.get("reward_weights") or {})
+    unknown = set(weights) - {f.name for f in dataclasses.fields(RewardSpec)}
+    if unknown:
+        known = ", ".join(f.name for f in dataclasses.fields(RewardSpec))
+        raise ValueError(f"reward_weights: unknown term(s) {sorted(unknown)}; the terms: {known}")
+    for key, value in weights.items():
+        if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
+            raise ValueError(f"reward_weights[{key!r}] must be a finite number >= 0, got {value!r}")
+    reward = dataclasses.replace(spec.reward, **{k: float(v) for k, v in weights.items()})
+    ends = {
+        k: bool(overrides[k])
+        for k in ("terminate_on_goal", "terminate_on_collision")
+        if overrides.get(k) is not None
+    }
+    return dataclasses.replace(spec, reward=reward, **ends)
 
 
 class Driver:
@@ -84,135 +141,163 @@ class Driver:
         controlled: Sequence[str] | None,
         reward: RewardFn | None = None,
         termination: TerminationFn | None = None,
+        options: ObservationOptions | None = None,
+        uniform: bool = False,
+        record: bool = True,
+        **rl: Any,
     ) -> None:
-        self.world = as_world(world)
+        self.world = env_world(world)
         names = [r.name for r in self.world.robots]
         self.controlled = list(names if controlled is None else controlled)
+        if not self.controlled:
+            raise ValueError("no robot to control: name at least one")
+        if len(set(self.controlled)) != len(self.controlled):
+            raise ValueError(f"robots named twice in {self.controlled}")
         for name in self.controlled:
             if name not in names:
-                raise ValueError(f"no robot {name!r} in {self.world.source}")
+                raise ValueError(f"no robot {name!r} in {self.world.source} (robots: {names})")
             if self.world.robot(name).drive != "velocity":
                 raise ValueError(f"robot {name!r} has drive: torque; the envs command (v, omega)")
-        self.reward = reward or formation_reward
-        self.termination = termination or stop_condition
+        self.rl = rl_spec(self.world, rl)
+        self.custom_reward = reward
+        self.termination = termination
+        self.record = record
+        options = options or ObservationOptions()
+        if uniform:
+            size = max(
+                len(ObservationEncoder(self.world, n, options).layout) for n in self.controlled
+            )
+            options = dataclasses.replace(options, pad_to=size)
+        self.encoders = {n: ObservationEncoder(self.world, n, options) for n in self.controlled}
+        self.layouts = {n: e.layout for n, e in self.encoders.items()}
         self.sim: Simulation | None = None
-        self.layouts = {n: self._layout(n) for n in self.controlled}
-        self.action_low = np.array([-EPUCK.max_speed_mps, -EPUCK.max_turn_rate], np.float32)
-        self.action_high = -self.action_low
+        self.closed = False
         self._estimators: dict[str, Estimator] = {}
-        self._ticks: dict[str, tuple[int, int]] = {}
-        self._gps: dict[str, tuple[float, float, float]] = {}
-        self._heard: dict[str, dict[str, np.ndarray]] = {}
+        self._estimates: dict[str, Pose2D] = {}
+        self._rewards = {n: MissionReward(self.world, n, self.rl.reward) for n in self.controlled}
+        self._contacts_seen = 0
+        self.done: dict[str, bool] = {}
+        self.outcomes: dict[str, Outcome] = {}
 
-    def _layout(self, name: str) -> ObservationLayout:
-        world, role = self.world, self.world.robot(name).role
-        suite = world.sensors_for(role)
-        half = 0.5 * np.asarray(world.arena.size) + 1.0
-        far, span, wheel = float(max(half)), world.sim.duration_s + 1.0, 2.0 * EPUCK.max_wheel_speed
-        parts: list[tuple[str, float, float]] = []
-        if suite.ring is not None:
-            rays = len(suite.ring.angles) if suite.ring.angles else suite.ring.rays
-            parts += [(f"ring{k}", 0.0, suite.ring.range_m) for k in range(rays)]
-        if suite.ir is not None:
-            parts += [(f"ir{k}", 0.0, suite.ir.range_m) for k in range(8)]
-        parts += [("wheel_left", -wheel, wheel), ("wheel_right", -wheel, wheel)]
-        if suite.accelerometer is not None:
-            parts += [("accel_forward", -50.0, 50.0), ("accel_lateral", -50.0, 50.0)]
-        if suite.gps is not None:
-            parts += [("gps_x", -far, far), ("gps_y", -far, far), ("gps_age", 0.0, span)]
-        if world.goal is not None:
-            parts += [("goal_x", -far, far), ("goal_y", -far, far)]
-        for mate in (r.name for r in world.robots if r.name != name):
-            parts += [
-                (f"{mate}_x", -far, far),
-                (f"{mate}_y", -far, far),
-                (f"{mate}_yaw", -math.pi, math.pi),
-                (f"{mate}_v", -1.0, 1.0),
-                (f"{mate}_omega", -20.0, 20.0),
-                (f"{mate}_age", 0.0, span),
-            ]
-        return ObservationLayout(
-            names=tuple(p[0] for p in parts),
-            low=np.array([p[1] for p in parts], np.float32),
-            high=np.array([p[2] for p in parts], np.float32),
-        )
+    def _live_sim(self) -> Simulation:
+        if self.closed:
+            raise EnvClosedError("the environment is closed; make a new one")
+        if self.sim is None:
+            raise EnvNotResetError("call reset() before step()")
+        return self.sim
 
     def reset(self, seed: int) -> dict[str, np.ndarray]:
         """A fresh run of the world with root seed ``seed``; the controlled robots' observations."""
+        if self.closed:
+            raise EnvClosedError("the environment is closed; make a new one")
         if self.sim is None:
-            self.sim = Simulation(self.world, RunOptions())
+            self.sim = Simulation(self.world, RunOptions(record=self.record))
         self.sim.reset(seed)
         agents = dict(zip(self.sim.names, self.sim.agents, strict=True))
         self._estimators = {n: agents[n].context.new_estimator() for n in self.controlled}
-        self._ticks, self._gps = {}, {}
-        self._heard = {n: {} for n in self.controlled}
-        return self.observations()
+        for encoder in self.encoders.values():
+            encoder.reset()
+        for r in self._rewards.values():
+            r.reset(self.sim.truth.xy)
+        self._contacts_seen = len(self.sim.recorder.contact_log)
+        self.done = {n: False for n in self.controlled}
+        self.outcomes = {}
+        return self._observe()
 
-    def observations(self) -> dict[str, np.ndarray]:
-        assert self.sim is not None
-        seen = {o.name: o for o in self.sim.observe() if o is not None}
-        return {n: self._encode(n, seen.get(n)) for n in self.controlled}
-
-    def _encode(self, name: str, obs: Observation | None) -> np.ndarray:
-        layout = self.layouts[name]
-        if obs is None:  # removed by a fault: nothing more to read
-            return np.clip(np.zeros(len(layout.names), np.float32), layout.low, layout.high)
-        values: list[float] = []
-        if obs.ring is not None:
-            values += list(obs.ring.ranges)
-        if obs.ir is not None:
-            values += list(obs.ir.ranges)
-        ticks = (obs.encoders.left_ticks, obs.encoders.right_ticks)
-        before = self._ticks.get(name, ticks)
-        self._ticks[name] = ticks
-        per_tick = 2.0 * math.pi / obs.encoders.ticks_per_rev / obs.dt
-        values += [(ticks[0] - before[0]) * per_tick, (ticks[1] - before[1]) * per_tick]
-        if "accel_forward" in layout.names:
-            accel = obs.accel
-            values += [accel.forward, accel.lateral] if accel is not None else [0.0, 0.0]
-        if "gps_x" in layout.names:
-            if obs.gps is not None:
-                self._gps[name] = (obs.gps.x, obs.gps.y, obs.gps.t)
-            x, y, t = self._gps.get(name, (0.0, 0.0, -math.inf))
-            values += [x, y, obs.t - t]
-        if obs.goal is not None:
-            values += list(obs.goal)
-        heard = self._heard[name]
-        for message in obs.inbox:
-            pose, twist = pose_of(message), twist_of(message) or Twist(0.0, 0.0)
-            if pose is not None:
-                heard[message.sender] = np.array(
-                    [pose.x, pose.y, pose.yaw, twist.v, twist.omega, message.sent_t]
-                )
-        for mate in (r.name for r in self.world.robots if r.name != name):
-            x, y, yaw, v, omega, sent = heard.get(mate, (0.0, 0.0, 0.0, 0.0, 0.0, -math.inf))
-            values += [x, y, yaw, v, omega, obs.t - sent]
-        vector = np.nan_to_num(np.asarray(values, np.float64), posinf=np.inf, neginf=-np.inf)
-        return np.clip(vector, layout.low, layout.high).astype(np.float32)
-
-    def step(self, actions: dict[str, Any]) -> tuple[dict[str, float], bool, bool]:
-        """Apply the controlled robots' (v, ω) actions (clipped to the robot's limits), let the
-        others' stacks think, step one control tick; rewards, terminated, truncated."""
+    def _observe(self) -> dict[str, np.ndarray]:
+        """This tick's observations: each estimator folds in this tick's readings once."""
         sim = self.sim
         assert sim is not None
         seen = {o.name: o for o in sim.observe() if o is not None}
-        external = {}
+        out = {}
         for name in self.controlled:
-            v, omega = np.clip(
-                np.asarray(actions[name], np.float64), self.action_low, self.action_high
-            )
-            external[name] = self._output(name, seen.get(name), Twist(float(v), float(omega)))
-        sim.act(sim.decide(sim.observe(), external))
-        terminated, truncated = self.termination(sim)
-        return {n: float(self.reward(sim, n)) for n in self.controlled}, terminated, truncated
+            obs = seen.get(name)
+            if obs is not None:
+                self._estimates[name] = self._estimators[name].update(obs)
+            out[name] = self.encoders[name].encode(obs, self._estimates.get(name))
+        return out
 
-    def _output(self, name: str, obs: Observation | None, twist: Twist) -> AgentOutput:
+    def step(self, actions: Mapping[str, Any]) -> dict[str, np.ndarray]:
+        """Apply the controlled robots' normalised actions (robots whose episode ended, or
+        not in ``actions``, stand still), let the others' stacks think, step one control tick;
+        the next observations. :attr:`outcomes` and :attr:`done` then hold each robot's tick."""
+        sim = self._live_sim()
+        twists = {n: to_twist(a) for n, a in actions.items()}
+        seen = {o.name: o for o in sim.observe() if o is not None}
+        external = {
+            n: self._output(seen.get(n), twists.get(n, Twist(0.0, 0.0)), self._estimates.get(n))
+            for n in self.controlled
+        }
+        sim.act(sim.decide(sim.observe(), external))
+        log = sim.recorder.contact_log
+        counts = contacts_by_robot(log[self._contacts_seen :], len(sim.names))
+        self._contacts_seen = len(log)
+        truth = sim.truth
+        for name, scorer in self._rewards.items():
+            outcome = scorer.tick(truth.xy, truth.yaw, int(counts[scorer.index]))
+            if self.custom_reward is not None:
+                outcome.reward = float(self.custom_reward(sim, name))
+            self.outcomes[name] = outcome
+        return self._observe()
+
+    def ends(self, name: str) -> tuple[bool, bool]:
+        """(terminated, truncated) of robot ``name`` after the last step."""
+        sim = self.sim
+        assert sim is not None
+        reason = sim.stop_reason()
+        outcome = self.outcomes[name]
+        terminated = reason is not None and reason != "duration"
+        terminated |= outcome.at_goal and self.rl.terminate_on_goal
+        terminated |= outcome.collided and self.rl.terminate_on_collision
+        truncated = reason == "duration"
+        if self.termination is not None:
+            t, tr = self.termination(sim)
+            terminated, truncated = terminated or t, truncated or tr
+        return bool(terminated), bool(truncated and not terminated)
+
+    def info(self, name: str) -> dict[str, Any]:
+        """What happened to robot ``name`` in the last step (``is_success``: it reached the
+        goal, or for a follower its team's mission ended at the goal)."""
+        sim = self.sim
+        assert sim is not None
+        reason = sim.stop_reason()
+        outcome = self.outcomes[name]
+        success = outcome.at_goal or reason in MISSION_ENDS
+        return {
+            "t": sim.t,
+            "stop_reason": reason,
+            "is_success": bool(success),
+            "collided": outcome.collided,
+            "reward_terms": dict(outcome.terms),
+        }
+
+    def state(self) -> np.ndarray:
+        """Ground truth of every robot, normalised: x / half width, y / half depth, cos and sin
+        of the heading, speed / max speed, turn rate / max turn rate (world order)."""
+        sim = self._live_sim()
+        truth = sim.truth
+        half = 0.5 * np.asarray(self.world.arena.size)
+        speed = np.einsum(
+            "ij,ij->i", truth.velocity, np.column_stack([np.cos(truth.yaw), np.sin(truth.yaw)])
+        )
+        state = np.column_stack(
+            [
+                truth.xy / half,
+                np.cos(truth.yaw),
+                np.sin(truth.yaw),
+                speed / EPUCK.max_speed_mps,
+                truth.yaw_rate / EPUCK.max_turn_rate,
+            ]
+        )
+        state = np.nan_to_num(state, nan=0.0, posinf=1.0, neginf=-1.0)
+        return np.clip(state, -1.0, 1.0).astype(np.float32).reshape(-1)
+
+    def _output(self, obs: Observation | None, twist: Twist, pose: Pose2D | None) -> AgentOutput:
         """The program's twist as the robot's firmware would send it: wheel speeds through the
-        one Twist -> wheels mapping, and its own pose estimate (its estimator keeps running)
-        broadcast to the team as the bundled leaders do, so followers can keep formation."""
-        if obs is None:  # removed by a fault
+        one Twist -> wheels mapping, and its own pose estimate broadcast to the team as the
+        bundled leaders do, so followers can keep formation."""
+        if obs is None or pose is None:  # removed by a fault
             return AgentOutput(twist_to_wheels(Twist(0.0, 0.0)), mode="program")
-        pose = self._estimators[name].update(obs)
         return AgentOutput(
             twist_to_wheels(twist),
             broadcast=StateMessage(pose, twist),
@@ -224,3 +309,4 @@ class Driver:
         if self.sim is not None:
             self.sim.close()
             self.sim = None
+        self.closed = True

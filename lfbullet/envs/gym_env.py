@@ -10,17 +10,26 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from lfbullet.envs.core import Driver, RewardFn, TerminationFn
+from lfbullet.envs.core import Driver, RewardFn, TerminationFn, env_world
+from lfbullet.envs.errors import EnvClosedError
 from lfbullet.envs.frames import Frames
-from lfbullet.world import WorldSpec, as_world
+from lfbullet.envs.observation import ObservationOptions
+from lfbullet.world import WorldSpec
 
 
 class WorldEnv(gym.Env):
-    """Observation: the learned robot's on-board vector (:mod:`lfbullet.envs.core`); action:
-    its (v, ω) Twist in m/s and rad/s; reward and termination pluggable (formation keeping and
-    the world's stop condition by default). ``reset(seed=...)`` reruns the world with that root
-    seed: the same seed gives the same episode, as run_world does; without a seed the first
-    episode uses the world's seed and later ones the next seeds in turn."""
+    """Observation: the learned robot's normalised on-board vector (docs/envs.md); action:
+    (forward speed, turn rate) in [-1, 1], shares of the robot's limits; reward: progress to
+    the goal, time, collision and formation terms weighted by the world's ``rl.reward`` block
+    or ``reward_weights`` (docs/envs.md), or a ``reward(sim, name)`` of the caller's; episodes
+    end at the goal or a collision (``terminate_on_goal``, ``terminate_on_collision``), at the
+    world's own mission end, or are truncated at its ``duration_s``. ``info["is_success"]``
+    says whether the robot reached the goal.
+
+    ``world`` is a WorldSpec, a world file or a bundled world's name (``"static_simple"``).
+    ``reset(seed=...)`` reruns the world with that root seed: the same seed gives the same
+    episode, as run_world does; without a seed the first episode uses the world's seed and
+    later ones the next seeds in turn."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
 
@@ -32,21 +41,33 @@ class WorldEnv(gym.Env):
         termination: TerminationFn | None = None,
         render_mode: str | None = None,
         render_size: tuple[int, int] = (320, 240),
+        pose_estimate: bool = True,
+        range_bearing: bool = False,
+        reward_weights: dict[str, float] | None = None,
+        terminate_on_goal: bool | None = None,
+        terminate_on_collision: bool | None = None,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        spec = as_world(world)
+        spec = env_world(world)
         if robot is None:
             robot = next((r.name for r in spec.robots if r.role == "leader"), spec.robots[0].name)
+        self.driver = Driver(
+            spec,
+            [robot],
+            reward,
+            termination,
+            ObservationOptions(pose_estimate=pose_estimate, range_bearing=range_bearing),
+            reward_weights=reward_weights,
+            terminate_on_goal=terminate_on_goal,
+            terminate_on_collision=terminate_on_collision,
+        )
         self.robot = robot
-        self.driver = Driver(spec, [robot], reward, termination)
         layout = self.driver.layouts[robot]
         self.observation_space = spaces.Box(layout.low, layout.high, dtype=np.float32)
-        self.action_space = spaces.Box(
-            self.driver.action_low, self.driver.action_high, dtype=np.float32
-        )
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.render_mode = render_mode
-        self.metadata = {**self.metadata, "render_fps": spec.sim.control_hz}
+        self.metadata = {**self.metadata, "render_fps": self.driver.world.sim.control_hz}
         self._frames = Frames(render_size)
         self._seed: int | None = None
 
@@ -60,14 +81,14 @@ class WorldEnv(gym.Env):
         return self.driver.reset(seed)[self.robot], {"seed": seed}
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        rewards, terminated, truncated = self.driver.step({self.robot: action})
-        sim = self.driver.sim
-        assert sim is not None
-        observation = self.driver.observations()[self.robot]
-        info = {"t": sim.t, "stop_reason": sim.stop_reason()}
-        return observation, rewards[self.robot], terminated, truncated, info
+        observation = self.driver.step({self.robot: action})[self.robot]
+        terminated, truncated = self.driver.ends(self.robot)
+        reward = self.driver.outcomes[self.robot].reward
+        return observation, reward, terminated, truncated, self.driver.info(self.robot)
 
     def render(self) -> np.ndarray | None:
+        if self.driver.closed:
+            raise EnvClosedError("the environment is closed; make a new one")
         if self.render_mode is None or self.driver.sim is None:
             return None
         return self._frames.frame(self.driver.sim)

@@ -12,15 +12,21 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from lfbullet.envs.core import Driver, RewardFn, TerminationFn
+from lfbullet.envs.errors import AgentNamesError, EnvClosedError
 from lfbullet.envs.frames import Frames
+from lfbullet.envs.observation import ObservationOptions
 from lfbullet.world import WorldSpec
 
 
 class WorldParallelEnv(ParallelEnv):
-    """Every controlled robot acts with a (v, ω) Twist (m/s, rad/s; clipped to its limits) and
-    observes its own on-board data (:mod:`lfbullet.envs.core`); robots not in ``agents`` run
-    their world's stacks. ``reset(seed=...)`` reruns the world with that root seed, so an
-    episode is as deterministic as ``run_world`` with the same seed."""
+    """Every controlled robot acts with (forward speed, turn rate) in [-1, 1] (shares of its
+    limits) and observes its own normalised on-board data (docs/envs.md); robots not in
+    ``agents`` run their world's stacks. An agent whose robot reached the goal or collided
+    (as the world's ``rl`` block or the keywords say) leaves ``agents`` and its robot stands
+    still; the episode ends for all at the world's mission end or duration. ``state()`` is the
+    normalised ground truth of every robot. ``uniform_observations=True`` pads every agent's
+    observation to the longest (one size across roles). ``reset(seed=...)`` reruns the world
+    with that root seed, so an episode is as deterministic as ``run_world`` with that seed."""
 
     metadata = {"name": "lfbullet_world_v0", "render_modes": ["rgb_array"], "render_fps": 20}
 
@@ -32,14 +38,31 @@ class WorldParallelEnv(ParallelEnv):
         termination: TerminationFn | None = None,
         render_mode: str | None = None,
         render_size: tuple[int, int] = (320, 240),
+        pose_estimate: bool = True,
+        range_bearing: bool = False,
+        uniform_observations: bool = False,
+        reward_weights: dict[str, float] | None = None,
+        terminate_on_goal: bool | None = None,
+        terminate_on_collision: bool | None = None,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        self.driver = Driver(world, agents, reward, termination)
+        self.driver = Driver(
+            world,
+            agents,
+            reward,
+            termination,
+            ObservationOptions(pose_estimate=pose_estimate, range_bearing=range_bearing),
+            uniform=uniform_observations,
+            reward_weights=reward_weights,
+            terminate_on_goal=terminate_on_goal,
+            terminate_on_collision=terminate_on_collision,
+        )
         self.possible_agents = list(self.driver.controlled)
         self.agents: list[str] = []
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": self.driver.world.sim.control_hz}
+        self.state_space = spaces.Box(-1.0, 1.0, (6 * len(self.driver.world.robots),), np.float32)
         self._frames = Frames(render_size)
         self._seed: int | None = None
 
@@ -50,7 +73,7 @@ class WorldParallelEnv(ParallelEnv):
 
     @functools.cache  # noqa: B019
     def action_space(self, agent: str) -> spaces.Box:
-        return spaces.Box(self.driver.action_low, self.driver.action_high, dtype=np.float32)
+        return spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
 
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None
@@ -63,23 +86,36 @@ class WorldParallelEnv(ParallelEnv):
         return observations, {a: {"seed": seed} for a in self.agents}
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
-        rewards, terminated, truncated = self.driver.step(actions)
-        observations = self.driver.observations()
-        sim = self.driver.sim
-        assert sim is not None
-        info = {"t": sim.t, "stop_reason": sim.stop_reason()}
+        if self.driver.closed:
+            raise EnvClosedError("the environment is closed; make a new one")
+        live = set(self.agents)
+        missing, unknown = live - set(actions), set(actions) - live
+        if missing or unknown:
+            parts = []
+            if missing:
+                parts.append(f"no action for live agent(s) {sorted(missing)}")
+            if unknown:
+                what = "not live (done or not in this env)"
+                parts.append(f"actions for agent(s) {sorted(map(str, unknown))} that are {what}")
+            raise AgentNamesError("; ".join(parts) + f"; live agents: {self.agents}")
+        observations = self.driver.step(actions)
         agents = self.agents
-        if terminated or truncated:
-            self.agents = []
+        ends = {a: self.driver.ends(a) for a in agents}
+        self.agents = [a for a in agents if not any(ends[a])]
         return (
             {a: observations[a] for a in agents},
-            {a: rewards[a] for a in agents},
-            {a: terminated for a in agents},
-            {a: truncated for a in agents},
-            {a: dict(info) for a in agents},
+            {a: self.driver.outcomes[a].reward for a in agents},
+            {a: ends[a][0] for a in agents},
+            {a: ends[a][1] for a in agents},
+            {a: self.driver.info(a) for a in agents},
         )
 
+    def state(self) -> np.ndarray:
+        return self.driver.state()
+
     def render(self) -> np.ndarray | None:
+        if self.driver.closed:
+            raise EnvClosedError("the environment is closed; make a new one")
         if self.render_mode is None or self.driver.sim is None:
             return None
         return self._frames.frame(self.driver.sim)

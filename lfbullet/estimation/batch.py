@@ -34,6 +34,10 @@ class BatchWheelArcs:
         arcs = self.wheel_radius_m * (2.0 * math.pi * delta / ticks_per_rev[:, None])
         return arcs[:, 1], arcs[:, 0]
 
+    def reset_rows(self, rows: np.ndarray) -> None:
+        """Rows whose ticks count from zero again."""
+        self._last[rows] = 0
+
 
 def _arc_step(
     pose: np.ndarray, ds_r: np.ndarray, ds_l: np.ndarray, axle_m: float
@@ -64,6 +68,11 @@ class BatchOdometry:
         self._pose, _ = _arc_step(self._pose, ds_r, ds_l, self.axle_m)
         return np.column_stack([self._pose[:, :2], wrap_angles(self._pose[:, 2])])
 
+    def reset_rows(self, rows: np.ndarray, start: np.ndarray) -> None:
+        """Restart ``rows`` at poses ``start`` (len(rows), 3), their ticks counting from zero."""
+        self._arcs.reset_rows(rows)
+        self._pose[rows] = start
+
 
 class BatchEkf:
     """The encoder + GPS EKF of every robot of a batch; rows without a fix only predict."""
@@ -80,6 +89,7 @@ class BatchEkf:
         self._arcs = BatchWheelArcs(n, radius)
         self.x = np.array(start, dtype=float)
         self.P = np.repeat(np.diag(params.initial_var)[None], n, axis=0)
+        self._p0 = self.P[0].copy() if n else np.zeros((3, 3))
 
     def update(self, ticks: np.ndarray, ticks_per_rev: np.ndarray, gps: np.ndarray) -> np.ndarray:
         """(G, 3) poses: predict with the encoders, correct x, y where ``gps`` is not NaN."""
@@ -107,6 +117,12 @@ class BatchEkf:
         if fix.any():
             self._correct(np.flatnonzero(fix), gps[fix])
         return np.column_stack([self.x[:, :2], wrap_angles(self.x[:, 2])])
+
+    def reset_rows(self, rows: np.ndarray, start: np.ndarray) -> None:
+        """Restart ``rows`` at poses ``start`` with the initial covariance, ticks from zero."""
+        self._arcs.reset_rows(rows)
+        self.x[rows] = start
+        self.P[rows] = self._p0
 
     def _correct(self, rows: np.ndarray, z: np.ndarray) -> None:
         """Joseph-form update of ``rows`` with fixes ``z`` (H picks x, y; R = σ² I)."""

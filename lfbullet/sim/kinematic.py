@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from lfbullet.core.types import DriveCommand, TorqueCommand, wrap_angles
+from lfbullet.core.types import DriveCommand, Pose2D, TorqueCommand, wrap_angles
 from lfbullet.sim import contact
 from lfbullet.sim.epuck import (
     AXLE_M,
@@ -110,6 +110,16 @@ class KinematicEngine(PlanViewSensing):
             for key in self._touching
             if index not in (key[0], key[2] if key[1] == KIND_ROBOT else -1)
         }
+
+    def place_robot(self, index: int, pose: Pose2D) -> None:
+        """Put robot ``index`` at ``pose`` at rest (wheels stopped; its wheel angles, and so its
+        encoders, keep counting from where they were). For the RL vector env's resets."""
+        self._xy[index] = pose.x, pose.y
+        self._yaw[index] = wrap_angles(np.array([pose.yaw]))[0]
+        for state in (self._wheel_speed, self._target, self._velocity):
+            state[index] = 0.0
+        self._yaw_rate[index] = 0.0
+        self._touching = {key for key in self._touching if key[0] != index}
 
     def apply_commands(self, commands: list[DriveCommand]) -> None:
         """Wheel-speed commands of every robot (the world loader refuses torque drive here)."""

@@ -32,7 +32,7 @@ from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.radio import Radio
 from lfbullet.sim.sensors import Sensors, ring_yaws
 from lfbullet.simulation.batch_groups import build_batches, tick_batches
-from lfbullet.simulation.recorder import Recorder, Trajectory
+from lfbullet.simulation.recorder import ContactLog, Recorder, Trajectory
 from lfbullet.world.load import checked_world
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.teams import leader_goals, team_view
@@ -59,6 +59,8 @@ class SimulationClosed(ValueError):
 class RunOptions:
     gui: bool = False
     trace_memory: bool = False
+    # False: keep only contact episodes (no trajectory, no spool files; run() is unavailable).
+    record: bool = True
 
 
 @dataclass(frozen=True)
@@ -138,6 +140,8 @@ class Simulation:
         """Rebuild the world from scratch with root seed ``seed``."""
         if self.engine is not None:
             self.engine.close()
+        if hasattr(self, "recorder"):
+            self.recorder.close()  # its spool files: one reset must not leak the last run's
         self.seed = seed
         rngs = RngBank(seed)
         self.engine = make_engine(self.world, gui=self.options.gui, rngs=rngs)
@@ -148,7 +152,9 @@ class Simulation:
         # Robots sharing a stack run as one batch (peak memory is measured per robot).
         self.batches = [] if self.options.trace_memory else build_batches(self.world, self.agents)
         self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
-        self.recorder = Recorder(len(self.names), self._ring_rays())
+        self.recorder: Recorder | ContactLog = (
+            Recorder(len(self.names), self._ring_rays()) if self.options.record else ContactLog()
+        )
         self.tick = 0
         self.t = 0.0
         self.status = {name: "ok" for name in self.names}
@@ -442,6 +448,7 @@ class Simulation:
         if self.engine is not None:
             self.engine.close()
             self.engine = None
+        self.recorder.close()
 
     def __enter__(self) -> Simulation:
         return self

@@ -99,6 +99,11 @@ class _Spool:
             return np.zeros(shape, dtype=dtype)
         return np.memmap(f, dtype=dtype, mode="r", shape=shape)
 
+    def close(self) -> None:
+        """Close the files (arrays already mapped from them stay readable)."""
+        for f in self._files.values():
+            f.close()
+
 
 class Recorder:
     """Collects a run's ticks; ``ring_rays`` (rays per robot, 0 without a ring) turns on the
@@ -206,6 +211,15 @@ class Recorder:
             xy = (float(truth.xy[e.robot, 0]), float(truth.xy[e.robot, 1]))
             self._contacts.append(Contact(t=t, robot=e.robot, kind=e.kind, other=e.other, xy=xy))
 
+    @property
+    def contact_log(self) -> list[Contact]:
+        """The contact episodes so far, in order (read-only by convention)."""
+        return self._contacts
+
+    def close(self) -> None:
+        """Close the spool's temp files (idempotent); trajectories taken before stay readable."""
+        self._spool.close()
+
     def trajectory(self) -> Trajectory:
         """The log so far, mapped from the spool (the recorder may go on recording after)."""
         self._flush()
@@ -240,3 +254,31 @@ class Recorder:
         logged = self._spool.map("ring", np.float32, shape)[:ticks]
         missing = np.full((ticks - len(logged), self.n, self._ring_width), np.nan, np.float32)
         return np.concatenate([logged, missing]) if len(missing) else logged
+
+
+class ContactLog:
+    """The recorder of a Simulation run with ``RunOptions(record=False)`` (the RL environments):
+    it keeps only the contact episodes, in :attr:`contact_log`, which its owner may clear; no
+    trajectory, no files."""
+
+    def __init__(self) -> None:
+        self.contact_log: list[Contact] = []
+
+    def record(
+        self, t: float, truth: TruthState, outputs: list[AgentOutput], moving: np.ndarray
+    ) -> None:
+        pass
+
+    def scans(self, scans: list[RangeScan | None]) -> None:
+        pass
+
+    def contacts(self, t: float, events: list[ContactEvent], truth: TruthState) -> None:
+        for e in events:
+            xy = (float(truth.xy[e.robot, 0]), float(truth.xy[e.robot, 1]))
+            self.contact_log.append(Contact(t=t, robot=e.robot, kind=e.kind, other=e.other, xy=xy))
+
+    def trajectory(self) -> Trajectory:
+        raise RuntimeError("this Simulation records no trajectory (RunOptions(record=False))")
+
+    def close(self) -> None:
+        pass

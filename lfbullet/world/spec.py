@@ -42,7 +42,9 @@ __all__ = [
     "PayloadSpec",
     "RadioSpec",
     "RenderSpec",
+    "RewardSpec",
     "RingSpec",
+    "RlSpec",
     "RobotGroupSpec",
     "RobotSpec",
     "SensorSuiteSpec",
@@ -464,6 +466,46 @@ class AgentSpec:
 
 
 @dataclass(frozen=True)
+class RewardSpec:
+    """The weights of the Gymnasium and PettingZoo environments' default reward
+    (docs/envs.md): per tick, ``progress · (d_before − d_after) + goal · [reached]
+    − time · dt − collision · (new contacts) − formation · e · dt``, all from ground truth (the
+    experimenter's score, never the robot's knowledge)."""
+
+    progress: float = spec_field(
+        10.0,
+        doc="per metre the robot's distance to the goal shrinks (robots with a goal and no slot)",
+        unit="1/m",
+        ge=0.0,
+    )
+    goal: float = spec_field(10.0, doc="once, on the tick the robot reaches the goal", ge=0.0)
+    time: float = spec_field(0.1, doc="penalty per second of episode", unit="1/s", ge=0.0)
+    collision: float = spec_field(
+        5.0, doc="penalty per new contact (wall, obstacle or robot) the robot makes", ge=0.0
+    )
+    formation: float = spec_field(
+        1.0,
+        doc="penalty per metre of slot error per second (followers with a formation slot)",
+        unit="1/(m s)",
+        ge=0.0,
+    )
+
+
+@dataclass(frozen=True)
+class RlSpec:
+    """How the environments of ``lfbullet.envs`` score and end an episode (make() keywords
+    override each key)."""
+
+    reward: RewardSpec = spec_field(factory=RewardSpec, doc="the default reward's weights")
+    terminate_on_goal: bool = spec_field(
+        True, doc="an agent's episode ends (terminated) when its robot reaches the goal"
+    )
+    terminate_on_collision: bool = spec_field(
+        True, doc="an agent's episode ends (terminated) when its robot touches anything"
+    )
+
+
+@dataclass(frozen=True)
 class WorldSpec:
     name: str = spec_field(doc="world name (used in run directory names)")
     arena: ArenaSpec = spec_field(doc="the arena")
@@ -493,6 +535,9 @@ class WorldSpec:
     render: RenderSpec = spec_field(factory=RenderSpec, doc="video camera, size, fps (--video)")
     faults: tuple[FaultSpec, ...] = spec_field(
         (), doc="injected faults: robot, motor, wheel, radio and sensor failures in time windows"
+    )
+    rl: RlSpec = spec_field(
+        factory=RlSpec, doc="reward weights and episode ends of the RL environments (lfbullet.envs)"
     )
     source: str = field(default="<memory>", compare=False, metadata={"internal": True})
 

@@ -3,14 +3,19 @@ program driving the leader through a whole episode while its follower keeps form
 
 from __future__ import annotations
 
+import warnings
+
 import gymnasium
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
-from pettingzoo.test import parallel_api_test
+from pettingzoo.test import parallel_api_test, parallel_seed_test
 
 import lfbullet.envs
+from lfbullet.core.robot_model import EPUCK
 from tests.helpers import world
+
+MAX_V, MAX_W = EPUCK.max_speed_mps, EPUCK.max_turn_rate
 
 PAIR = """
 name: env_pair
@@ -30,18 +35,21 @@ def pair(duration: float):
     return world(PAIR.format(duration=duration))
 
 
-def test_parallel_env_passes_the_pettingzoo_api_test():
+def test_parallel_env_passes_the_pettingzoo_api_and_seed_tests():
     env = lfbullet.envs.parallel_env(pair(1.0))
     try:
         parallel_api_test(env, num_cycles=25)
     finally:
         env.close()
+    parallel_seed_test(lambda: lfbullet.envs.parallel_env(pair(0.5)), num_cycles=10)
 
 
-def test_gymnasium_env_passes_check_env_and_renders_rgb_frames():
+def test_gymnasium_env_passes_check_env_without_warnings_and_renders_rgb_frames():
     env = gymnasium.make("lfbullet/World-v0", world=pair(0.5), render_mode="rgb_array")
     try:
-        check_env(env.unwrapped)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            check_env(env.unwrapped)
         env.reset(seed=1)
         frame = env.render()
         assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8
@@ -54,7 +62,7 @@ def _episode(env, seed: int, ticks: int) -> np.ndarray:
     observation, _ = env.reset(seed=seed)
     seen = [observation]
     for _ in range(ticks):
-        observation, *_ = env.step(np.array([0.05, 0.3], np.float32))
+        observation, *_ = env.step(np.array([0.4, 0.06], np.float32))
         seen.append(observation)
     return np.array(seen)
 
@@ -70,14 +78,15 @@ def test_reset_with_a_seed_repeats_the_episode_and_another_seed_does_not():
 
 
 def test_a_program_drives_the_leader_for_an_episode_while_the_follower_keeps_formation():
-    env = lfbullet.envs.WorldEnv(pair(10.0))
+    env = lfbullet.envs.WorldEnv(pair(10.0), reward=lfbullet.envs.formation_reward)
     try:
         env.reset()
         rewards, truncated, terminated, t = [], False, False, 0.0
         while not (terminated or truncated):
             t += 0.05
             turn = 0.35 if t < 5.0 else -0.35  # an S-bend, open loop
-            _, reward, terminated, truncated, info = env.step(np.array([0.06, turn], np.float32))
+            action = np.array([0.06 / MAX_V, turn / MAX_W], np.float32)  # normalised
+            _, reward, terminated, truncated, info = env.step(action)
             rewards.append(reward)
         sim = env.driver.sim
         traj = sim.recorder.trajectory()

@@ -1,0 +1,103 @@
+"""Train PPO (Stable-Baselines3, its default hyperparameters) on a world's Gymnasium env and
+evaluate it: success rate and mean return over evaluation episodes, beside a policy that stands
+still. Needs the ``rl-train`` extra (``pip install -e '.[rl-train]'``, CPU torch first).
+
+    nice python scripts/train_ppo.py --world rl_goal --steps 200000 --episodes 20
+
+Writes the trained model and a summary under --out (runs/ppo_<world> by default).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+
+def parse(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--world", default="rl_goal", help="world file or bundled world name")
+    parser.add_argument("--steps", type=int, default=200_000, help="training env steps")
+    parser.add_argument("--episodes", type=int, default=20, help="evaluation episodes")
+    parser.add_argument("--seed", type=int, default=0, help="training seed")
+    parser.add_argument("--out", type=Path, default=None, help="output folder")
+    args = parser.parse_args(argv)
+    if args.steps < 1 or args.episodes < 1:
+        parser.error("--steps and --episodes must be at least 1")
+    return args
+
+
+def evaluate(env, policy, episodes: int, first_seed: int) -> dict[str, float]:  # noqa: ANN001
+    """Success rate and mean return of ``policy(observation) -> action`` over ``episodes``
+    episodes with seeds first_seed, first_seed + 1, ..."""
+    successes, returns, lengths = 0, [], []
+    for k in range(episodes):
+        observation, _ = env.reset(seed=first_seed + k)
+        total, done, steps, info = 0.0, False, 0, {}
+        while not done:
+            observation, reward, terminated, truncated, info = env.step(policy(observation))
+            total += float(reward)
+            steps += 1
+            done = terminated or truncated
+        successes += bool(info.get("is_success"))
+        returns.append(total)
+        lengths.append(steps)
+    return {
+        "success_rate": successes / episodes,
+        "mean_return": sum(returns) / episodes,
+        "mean_length": sum(lengths) / episodes,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse(argv)
+    try:
+        import gymnasium
+        import numpy as np
+        from stable_baselines3 import PPO
+        from stable_baselines3.common.monitor import Monitor
+
+        import lfbullet  # noqa: F401  (registers lfbullet/World-v0)
+    except ImportError as exc:
+        print(f"train_ppo: {exc}; install the rl-train extra", file=sys.stderr)
+        return 2
+    out = args.out or Path("runs") / f"ppo_{Path(str(args.world)).stem}"
+    out.mkdir(parents=True, exist_ok=True)
+    env = Monitor(gymnasium.make("lfbullet/World-v0", world=args.world))
+    model = PPO("MlpPolicy", env, seed=args.seed, verbose=1, device="cpu")
+    wall, cpu = time.perf_counter(), time.process_time()
+    model.learn(total_timesteps=args.steps)
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    model.save(out / "model.zip")
+    eval_env = gymnasium.make("lfbullet/World-v0", world=args.world)
+    trained = evaluate(
+        eval_env, lambda o: model.predict(o, deterministic=True)[0], args.episodes, 10_000
+    )
+    still = evaluate(eval_env, lambda o: np.zeros(2, np.float32), args.episodes, 10_000)
+    eval_env.close()
+    env.close()
+    summary = {
+        "world": str(args.world),
+        "steps": args.steps,
+        "seed": args.seed,
+        "train_wall_s": round(wall, 1),
+        "train_cpu_s": round(cpu, 1),
+        "ppo": trained,
+        "stand_still": still,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"world {args.world}: PPO (SB3 defaults), {args.steps} steps, seed {args.seed}")
+    print(f"training: {wall:.0f} s wall, {cpu:.0f} s CPU")
+    for name, result in (("PPO", trained), ("stand still", still)):
+        print(
+            f"{name:12s} success {result['success_rate']:.0%} of {args.episodes}, "
+            f"mean return {result['mean_return']:.2f}, mean length {result['mean_length']:.0f}"
+        )
+    print(f"wrote {out / 'model.zip'} and {out / 'summary.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
