@@ -266,6 +266,7 @@ class ObservationEncoder:
                     ]
         if self.options.range_bearing:
             rb = suite.range_bearing
+            assert rb is not None  # layout_of refused the option without the sensor
             pings = {p.id: p for p in obs.range_bearing}
             for mate in self.mates:
                 p = pings.get(mate)

@@ -82,10 +82,14 @@ def tiled_world(world: WorldSpec, n: int) -> tuple[WorldSpec, np.ndarray]:
         [(k % cols - 0.5 * (cols - 1)) * pitch[0], (k // cols - 0.5 * (rows - 1)) * pitch[1]]
     )
     shapes = list(wall_specs(world)) + list(world.obstacles)
+    centres = [o.center for o in shapes]
+    if any(c is None for c in centres):
+        raise ValueError(f"vector_env needs every obstacle's centre ({world.source})")
     obstacles = tuple(
-        dataclasses.replace(o, center=(o.center[0] + dx, o.center[1] + dy))
+        dataclasses.replace(o, center=(c[0] + dx, c[1] + dy))
         for dx, dy in offsets
-        for o in shapes
+        for o, c in zip(shapes, centres, strict=True)
+        if c is not None
     )
     robot = world.robots[0]
     robots = tuple(
@@ -187,7 +191,9 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         ]
         self._estimator.reset_rows(list(rows), starts)
         for k in rows:
-            enc = observations[k].encoders
+            obs = observations[k]
+            assert obs is not None  # no faults in a vector env's world
+            enc = obs.encoders
             self._baseline[k] = enc.left_ticks, enc.right_ticks
             self._scorers[k].reset(sim.truth.xy[k : k + 1] - self.offsets[k])
         self._prev_ticks[rows] = 0
@@ -312,10 +318,10 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         restart = np.flatnonzero(self._reset_next)
         engine = sim.engine
         assert engine is not None
-        for k in restart:
-            dx, dy = self.offsets[k]
+        for row in restart:
+            dx, dy = self.offsets[row]
             engine.place_robot(
-                int(k), Pose2D(self._start.x + dx, self._start.y + dy, self._start.yaw)
+                int(row), Pose2D(self._start.x + dx, self._start.y + dy, self._start.yaw)
             )
         a = np.clip(actions, -1.0, 1.0)
         a[restart] = 0.0
