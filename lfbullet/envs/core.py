@@ -307,6 +307,7 @@ class Driver:
 
     def close(self) -> None:
         if self.sim is not None:
+            self.sim.recorder.close()  # its spool files (a run's caller may still read them)
             self.sim.close()
             self.sim = None
         self.closed = True

@@ -448,7 +448,6 @@ class Simulation:
         if self.engine is not None:
             self.engine.close()
             self.engine = None
-        self.recorder.close()
 
     def __enter__(self) -> Simulation:
         return self
