@@ -56,6 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         import gymnasium
         import numpy as np
+        import torch
         from stable_baselines3 import PPO
         from stable_baselines3.common.monitor import Monitor
 
@@ -63,6 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError as exc:
         print(f"train_ppo: {exc}; install the rl-train extra", file=sys.stderr)
         return 2
+    torch.set_num_threads(1)  # a small MLP: more threads only contend on a shared machine
     out = args.out or Path("runs") / f"ppo_{Path(str(args.world)).stem}"
     out.mkdir(parents=True, exist_ok=True)
     env = Monitor(gymnasium.make("lfbullet/World-v0", world=args.world))
