@@ -272,6 +272,20 @@ class ContactLog:
     def scans(self, scans: list[RangeScan | None]) -> None:
         pass
 
+    def record_arrays(
+        self,
+        t: float,
+        truth: TruthState,
+        estimates: np.ndarray,
+        wheels: np.ndarray,
+        modes: np.ndarray,
+        moving: np.ndarray,
+    ) -> None:
+        pass
+
+    def scan_rows(self, due: np.ndarray, ranges: np.ndarray) -> None:
+        pass
+
     def contacts(self, t: float, events: list[ContactEvent], truth: TruthState) -> None:
         for e in events:
             xy = (float(truth.xy[e.robot, 0]), float(truth.xy[e.robot, 1]))
