@@ -23,12 +23,14 @@ import traceback
 from collections.abc import Callable
 from pathlib import Path
 
+from lfbullet.system.arguments import ArgumentParser
 from lfbullet.system.files import (
     DATA_ROOT,
     DEFAULT_WORLD,
+    AmbiguousWorld,
     bundled_worlds,
     read_limited_text,
-    resolve_data_path,
+    resolve_world_file,
     world_summary,
 )
 from lfbullet.system.run_lock import RunDirBusy, RunDirLock
@@ -47,7 +49,13 @@ class UsageError(Exception):
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="lfbullet", description="Run an lfbullet world file.")
+    p = ArgumentParser(
+        prog="lfbullet",
+        description="Run an lfbullet world file, or a bundled world by name (--list-worlds).",
+        epilog="Re-render a finished run's topdown.png and video with any camera: lfbullet render "
+        "RUN_DIR [--video FILE] [--camera ...] (lfbullet render --help). Exit codes: 0 done, "
+        "2 bad input, 1 internal error or failed run, 130 interrupted.",
+    )
     p.add_argument(
         "world",
         nargs="?",
@@ -86,7 +94,7 @@ def _video_options(p: argparse.ArgumentParser) -> None:
 
 
 def _render_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = ArgumentParser(
         prog="lfbullet render", description="Re-render a finished run's pictures and video."
     )
     p.add_argument("run_dir", type=Path, help="a run directory (results.json, trajectory.csv)")
@@ -98,18 +106,21 @@ def _render_parser() -> argparse.ArgumentParser:
 
 
 def resolve_world(name: str) -> Path:
-    """The world file ``name`` means: a path, else a bundled world (``u_trap`` or
-    ``worlds/u_trap.yaml`` from any directory), else a UsageError."""
-    path = Path(name)
+    """The world file ``name`` means: a file at that path, else a bundled world by its listed
+    name (``u_trap``, ``swarm/mataric_n5``, ``mataric_n5`` when unambiguous, with or without
+    ``.yaml`` or ``worlds/``, from any directory; a folder named like it never hides it), else a
+    UsageError."""
+    try:
+        path = resolve_world_file(name)
+    except AmbiguousWorld as error:
+        raise UsageError(str(error)) from None
     if path.exists() or os.path.islink(path):
         return path
     bundled = bundled_worlds()
-    if name in bundled:
-        return bundled[name]
-    if resolve_data_path(name).exists():
-        return resolve_data_path(name)
+    names = {*bundled, *(listed.rsplit("/", 1)[-1] for listed in bundled)}
     raise UsageError(
-        f"{name}: no such world file, nor a bundled world{did_you_mean(path.stem, bundled, False)}"
+        f"{name}: no such world file, nor a bundled world"
+        f"{did_you_mean(Path(name).with_suffix('').as_posix(), names, False)}"
         " (lfbullet --list-worlds lists them)"
     )
 
@@ -147,9 +158,16 @@ def video_settings(world: WorldSpec, args: argparse.Namespace):  # noqa: ANN201
         raise UsageError(f"--workers: must be at least 1, got {args.workers}")
     if args.video is not None:
         try:
-            codec_for(args.video)
+            codec = codec_for(args.video)
         except ValueError as error:
             raise UsageError(f"--video: {error}") from None
+        if codec == "mpeg4":
+            print(
+                f"lfbullet: warning: --video {one_line(str(args.video))}: no H.264 encoder here "
+                "(pip install 'lfbullet[video]'), so this .mp4 is MPEG-4 Part 2, which browsers "
+                "do not play; .webm (VP9) plays everywhere",
+                file=sys.stderr,
+            )
     try:
         return settings(world, args.camera, args.size, args.fps, args.renderer)
     except ValueError as error:
@@ -170,23 +188,39 @@ def write_pictures(
     Returns the line to print and whether Ctrl-C / SIGTERM cut the video short (the frames
     rendered so far are kept)."""
     from lfbullet.render.replay import export_video
-    from lfbullet.render.swarm_plots import save_swarm_plots
-    from lfbullet.render.topdown import topdown
-    from lfbullet.render.video import save_png
     from lfbullet.results.document import atomic_write, json_text
+    from lfbullet.results.runner import write_pictures as write_topdown
 
-    save_png(out_dir / "topdown.png", topdown(world, trajectory, planner))
-    save_swarm_plots(out_dir, world, trajectory)
+    write_topdown(out_dir, world, trajectory, planner)
     if video is None:
         return "", False
     report = export_video(world, trajectory, video, settings, workers)
-    atomic_write(out_dir / "video.json", json_text(dataclasses.asdict(report)))
+    atomic_write(out_dir / "video.json", json_text(video_record(out_dir, report)))
     cut = ", interrupted" if report.interrupted else ""
     line = (
         f"; video {video} ({report.frames} frames, {report.codec}, {report.camera}, "
         f"{report.renderer}, {report.wall_time_s:.1f} s{cut})"
     )
     return line, report.interrupted
+
+
+def video_record(out_dir: Path, report) -> dict:  # noqa: ANN001 - replay.VideoReport
+    """video.json's new content: the latest video's report at the top level and, under
+    ``videos``, every video rendered from this run (one entry per file, the latest last), so a
+    re-render keeps the earlier video's record."""
+    import json
+
+    latest = dataclasses.asdict(report)
+    earlier: list = []
+    try:
+        old = json.loads(read_limited_text(out_dir / "video.json", MAX_FILE_BYTES))
+    except (ValueError, OSError):  # none yet, or unreadable: start the list anew
+        old = None
+    if isinstance(old, dict):
+        listed = old.get("videos")
+        earlier = listed if isinstance(listed, list) else [{k: v for k, v in old.items()}]
+    videos = [v for v in earlier if isinstance(v, dict) and v.get("path") != latest["path"]]
+    return {**latest, "videos": [*videos, latest]}
 
 
 def apply_overrides(world: WorldSpec, args: argparse.Namespace) -> WorldSpec:
@@ -285,13 +319,12 @@ def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN
             file=sys.stderr,
         )
         return 1
-    team = document["team"]
-    outcome = {True: "goal reached", False: "goal not reached"}.get(team.get("success"), "done")
     print(
         one_line(
-            f"{world.name} seed {world.seed}: {outcome} ({result.stop_reason}) after "
-            f"{result.sim_time_s:.1f} s sim in {time.perf_counter() - started:.1f} s; "
-            f"collisions {sum(team['collisions'].values())}; results in {out_dir}/"
+            f"{world.name} seed {world.seed}: {outcome_text(document['team'])}; stopped by "
+            f"{result.stop_reason} at {result.sim_time_s:.1f} s sim "
+            f"({time.perf_counter() - started:.1f} s wall); collisions "
+            f"{sum(document['team']['collisions'].values())}; results in {out_dir}/"
         ),
         flush=True,
     )
@@ -300,6 +333,17 @@ def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN
     )
     print(one_line(f"  topdown.png{pictures}"))
     return EXIT_INTERRUPTED if result.interrupted or cut else 0
+
+
+def outcome_text(team: dict) -> str:
+    """The mission's outcome, worded the same whatever stopped the run (the stop reason is
+    printed apart from it): ``goal reached in 41.2 s``, ``goal not reached`` or ``no goal``."""
+    if team.get("success") is None:
+        return "no goal"
+    if not team["success"]:
+        return "goal not reached"
+    reached = team.get("time_to_goal_s")
+    return "goal reached" if reached is None else f"goal reached in {reached:.1f} s"
 
 
 def _shown_path(path: Path) -> str:

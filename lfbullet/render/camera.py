@@ -98,16 +98,21 @@ class CameraTrack:
     size: tuple[int, int]
 
 
+HUD_BAND = 0.12  # the share of an overhead frame's height kept clear of the arena for the HUD
+
+
 def _overhead(world: WorldSpec, frames: int, aspect: float) -> tuple[np.ndarray, ...]:
     """Straight down on the arena's centre, high enough that the tops of the walls — the part
     nearest the camera, so the widest in the picture — fit the frame with a small margin."""
     fov = 40.0
     w, h = world.arena.size
     margin = 2.0 * world.arena.wall_thickness + 0.04
-    half_y = 0.5 * max(h + margin, (w + margin) / aspect)
+    half_y = 0.5 * max(h + margin, (w + margin) / aspect) / (1.0 - HUD_BAND)
     height = half_y / math.tan(math.radians(fov) / 2.0) + world.arena.wall_height
-    eye = np.tile([0.0, 0.0, height], (frames, 1))
-    target = np.zeros((frames, 3))
+    # Looking at a point north of the centre leaves a band along the top for the HUD.
+    shift = HUD_BAND * half_y
+    eye = np.tile([0.0, shift, height], (frames, 1))
+    target = np.tile([0.0, shift, 0.0], (frames, 1))
     up = np.tile([0.0, 1.0, 0.0], (frames, 1))
     return eye, target, up, np.array([fov, 0.05, 2.0 * height])
 

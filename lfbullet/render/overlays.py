@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from lfbullet.core.robot_model import SENSOR_HEIGHT_M
+from lfbullet.core.robot_model import EPUCK, SENSOR_HEIGHT_M
 from lfbullet.render import style
 from lfbullet.render.camera import project
 from lfbullet.sim.sensors import RAY_ORIGIN_M, ring_yaws
@@ -42,6 +42,7 @@ class OverlayData:
     ring: np.ndarray | None  # (T, N, R) logged ring ranges (Trajectory.ring), or None
     ring_yaws: tuple[np.ndarray, ...]  # each robot's ray yaws in its own frame (empty: no ring)
     ring_max_m: tuple[float, ...]  # each robot's ring range (0: no ring)
+    robot_radius_m: float = 0.037  # body radius, to put names clear of the robots
 
     @classmethod
     def of(cls, world: WorldSpec, traj: Trajectory, playback_rate: float = 1.0) -> OverlayData:
@@ -62,6 +63,7 @@ class OverlayData:
             contact_t=np.array([c.t for c in traj.contacts]),
             contact_xy=np.array([c.xy for c in traj.contacts]).reshape(-1, 2),
             playback_rate=playback_rate,
+            robot_radius_m=EPUCK.body_radius_m,
         )
 
 
@@ -123,13 +125,8 @@ def draw(
     if recent.any():  # a red frame border while a collision is recent
         h, w = image.shape[:2]
         cv2.rectangle(image, (0, 0), (w - 1, h - 1), style.COLLISION, max(4, h // 60))
-    labels, ok = proj(_on_floor(data.xy[k - 1], LABEL_Z_M))
-    for i in range(n):
-        if ok[i] and i != camera_robot:
-            x, y = np.round(labels[i]).astype(int)
-            w, _ = style.text_size(data.names[i], 0.4)
-            style.outlined_text(image, data.names[i], (x - w // 2, y - 8), 0.4, data.colors[i])
-    _hud(image, data, t, k)
+    _names(image, data, k, camera_robot, proj)
+    _hud(image, data, t, k, proj)
 
 
 RAY_Z_M = SENSOR_HEIGHT_M  # the ring's height above the floor
@@ -166,24 +163,51 @@ def _px(p: np.ndarray) -> tuple[int, int]:
     return int(round(p[0])), int(round(p[1]))
 
 
-def _hud(image: np.ndarray, data: OverlayData, t: float, k: int) -> None:
-    """Top-left panel: sim time, the playback rate, each robot's current mode.
+def _names(image: np.ndarray, data: OverlayData, k: int, camera_robot: int, proj) -> None:  # noqa: ANN001
+    """Each robot's name centred above its body (clear of it on screen), sized to the frame."""
+    scale = 0.45 if image.shape[0] < 400 else 0.5
+    top = data.xy[k - 1].copy()
+    centre, ok = proj(_on_floor(top, LABEL_Z_M))
+    side, side_ok = proj(_on_floor(top + (data.robot_radius_m, 0.0), LABEL_Z_M))
+    for i in range(len(data.names)):
+        if not (ok[i] and side_ok[i]) or i == camera_robot:
+            continue
+        x, y = np.round(centre[i]).astype(int)
+        radius_px = int(np.hypot(*(side[i] - centre[i])))
+        w, _ = style.text_size(data.names[i], scale, 2)
+        org = (int(x - w // 2), int(y - radius_px - 6))
+        style.outlined_text(image, data.names[i], org, scale, data.colors[i])
+
+
+def _hud(image: np.ndarray, data: OverlayData, t: float, k: int, proj=None) -> None:  # noqa: ANN001
+    """A band across the top of the frame: the sim time and playback rate, then each robot's
+    current mode, packed side by side (the overhead camera keeps this band clear of the arena).
 
     The video's clock is sim time (frames fall at k / fps of sim time), so the rate says how
     many sim seconds one second of video shows — not how fast the simulation ran.
     """
-    scale = 0.4 if image.shape[0] < 400 else 0.5
-    line_h = style.text_size("Ag", scale)[1] + 6
-    lines = [(f"sim t = {t:6.2f} s   playback {data.playback_rate:g}x", style.WHITE)]
-    modes = data.modes[k - 1]
-    lines += [
-        (f"{name}: {mode}", style.lighter(c, 0.35))
-        for name, mode, c in zip(data.names, modes, data.colors, strict=True)
-    ]
-    width = max(style.text_size(s, scale)[0] for s, _ in lines) + 12
-    height = line_h * len(lines) + 6
     h_img, w_img = image.shape[:2]
-    roi = image[: min(height, h_img), : min(width, w_img)]
+    scale = 0.4 if h_img < 400 else 0.5
+    line_h = style.text_size("Ag", scale)[1] + 6
+    rows: list[list[tuple[str, style.Color]]] = [
+        [(f"sim t = {t:6.2f} s   playback {data.playback_rate:g}x", style.WHITE)]
+    ]
+    modes = data.modes[k - 1]
+    used = w_img  # start a new row for the modes
+    for name, mode, c in zip(data.names, modes, data.colors, strict=True):
+        item = (f"{name}: {mode}", style.lighter(c, 0.35))
+        width = style.text_size(item[0], scale)[0] + 18
+        if used + width > w_img - 6:
+            rows.append([])
+            used = 0
+        rows[-1].append(item)
+        used += width
+    height = min(line_h * len(rows) + 6, h_img)
+    widest = max(sum(style.text_size(s, scale)[0] + 18 for s, _ in row) for row in rows)
+    roi = image[:height, : min(widest + 6, w_img)]
     roi[:] = (0.45 * roi).astype(np.uint8)
-    for j, (label, color) in enumerate(lines):
-        style.text(image, label, (6, line_h * (j + 1)), scale, color, halo=None)
+    for j, row in enumerate(rows):
+        x = 6
+        for label, color in row:
+            style.text(image, label, (x, line_h * (j + 1)), scale, color, halo=None)
+            x += style.text_size(label, scale)[0] + 18

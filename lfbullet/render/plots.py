@@ -42,8 +42,13 @@ class Series:
     x: np.ndarray
     y: np.ndarray
     color: style.Color | None = None
-    kind: Literal["line", "dashed", "markers", "line+markers", "step"] = "line"
+    kind: Literal["line", "dashed", "markers", "line+markers", "step", "bars"] = "line"
     width: int = 2
+    # Optional whiskers (a 95 % interval, say) drawn at each x from low to high; they belong to
+    # this series and take no legend row of their own.
+    low: np.ndarray | None = None
+    high: np.ndarray | None = None
+    bar_width: float = 0.35  # kind "bars": each bar's width in x units, filled from y = 0
 
 
 def nice_ticks(lo: float, hi: float, max_ticks: int = 7) -> np.ndarray:
@@ -103,16 +108,35 @@ def line_plot(
     xlim: tuple[float, float] | None = None,
     ylim: tuple[float, float] | None = None,
     logy: bool = False,
+    xticks: Sequence[tuple[float, str]] | None = None,
+    equal_aspect: bool = False,
+    legend: Literal["right", "inside"] = "right",
+    note: str = "",
 ) -> np.ndarray:
-    """Draw ``series`` on one pair of axes; returns an RGB uint8 image of ``size`` (W, H)."""
+    """Draw ``series`` on one pair of axes; returns an RGB uint8 image of ``size`` (W, H).
+
+    ``xticks`` puts named ticks (categories) on the x axis instead of numbers;
+    ``equal_aspect`` makes one metre (unit) as long on both axes (a map: circles stay round);
+    ``legend="inside"`` draws the legend in the axes' top-right corner (on a white box) rather
+    than in a column beside them; ``note`` is a line under the title (a selected value, say)."""
     width, height = size
     img = np.full((height, width, 3), 255, np.uint8)
-    x0, x1 = MARGIN["left"], width - MARGIN["right"] - _legend_width(series)
-    y0, y1 = MARGIN["top"], height - MARGIN["bottom"]
+    beside = _legend_width(series) if legend == "right" else 0
+    x0, x1 = MARGIN["left"], width - MARGIN["right"] - beside
+    y0, y1 = MARGIN["top"] + (18 if note else 0), height - MARGIN["bottom"]
     xs = [np.asarray(s.x, float) for s in series]
     ys = [np.asarray(s.y, float) for s in series]
-    xlo, xhi = _limits(xs, xlim, False)
-    ylo, yhi = _limits(ys, ylim, logy)
+    ys_all = ys + [np.asarray(b, float) for s in series for b in (s.low, s.high) if b is not None]
+    ys_all += [np.zeros(1) for s in series if s.kind == "bars"]
+    xs_all = xs + [
+        np.concatenate([x - s.bar_width / 2, x + s.bar_width / 2])
+        for s, x in zip(series, xs, strict=True)
+        if s.kind == "bars"
+    ]
+    xlo, xhi = _limits(xs_all, xlim, False)
+    ylo, yhi = _limits(ys_all, ylim, logy)
+    if equal_aspect and not logy:
+        (xlo, xhi), (ylo, yhi) = _equal_limits((xlo, xhi), (ylo, yhi), x1 - x0, y1 - y0)
     fy = np.log10 if logy else (lambda v: v)  # noqa: E731
 
     def to_px(x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -121,7 +145,8 @@ def line_plot(
             v = y1 - (fy(y) - fy(ylo)) / (fy(yhi) - fy(ylo)) * (y1 - y0)
         return np.column_stack([u, v])
 
-    xticks = nice_ticks(xlo, xhi)
+    named = list(xticks) if xticks is not None else []
+    xticks = np.array([v for v, _ in named]) if named else nice_ticks(xlo, xhi)
     if logy:
         yticks = 10.0 ** np.arange(round(math.log10(ylo)), round(math.log10(yhi)) + 1)
     else:
@@ -129,7 +154,7 @@ def line_plot(
     for xt in xticks:
         ((u, _),) = to_px(np.array([xt]), np.array([ylo]))
         cv2.line(img, (int(u), y0), (int(u), y1), GRID, 1)
-        label = _tick_label(xt, xticks, False)
+        label = dict(named).get(float(xt), "") if named else _tick_label(xt, xticks, False)
         tw, th = style.text_size(label)
         style.text(img, label, (int(u) - tw // 2, y1 + th + 8), halo=None)
     for yt in yticks:
@@ -142,6 +167,12 @@ def line_plot(
     plot = img[y0 : y1 + 1, x0 : x1 + 1]  # a view: curves are clipped to the axes
     for i, (s, x, y) in enumerate(zip(series, xs, ys, strict=True)):
         color = s.color or style.robot_color(i)
+        if s.kind == "bars":
+            _bars(
+                plot, to_px, (x0, y0), x, y, s.bar_width, color, max(ylo, 0.0) if not logy else ylo
+            )
+            _whiskers(plot, to_px, (x0, y0), x, s.low, s.high)
+            continue
         if s.kind == "step" and len(x) > 1:
             x, y = np.repeat(x, 2)[1:], np.repeat(y, 2)[:-1]
         px = to_px(x, y) - (x0, y0)
@@ -153,19 +184,74 @@ def line_plot(
         if s.kind in ("markers", "line+markers"):
             for p in np.round(px[ok]).astype(int):
                 cv2.circle(plot, tuple(p), s.width + 2, color, -1, cv2.LINE_AA)
+        _whiskers(plot, to_px, (x0, y0), x, s.low, s.high, color)
     if title:
         scale = style.fit_scale(title, width - 16, 0.65, 2)
         tw, _ = style.text_size(title, scale, 2)
         u = min(max(8, (x0 + x1 - tw) // 2), width - 8 - tw)
-        style.text(img, title, (u, y0 - 14), scale, thickness=2, halo=None)
+        style.text(img, title, (u, MARGIN["top"] - 14), scale, thickness=2, halo=None)
+    if note:
+        scale = style.fit_scale(note, width - 16, 0.5)
+        tw, _ = style.text_size(note, scale)
+        u = min(max(8, (x0 + x1 - tw) // 2), width - 8 - tw)
+        style.text(img, note, (u, MARGIN["top"] + 6), scale, halo=None)
     if xlabel:
         scale = style.fit_scale(xlabel, x1 - x0, 0.5)
         tw, _ = style.text_size(xlabel, scale)
         style.text(img, xlabel, ((x0 + x1 - tw) // 2, height - 12), scale, halo=None)
     if ylabel:
         _vertical_text(img, ylabel, (16, (y0 + y1) // 2))
-    _legend(img, series, (x1 + 12, y0))
+    if legend == "right":
+        _legend(img, series, (x1 + 12, y0))
+    else:
+        box_w = _legend_width(series) - 8
+        rows = len(_labelled(series))
+        if rows:
+            corner = (x1 - box_w - 6, y0 + 6)
+            cv2.rectangle(
+                img, corner, (x1 - 6, y0 + 12 + LEGEND_LINE_PX * rows), (255, 255, 255), -1
+            )
+            cv2.rectangle(img, corner, (x1 - 6, y0 + 12 + LEGEND_LINE_PX * rows), GRID, 1)
+            _legend(img, series, (corner[0] + 4, corner[1] + 2))
     return img
+
+
+def _equal_limits(
+    xr: tuple[float, float], yr: tuple[float, float], width_px: int, height_px: int
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Widen the x or y range about its centre so a unit is as many pixels on both axes."""
+    (xlo, xhi), (ylo, yhi) = xr, yr
+    per_px = max((xhi - xlo) / max(width_px, 1), (yhi - ylo) / max(height_px, 1))
+    cx, cy = 0.5 * (xlo + xhi), 0.5 * (ylo + yhi)
+    hx, hy = 0.5 * per_px * width_px, 0.5 * per_px * height_px
+    return (cx - hx, cx + hx), (cy - hy, cy + hy)
+
+
+def _bars(plot, to_px, origin, x, y, bar_width, color, base) -> None:  # noqa: ANN001
+    """Filled bars of ``bar_width`` (x units) from ``base`` to each y, with a darker outline."""
+    edge = tuple(int(c * 0.6) for c in color)
+    for xi, yi in zip(x, y, strict=True):
+        if not (np.isfinite(xi) and np.isfinite(yi)):
+            continue
+        corners = to_px(np.array([xi - bar_width / 2, xi + bar_width / 2]), np.array([base, yi]))
+        (u0, v0), (u1, v1) = np.round(corners - origin).astype(int)
+        cv2.rectangle(plot, (u0, min(v0, v1)), (u1, max(v0, v1)), color, -1)
+        cv2.rectangle(plot, (u0, min(v0, v1)), (u1, max(v0, v1)), edge, 1)
+
+
+def _whiskers(plot, to_px, origin, x, low, high, color=None) -> None:  # noqa: ANN001
+    """An interval from low to high at each x, with short caps (dark ink unless ``color``)."""
+    if low is None or high is None:
+        return
+    ink = tuple(int(c * 0.7) for c in color) if color is not None else (40, 40, 40)
+    for xi, lo, hi in zip(x, np.asarray(low, float), np.asarray(high, float), strict=True):
+        if not (np.isfinite(xi) and np.isfinite(lo) and np.isfinite(hi)):
+            continue
+        (u, va), (_, vb) = np.round(to_px(np.array([xi, xi]), np.array([lo, hi])) - origin)
+        u, va, vb = int(u), int(va), int(vb)
+        cv2.line(plot, (u, va), (u, vb), ink, 1, cv2.LINE_AA)
+        for v in (va, vb):
+            cv2.line(plot, (u - 6, v), (u + 6, v), ink, 1, cv2.LINE_AA)
 
 
 LEGEND_LINE_PX = 20
@@ -190,6 +276,8 @@ def _legend(img: np.ndarray, series: Sequence[Series], corner: tuple[int, int]) 
         color = s.color or style.robot_color(i)
         if s.kind == "markers":
             cv2.circle(img, (x + 15, yy - 4), s.width + 2, color, -1, cv2.LINE_AA)
+        elif s.kind == "bars":
+            cv2.rectangle(img, (x + 6, yy - 10), (x + 26, yy + 2), color, -1)
         elif s.kind == "dashed":
             key = np.array([[x + 2.0, yy - 4.0], [x + 30.0, yy - 4.0]])
             style.dashed_polyline(img, key, np.array([True, True]), color, s.width, 6)

@@ -165,19 +165,22 @@ def render_workers() -> int:
     return max(1, min(2, os.cpu_count() or 1))
 
 
-def _stream(job: _Job, chunks: list[tuple[int, int]], workers: int, recorder) -> str:  # noqa: ANN001
-    """Render ``chunks`` in order into ``recorder``; returns the renderer name."""
-    renderer = "none"
+def _stream(  # noqa: ANN001
+    job: _Job, chunks: list[tuple[int, int]], workers: int, recorder, used: list[str]
+) -> None:
+    """Render ``chunks`` in order into ``recorder``; each chunk's renderer name is appended to
+    ``used`` as it arrives (so an interrupted video still records what rendered it)."""
     if workers <= 1:
         worker = _Worker(job)
         try:
             for lo, hi in chunks:
                 renderer, block = worker.render(lo, hi)
+                used.append(renderer)
                 for frame in block:
                     recorder.write(frame)
         finally:
             worker.scene.close()
-        return renderer
+        return
     # spawn, not fork: the parent may hold native threads (OpenCV, an EGL driver) whose locks a
     # forked child would inherit held. Callers' scripts therefore need an __main__ guard.
     context = multiprocessing.get_context("spawn")
@@ -199,12 +202,12 @@ def _stream(job: _Job, chunks: list[tuple[int, int]], workers: int, recorder) ->
         )
         while pending:
             renderer, block = pending.popleft().get()
+            used.append(renderer)
             bounds = next(todo, None)
             if bounds is not None:
                 pending.append(pool.apply_async(_render_chunk, (bounds,)))
             for frame in block:
                 recorder.write(frame)
-    return renderer
 
 
 def export_video(
@@ -236,13 +239,15 @@ def export_video(
     ]
     workers = min(workers or render_workers(), len(chunks))
     recorder: VideoRecorder | NullRecorder = open_recorder(path, settings.fps, settings.size)
-    interrupted, renderer = False, "none"
+    interrupted, used = False, []
     with recorder:
         try:
             if recorder.active:
-                renderer = _stream(job, chunks, workers, recorder)
+                _stream(job, chunks, workers, recorder, used)
         except KeyboardInterrupt:
             interrupted = True
+    # The renderer that drew the frames; before the first chunk arrives, the one asked for.
+    renderer = used[-1] if used else (settings.renderer if recorder.active else "none")
     if interrupted and recorder.active and recorder.frames == 0 and path is not None:
         Path(path).unlink(missing_ok=True)  # stopped before a frame: no placeholder video
     return VideoReport(

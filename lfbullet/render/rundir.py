@@ -19,8 +19,11 @@ import numpy as np
 
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.simulation.recorder import Contact, Trajectory
+from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.world import load_world
 from lfbullet.world.spec import WorldSpec
+
+RESULTS_LIMIT_BYTES = 1 << 28  # a results.json is read only up to this size
 
 
 @dataclass(frozen=True)
@@ -79,16 +82,42 @@ def _ring_log(rows: list[dict[str, str]], n: int) -> np.ndarray:
 def load_run(run_dir: str | Path) -> RecordedRun:
     """The world (with the run's seed), trajectory and results.json of ``run_dir``.
 
-    Raises FileNotFoundError naming the missing file, or WorldError for a bad world.yaml.
+    Raises FileNotFoundError naming the missing file, WorldError for a bad world.yaml, or
+    ValueError naming results.json or trajectory.csv when one is damaged (one line).
     """
     run_dir = Path(run_dir)
     for name in ("results.json", "trajectory.csv", "world.yaml"):
         if not (run_dir / name).is_file():
             raise FileNotFoundError(f"{run_dir}: not a run directory (no {name})")
-    results = json.loads((run_dir / "results.json").read_text(encoding="utf-8"))
-    world = load_world(run_dir / "world.yaml", seed_override=results.get("seed"))
-    duration = results.get("parameters", {}).get("duration_s")
-    if duration:
+    results = read_results(run_dir / "results.json")
+    seed = results.get("seed")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or seed < 0):
+        raise ValueError(f"{run_dir / 'results.json'}: seed: not a non-negative integer: {seed!r}")
+    world = load_world(run_dir / "world.yaml", seed_override=seed)
+    parameters = results.get("parameters")
+    duration = parameters.get("duration_s") if isinstance(parameters, dict) else None
+    if isinstance(duration, int | float) and not isinstance(duration, bool) and duration > 0:
         world = dataclasses.replace(world, sim=dataclasses.replace(world.sim, duration_s=duration))
-    traj = read_trajectory(run_dir / "trajectory.csv", world, results.get("contacts", []))
+    path = run_dir / "trajectory.csv"
+    try:
+        contacts = results.get("contacts", [])
+        traj = read_trajectory(path, world, contacts if isinstance(contacts, list) else [])
+    except (KeyError, IndexError, TypeError, ValueError) as exc:
+        message = str(exc) if str(exc).startswith(str(path)) else f"{path}: damaged ({exc!r})"
+        raise ValueError(message) from None
     return RecordedRun(world, traj, results)
+
+
+def read_results(path: Path) -> dict[str, Any]:
+    """results.json as a dict; ValueError naming the file when it is not a JSON object."""
+    try:
+        results = json.loads(read_limited_text(path, RESULTS_LIMIT_BYTES))
+    except UnreadableFile as exc:
+        raise ValueError(f"{path}: {exc}") from None
+    except json.JSONDecodeError as exc:
+        raise ValueError(
+            f"{path}: not valid JSON ({exc.msg} at line {exc.lineno}, column {exc.colno})"
+        ) from None
+    if not isinstance(results, dict):
+        raise ValueError(f"{path}: not a results document (a JSON object)")
+    return results

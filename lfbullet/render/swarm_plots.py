@@ -19,7 +19,8 @@ from lfbullet.world.spec import WorldSpec
 
 def moving_average(values: np.ndarray, window: int) -> np.ndarray:
     """Centred moving average over ``window`` samples (edges use the samples there are)."""
-    if window <= 1 or len(values) == 0:
+    window = min(window, len(values))  # np.convolve's "same" is max(M, N) long otherwise
+    if window <= 1:
         return values
     kernel = np.ones(window)
     total = np.convolve(values, kernel, mode="same")

@@ -160,15 +160,40 @@ def _markers(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, traj: Trajec
 
 
 def _faults(img: np.ndarray, lay: TopdownLayout, world: WorldSpec, traj: Trajectory) -> None:
-    """A triangle where each faulted robot was when its fault began, labelled kind and time."""
+    """A triangle where each faulted robot was when its fault began, labelled kind and time in
+    the nearby spot that covers the fewest drawn paths (joined to its triangle by a thin line)."""
     names = [r.name for r in world.robots]
     for fault in world.faults:
         k = min(int(np.searchsorted(traj.t, fault.start_s - 1e-9)), len(traj.t) - 1)
         for i in [i for i, n in enumerate(names) if fault.robot in (None, n)]:
             p = tuple(lay.ipx(traj.pose[k, i, :2])[0])
-            cv2.drawMarker(img, p, style.FAULT, cv2.MARKER_TRIANGLE_UP, 18, 2, cv2.LINE_AA)
             label = f"{fault.kind} {fault.start_s:g}s"
-            style.text(img, label, (p[0] + 10, p[1] - 10), 0.4, color=style.FAULT)
+            org = _quiet_spot(img, p, style.text_size(label, 0.45))
+            w, h = style.text_size(label, 0.45)
+            anchor = (min(max(p[0], org[0]), org[0] + w), min(max(p[1], org[1] - h), org[1]))
+            cv2.line(img, p, anchor, style.FAULT, 1, cv2.LINE_AA)
+            cv2.drawMarker(img, p, style.FAULT, cv2.MARKER_TRIANGLE_UP, 18, 2, cv2.LINE_AA)
+            style.text(img, label, org, 0.45, color=style.FAULT)
+
+
+def _quiet_spot(img: np.ndarray, p: tuple[int, int], size: tuple[int, int]) -> tuple[int, int]:
+    """The baseline-left corner, among spots around ``p``, of the ``size`` box covering the
+    fewest coloured or dark pixels (paths, markers, text) and lying inside the image."""
+    w, h = size
+    height, width = img.shape[:2]
+    best, best_ink = (p[0] + 10, p[1] - 10), None
+    for dist in (14, 30, 50):
+        for dx, dy in ((1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1), (1, 0), (-1, 0)):
+            x = p[0] + dx * dist + (0 if dx >= 0 else -w) - (w // 2 if dx == 0 else 0)
+            y = p[1] + dy * dist + (h if dy > 0 else 0) + (h // 2 if dy == 0 else 0)
+            if x < 2 or y - h < 2 or x + w > width - 2 or y + 4 > height - 2:
+                continue
+            box = img[y - h - 2 : y + 4, x - 2 : x + w + 2].astype(int)
+            colourful = box.max(axis=2) - box.min(axis=2) > 40
+            ink = int(np.count_nonzero(colourful | (box.max(axis=2) < 110))) + dist // 10
+            if best_ink is None or ink < best_ink:
+                best, best_ink = (x, y), ink
+    return best
 
 
 LEGEND_SCALE = 0.5

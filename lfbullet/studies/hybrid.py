@@ -33,6 +33,9 @@ REPO = Path(__file__).resolve().parents[2]
 WORLDS = ("hybrid_formation", "hybrid_formation_leader_failure")
 VARIANTS = ("leader_following", "potential_field", "hybrid", "hybrid_pso", "paper_only")
 PAPER = {"success_pct": 100.0, "time_s": 120.0, "path_length": 202.0}  # units of 202 not given
+# A smoke run's sim seconds per cell (under 20 s of CPU in all): the failure world runs past
+# its leader's motor failure at 15 s.
+QUICK_S = {"hybrid_formation": 10.0, "hybrid_formation_leader_failure": 16.0}
 FAILING = frozenset({"motor_failure", "robot_removed"})
 LEADS = ("lead", "at_goal")
 SWEEP_FAILURE_S = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0)  # leader r1's motors stop
@@ -301,12 +304,15 @@ def run(
     quick: bool = False,
 ) -> StudySummary:
     """Run the study cell by cell, rewriting ``runs.csv`` and ``table.md`` under ``out`` after
-    each; the table at the end. ``quick``: one seed of 20 s per cell (a smoke run)."""
+    each; the table at the end. ``quick``: one short seed per cell (:data:`QUICK_S`; a smoke
+    run)."""
     specs = {w: load_world(REPO / "worlds" / f"{w}.yaml") for w in worlds}
     if quick:
         seeds = 1
         specs = {
-            w: dataclasses.replace(spec, sim=dataclasses.replace(spec.sim, duration_s=20.0))
+            w: dataclasses.replace(
+                spec, sim=dataclasses.replace(spec.sim, duration_s=QUICK_S.get(w, 10.0))
+            )
             for w, spec in specs.items()
         }
     rows: list[dict[str, Any]] = []

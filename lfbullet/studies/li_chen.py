@@ -55,6 +55,7 @@ def _plots(out: Path, problem: LiChenProblem, conv: np.ndarray, paths: np.ndarra
     series.append(Series("paper", paths[:, 0], paths[:, 2], color=(200, 60, 60), kind="dashed"))
     written = [
         save_plot(out / "paths.png", series, size=(900, 500), xlim=(-0.1, 4.1), ylim=(-1.0, 1.0),
+                  equal_aspect=True,
                   title="Li & Chen 2005: PSO quintic path", xlabel="x [m]", ylabel="y [m]")
     ]  # fmt: skip
     it = conv[:, 0]

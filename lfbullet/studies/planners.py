@@ -448,13 +448,15 @@ def main(
     worlds: tuple[str, ...] = WORLDS,
     costs: tuple[str, ...] = COSTS,
     planners: tuple[str, ...] = PLANNERS,
+    trace_memory: bool = True,
 ) -> str:
     """The whole study over ``worlds`` (default: all of Table I's) and cost modes (``costs``,
-    COSTS and optionally global_sensed); returns table.md's text."""
+    COSTS and optionally global_sensed); memory is traced on seed 0 unless ``trace_memory`` is
+    False (a smoke run); returns table.md's text."""
 
     out.mkdir(parents=True, exist_ok=True)
     tasks: list[Task] = [
-        (w, p, c, s, None, s == 0)
+        (w, p, c, s, None, trace_memory and s == 0)
         for w in worlds
         for c in costs
         for p in planners

@@ -92,29 +92,24 @@ def comparison_table(rows: list[Comparison]) -> str:
 
 
 def bar_chart(path: Path, rows: list[Comparison], title: str) -> Path:
-    """Fig. 5: a bar per setup and parameter set, with its 95 % interval as a whisker."""
+    """Fig. 5: a filled bar per setup and parameter set, with its 95 % interval as a whisker."""
     series = []
     for k, (label, pick) in enumerate((("hand-tuned", "hand"), ("PSO-tuned", "tuned"))):
-        bx, by, wx, wy = [], [], [], []
-        for i, row in enumerate(rows):
-            mean, half = interval95(getattr(row, pick))
-            left, right = i + (k - 1) * 0.36 + 0.02, i + k * 0.36 - 0.02
-            bx += [left, left, right, right, np.nan]
-            by += [0.0, mean, mean, 0.0, np.nan]
-            mid = 0.5 * (left + right)
-            wx += [mid, mid, np.nan, mid - 0.05, mid + 0.05, np.nan, mid - 0.05, mid + 0.05, np.nan]
-            lo, hi = mean - half, mean + half
-            wy += [lo, hi, np.nan, lo, lo, np.nan, hi, hi, np.nan]
-        series.append(Series(label, np.array(bx), np.array(by)))
-        series.append(Series("", np.array(wx), np.array(wy), color=(40, 40, 40), width=1))
-    names = ", ".join(f"{i}: {r.setup}" for i, r in enumerate(rows))
+        intervals = [interval95(getattr(row, pick)) for row in rows]
+        mean = np.array([m for m, _ in intervals])
+        half = np.array([h for _, h in intervals])
+        x = np.arange(len(rows)) + (k - 0.5) * 0.38
+        series.append(
+            Series(label, x, mean, kind="bars", bar_width=0.34, low=mean - half, high=mean + half)
+        )
     return save_plot(
         path,
         series,
         title=title,
-        xlabel=f"setup ({names})",
+        xlabel="setup (bars: mean; whiskers: 95 % interval)",
         ylabel="fitness",
         xlim=(-0.6, len(rows) - 0.4),
+        xticks=[(float(i), row.setup) for i, row in enumerate(rows)],
     )
 
 

@@ -16,6 +16,7 @@ two writers never share a temp file) with the permissions the umask gives (0644 
 from __future__ import annotations
 
 import os
+import re
 import stat
 import tempfile
 from collections.abc import Iterable
@@ -109,13 +110,64 @@ def current_umask() -> int:
     return mask
 
 
+# Folders of worlds/ that hold tuned controller files and tuning set-ups, not runnable worlds.
+_NOT_WORLDS = ("tuned", "tuning")
+
+
 def bundled_worlds() -> dict[str, Path]:
-    """The bundled world files by name (``u_trap`` -> ``worlds/u_trap.yaml``)."""
-    return {path.stem: path for path in sorted(WORLDS_DIR.glob("*.yaml"))}
+    """The bundled world files by name: ``u_trap`` -> ``worlds/u_trap.yaml``, and for a world
+    in a subfolder its folder too, ``swarm/mataric_n5`` -> ``worlds/swarm/mataric_n5.yaml``."""
+    found = {}
+    for path in sorted(WORLDS_DIR.rglob("*.yaml")):
+        relative = path.relative_to(WORLDS_DIR)
+        if relative.parts[0] not in _NOT_WORLDS:
+            found[relative.with_suffix("").as_posix()] = path
+    return dict(sorted(found.items(), key=lambda item: ("/" in item[0], item[0])))
 
 
-def world_summary(path: Path, width: int = 100) -> str:
-    """A world file's comment header (what the world shows) on one line of at most ``width``."""
+class AmbiguousWorld(ValueError):
+    """A bare world name that several bundled folders hold; ``str()`` is one line."""
+
+
+def find_bundled_world(name: str) -> Path | None:
+    """The bundled world ``name`` means, or None: its listed name (``swarm/mataric_n5``), that
+    with ``.yaml`` or a leading ``worlds/``, or a subfolder world's bare name (``mataric_n5``)
+    when only one folder holds it (else :class:`AmbiguousWorld`)."""
+    worlds = bundled_worlds()
+    key = name.replace("\\", "/").removeprefix("./").removeprefix("worlds/").removesuffix(".yaml")
+    if key in worlds:
+        return worlds[key]
+    matches = [listed for listed in worlds if listed.rsplit("/", 1)[-1] == key]
+    if len(matches) > 1:
+        raise AmbiguousWorld(f"{name}: several bundled worlds have that name: {', '.join(matches)}")
+    return worlds[matches[0]] if matches else None
+
+
+def resolve_world_file(name: str | os.PathLike[str]) -> Path:
+    """The world file ``name`` means: a file at that path (any kind but a folder, so that the
+    reader refuses a FIFO or device itself), else a bundled world (:func:`find_bundled_world`),
+    else ``name`` from the bundled data (:func:`resolve_data_path`), else ``name`` unchanged (the
+    reader then says it does not exist). A folder in the current directory named like a bundled
+    world never hides it."""
+    path = Path(name)
+    if os.path.islink(path) or (path.exists() and not path.is_dir()):
+        return path
+    bundled = find_bundled_world(os.fspath(name)) if not path.is_absolute() else None
+    if bundled is not None:
+        return bundled
+    data = resolve_data_path(path)
+    return data if data.exists() else path
+
+
+# A sentence ends at . ! or ? before a capital, not after an abbreviation (Fig. 2, et al. 2019).
+_SENTENCE_END = re.compile(
+    r"(?<!\bFig)(?<!\bal)(?<!\bEq)(?<!\bSec)(?<!\be\.g)(?<!\bi\.e)[.!?](?= [A-Z]| $)"
+)
+
+
+def world_summary(path: Path, width: int = 110) -> str:
+    """A world file's comment header (what the world shows) on one line of at most ``width``,
+    cut after a whole word (or sentence) and marked with an ellipsis when shortened."""
     try:
         lines = read_limited_text(path, 1 << 20).splitlines()
     except UnreadableFile:
@@ -125,5 +177,16 @@ def world_summary(path: Path, width: int = 100) -> str:
         if not line.startswith("#"):
             break
         header.append(line.lstrip("#").strip())
-    text = " ".join(" ".join(header).split()).removeprefix(f"{path.stem}:").strip()
-    return text if len(text) <= width else text[: width - 1].rstrip() + "…"
+    text = ""
+    for part in header:  # a word hyphenated across two comment lines joins without a space
+        joiner = "" if text.endswith("-") and text[-2:-1].isalpha() else " "
+        text = f"{text}{joiner}{part}" if text else part
+    text = " ".join(text.split()).removeprefix(f"{path.stem}:").strip()
+    if len(text) <= width:
+        return text
+    cut = text[: width - 1]
+    ends = [m.end() for m in _SENTENCE_END.finditer(cut + " ") if m.end() >= width // 3]
+    if ends:  # whole sentences, when they fill a fair part of the line
+        return cut[: ends[-1]].rstrip()
+    space = cut.rfind(" ")
+    return (cut[:space] if space > 0 else cut).rstrip(" ,;:(-—") + "…"

@@ -66,9 +66,12 @@ def write_tuned_files(
     return paths
 
 
-def write_convergence(tuning: Tuning, out: Path, state: TuningState) -> list[Path]:
+def write_convergence(
+    tuning: Tuning, out: Path, state: TuningState, selected: float | None = None
+) -> list[Path]:
     """``convergence.csv`` and ``convergence.png``: best fitness after each round (round 0 is
-    the initial swarm), the best of each round's new positions and the personal bests' spread."""
+    the initial swarm), the best of each round's new positions and the personal bests' spread;
+    ``selected`` (the tuned parameters' fitness over the final runs) as a dashed line."""
     rounds = np.arange(len(state.history))
     csv_path = out / "convergence.csv"
     write_csv(
@@ -83,23 +86,27 @@ def write_convergence(tuning: Tuning, out: Path, state: TuningState) -> list[Pat
     )
     history, round_best = _finite(state.history), _finite(state.round_best)
     mode = "noise-resistant" if tuning.spec.noise_resistant else "plain"
+    curves = [
+        Series("best personal best", rounds, history, kind="line+markers"),
+        Series("round's best new", rounds, round_best, kind="markers"),
+    ]
+    note = "personal bests: mean of their evaluations"
+    if selected is not None and np.isfinite(selected):
+        ends = np.array([rounds[0], rounds[-1]], dtype=float)
+        if len(rounds) == 1:
+            ends = ends + np.array([-0.5, 0.5])
+        curves.append(
+            Series("selected", ends, np.array([selected, selected]), (200, 60, 60), "dashed")
+        )
+        note = (
+            f"selected parameters: fitness {selected:.4f} over {tuning.spec.final_runs} final "
+            f"runs; {note}"
+        )
     png = save_plot(
         out / "convergence.png",
-        [
-            Series(
-                "best personal best (mean of its evaluations)",
-                rounds,
-                history,
-                kind="line+markers",
-            ),
-            Series(
-                "best new position of the iteration",
-                rounds,
-                round_best,
-                kind="markers",
-            ),
-        ],
+        curves,
         title=f"{tuning.spec.name}: {mode} PSO, {tuning.spec.particles} particles",
+        note=note,
         xlabel="iteration (0: initial swarm)",
         ylabel=f"fitness ({tuning.spec.fitness})",
     )

@@ -48,7 +48,8 @@ def open_run(
     tuning = load_tuning(tuning_file)
     if quick:
         tuning = smoke_tuning(tuning)
-    out = out or Path("runs") / "tune" / tuning.spec.name
+    # A smoke run has its own default folder, so the full run after it is not refused.
+    out = out or Path("runs") / "tune" / (tuning.spec.name + ("-quick" if quick else ""))
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

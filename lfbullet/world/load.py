@@ -13,6 +13,7 @@ import re
 from typing import Any
 
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
+from lfbullet.system.files import AmbiguousWorld, resolve_world_file
 from lfbullet.world.checks import check_world
 from lfbullet.world.convert import from_mapping, kind
 from lfbullet.world.errors import WorldError
@@ -26,17 +27,23 @@ __all__ = ["WorldError", "checked_world", "load_world", "parse_world", "world_fr
 
 
 def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -> WorldSpec:
-    """Read, convert and check the world file at ``path``; ``seed_override`` replaces its seed.
+    """Read, convert and check the world file at ``path`` — a file, or a bundled world by the
+    name ``lfbullet --list-worlds`` prints (``u_trap``, ``swarm/mataric_n5``, ``mataric_n5``,
+    ``worlds/u_trap.yaml`` from any directory); ``seed_override`` replaces its seed.
 
     Errors name the file as the caller gave it (``worlds/x.yaml``), so the user recognises it.
     """
-    source = os.fspath(path)
+    try:
+        resolved = resolve_world_file(path)
+    except AmbiguousWorld as exc:
+        raise WorldError("", str(exc)) from None
+    source = os.fspath(path) if os.fspath(resolved) == os.fspath(path) else os.fspath(resolved)
     return parse_world(read_yaml_text(source, source), source, seed_override)
 
 
 def as_world(world: WorldSpec | str | os.PathLike[str], seed: int | None = None) -> WorldSpec:
     """``world`` itself (a WorldSpec, with its seed replaced by ``seed`` if given) or the world
-    file at that path loaded with :func:`load_world`."""
+    file (or bundled world name) loaded with :func:`load_world`."""
     if isinstance(world, WorldSpec):
         return world if seed is None else dataclasses.replace(world, seed=seed)
     return load_world(world, seed)

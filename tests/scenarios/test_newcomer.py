@@ -1,0 +1,147 @@
+"""A newcomer's first hour (issue 30): every bundled world by the name --list-worlds prints,
+from the command line and from load_world/run; run(..., out=) writes the CLI's run folder;
+one-line argument errors; render's video records; no .lock left behind."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+import lfbullet
+from lfbullet.cli import main
+from lfbullet.system.files import bundled_worlds, world_summary
+
+SHORT = ["--duration", "0.5", "--quiet"]
+
+
+def _listed(capsys) -> dict[str, str]:
+    assert main(["--list-worlds"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    return {line.split()[0]: line.split(None, 1)[1] if " " in line else "" for line in lines}
+
+
+def test_list_worlds_shows_the_swarm_folder_and_whole_words(capsys):
+    listed = _listed(capsys)
+    assert "swarm/mataric_n5" in listed and "u_trap" in listed
+    assert len(listed) == len(bundled_worlds()) >= 39
+    for name, text in listed.items():
+        assert "- " not in text.replace(" - ", ""), f"{name}: a hyphen joined badly: {text}"
+        if text.endswith("…"):  # cut after a whole word
+            assert text[-2] != " " and text[:-1].rstrip() == text[:-1], text
+    assert "potential-field" in listed["default"]
+
+
+@pytest.mark.parametrize(
+    "name", ["swarm/mataric_n5", "mataric_n5", "swarm/mataric_n5.yaml", "worlds/swarm/mataric_n5"]
+)
+def test_a_swarm_world_runs_by_each_of_its_names(tmp_path, monkeypatch, capsys, name):
+    monkeypatch.chdir(tmp_path)
+    assert main([name, "--out", "run", *SHORT]) == 0
+    assert json.loads(Path("run/results.json").read_text())["world"] == "mataric_n5"
+    assert "stopped by duration" in capsys.readouterr().out
+
+
+def test_a_folder_named_like_a_world_does_not_hide_it(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    Path("u_trap").mkdir()
+    assert main(["u_trap", "--out", "run", *SHORT]) == 0
+    assert lfbullet.load_world("u_trap").name == "u_trap"
+    assert lfbullet.load_world("mataric_n5").name == "mataric_n5"
+
+
+def test_run_by_bundled_name_writes_the_cli_run_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    world = lfbullet.load_world("swarm/laplacian_k3")
+    short = type(world.sim)(**{**world.sim.__dict__, "duration_s": 0.5})
+    import dataclasses
+
+    document = lfbullet.run(dataclasses.replace(world, sim=short), out="py")
+    assert document["world"] == "laplacian_k3"
+    for name in ("results.json", "trajectory.csv", "world.yaml", "topdown.png"):
+        assert (Path("py") / name).stat().st_size > 0, name
+    assert lfbullet.load_world("py/world.yaml").name == "laplacian_k3"
+    assert not list(Path("py").glob(".*"))
+
+
+def test_the_same_wording_whatever_stopped_the_run(tmp_path, capsys):
+    assert main(["empty", "--out", str(tmp_path / "a"), *SHORT]) == 0
+    line = capsys.readouterr().out.splitlines()[0]
+    assert "goal not reached; stopped by duration at 0.5 s sim" in line
+    assert main(["mataric_n2", "--out", str(tmp_path / "b"), *SHORT]) == 0
+    assert "; stopped by duration at 0.5 s sim" in capsys.readouterr().out
+
+
+def test_no_lock_file_stays_in_a_finished_run(tmp_path):
+    assert main(["empty", "--out", str(tmp_path), *SHORT]) == 0
+    assert not (tmp_path / ".lock").exists()
+
+
+def test_an_ambiguous_or_unknown_name_is_one_line(capsys):
+    assert main(["mataric", *SHORT]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "did you mean" in err
+
+
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["--seed", "x"], "--seed: invalid int value"),
+        (["--no-such-option"], "unrecognized arguments"),
+        (["render"], "required: run_dir"),
+        (["render", "r", "--fps", "z"], "--fps: invalid int value"),
+    ],
+)
+def test_argument_errors_are_one_line_exit_2(capsys, argv, words):
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and words in err and "usage:" not in err, err
+
+
+def test_help_mentions_render(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    assert "lfbullet render RUN_DIR" in " ".join(capsys.readouterr().out.split())
+
+
+def test_render_names_a_damaged_results_file(tmp_path, capsys):
+    assert main(["empty", "--out", str(tmp_path), *SHORT]) == 0
+    capsys.readouterr()
+    (tmp_path / "results.json").write_text('{"world": ')
+    assert main(["render", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert f"{tmp_path / 'results.json'}: not valid JSON" in err and err.count("\n") == 1
+
+
+def test_a_second_video_keeps_the_first_ones_record(tmp_path, capsys):
+    assert main(["empty", "--out", str(tmp_path), *SHORT]) == 0
+    small = ["--size", "64x48", "--fps", "4", "--workers", "1"]
+    assert main(["render", str(tmp_path), "--video", str(tmp_path / "a.webm"), *small]) == 0
+    assert main(["render", str(tmp_path), "--video", str(tmp_path / "b.webm"), *small]) == 0
+    record = json.loads((tmp_path / "video.json").read_text())
+    assert record["path"].endswith("b.webm")
+    assert [Path(v["path"]).name for v in record["videos"]] == ["a.webm", "b.webm"]
+    assert all(v["renderer"] in ("tiny", "egl") for v in record["videos"])
+
+
+def test_a_summary_is_cut_after_a_word(tmp_path):
+    world = tmp_path / "w.yaml"
+    world.write_text("# w: " + "alpha beta-\n# gamma " * 30 + "\nname: w\n")
+    text = world_summary(world, width=60)
+    assert len(text) <= 60 and text.endswith("…") and "beta-gamma" in text
+    assert text[:-1].split()[-1] in ("alpha", "beta-gamma")
+
+
+def test_tune_quick_then_the_full_run_are_not_refused(tmp_path, monkeypatch):
+    from lfbullet.system.files import DATA_ROOT
+    from lfbullet.tuning.session import open_run
+
+    monkeypatch.chdir(tmp_path)
+    tuning_file = str(DATA_ROOT / "worlds/tuning/avoidance.yaml")
+    _, quick = open_run(tuning_file, None, None, quick=True)
+    (quick / "checkpoint.json").write_text("{}")  # as if the smoke run had run
+    _, full = open_run(tuning_file, None, None, quick=False)
+    assert quick != full and full == Path("runs/tune") / full.name
