@@ -146,15 +146,15 @@ def line_plot(
         return np.column_stack([u, v])
 
     named = list(xticks) if xticks is not None else []
-    xticks = np.array([v for v, _ in named]) if named else nice_ticks(xlo, xhi)
+    xtick_at = np.array([v for v, _ in named]) if named else nice_ticks(xlo, xhi)
     if logy:
         yticks = 10.0 ** np.arange(round(math.log10(ylo)), round(math.log10(yhi)) + 1)
     else:
         yticks = nice_ticks(ylo, yhi)
-    for xt in xticks:
+    for xt in xtick_at:
         ((u, _),) = to_px(np.array([xt]), np.array([ylo]))
         cv2.line(img, (int(u), y0), (int(u), y1), GRID, 1)
-        label = dict(named).get(float(xt), "") if named else _tick_label(xt, xticks, False)
+        label = dict(named).get(float(xt), "") if named else _tick_label(xt, xtick_at, False)
         tw, th = style.text_size(label)
         style.text(img, label, (int(u) - tw // 2, y1 + th + 8), halo=None)
     for yt in yticks:

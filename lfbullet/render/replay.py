@@ -239,7 +239,7 @@ def export_video(
     ]
     workers = min(workers or render_workers(), len(chunks))
     recorder: VideoRecorder | NullRecorder = open_recorder(path, settings.fps, settings.size)
-    interrupted, used = False, []
+    interrupted, used = False, list[str]()
     with recorder:
         try:
             if recorder.active:
