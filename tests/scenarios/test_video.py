@@ -115,7 +115,7 @@ def test_sigint_during_a_video_run_leaves_a_playable_mp4_and_interrupted_results
     deadline = time.monotonic() + 120
     while not out.exists() and time.monotonic() < deadline:
         time.sleep(0.05)
-    time.sleep(1.5)  # the world is built and the control loop is running
+    time.sleep(5.0)  # the world is built and the control loop is running (even under load)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=300)  # rendering what ran takes long on a loaded machine
     assert proc.returncode == 130, err.decode()  # interrupted: the shell's 128 + SIGINT

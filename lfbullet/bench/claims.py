@@ -1,0 +1,236 @@
+"""Numbers the docs state, each with the command that produced it, how to re-measure it and the
+spread the doc gives it: ``scripts/check_doc_numbers.py`` re-runs them all and fails when one
+drifts beyond its spread; ``tests/unit/test_doc_numbers.py`` re-runs the cheap ones in the suite.
+
+A claim reads its number out of the doc with a regular expression (one group), so a claim whose
+text was edited away fails too (the doc and this list must agree). Timing claims state their
+spread as a factor (machine load moves them); deterministic ones as an absolute tolerance.
+"""
+
+from __future__ import annotations
+
+import csv
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lfbullet.system.files import DATA_ROOT
+
+REPO = DATA_ROOT
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One number in a doc: where (``doc``, ``pattern`` with one group), what produced it
+    (``command``), how to re-measure it (``measure``, returning the value) and its spread:
+    ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor])."""
+
+    name: str
+    doc: str
+    pattern: str
+    command: str
+    measure: Callable[[], float]
+    tolerance: float | None = None
+    factor: float | None = None
+    cheap: bool = False
+
+    def stated(self, root: Path = REPO) -> float:
+        """The number as the doc states it now (ValueError when the doc no longer says it)."""
+        text = " ".join((root / self.doc).read_text(encoding="utf-8").split())
+        match = re.search(self.pattern, text)
+        if match is None:
+            raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
+        return float(match.group(1))
+
+    def holds(self, stated: float, measured: float) -> bool:
+        if not np.isfinite(measured):
+            return False
+        if self.factor is not None:
+            return stated / self.factor <= measured <= stated * self.factor
+        assert self.tolerance is not None
+        return abs(measured - stated) <= self.tolerance
+
+
+@dataclass(frozen=True)
+class Check:
+    claim: Claim
+    stated: float
+    measured: float
+
+    @property
+    def ok(self) -> bool:
+        return self.claim.holds(self.stated, self.measured)
+
+    def line(self) -> str:
+        spread = (
+            f"within ×{self.claim.factor:g}"
+            if self.claim.factor is not None
+            else f"within ±{self.claim.tolerance:g}"
+        )
+        verdict = "ok" if self.ok else "DRIFTED"
+        return (
+            f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, re-run "
+            f"{self.measured:.4g} ({spread}; {self.claim.command})"
+        )
+
+
+def check(claim: Claim, root: Path = REPO) -> Check:
+    return Check(claim, claim.stated(root), claim.measure())
+
+
+# --- measurements -------------------------------------------------------------------------
+
+
+def fuzzy_grid_error() -> float:
+    """Largest |difference| in v or ω between our controller and scikit-fuzzy on the grid."""
+    from lfbullet.bench.fuzzy import input_grid, skfuzzy_equivalent, skfuzzy_outputs
+    from lfbullet.control.fuzzy import FuzzyController
+
+    controller = FuzzyController()
+    e_d, e_theta = input_grid(controller)
+    v_ref, omega_ref = skfuzzy_outputs(skfuzzy_equivalent(controller), e_d, e_theta)
+    v, omega = controller(e_d, e_theta)
+    return float(max(np.abs(v - v_ref).max(), np.abs(omega - omega_ref).max()))
+
+
+def fuzzy_single_us() -> float:
+    """µs per single (scalar) evaluation, best of 5 × 3 passes over 1000 calls, CPU time."""
+    from lfbullet.bench.fuzzy import input_grid
+    from lfbullet.control.fuzzy import FuzzyController
+
+    controller = FuzzyController()
+    e_d, e_theta = input_grid(controller)
+    singles = list(zip(e_d[::50].tolist(), e_theta[::50].tolist(), strict=True)) * 20
+    best = np.inf
+    for _ in range(15):
+        t0 = time.process_time()
+        for a, b in singles:
+            controller(a, b)
+        best = min(best, (time.process_time() - t0) / len(singles))
+    return float(best * 1e6)
+
+
+def loop_overhead(n: int) -> float:
+    """Full-loop vs bare-stepping CPU-time ratio at N robots, 20 s sim (scripts/bench.py loop)."""
+    from lfbullet.bench.loop import measure
+
+    full, bare = measure(n, 20.0)
+    return bare / full
+
+
+_TRACKING: dict[str, list[dict[str, str]]] = {}
+
+
+def tracking_rows() -> list[dict[str, str]]:
+    """runs.csv of the documented command (run once per process, into a temporary folder)."""
+    if "rows" not in _TRACKING:
+        with tempfile.TemporaryDirectory() as tmp:
+            subprocess.run(
+                [sys.executable, str(REPO / "scripts/study_tracking.py"), "--seeds", "10"]
+                + ["--workers", "2", "--out", tmp],
+                check=True,
+                stdout=subprocess.DEVNULL,
+            )
+            with open(Path(tmp) / "runs.csv", encoding="utf-8", newline="") as handle:
+                _TRACKING["rows"] = list(csv.DictReader(handle))
+    return _TRACKING["rows"]
+
+
+def tracking_mean(controller: str, condition: str, key: str = "rms_mm") -> Callable[[], float]:
+    def measure() -> float:
+        values = [
+            float(r[key])
+            for r in tracking_rows()
+            if r["controller"] == controller and r["condition"] == condition
+        ]
+        return float(np.mean(values))
+
+    return measure
+
+
+def tracking_within(condition: str, limit: float = 1.5) -> Callable[[], float]:
+    """Seeds on which the NN's true RMS error with ``condition`` is within ``limit`` × its
+    nominal error."""
+
+    def measure() -> float:
+        by = {
+            (r["controller"], r["condition"], r["seed"]): float(r["rms_mm"])
+            for r in tracking_rows()
+        }
+        seeds = sorted({s for c, _, s in by if c == "nn"})
+        return float(
+            sum(by[("nn", condition, s)] <= limit * by[("nn", "nominal", s)] for s in seeds)
+        )
+
+    return measure
+
+
+TRACKING_COMMAND = "nice python scripts/study_tracking.py --seeds 10 --workers 2"
+
+
+def _row(controller: str, condition: str) -> str:
+    """The doc's RMS-error cell of a docs/torque_nn.md table row (mean before the ±)."""
+    return rf"\| {re.escape(controller)} \| {re.escape(condition)} \| ([0-9.]+) ±"
+
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "fuzzy: largest difference from scikit-fuzzy on the 50×50 grid",
+        "BENCHMARKS.md",
+        r"Largest \|difference\| in v or ω on the 50×50 input grid: ([0-9.e+-]+)\.",
+        "python scripts/bench.py fuzzy",
+        fuzzy_grid_error,
+        tolerance=1e-12,
+        cheap=True,
+    ),
+    Claim(
+        "fuzzy: µs per single evaluation",
+        "BENCHMARKS.md",
+        r"\| single evaluation \(scalar inputs\) \| ([0-9.]+) \|",
+        "python scripts/bench.py fuzzy",
+        fuzzy_single_us,
+        factor=3.0,
+    ),
+    Claim(
+        "loop: overhead full/bare at N = 100",
+        "BENCHMARKS.md",
+        r"\| 100 \| [0-9.]+ \| [0-9.]+ \| ([0-9.]+) \| [0-9.]+ \|",
+        "python scripts/bench.py loop",
+        lambda: loop_overhead(100),
+        factor=1.25,
+    ),
+    *(
+        Claim(
+            f"tracking: {controller} {condition} true RMS error, mm",
+            "docs/torque_nn.md",
+            _row(label, condition.replace("+", " + ")),
+            TRACKING_COMMAND,
+            tracking_mean(key, condition),
+            tolerance=0.05,
+        )
+        for controller, label, key in (("PD", "PD torque", "pd"), ("NN", "adaptive NN", "nn"))
+        for condition in ("nominal", "payload", "disturbance", "payload+disturbance")
+    ),
+    *(
+        Claim(
+            f"tracking: NN within 1.5× nominal with {condition}, seeds of 10",
+            "docs/torque_nn.md",
+            rf"1\.5× its nominal value on \S+ \S+ \S+ of 10 seeds .*?{pattern}",
+            TRACKING_COMMAND,
+            tracking_within(condition),
+            tolerance=0.0,
+        )
+        for condition, pattern in (
+            ("payload", r"payload (\d+)/10"),
+            ("disturbance", r"disturbance (\d+)/10"),
+            ("payload+disturbance", r"both (\d+)/10"),
+        )
+    ),
+)
