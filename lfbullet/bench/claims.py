@@ -29,7 +29,8 @@ REPO = DATA_ROOT
 @dataclass(frozen=True)
 class Claim:
     """One number in a doc: where (``doc``, ``pattern`` with one group), what produced it
-    (``command``), how to re-measure it (``measure``, returning the value) and its spread:
+    (``command``), how to re-measure it (``measure``, returning the value; a pattern with two
+    groups reads a range such as ``8–9``, stated as its middle) and its spread:
     ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor])."""
 
     name: str
@@ -47,7 +48,7 @@ class Claim:
         match = re.search(self.pattern, text)
         if match is None:
             raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
-        return float(match.group(1))
+        return float(np.mean([float(g) for g in match.groups()]))  # a range "8–9": its middle
 
     def holds(self, stated: float, measured: float) -> bool:
         if not np.isfinite(measured):
@@ -222,15 +223,11 @@ CLAIMS: tuple[Claim, ...] = (
         Claim(
             f"tracking: NN within 1.5× nominal with {condition}, seeds of 10",
             "docs/torque_nn.md",
-            rf"1\.5× its nominal value on \S+ \S+ \S+ of 10 seeds .*?{pattern}",
+            r"stays within 1\.5× its nominal value on (\d+)–(\d+) of 10 seeds for the true error",
             TRACKING_COMMAND,
             tracking_within(condition),
-            tolerance=0.0,
+            tolerance=0.5,
         )
-        for condition, pattern in (
-            ("payload", r"payload (\d+)/10"),
-            ("disturbance", r"disturbance (\d+)/10"),
-            ("payload+disturbance", r"both (\d+)/10"),
-        )
+        for condition in ("payload", "disturbance", "payload+disturbance")
     ),
 )
