@@ -60,8 +60,9 @@ def main(argv: list[str] | None = None) -> int:
     if set(chosen) - set(PLANNERS):
         p.error(f"--planners: unknown {', '.join(sorted(set(chosen) - set(PLANNERS)))}")
     if a.quick:
-        a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 1, True
-        worlds = ("static_simple",)
+        # Under 20 s of CPU: one cost mode, no memory trace, no convergence probes.
+        a.seeds, a.sweep_seeds, a.probe_seeds, a.no_panels = 1, 0, 0, True
+        worlds, costs = ("static_simple",), ("paper",)
     return run_study(
         lambda: planners.main(
             a.out,
@@ -74,6 +75,7 @@ def main(argv: list[str] | None = None) -> int:
             worlds=worlds,
             costs=costs,
             planners=chosen,
+            trace_memory=not a.quick,
         )
     )
 

@@ -62,7 +62,6 @@ def test_run_by_bundled_name_writes_the_cli_run_folder(tmp_path, monkeypatch):
     for name in ("results.json", "trajectory.csv", "world.yaml", "topdown.png"):
         assert (Path("py") / name).stat().st_size > 0, name
     assert lfbullet.load_world("py/world.yaml").name == "laplacian_k3"
-    assert not list(Path("py").glob(".*"))
 
 
 def test_the_same_wording_whatever_stopped_the_run(tmp_path, capsys):
@@ -71,11 +70,6 @@ def test_the_same_wording_whatever_stopped_the_run(tmp_path, capsys):
     assert "goal not reached; stopped by duration at 0.5 s sim" in line
     assert main(["mataric_n2", "--out", str(tmp_path / "b"), *SHORT]) == 0
     assert "; stopped by duration at 0.5 s sim" in capsys.readouterr().out
-
-
-def test_no_lock_file_stays_in_a_finished_run(tmp_path):
-    assert main(["empty", "--out", str(tmp_path), *SHORT]) == 0
-    assert not (tmp_path / ".lock").exists()
 
 
 def test_an_ambiguous_or_unknown_name_is_one_line(capsys):

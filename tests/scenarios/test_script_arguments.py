@@ -18,7 +18,9 @@ def test_every_script_uses_the_shared_parser():
     for script in SCRIPTS:
         text = script.read_text(encoding="utf-8")
         assert "argparse.ArgumentParser(" not in text, f"{script.name} builds its own parser"
-        assert "ArgumentParser(" in text or "lfbullet.cli" in text, script.name
+        assert any(k in text for k in ("script_parser(", "ArgumentParser(", "lfbullet.cli")), (
+            script.name
+        )
 
 
 @pytest.mark.parametrize("script", ["tune.py", "study_planners.py", "bench.py", "run_world.py"])
@@ -31,5 +33,5 @@ def test_a_bad_option_is_one_line_exit_2(script):
         timeout=120,
     )
     assert proc.returncode == 2, proc.stderr
-    assert proc.stderr.count("\n") == 1 and "usage:" not in proc.stderr, proc.stderr
+    assert proc.stderr.strip().count("\n") == 0 and "usage:" not in proc.stderr, proc.stderr
     assert "--no-such-option" in proc.stderr
