@@ -135,7 +135,9 @@ def test_tune_quick_then_the_full_run_are_not_refused(tmp_path, monkeypatch):
 
     monkeypatch.chdir(tmp_path)
     tuning_file = str(DATA_ROOT / "worlds/tuning/avoidance.yaml")
-    _, quick = open_run(tuning_file, None, None, quick=True)
+    _, quick, lock = open_run(tuning_file, None, None, quick=True)
+    lock.__exit__(None, None, None)
     (quick / "checkpoint.json").write_text("{}")  # as if the smoke run had run
-    _, full = open_run(tuning_file, None, None, quick=False)
+    _, full, lock = open_run(tuning_file, None, None, quick=False)
+    lock.__exit__(None, None, None)
     assert quick != full and full == Path("runs/tune") / full.name
