@@ -42,9 +42,16 @@ def _say(line: str) -> None:
         pass
 
 
+_interrupted = False  # a Ctrl-C / SIGTERM arrived (a simulation may have caught it: see run())
+
+
 def _raise_interrupt(signum, frame) -> None:  # type: ignore[no-untyped-def]
-    """SIGTERM ends the script as Ctrl-C does: a KeyboardInterrupt, so ``finally`` blocks run
-    and what the script wrote is kept (or completed, as a tuner's checkpoint is)."""
+    """Ctrl-C and SIGTERM: a KeyboardInterrupt, so ``finally`` blocks run and what the script
+    wrote is kept (or completed, as a tuner's checkpoint is); a second one ends it at once."""
+    global _interrupted
+    if _interrupted:
+        _exit_now(signum, frame)
+    _interrupted = True
     raise KeyboardInterrupt
 
 
@@ -70,7 +77,7 @@ def exit_on_interrupt(module_name: str) -> None:
         return
     signal.signal(signal.SIGTERM, _raise_interrupt)
     if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:  # a background job keeps ignoring
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGINT, _raise_interrupt)
     sys.excepthook = _excepthook
 
 
@@ -116,6 +123,8 @@ def run(main: Callable[[], int | None]) -> NoReturn:
     exit 0."""
     try:
         code = main()
+        if _interrupted:  # a simulation ended early on it and the study went on to its end
+            raise KeyboardInterrupt
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, _exit_now)
         signal.signal(signal.SIGTERM, _exit_now)

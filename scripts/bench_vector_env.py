@@ -6,20 +6,24 @@ random actions over ``--copies`` copies of a one-robot world, with the machine's
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 import time
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = script_parser(description=__doc__.splitlines()[0])
     parser.add_argument("--world", default="rl_goal", help="world file or bundled world name")
-    parser.add_argument("--copies", type=int, default=64, help="copies stepped in one batch")
-    parser.add_argument("--steps", type=int, default=500, help="vector steps to time")
+    parser.add_argument("--copies", type=count(), default=64, help="copies stepped in one batch")
+    parser.add_argument("--steps", type=count(), default=500, help="vector steps to time")
     args = parser.parse_args(argv)
-    if args.copies < 1 or args.steps < 1:
-        parser.error("--copies and --steps must be at least 1")
     import numpy as np
 
     import lfbullet.envs
@@ -44,4 +48,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)

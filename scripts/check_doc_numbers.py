@@ -12,17 +12,21 @@ when one drifted, 2 for bad arguments. The cheap claims also run in the test sui
 
 from __future__ import annotations
 
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
 
 from lfbullet.bench.claims import CLAIMS, check  # noqa: E402
-from lfbullet.system.arguments import ArgumentParser  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = ArgumentParser(prog="check_doc_numbers.py", description=__doc__.splitlines()[0])
+    p = script_parser(description=__doc__.splitlines()[0])
     p.add_argument("--cheap", action="store_true", help="only the claims the test suite runs")
     p.add_argument("--only", nargs="+", default=(), help="claims whose name contains a word")
     args = p.parse_args(argv)
@@ -43,4 +47,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

@@ -10,16 +10,21 @@ at its own seed to its stop condition, and writes their top-down pictures side b
 
 from __future__ import annotations
 
+import os
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
+from pathlib import Path
 
 from lfbullet import Simulation, load_world  # noqa: E402
 from lfbullet.render.panels import side_by_side  # noqa: E402
 from lfbullet.render.topdown import topdown  # noqa: E402
 from lfbullet.render.video import save_png  # noqa: E402
-from lfbullet.system.arguments import ArgumentParser  # noqa: E402
 
 WORLDS = (
     ("static_simple", "leader + follower: static_simple"),
@@ -28,7 +33,7 @@ WORLDS = (
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = ArgumentParser(prog="readme_picture.py", description=__doc__.splitlines()[0])
+    p = script_parser(description=__doc__.splitlines()[0])
     p.add_argument("--out", type=Path, default=Path("docs/readme.png"), help="PNG written here")
     p.add_argument("--width", type=int, default=560, help="each picture's long side, px")
     args = p.parse_args(argv)
@@ -45,4 +50,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run(main)

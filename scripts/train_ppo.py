@@ -9,24 +9,29 @@ Writes the trained model and a summary under --out (runs/ppo_<world> by default)
 
 from __future__ import annotations
 
-import argparse
-import json
+import os
 import sys
+
+# Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scripts._support import count, exit_on_interrupt, run, script_parser
+
+exit_on_interrupt(__name__)
+
+import argparse  # noqa: E402 - the Namespace type
+import json
 import time
 from pathlib import Path
 
 
 def parse(argv: list[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = script_parser(description=__doc__.splitlines()[0])
     parser.add_argument("--world", default="rl_goal", help="world file or bundled world name")
-    parser.add_argument("--steps", type=int, default=200_000, help="training env steps")
-    parser.add_argument("--episodes", type=int, default=20, help="evaluation episodes")
+    parser.add_argument("--steps", type=count(), default=200_000, help="training env steps")
+    parser.add_argument("--episodes", type=count(), default=20, help="evaluation episodes")
     parser.add_argument("--seed", type=int, default=0, help="training seed")
     parser.add_argument("--out", type=Path, default=None, help="output folder")
-    args = parser.parse_args(argv)
-    if args.steps < 1 or args.episodes < 1:
-        parser.error("--steps and --episodes must be at least 1")
-    return args
+    return parser.parse_args(argv)
 
 
 def evaluate(env, policy, episodes: int, first_seed: int) -> dict[str, float]:  # noqa: ANN001
@@ -102,4 +107,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)

@@ -55,7 +55,8 @@ def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
 def _velocity_term(xy: np.ndarray, t: np.ndarray, v_max: float) -> np.ndarray:
     centroid = xy.mean(axis=1)
     step = np.hypot(*np.diff(centroid, axis=0).T)
-    return step / (v_max * np.diff(t))
+    dt = np.diff(t)  # 0 only for the end record of a run interrupted mid-tick: no motion then
+    return np.divide(step, v_max * dt, out=np.zeros_like(step), where=dt > 0)
 
 
 def _cohesion_term(xy: np.ndarray) -> np.ndarray:

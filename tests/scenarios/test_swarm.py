@@ -90,6 +90,7 @@ formation:
       leader: r0
       slots: {r1: [-0.1, -0.1], r2: [-0.2, -0.2], r3: [-0.3, -0.3]}
       edges: [[r0, r1], [r1, r2], [r2, r3]]
+      goal: [1.5, 1.5]  # swarm_leader needs one; the test drives the leader itself
 agents:
   leader: {stack: swarm_leader}
   follower:

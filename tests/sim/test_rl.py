@@ -193,6 +193,7 @@ def test_bad_actions_and_calls_are_refused_with_value_errors_that_say_why():
 
 
 def test_resets_leave_no_file_open():
+    gc.collect()  # what earlier tests left unclosed is collected (and warned about) first
     env = lfbullet.envs.WorldEnv("rl_goal")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")

@@ -103,7 +103,7 @@ def test_mistakes_name_the_group(group, where, words):
 
 
 def test_the_bundled_thousand_robot_world_uses_groups():
-    path = Path(__file__).resolve().parents[2] / "worlds" / "swarm_1000.yaml"
+    path = Path(__file__).resolve().parents[2] / "worlds" / "crowd_1000.yaml"
     assert "groups:" in path.read_text(encoding="utf-8")
     world = load_world(path)
     assert len(world.robots) == 1000 and len({r.name for r in world.robots}) == 1000

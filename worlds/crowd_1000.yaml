@@ -1,10 +1,10 @@
-# swarm_1000: a thousand go-to-goal robots written as three robot groups (a grid, a random
+# crowd_1000: a thousand go-to-goal robots written as three robot groups (a grid, a random
 # scatter with a minimum spacing, a circle) instead of a thousand lines. Every robot runs
 # go_to_goal on wheel odometry with a 16-ray, 0.5 m ranging ring at 20 Hz on the kinematic
 # engine (the scale benchmark's set-up); they steer round each other and the pillars on their
 # way to the goal in the far corner. Shows the groups of docs/world_format.md and runs as one
-# batch per tick (python -m lfbullet.cli worlds/swarm_1000.yaml).
-name: swarm_1000
+# batch per tick (python -m lfbullet.cli worlds/crowd_1000.yaml).
+name: crowd_1000
 description: a thousand go-to-goal robots from three robot groups (grid, random, circle)
 seed: 0
 sim: {physics_hz: 240, control_hz: 20, duration_s: 60, stop: duration, engine: kinematic}
