@@ -26,7 +26,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from lfbullet.system.parallel import start_local_ray
-from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.checkpoint import CHECKPOINT
+from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import Tuning, load_tuning, short_world
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -31,7 +31,8 @@ from lfbullet.render.plots import Series, save_plot
 from lfbullet.results.document import write_csv
 from lfbullet.studies.tuning_scores import hand_vector, score
 from lfbullet.system.parallel import Backend
-from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.checkpoint import CHECKPOINT
+from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import Tuning
 
 RESAMPLES = 10_000

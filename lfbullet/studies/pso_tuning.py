@@ -34,8 +34,9 @@ from lfbullet.studies.tuning_scores import (
     score,
 )
 from lfbullet.system.parallel import Backend
+from lfbullet.tuning.checkpoint import CHECKPOINT
 from lfbullet.tuning.report import write_convergence, write_tuned_files
-from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import Tuning, load_tuning, short_world, smoke_tuning
 from lfbullet.world import WorldSpec, load_world
 

@@ -12,8 +12,8 @@ import yaml
 
 from lfbullet.render.plots import Series, save_plot
 from lfbullet.results.document import atomic_write, write_csv
+from lfbullet.tuning.checkpoint import TuningState
 from lfbullet.tuning.encode import apply
-from lfbullet.tuning.run import TuningState
 from lfbullet.tuning.spec import Tuning
 
 

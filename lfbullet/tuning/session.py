@@ -15,8 +15,9 @@ from pathlib import Path
 from lfbullet.results.document import atomic_write
 from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.system.run_lock import RunDirLock
+from lfbullet.tuning.checkpoint import CHECKPOINT, total_rounds
 from lfbullet.tuning.report import write_convergence, write_tuned_files
-from lfbullet.tuning.run import CHECKPOINT, TuningOutcome, total_rounds
+from lfbullet.tuning.run import TuningOutcome
 from lfbullet.tuning.spec import Tuning, load_tuning, smoke_tuning
 from lfbullet.world import WorldError
 from lfbullet.world.safe_yaml import MAX_FILE_BYTES

@@ -18,7 +18,8 @@ import pytest
 
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
 from lfbullet.system.progress import ProgressLine
-from lfbullet.tuning.run import CHECKPOINT, run_tuning, total_rounds
+from lfbullet.tuning.checkpoint import CHECKPOINT, total_rounds
+from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import load_tuning
 from lfbullet.world import WorldError, parse_world
 from tests.helpers import default_sigint, script_main

@@ -20,7 +20,8 @@ import pytest
 import tests.helpers  # noqa: F401  (registers the test_fragile stack)
 from lfbullet.cli import main as lfbullet_main
 from lfbullet.system.run_lock import RunDirLock
-from lfbullet.tuning.run import CHECKPOINT, run_tuning
+from lfbullet.tuning.checkpoint import CHECKPOINT
+from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import load_tuning
 from tests.helpers import default_sigint, script_main
 from tests.scenarios.test_tune import AVOID_WORLD, FRAGILE_WORLD, TINY, setup
