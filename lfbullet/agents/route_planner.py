@@ -33,7 +33,8 @@ from lfbullet.core.registry import register_stack
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import AgentOutput, Observation, RangeScan, Twist, WheelCommand, wrap_angle
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 from lfbullet.world.tuned_files import (
     TUNED_FILE_DOC,
     TunedFile,

@@ -17,7 +17,8 @@ import tracemalloc
 import numpy as np
 
 from lfbullet.core.types import Pose2D, RangeScan
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 from lfbullet.pso.swarm import Swarm
 from lfbullet.pso.variants import VARIANTS
 

@@ -190,3 +190,26 @@ def remaining_length(vertices: np.ndarray, segment: int, t: float) -> float:
     """Length of the polyline from (segment, t) to its end."""
     seg = np.hypot(*np.diff(vertices[segment:], axis=0).T)
     return float((1.0 - t) * seg[0] + seg[1:].sum())
+
+
+@dataclass(slots=True)
+class PlanningEvents:
+    """``cost: global``'s planning events: how many began, how many ended (converged or out of
+    budget), the iterations the ended ones ran and the iteration each last improved by
+    ``converge_m`` (its iterations to convergence)."""
+
+    started: int = 0
+    ended: int = 0
+    iterations: int = 0
+    to_convergence: int = 0
+
+    def finished(self, iterations: int, converged_at: int) -> None:
+        self.ended += 1
+        self.iterations += iterations
+        self.to_convergence += converged_at
+
+    def per_event(self) -> tuple[float, float]:
+        """Mean iterations per ended event and mean iterations to convergence (NaN: none)."""
+        if not self.ended:
+            return math.nan, math.nan
+        return self.iterations / self.ended, self.to_convergence / self.ended

@@ -13,7 +13,8 @@ from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.astar import free_map, shortest_path_length
 from lfbullet.planning.global_route import GlobalRouteParams, RouteCost, along, project
 from lfbullet.planning.grid import GridParams, SensedGrid
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 
 ARENA = ArenaSpec(size=(2.4, 2.0))
 U_TRAP = (  # worlds/u_trap.yaml's pocket, opening towards the start

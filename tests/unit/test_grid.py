@@ -9,7 +9,8 @@ import pytest
 
 from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.grid import GridParams, SensedGrid
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 
 RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
 RANGE_M, ORIGIN_M = 0.3, 0.038

@@ -10,7 +10,8 @@ import numpy as np
 from lfbullet.core.layout import ArenaSpec, ObstacleSpec
 from lfbullet.core.rng import RngBank
 from lfbullet.core.types import Pose2D
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 from lfbullet.simulation.loop import build_agents
 from lfbullet.world.load import load_world
 

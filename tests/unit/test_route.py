@@ -10,7 +10,8 @@ import pytest
 
 from lfbullet.core.types import Pose2D, RangeScan
 from lfbullet.planning.grid import GridParams
-from lfbullet.planning.route import RouteParams, RoutePlanner
+from lfbullet.planning.route import RoutePlanner
+from lfbullet.planning.route_params import RouteParams
 from lfbullet.planning.scan_cost import ScanCost, ScanCostParams
 
 RAYS = np.linspace(-math.pi, math.pi, 24, endpoint=False)
