@@ -23,7 +23,8 @@ from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
 from lfbullet.simulation.loop import Simulation, build_agents
 from lfbullet.world import load_world
-from lfbullet.world.spec import AgentSpec, SensorSuiteSpec, WorldSpec
+from lfbullet.world.sensor_spec import SensorSuiteSpec
+from lfbullet.world.spec import AgentSpec, WorldSpec
 
 REPEATS = 3
 WORLDS = Path(__file__).resolve().parents[2] / "worlds"

@@ -33,7 +33,8 @@ import numpy as np
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import wrap_angles
 from lfbullet.simulation.recorder import Trajectory
-from lfbullet.world.spec import TeamSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
+from lfbullet.world.team_spec import TeamSpec
 from lfbullet.world.teams import team_goal, team_members, team_slot
 
 V_MAX_MPS = EPUCK.max_speed_mps

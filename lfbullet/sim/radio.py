@@ -15,7 +15,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from lfbullet.core.types import Message
-from lfbullet.world.spec import RadioSpec
+from lfbullet.world.sensor_spec import RadioSpec
 
 _DENSE_PAIRS = 20_000  # up to this many (sender, robot) pairs dense distances are faster
 

@@ -24,7 +24,8 @@ from lfbullet.core.types import AccelReading, EncoderReading, GpsFix, RangeBeari
 from lfbullet.sim.epuck import BODY_RADIUS_M, IR_YAWS_RAD
 from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
-from lfbullet.world.spec import SensorSuiteSpec, WorldSpec
+from lfbullet.world.sensor_spec import SensorSuiteSpec
+from lfbullet.world.spec import WorldSpec
 
 RAY_ORIGIN_M = BODY_RADIUS_M + 0.001  # rays start just outside the body so they never hit it
 

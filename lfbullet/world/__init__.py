@@ -2,24 +2,26 @@
 
 from lfbullet.world.errors import WorldError
 from lfbullet.world.load import as_world, load_world, parse_world
-from lfbullet.world.spec import (
+from lfbullet.world.sensor_spec import (
     AccelSpec,
-    AgentSpec,
-    ArenaSpec,
     EncoderSpec,
-    FormationSpec,
-    GoalSpec,
     GpsSpec,
     IrSpec,
+    RadioSpec,
+    SensorSuiteSpec,
+)
+from lfbullet.world.spec import (
+    AgentSpec,
+    ArenaSpec,
+    GoalSpec,
     MotionSpec,
     ObstacleSpec,
-    RadioSpec,
     RingSpec,
     RobotSpec,
-    SensorSuiteSpec,
     SimSpec,
     WorldSpec,
 )
+from lfbullet.world.team_spec import FormationSpec
 
 __all__ = [
     "AccelSpec",

@@ -20,12 +20,12 @@ from lfbullet.estimation.registry import ESTIMATORS, make_estimator
 from lfbullet.world.convert import check_bounds, did_you_mean
 from lfbullet.world.errors import WorldError
 from lfbullet.world.fault_checks import check_faults
+from lfbullet.world.sensor_spec import SensorSuiteSpec
 from lfbullet.world.spec import (
     MAX_WHEEL_TORQUE_NM,
     AgentSpec,
     ArenaSpec,
     ObstacleSpec,
-    SensorSuiteSpec,
     SimSpec,
     WorldSpec,
 )

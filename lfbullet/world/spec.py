@@ -16,14 +16,24 @@ from lfbullet.core.robot_model import EPUCK, RingSpec
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import Pose2D
 from lfbullet.estimation.registry import DEFAULT_ESTIMATOR
+from lfbullet.world.sensor_spec import (
+    AccelSpec,
+    EncoderSlipSpec,
+    EncoderSpec,
+    GpsSpec,
+    IrSpec,
+    RadioSpec,
+    RangeBearingSpec,
+    SensorSuiteSpec,
+)
+from lfbullet.world.team_spec import FormationSpec, FriendSpec, TeamSpec
 
-MAX_TICKS_PER_REV = 1_000_000  # encoder resolution (real ones: up to ~10^5); more overflows
 MAX_DURATION_S = 1e5
 MAX_PHYSICS_HZ = 10_000
 
 # The arena, obstacle and ring specs are plain values of the lowest layer (lfbullet.core.layout,
-# lfbullet.core.robot_model) so that on-board planners can take them; re-exported here as part of
-# the world's schema.
+# lfbullet.core.robot_model) so that on-board planners can take them, the sensor and formation
+# specs live in sensor_spec.py and team_spec.py; all are re-exported here as the world's schema.
 __all__ = [
     "AccelSpec",
     "AgentSpec",
@@ -33,6 +43,7 @@ __all__ = [
     "EncoderSpec",
     "FaultSpec",
     "FormationSpec",
+    "FriendSpec",
     "GoalSpec",
     "GpsSpec",
     "IrSpec",
@@ -41,6 +52,7 @@ __all__ = [
     "ObstacleSpec",
     "PayloadSpec",
     "RadioSpec",
+    "RangeBearingSpec",
     "RenderSpec",
     "RewardSpec",
     "RingSpec",
@@ -49,6 +61,7 @@ __all__ = [
     "RobotSpec",
     "SensorSuiteSpec",
     "SimSpec",
+    "TeamSpec",
     "Vec2",
     "WorldSpec",
 ]
@@ -215,171 +228,6 @@ class RobotGroupSpec:
     )
     drive: Literal["velocity", "torque"] = spec_field(
         "velocity", doc="as robots[i].drive, for every robot of the group"
-    )
-
-
-@dataclass(frozen=True)
-class FriendSpec:
-    """A Mataric follower's target: keep ``friend`` at this range and bearing (own frame)."""
-
-    friend: str = spec_field(doc="the team mate this robot positions itself relative to")
-    range_m: float = spec_field(doc="desired range to the friend", unit="m", gt=0.0)
-    bearing: float = spec_field(
-        doc="desired bearing of the friend in this robot's frame, in (-pi, pi] (left positive)",
-        unit="rad",
-    )
-
-
-@dataclass(frozen=True)
-class TeamSpec:
-    """One team: a formation (a leader and followers) or, without a leader, a flock."""
-
-    name: str = spec_field(doc="team name (results.json reports the team's metrics under it)")
-    leader: str | None = spec_field(None, doc="the team's leader (null: a flock, no leader)")
-    members: tuple[str, ...] = spec_field(
-        (), doc="the team's other robots (default: the robots named in slots)"
-    )
-    goal: Vec2 | None = spec_field(
-        None, doc="the team's migration goal (default: the world's goal)", unit="m"
-    )
-    tolerance: float | None = spec_field(
-        None,
-        doc="the leader is at the team goal this close (default: the world goal's, else 0.05)",
-        unit="m",
-        gt=0.0,
-    )
-    slots: dict[str, Vec2] = spec_field(
-        factory=dict,
-        doc="per follower: place relative to the leader in the world frame (formation metric "
-        "target; the Laplacian ranges are the distances between slots)",
-        unit="m",
-    )
-    edges: tuple[tuple[str, str], ...] = spec_field(
-        (),
-        doc="Laplacian neighbour graph: [a, b] pairs; an edge with the leader is heard by the "
-        "follower only (the leader never takes part)",
-    )
-    friends: dict[str, FriendSpec] = spec_field(
-        factory=dict, doc="Mataric friend graph: per follower, its friend and target"
-    )
-    flock_spacing_m: float = spec_field(
-        0.2,
-        doc="flocking metric: target distance between flock mates (below 1 m; the seed group's "
-        "compute_metrics_flocking.m: 0.082)",
-        unit="m",
-        gt=0.0,
-        le=0.99,
-    )
-    metric_v_max_mps: float = spec_field(
-        EPUCK.max_speed_mps,
-        doc="swarm metrics' top speed v_max in v = ||Δx̄|| / (v_max Δt) (e-puck: 6.28 rad/s × "
-        "0.0205 m; the seed group's formation metric: 6.28 × 0.02 = 0.1256)",
-        unit="m/s",
-        gt=0.0,
-    )
-
-
-@dataclass(frozen=True)
-class FormationSpec:
-    type: Literal["leader_follower"] = spec_field("leader_follower", doc="formation law family")
-    offsets: dict[str, Vec2] = spec_field(
-        factory=dict,
-        doc="per follower: desired position in the leader's frame; with no robot of role "
-        "leader, per robot: its slot in the formation's frame (the team elects its leader)",
-        unit="m",
-    )
-    teams: tuple[TeamSpec, ...] = spec_field(
-        (), doc="swarm teams: formations with neighbour graphs and targets, or flocks"
-    )
-
-
-@dataclass(frozen=True)
-class IrSpec:
-    preset: Literal["epuck"] = spec_field("epuck", doc="the e-puck's 8 IR sensors ps0..ps7")
-    range_m: float = spec_field(0.07, doc="maximum range", unit="m", gt=0.0)
-    noise_std: float = spec_field(0.002, doc="Gaussian range noise", unit="m", ge=0.0)
-
-
-@dataclass(frozen=True)
-class RangeBearingSpec:
-    """Radio relative positioning (Pugh et al. 2009): every robot pings each control tick and
-    hears the others' pings, not occluded by obstacles, with range and bearing noise."""
-
-    range_m: float = spec_field(
-        2.0, doc="pings from farther than this are not heard", unit="m", gt=0.0
-    )
-    range_noise: float = spec_field(
-        0.05, doc="relative range noise: standard deviation as a share of the range", ge=0.0
-    )
-    bearing_noise_std: float = spec_field(0.05, doc="Gaussian bearing noise", unit="rad", ge=0.0)
-    drop_prob: float = spec_field(0.0, doc="probability a ping is not heard", ge=0.0, le=1.0)
-
-
-@dataclass(frozen=True)
-class EncoderSlipSpec:
-    """A fault: one wheel's encoder counts ``factor`` times the rotation it makes, for a while."""
-
-    wheel: Literal["left", "right"] = spec_field(doc="the slipping wheel: left or right")
-    factor: float = spec_field(
-        doc="ticks counted per tick of real rotation (1.1 = reads 10 % too much, 0 = stalled)",
-        ge=0.0,
-    )
-    start_s: float = spec_field(doc="when the slip starts (sim time)", unit="s")
-    end_s: float = spec_field(doc="when it ends (sim time, after start_s)", unit="s")
-
-
-@dataclass(frozen=True)
-class EncoderSpec:
-    ticks_per_rev: int = spec_field(
-        1000, doc="encoder steps per wheel revolution", gt=0, le=MAX_TICKS_PER_REV
-    )
-    slip: tuple[EncoderSlipSpec, ...] = spec_field(
-        (), doc="encoder slip faults: a wheel's ticks scaled during a time window"
-    )
-
-
-@dataclass(frozen=True)
-class AccelSpec:
-    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m/s^2", ge=0.0)
-    bias: Vec2 = spec_field((0.0, 0.0), doc="bias at t = 0 (forward, lateral)", unit="m/s^2")
-    bias_drift: Vec2 = spec_field(
-        (0.0, 0.0),
-        doc="fault: the bias grows by this much per second (forward, lateral)",
-        unit="m/s^2 per s",
-    )
-
-
-@dataclass(frozen=True)
-class GpsSpec:
-    rate_hz: float = spec_field(1.0, doc="fix rate", unit="Hz", gt=0.0)
-    noise_std: float = spec_field(0.01, doc="Gaussian noise per axis", unit="m", ge=0.0)
-    outages: tuple[Vec2, ...] = spec_field(
-        (), doc="fault: [start_s, end_s) windows with no fix (sim time)", unit="s"
-    )
-
-
-@dataclass(frozen=True)
-class SensorSuiteSpec:
-    ring: RingSpec | None = spec_field(
-        factory=RingSpec, doc="ranging ring for planners (null: none fitted)"
-    )
-    ir: IrSpec | None = spec_field(factory=IrSpec, doc="e-puck IR ring (null: none fitted)")
-    encoders: EncoderSpec = spec_field(factory=EncoderSpec, doc="wheel encoders")
-    accelerometer: AccelSpec | None = spec_field(factory=AccelSpec, doc="accelerometer")
-    gps: GpsSpec | None = spec_field(factory=GpsSpec, doc="GPS (null: none fitted)")
-    range_bearing: RangeBearingSpec | None = spec_field(
-        None, doc="range-and-bearing radio sensor (null: none fitted)"
-    )
-
-
-@dataclass(frozen=True)
-class RadioSpec:
-    range_m: float = spec_field(
-        10.0, doc="messages reach robots within this distance", unit="m", gt=0.0
-    )
-    drop_prob: float = spec_field(0.0, doc="probability a message is lost", ge=0.0, le=1.0)
-    latency_s: float = spec_field(
-        0.0, doc="delivery delay (rounded up to control ticks)", unit="s", ge=0.0
     )
 
 

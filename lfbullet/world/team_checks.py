@@ -13,7 +13,8 @@ from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import WorldError
-from lfbullet.world.spec import TeamSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
+from lfbullet.world.team_spec import TeamSpec
 from lfbullet.world.teams import listened_neighbours, team_members
 
 LAPLACIAN_STACK = "laplacian_follower"

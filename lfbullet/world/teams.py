@@ -14,7 +14,8 @@ from __future__ import annotations
 import math
 
 from lfbullet.core.types import TeamView
-from lfbullet.world.spec import TeamSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
+from lfbullet.world.team_spec import TeamSpec
 
 DEFAULT_TOLERANCE_M = 0.05
 

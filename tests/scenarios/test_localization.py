@@ -15,7 +15,7 @@ from lfbullet.sim.interface import TruthState
 from lfbullet.simulation.loop import Simulation
 from lfbullet.studies import localization
 from lfbullet.world import WorldError, load_world
-from lfbullet.world.spec import EncoderSlipSpec
+from lfbullet.world.sensor_spec import EncoderSlipSpec
 from tests.helpers import world
 
 DT = 0.05

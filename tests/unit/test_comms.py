@@ -7,7 +7,7 @@ import pytest
 
 from lfbullet.sim import radio as comms
 from lfbullet.sim.radio import Radio
-from lfbullet.world.spec import RadioSpec
+from lfbullet.world.sensor_spec import RadioSpec
 
 NAMES = ["a", "b", "c"]
 POSITIONS = np.array([[0.0, 0.0], [0.5, 0.0], [5.0, 0.0]])

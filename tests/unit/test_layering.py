@@ -436,8 +436,7 @@ BYPASSES = {
     ),
     "upward import from planning into world": (
         "planning/grid.py",
-        "from lfbullet.world.spec import WorldSpec\n",
-        "higher layer",
+        "from lfbullet.world.spec import WorldSpec\nhigher layer",
     ),
     "TYPE_CHECKING dodge": (
         "world/spec.py",
