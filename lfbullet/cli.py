@@ -295,7 +295,8 @@ def _run_locked(args, world, world_file, settings, out_dir) -> int:  # noqa: ANN
     # Imported only once the input is known good: pybullet prints a banner when it loads, and a
     # bad world file should get exactly one line.
     from lfbullet.results.document import atomic_write, write_run
-    from lfbullet.simulation.loop import NON_FINITE, RunOptions, Simulation
+    from lfbullet.simulation.loop import Simulation
+    from lfbullet.simulation.outcome import NON_FINITE, RunOptions
 
     progress = _Progress(world.sim.duration_s, sys.stderr.isatty() and not args.quiet)
     started = time.perf_counter()

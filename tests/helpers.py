@@ -12,7 +12,8 @@ from lfbullet.agents.base import Agent
 from lfbullet.core.registry import register_stack
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import AgentOutput, Observation, WheelCommand
-from lfbullet.simulation.loop import RunResult, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunResult
 from lfbullet.world import WorldSpec, parse_world
 
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"

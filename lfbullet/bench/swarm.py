@@ -21,7 +21,8 @@ from lfbullet.core.rng import RngBank
 from lfbullet.core.types import Observation
 from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
-from lfbullet.simulation.loop import Simulation, build_agents
+from lfbullet.simulation.agents_setup import build_agents
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import load_world
 from lfbullet.world.sensor_spec import SensorSuiteSpec
 from lfbullet.world.spec import AgentSpec, WorldSpec

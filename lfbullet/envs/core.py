@@ -33,7 +33,8 @@ from lfbullet.envs.errors import (
 from lfbullet.envs.observation import ObservationEncoder, ObservationLayout, ObservationOptions
 from lfbullet.envs.rewards import MissionReward, Outcome, contacts_by_robot, slot_distance_at
 from lfbullet.estimation import Estimator
-from lfbullet.simulation.loop import RunOptions, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunOptions
 from lfbullet.system.files import bundled_worlds
 from lfbullet.world import WorldSpec, load_world
 from lfbullet.world.spec import RewardSpec, RlSpec

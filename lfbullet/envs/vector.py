@@ -46,7 +46,8 @@ from lfbullet.envs.observation import (
 )
 from lfbullet.envs.rewards import MissionReward, contacts_by_robot
 from lfbullet.sim.plan import wall_specs
-from lfbullet.simulation.loop import RunOptions, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunOptions
 from lfbullet.world import WorldSpec
 from lfbullet.world.spec import MAX_DURATION_S
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from lfbullet.metrics import mission as metrics
 from lfbullet.sim.faults import fault_log
-from lfbullet.simulation.loop import RunResult
+from lfbullet.simulation.outcome import RunResult
 from lfbullet.system.files import write_chunks_atomic, write_text_atomic
 from lfbullet.version import __version__
 from lfbullet.world.stack_checks import world_warnings

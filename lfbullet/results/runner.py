@@ -9,7 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from lfbullet.results.document import atomic_write, build_results, write_run
-from lfbullet.simulation.loop import RunOptions, RunResult, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunOptions, RunResult
 from lfbullet.simulation.recorder import Trajectory
 from lfbullet.system.files import UnreadableFile, read_limited_text
 from lfbullet.world import WorldSpec, as_world

@@ -14,16 +14,14 @@ from __future__ import annotations
 import gc
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 from functools import partial
 from types import TracebackType
 
 import numpy as np
 
-from lfbullet.agents.base import Agent, AgentContext, KnownMap
+from lfbullet.agents.base import Agent
 from lfbullet.agents.batched import BatchObservation
 from lfbullet.agents.budget import Budget
-from lfbullet.core.registry import stacks
 from lfbullet.core.rng import RngBank
 from lfbullet.core.types import AgentOutput, Observation, RangeBearing, WheelCommand
 from lfbullet.sim.factory import make_engine
@@ -31,106 +29,30 @@ from lfbullet.sim.faults import FaultLayer
 from lfbullet.sim.interface import Engine, TruthState
 from lfbullet.sim.radio import Radio
 from lfbullet.sim.sensors import Sensors, ring_yaws
+from lfbullet.simulation.agents_setup import build_agents
 from lfbullet.simulation.batch_groups import build_batches, tick_batches
-from lfbullet.simulation.recorder import ContactLog, Recorder, Trajectory
+from lfbullet.simulation.outcome import (
+    NON_FINITE,
+    BatchTick,
+    RunOptions,
+    RunResult,
+    SimulationClosed,
+)
+from lfbullet.simulation.recorder import ContactLog, Recorder
 from lfbullet.world.load import checked_world
 from lfbullet.world.spec import WorldSpec
-from lfbullet.world.teams import leader_goals, team_view
-
-# Stop reason of a run whose true pose became NaN or infinite (the run failed; exit 1).
-NON_FINITE = "non_finite_pose"
-# Every stop_reason a run can end with (docs/results.md lists them; a test checks).
-STOP_REASONS = (
-    "leader_at_goal",
-    "all_at_goal",
-    "any_at_goal",
-    "duration",
-    "agent_failed",
-    NON_FINITE,
-    "interrupted",
-)
-
-
-class SimulationClosed(ValueError):
-    """observe(), decide(), act(), step() or run() on a Simulation after its close()."""
-
-
-@dataclass(frozen=True)
-class RunOptions:
-    gui: bool = False
-    trace_memory: bool = False
-    # False: keep only contact episodes (no trajectory, no spool files; run() is unavailable).
-    record: bool = True
-
-
-@dataclass(frozen=True)
-class BatchTick:
-    """One tick of :meth:`Simulation.step_arrays`, rows in world order."""
-
-    wheels: np.ndarray  # (N, 2) commanded [left, right] wheel speeds, rad/s
-    estimates: np.ndarray  # (N, 3) pose beliefs (NaN rows: none)
-    modes: np.ndarray  # (N,) mode names
-
-
-@dataclass(frozen=True)
-class RunResult:
-    world: WorldSpec
-    seed: int
-    trajectory: Trajectory
-    budgets: dict[str, dict[str, float]]
-    completed: bool
-    interrupted: bool
-    stop_reason: str
-    sim_time_s: float
-    wall_time_s: float
-    agent_status: dict[str, str]
-    radio: dict[str, int]
-    warnings: tuple[str, ...] = ()  # what agents noted during the run, each once
-
-
-def build_agents(world: WorldSpec, rngs: RngBank) -> list[Agent]:
-    """One agent per robot, from the stack its role names in the world's agents block."""
-    registry = stacks()
-    leader = next((r.name for r in world.robots if r.role == "leader"), None)
-    offsets = world.formation.offsets if world.formation else {}
-    static = tuple(o for o in world.obstacles if o.motion is None)
-    agents = []
-    for robot in world.robots:
-        spec = world.agents[robot.role]
-        suite = world.sensors_for(robot.role)
-        context = AgentContext(
-            name=robot.name,
-            role=robot.role,
-            control_dt=world.sim.control_dt,
-            start_pose=robot.pose,
-            rng=rngs.get(f"agents/{robot.name}"),
-            goal=world.goal.position if world.goal else None,
-            goal_tolerance=world.goal.tolerance if world.goal else 0.05,
-            formation_offset=offsets.get(robot.name),
-            team=team_view(world, robot.name),
-            formation_rank=list(offsets).index(robot.name) + 1 if robot.name in offsets else None,
-            leader_name=leader,
-            ticks_per_rev=suite.encoders.ticks_per_rev,
-            ring=suite.ring,
-            estimator=spec.estimator,
-            estimator_params=spec.estimator_params,
-            known_map=KnownMap(world.arena, static)
-            if getattr(spec.params, "map_known", False)
-            else None,
-        )
-        agents.append(registry[spec.stack].build(context, spec.params))
-    return agents
+from lfbullet.world.teams import leader_goals
 
 
 class Simulation:
     """One world, one seed: physics, sensors, radio, agents and the recorder."""
 
-    def __init__(self, world: WorldSpec, options: RunOptions = RunOptions()) -> None:
+    def __init__(self, world: WorldSpec, options: RunOptions | None = None) -> None:
         # Held to the world file's checks: a world built in code with control_hz 0 or a NaN
         # pose is a WorldError (a ValueError) naming the field, never a crash or a NaN run.
         world = checked_world(world)
         self.world = world
-        self.options = options
+        self.options = options if options is not None else RunOptions()
         self.control_dt = world.sim.control_dt
         self.names = [r.name for r in world.robots]
         self.engine: Engine | None = None

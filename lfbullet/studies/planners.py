@@ -31,7 +31,8 @@ import numpy as np
 from lfbullet.planning.astar import shortest_path_length
 from lfbullet.planning.route import RoutePlanner
 from lfbullet.results.document import build_results, write_csv
-from lfbullet.simulation.loop import RunOptions, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunOptions
 from lfbullet.studies import planner_claims as claims
 from lfbullet.studies.planner_setup import (
     COSTS,

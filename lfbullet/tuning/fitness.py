@@ -29,7 +29,7 @@ import numpy as np
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.metrics.mission import clearance
 from lfbullet.metrics.swarm import team_series
-from lfbullet.simulation.loop import RunResult
+from lfbullet.simulation.outcome import RunResult
 
 IR_FALLOFF_M = 0.012  # e-folding distance of the e-puck IR response (control/braitenberg.py)
 

@@ -33,7 +33,8 @@ from lfbullet.metrics.step_response import (
 )
 from lfbullet.pso.swarm import Swarm
 from lfbullet.pso.variants import DPSO, Reinit, Variant
-from lfbullet.simulation.loop import RunResult, Simulation
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunResult
 from lfbullet.system.parallel import Backend, evaluate
 from lfbullet.world.spec import WorldSpec
 

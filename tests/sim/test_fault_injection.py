@@ -19,7 +19,8 @@ from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import AgentOutput, Observation, WheelCommand
 from lfbullet.render import style
 from lfbullet.render.topdown import TopdownLayout, topdown
-from lfbullet.simulation.loop import Simulation, build_agents
+from lfbullet.simulation.agents_setup import build_agents
+from lfbullet.simulation.loop import Simulation
 from lfbullet.world import WorldError
 from tests.helpers import run_ticks, world
 

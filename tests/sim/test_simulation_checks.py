@@ -10,7 +10,8 @@ import math
 import pytest
 
 from lfbullet.core.types import Pose2D
-from lfbullet.simulation.loop import Simulation, SimulationClosed
+from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import SimulationClosed
 from lfbullet.world import WorldError
 from tests.helpers import world
 

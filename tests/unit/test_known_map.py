@@ -12,7 +12,7 @@ from lfbullet.core.rng import RngBank
 from lfbullet.core.types import Pose2D
 from lfbullet.planning.route import RoutePlanner
 from lfbullet.planning.route_params import RouteParams
-from lfbullet.simulation.loop import build_agents
+from lfbullet.simulation.agents_setup import build_agents
 from lfbullet.world.load import load_world
 
 WALL = ObstacleSpec(shape="box", center=(0.0, 0.0), size=(0.04, 0.8))

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from lfbullet.results.runner import run
-from lfbullet.simulation.loop import STOP_REASONS
+from lfbullet.simulation.outcome import STOP_REASONS
 from lfbullet.system.files import WORLDS_DIR
 from lfbullet.world import load_world
 
