@@ -21,7 +21,7 @@ exit_on_interrupt(__name__)
 from pathlib import Path
 
 from lfbullet.cli import run_study  # noqa: E402
-from lfbullet.studies import planners  # noqa: E402
+from lfbullet.studies import planner_setup, planner_tables, planners  # noqa: E402
 from lfbullet.studies.planner_setup import PLANNERS  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
@@ -47,15 +47,15 @@ def main(argv: list[str] | None = None) -> int:
         "--quick", action="store_true", help="smoke run: static_simple, one seed, no sweep/panels"
     )
     a = p.parse_args(argv)
-    worlds = tuple(a.worlds.split(",")) if a.worlds else planners.WORLDS
-    unknown = [w for w in worlds if w not in planners.WORLDS]
+    worlds = tuple(a.worlds.split(",")) if a.worlds else planner_setup.WORLDS
+    unknown = [w for w in worlds if w not in planner_setup.WORLDS]
     if unknown:
-        known = ", ".join(planners.WORLDS)
+        known = ", ".join(planner_setup.WORLDS)
         p.error(f"--worlds: unknown {', '.join(unknown)} (the study's worlds: {known})")
     costs = tuple(a.costs.split(",")) if a.costs else planners.COSTS
-    bad = [c for c in costs if c not in planners.MODES]
+    bad = [c for c in costs if c not in planner_tables.MODES]
     if bad:
-        p.error(f"--costs: unknown {', '.join(bad)} (one of {', '.join(planners.MODES)})")
+        p.error(f"--costs: unknown {', '.join(bad)} (one of {', '.join(planner_tables.MODES)})")
     chosen = tuple(a.planners.split(",")) if a.planners else PLANNERS
     if set(chosen) - set(PLANNERS):
         p.error(f"--planners: unknown {', '.join(sorted(set(chosen) - set(PLANNERS)))}")

@@ -33,7 +33,7 @@ import numpy as np
 from lfbullet.metrics.mission import robot_metrics
 from lfbullet.results.document import write_csv
 from lfbullet.simulation.loop import Simulation
-from lfbullet.studies.planners import WORLDS  # the route-planner reproduction's worlds
+from lfbullet.studies.planner_setup import WORLDS  # the route-planner reproduction's worlds
 from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate

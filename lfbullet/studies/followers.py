@@ -27,7 +27,7 @@ import numpy as np
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
 from lfbullet.studies.planner_setup import configured
-from lfbullet.studies.planners import cell_text
+from lfbullet.studies.planner_tables import cell_text
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.files import bundled_worlds
 from lfbullet.system.parallel import Backend, evaluate

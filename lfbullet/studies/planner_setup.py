@@ -45,3 +45,28 @@ def configured(
                 spec, params=dataclasses.replace(spec.params, **changes)
             )
     return dataclasses.replace(world, agents=agents)
+
+
+WORLDS = (
+    "static_simple",
+    "rectangular_room",
+    "cluttered_1",
+    "cluttered_2",
+    "u_trap",
+    "moving_1",
+    "moving_2",
+    "moving_3",
+    "moving_4",
+    "static_and_moving",
+    "dense_clutter",
+    "deep_u",
+)
+
+
+STATIC = (*WORLDS[:5], "dense_clutter", "deep_u")
+
+
+SWEEP_SIZES = (10, 20, 30, 40, 50)
+
+
+SWEEP_WORLDS = ("cluttered_2", "u_trap")
