@@ -19,7 +19,7 @@ exit_on_interrupt(__name__)
 
 from pathlib import Path
 
-from lfbullet.studies import hybrid  # noqa: E402
+from lfbullet.studies import hybrid, hybrid_sweep  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
 
@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
         print(hybrid.remake_table(a.out))
         return 0
     if a.sweep:
-        summary = hybrid.run_sweep(
+        summary = hybrid_sweep.run_sweep(
             a.out,
             a.seeds,
             a.backend,

@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +28,7 @@ from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
-from lfbullet.world.spec import FaultSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
 
 REPO = Path(__file__).resolve().parents[2]
 WORLDS = ("hybrid_formation", "hybrid_formation_leader_failure")
@@ -38,10 +39,6 @@ PAPER = {"success_pct": 100.0, "time_s": 120.0, "path_length": 202.0}  # units o
 QUICK_S = {"hybrid_formation": 10.0, "hybrid_formation_leader_failure": 16.0}
 FAILING = frozenset({"motor_failure", "robot_removed"})
 LEADS = ("lead", "at_goal")
-SWEEP_FAILURE_S = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0)  # leader r1's motors stop
-SWEEP_BLACKOUT_S = (0.25, 0.5, 1.0, 2.0, 3.0, 5.0)  # every robot deaf and mute from 10 s
-SWEEP_BLACKOUT_START_S = 10.0
-SWEEP_VARIANTS = ("hybrid", "paper_only")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -185,7 +182,7 @@ COLUMNS = (
 )
 
 
-def _cell(values: list[float], digits: int = 1) -> str:
+def mean_cell(values: list[float], digits: int = 1) -> str:
     mean, half = interval95(values)
     if math.isnan(mean):
         return "–"
@@ -242,12 +239,12 @@ def table(rows: list[dict[str, Any]]) -> str:
             )
             lines.append(
                 f"| {world} | {variant} | {len(cell)} | {100.0 * len(ok) / len(cell):.0f} | "
-                f"{_cell([r['time_s'] for r in ok])} | "
-                f"{_cell([r['path_length_m'] for r in ok], 2)} | "
-                f"{_cell([r.get('path_ratio', math.nan) for r in ok], 2)} | "
-                f"{_cell([r['formation_error_m'] for r in cell], 3)} | {collisions} | "
-                f"{_cell([r['fitness'] for r in cell], 0)} | "
-                f"{_cell([r.get('virtual_delay_s', math.nan) for r in cell], 2)} | "
+                f"{mean_cell([r['time_s'] for r in ok])} | "
+                f"{mean_cell([r['path_length_m'] for r in ok], 2)} | "
+                f"{mean_cell([r.get('path_ratio', math.nan) for r in ok], 2)} | "
+                f"{mean_cell([r['formation_error_m'] for r in cell], 3)} | {collisions} | "
+                f"{mean_cell([r['fitness'] for r in cell], 0)} | "
+                f"{mean_cell([r.get('virtual_delay_s', math.nan) for r in cell], 2)} | "
                 f"{_recovered(cell)} |"
             )
     return head + "\n".join(lines) + "\n" + pso_gain(rows)
@@ -316,6 +313,7 @@ def run(
             for w, spec in specs.items()
         }
     rows: list[dict[str, Any]] = []
+    saved = (out / "runs.csv", out / "table.md")
     for world, variant in [(w, v) for w, v in ORDER if w in worlds and v in variants]:
         tasks = [Task(specs[world], variant, s) for s in range(seeds)]
         rows += evaluate(
@@ -326,9 +324,21 @@ def run(
             progress=f"study_hybrid {world} {variant}",
             describe=lambda t: f"{t.world.name} {t.variant} seed {t.seed}",
         )
-        write_csv(out / "runs.csv", COLUMNS, ([r.get(c, "") for c in COLUMNS] for r in rows))
-        (out / "table.md").write_text(table(rows), encoding="utf-8")
-    return StudySummary(table(rows), (out / "runs.csv", out / "table.md"))
+        save_rows(rows, COLUMNS, table, *saved)
+    return StudySummary(table(rows), saved)
+
+
+def save_rows(
+    rows: list[dict[str, Any]],
+    columns: tuple[str, ...],
+    render: Callable[[list[dict[str, Any]]], str],
+    csv_path: Path,
+    table_path: Path,
+) -> None:
+    """Rewrite the study's CSV and its table from every row so far (after each cell, so a study
+    cut short keeps what it ran)."""
+    write_csv(csv_path, columns, ([r.get(c, "") for c in columns] for r in rows))
+    table_path.write_text(render(rows), encoding="utf-8")
 
 
 def remake_table(out: Path) -> StudySummary:
@@ -336,131 +346,3 @@ def remake_table(out: Path) -> StudySummary:
     text = table(load_rows(out / "runs.csv"))
     (out / "table.md").write_text(text, encoding="utf-8")
     return StudySummary(text, (out / "table.md",))
-
-
-# -- the fault sweep (issue 26) -------------------------------------------------------------
-
-
-@dataclasses.dataclass(frozen=True)
-class SweepTask:
-    world: WorldSpec
-    variant: str
-    seed: int
-    scenario: str
-
-
-def sweep_scenarios() -> list[tuple[str, tuple[FaultSpec, ...]]]:
-    """(name, faults) of the sweep: the leader r1's motors stopping at each of
-    :data:`SWEEP_FAILURE_S`, and every robot's radio out from :data:`SWEEP_BLACKOUT_START_S`
-    for each of :data:`SWEEP_BLACKOUT_S`."""
-    failures: list[tuple[str, tuple[FaultSpec, ...]]] = [
-        (f"leader motors stop at {t:g} s", (FaultSpec("motor_failure", t, robot="r1"),))
-        for t in SWEEP_FAILURE_S
-    ]
-    start = SWEEP_BLACKOUT_START_S
-    blackouts: list[tuple[str, tuple[FaultSpec, ...]]] = [
-        (f"blackout of all, {d:g} s", (FaultSpec("radio_blackout", start, start + d),))
-        for d in SWEEP_BLACKOUT_S
-    ]
-    # Interleaved, so that a sweep cut short still has both kinds.
-    out = [x for pair in zip(failures, blackouts, strict=False) for x in pair]
-    return out + failures[len(blackouts) :]
-
-
-def _scenario_key(name: str) -> tuple[str, float]:
-    kind, _, number = name.rpartition(" ")[0].rpartition(" ")
-    try:
-        return kind, float(number)
-    except ValueError:
-        return name, 0.0
-
-
-def run_sweep_task(task: SweepTask) -> dict[str, Any]:
-    row = run_task(Task(task.world, task.variant, task.seed))
-    row["scenario"] = task.scenario
-    return row
-
-
-def sweep_table(rows: list[dict[str, Any]], within_s: float = 10.0) -> str:
-    """One line per sweep scenario and variant, and the pooled line per variant."""
-    head = (
-        "| scenario | variant | runs | success % | time s | path / straight line | "
-        "contacts robot / obstacle+wall+moving | formation back within 10 s | "
-        "one leader within 1 s of the radio back | mode changes per robot (max) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n"
-    )
-    lines = []
-    scenarios = sorted(dict.fromkeys(r["scenario"] for r in rows), key=_scenario_key) + ["all"]
-    for scenario in scenarios:
-        for variant in SWEEP_VARIANTS:
-            cell = [
-                r for r in rows if r["variant"] == variant and scenario in ("all", r["scenario"])
-            ]
-            if not cell:
-                continue
-            ok = [r for r in cell if r["success"]]
-            robot = np.mean([r["collisions_robot"] for r in cell])
-            other = np.mean(
-                [
-                    r["collisions_obstacle"]
-                    + r["collisions_wall"]
-                    + r["collisions_moving_obstacle"]
-                    for r in cell
-                ]
-            )
-            back = [r.get("recovery_s", math.nan) for r in cell]
-            back = [b for b in back if isinstance(b, float) and not math.isnan(b)]
-            settle = [r.get("leader_settle_s", math.nan) for r in cell]
-            settle = [x for x in settle if isinstance(x, float) and not math.isnan(x)]
-            changes = [int(r["max_mode_changes"]) for r in cell]
-            label = "**all**" if scenario == "all" else scenario
-            lines.append(
-                f"| {label} | {variant} | {len(cell)} | {100.0 * len(ok) / len(cell):.0f} | "
-                f"{_cell([r['time_s'] for r in ok])} | "
-                f"{_cell([r['path_ratio'] for r in ok], 2)} | {robot:.2f} / {other:.2f} | "
-                + (f"{sum(b <= within_s for b in back)}/{len(back)}" if back else "–")
-                + " | "
-                + (f"{sum(x <= 1.0 for x in settle)}/{len(settle)}" if settle else "–")
-                + f" | {np.mean(changes):.1f} ({max(changes)}) |"
-            )
-    return head + "\n".join(lines) + "\n"
-
-
-def run_sweep(
-    out: Path,
-    seeds: int = 10,
-    backend: str = "process",
-    workers: int | None = 2,
-    variants: tuple[str, ...] = SWEEP_VARIANTS,
-    engine: str | None = None,
-    ablation_seeds: int | None = None,
-    scenarios: tuple[str, ...] | None = None,
-) -> StudySummary:
-    """The fault sweep in ``worlds/hybrid_formation.yaml`` (``sweep_runs.csv``,
-    ``sweep_table.md`` under ``out``, rewritten after each scenario). ``engine`` overrides the
-    world's; ``ablation_seeds``: fewer seeds for the paper_only rows."""
-    base = load_world(REPO / "worlds" / "hybrid_formation.yaml")
-    if engine is not None:
-        base = dataclasses.replace(base, sim=dataclasses.replace(base.sim, engine=engine))
-    rows: list[dict[str, Any]] = []
-    columns = ("scenario", *COLUMNS[:-1])
-    for name, faults in sweep_scenarios():
-        if scenarios is not None and not any(s in name for s in scenarios):
-            continue
-        spec = dataclasses.replace(base, faults=faults)
-        tasks = [
-            SweepTask(spec, v, s, name)
-            for v in variants
-            for s in range(seeds if v != "paper_only" else (ablation_seeds or seeds))
-        ]
-        rows += evaluate(
-            run_sweep_task,
-            tasks,
-            backend=backend,  # type: ignore[arg-type]
-            workers=workers,
-            progress=f"study_hybrid sweep {name}",
-            describe=lambda t: f"{t.scenario} {t.variant} seed {t.seed}",
-        )
-        write_csv(out / "sweep_runs.csv", columns, ([r.get(c, "") for c in columns] for r in rows))
-        (out / "sweep_table.md").write_text(sweep_table(rows), encoding="utf-8")
-    return StudySummary(sweep_table(rows), (out / "sweep_runs.csv", out / "sweep_table.md"))
