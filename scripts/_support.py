@@ -141,18 +141,13 @@ def run(main: Callable[[], int | None]) -> NoReturn:
     sys.exit(code)
 
 
-class ScriptParser(argparse.ArgumentParser):
-    """argparse with one-line errors: ``prog: --seeds: must be at least 1, got 0 (see --help)``
-    and exit 2, no usage block."""
+def script_parser(description: str, prog: str | None = None) -> argparse.ArgumentParser:
+    """The parser of a script: lfbullet's own (:class:`lfbullet.system.arguments.ArgumentParser`,
+    one-line errors and exit 2, as the ``lfbullet`` command), its ``--help`` from
+    ``description``. Imported here, when main() runs: by then the interrupt handling is set."""
+    from lfbullet.system.arguments import ArgumentParser
 
-    def error(self, message: str) -> NoReturn:
-        text = " ".join(message.split())
-        self.exit(EXIT_USAGE, f"{self.prog}: {text} (see {self.prog} --help)\n")
-
-
-def script_parser(description: str, prog: str | None = None) -> ScriptParser:
-    """The parser of a script (its one-line errors, its ``--help`` from ``description``)."""
-    return ScriptParser(description=description, prog=prog)
+    return ArgumentParser(description=description, prog=prog)
 
 
 def count(least: int = 1, most: int = MAX_COUNT) -> Callable[[str], int]:

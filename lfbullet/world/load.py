@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import re
+import weakref
 from typing import Any
 
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
@@ -95,7 +96,14 @@ def _build(data: Any, source: str, seed_override: int | None) -> WorldSpec:
         raise _in_group(exc, written) from None
     check_stacks(world)  # what each stack needs, once every role has its stack
     check_estimate(world)
+    _CHECKED[id(world)] = world
     return world
+
+
+# The WorldSpecs the loader or checked_world passed, so that a Simulation given one does not
+# check it again (a check costs up to about a second at 10,000 robots); a spec changed with
+# dataclasses.replace is a new object and is checked. Weak: a spec no one holds is forgotten.
+_CHECKED: weakref.WeakValueDictionary[int, WorldSpec] = weakref.WeakValueDictionary()
 
 
 def checked_world(world: WorldSpec) -> WorldSpec:
@@ -109,6 +117,8 @@ def checked_world(world: WorldSpec) -> WorldSpec:
     """
     if not isinstance(world, WorldSpec):
         raise TypeError(f"a Simulation needs a WorldSpec (see load_world), got {kind(world)}")
+    if _CHECKED.get(id(world)) is world:
+        return world
     source = world.source or "<world built in code>"
     world = expand_groups(world)  # a world built in code may still hold its groups
     try:
@@ -121,6 +131,7 @@ def checked_world(world: WorldSpec) -> WorldSpec:
         raise exc.in_source(source) from None
     except (TypeError, AttributeError) as exc:  # a field of the wrong kind (a str for a float)
         raise WorldError("", f"not a valid world: {exc}", source) from None
+    _CHECKED[id(world)] = world
     return world
 
 

@@ -123,3 +123,20 @@ def test_decide_refuses_outputs_for_robots_the_world_does_not_have():
             sim.decide(obs, external={"ghost": out[0]})
         with pytest.raises(ValueError, match="observations"):
             sim.decide(obs[:1])
+
+
+def test_a_world_the_loader_checked_is_not_checked_again(monkeypatch):
+    """Work done once: Simulation(load_world(...)) does not re-run the loader's checks, while a
+    world changed in code (a new object) is checked."""
+    import dataclasses
+
+    from lfbullet.system.files import WORLDS_DIR
+    from lfbullet.world import load, load_world
+
+    world = load_world(WORLDS_DIR / "empty.yaml")
+    calls = []
+    monkeypatch.setattr(load, "check_world", lambda w, **kw: calls.append(w))
+    assert load.checked_world(world) is world and calls == []
+    changed = dataclasses.replace(world, seed=world.seed + 1)
+    load.checked_world(changed)
+    assert len(calls) == 1

@@ -84,3 +84,16 @@ agents: {leader: {stack: dict_leader}, follower: {stack: formation_follower}}
     assert [w for w in warnings if "radio" in w] == [
         "f1: radio: formation_follower cannot read a dict from lead (needs a pose)"
     ]
+
+
+def test_a_hybrid_robot_notes_a_leader_that_speaks_another_kind():
+    """Another reader, another kind: the hybrid election hears a route-planner-style leader."""
+    from lfbullet.agents.team_radio import TeamParams, TeamRadio
+
+    team = TeamRadio("b", (2.0, 0.0), TeamParams(), 0.05, 2.0, 2.5, 0.1)
+    team.hear((Message("a", 0.1, StateMessage(POSE, TWIST)),), 0.15)
+    notes = team.radio.take()
+    assert notes == (
+        "radio: hybrid_formation cannot read a StateMessage from a (needs a TeamMessage)",
+    )
+    assert "a" not in team.mates  # not taken for a team mate it cannot follow
