@@ -60,10 +60,22 @@ def _exit_now(signum, frame) -> None:  # type: ignore[no-untyped-def]
     os._exit(EXIT_INTERRUPTED)
 
 
+def _from_interrupt(error: BaseException) -> bool:
+    """Whether ``error`` is a Ctrl-C / SIGTERM: a KeyboardInterrupt, or whatever it became on
+    its way out (a C extension that is importing turns it into ``ImportError: initialization
+    failed`` with the KeyboardInterrupt as its cause), or any error once one arrived."""
+    seen: BaseException | None = error
+    while seen is not None:
+        if isinstance(seen, KeyboardInterrupt):
+            return True
+        seen = seen.__cause__ or seen.__context__
+    return _interrupted
+
+
 def _excepthook(kind, value, tb) -> None:  # type: ignore[no-untyped-def]
-    """A KeyboardInterrupt nothing caught (Ctrl-C while modules import, before ``run``): one
-    line and exit 130 (nothing was written yet); anything else as Python reports it."""
-    if issubclass(kind, KeyboardInterrupt):
+    """An interrupt nothing caught (Ctrl-C while modules import, before ``run``): one line and
+    exit 130 (nothing was written yet); anything else as Python reports it."""
+    if _from_interrupt(value):
         _say("interrupted")
         os._exit(EXIT_INTERRUPTED)
     sys.__excepthook__(kind, value, tb)
@@ -125,19 +137,20 @@ def run(main: Callable[[], int | None]) -> NoReturn:
         code = main()
         if _interrupted:  # a simulation ended early on it and the study went on to its end
             raise KeyboardInterrupt
-    except KeyboardInterrupt:
-        signal.signal(signal.SIGINT, _exit_now)
-        signal.signal(signal.SIGTERM, _exit_now)
-        _say("interrupted (what was written is kept)")
-        code = EXIT_INTERRUPTED
     except BrokenPipeError:
         sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keep interpreter shutdown quiet
         code = 0
-    except Exception as error:
-        if not isinstance(error, _usage_errors()):
+    except BaseException as error:  # noqa: BLE001 - sorted into interrupt, bad input, the rest
+        if _from_interrupt(error):
+            signal.signal(signal.SIGINT, _exit_now)
+            signal.signal(signal.SIGTERM, _exit_now)
+            _say("interrupted (what was written is kept)")
+            code = EXIT_INTERRUPTED
+        elif isinstance(error, _usage_errors()):
+            _say(" ".join(str(error).split()))
+            code = EXIT_USAGE
+        else:
             raise
-        _say(" ".join(str(error).split()))
-        code = EXIT_USAGE
     sys.exit(code)
 
 

@@ -132,3 +132,34 @@ def test_ctrl_c_or_sigterm_at_any_moment_exits_130_without_a_traceback(signum, d
     assert code == 130, err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     assert "interrupted" in err
+
+
+@pytest.mark.parametrize("where", ["while importing", "inside main"])
+def test_an_interrupt_a_c_extension_turned_into_an_import_error_still_exits_130(where, tmp_path):
+    """A Ctrl-C landing inside a C extension's import (scipy's HiGHS, seen in CI) surfaces as
+    ``ImportError: initialization failed`` caused by the KeyboardInterrupt: still exit 130 and
+    one line, before ``run`` (the excepthook) and inside it."""
+    failing = (
+        "try:\n    raise KeyboardInterrupt\n"
+        "except KeyboardInterrupt as cause:\n"
+        "    raise ImportError('initialization failed') from cause\n"
+    )
+    body = failing if where == "while importing" else (
+        "def main():\n" + "".join("    " + line + "\n" for line in failing.splitlines())
+        + "run(main)\n"
+    )  # fmt: skip
+    script = tmp_path / "interrupted.py"
+    script.write_text(
+        "from scripts._support import exit_on_interrupt, run\n"
+        "exit_on_interrupt('__main__')\n" + body
+    )
+    done = subprocess.run(
+        [sys.executable, str(script)],
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 130, done.stderr
+    assert "Traceback" not in done.stderr and "interrupted" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1, done.stderr

@@ -436,7 +436,8 @@ BYPASSES = {
     ),
     "upward import from planning into world": (
         "planning/grid.py",
-        "from lfbullet.world.spec import WorldSpec\nhigher layer",
+        "from lfbullet.world.spec import WorldSpec\n",
+        "higher layer",
     ),
     "TYPE_CHECKING dodge": (
         "world/spec.py",
