@@ -3,7 +3,10 @@
 nice python scripts/study_hybrid.py [--seeds 20] [--backend process|ray] [--workers 2] [--out DIR]
 [--quick]
 nice python scripts/study_hybrid.py --sweep [--seeds 10] [--ablation-seeds N] [--engine kinematic]
-[--scenarios TEXT ...]   (leader failure at 5..40 s, blackouts of 0.25..5 s; hybrid and paper_only)
+[--scenarios TEXT ...]   (leader failure at 5..40 s, blackouts of 0.25..5 s; hybrid and paper_only;
+seed by seed over the scenarios; --report [--seeds N] re-makes sweep_table.md from seeds < N)
+nice python scripts/study_hybrid.py --sweep --unseen [--seeds 2] [--variants hybrid]
+(random fault times, other blackout lengths and combined faults, in a second scene too)
 """
 
 from __future__ import annotations
@@ -35,8 +38,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--engine", choices=("dynamic", "kinematic"), default=None)
     p.add_argument("--ablation-seeds", type=count(), default=None, help="seeds of paper_only rows")
     p.add_argument("--scenarios", nargs="+", default=None, help="sweep scenarios containing")
+    p.add_argument("--unseen", action="store_true", help="with --sweep: the unseen fault check")
     add_parallel_arguments(p, workers=2)
     a = p.parse_args(argv)
+    if a.report and a.sweep:  # --seeds given: only the seeds below it (complete rounds)
+        seeds = a.seeds if "--seeds" in (argv if argv is not None else sys.argv) else None
+        print(hybrid_sweep.remake_sweep_table(a.out, seeds, a.unseen))
+        return 0
     if a.report:
         print(hybrid.remake_table(a.out))
         return 0
@@ -49,6 +57,8 @@ def main(argv: list[str] | None = None) -> int:
             engine=a.engine,
             ablation_seeds=a.ablation_seeds,
             scenarios=tuple(a.scenarios) if a.scenarios else None,
+            unseen=a.unseen,
+            **({"variants": tuple(a.variants)} if a.variants != list(hybrid.VARIANTS) else {}),
         )
         print(summary)
         return 0

@@ -106,17 +106,17 @@ class HybridParams:
     detour: bool = spec_field(
         True,
         doc="hybrid followers: shift slots off a stalled mate's body, and go round whatever "
-        "holds them still for stuck_s",
+        "holds them still for stuck_s (half a turn round a stalled body, the side with room)",
     )
     stuck_s: float = spec_field(
-        3.0, doc="a follower held this long short of its slot takes the way round", unit="s", gt=0.0
+        2.0, doc="a follower held this long short of its slot takes the way round", unit="s", gt=0.0
     )
     stuck_m: float = spec_field(
         0.03, doc="moving less than this over stuck_s counts as held", unit="m", gt=0.0
     )
     detour_s: float = spec_field(
         6.0,
-        doc="longest a follower drives round before it heads for its slot again",
+        doc="longest a follower drives to one detour waypoint before it heads for its slot again",
         unit="s",
         gt=0.0,
     )
@@ -168,6 +168,7 @@ class HybridFormation(Agent):
         self._bodies = np.zeros((0, 2))  # stalled mates' radioed positions (obstacles)
         self._track: list[tuple[float, float, float]] = []  # (t, x, y) over stuck_s
         self._detour: tuple[np.ndarray, float] | None = None  # (waypoint, until t)
+        self._orbit: tuple[np.ndarray, float, float] | None = None  # (body, side, angle left)
 
     # -- sensing -------------------------------------------------------------------------
     def _sense(self, obs: Observation, pose: Pose2D) -> None:
@@ -353,7 +354,12 @@ class HybridFormation(Agent):
             self._track.pop(0)
         if self._detour is not None:
             waypoint, until = self._detour
-            if t > until or float(np.hypot(*(waypoint - point))) < 0.04:
+            if t > until:
+                self._detour, self._orbit, self._track = None, None, [self._track[-1]]
+            elif float(np.hypot(*(waypoint - point))) < 0.04:
+                way = self._orbit_step(point, t + p.detour_s)
+                if way is not None:
+                    return way, np.zeros(2)
                 self._detour, self._track = None, [self._track[-1]]
             else:
                 return waypoint, np.zeros(2)
@@ -364,11 +370,60 @@ class HybridFormation(Agent):
             and float(np.hypot(*(target - point))) > 0.1
         )
         if held:
-            way = self._way_round(point, target, clearance)
+            way = self._start_orbit(point, clearance, t + p.detour_s)
+            if way is None:
+                way = self._way_round(point, target, clearance)
+                if way is not None:
+                    self._detour = (way, t + p.detour_s)
             if way is not None:
-                self._detour = (way, t + p.detour_s)
                 return way, np.zeros(2)
         return target, np.asarray(velocity, dtype=float)
+
+    def _start_orbit(self, point: np.ndarray, clearance: float, until: float) -> np.ndarray | None:
+        """When a stalled mate's body is what holds this follower (within ``clearance`` + 5 cm
+        of its offset point), the way round it: an orbit at ``clearance`` about the body, half a
+        turn, turning the way with more room — the arc whose points keep farther from the
+        ring's hits on anything else (the gap between the body and an obstacle beside it may
+        be too narrow for the barrier, whose clearances hold on both sides; the body's far
+        side is where the failed robot came from). None if no stalled body is that near."""
+        if not len(self._bodies):
+            return None
+        gaps = np.hypot(*(self._bodies - point).T)
+        k = int(np.argmin(gaps))
+        if gaps[k] > clearance + 0.05:
+            return None
+        body = self._bodies[k]
+        r = self.context.geometry.body_radius_m
+        others = self._points[np.hypot(*(self._points - body).T) > r + 0.03]
+        start = math.atan2(point[1] - body[1], point[0] - body[0])
+        room = {}
+        for side in (1.0, -1.0):
+            arc = start + side * np.linspace(0.25, 0.5, 3) * math.pi
+            ring = body + clearance * np.column_stack([np.cos(arc), np.sin(arc)])
+            gap = ring[:, None, :] - others[None, :, :]
+            room[side] = float(np.min(np.hypot(gap[..., 0], gap[..., 1]))) if len(others) else 1.0
+        side = 1.0 if room[1.0] >= room[-1.0] else -1.0
+        self._orbit = (body, side, math.pi)
+        return self._orbit_step(point, until)
+
+    def _orbit_step(self, point: np.ndarray, until: float) -> np.ndarray | None:
+        """The orbit's next waypoint, a sixth of a turn on from ``point`` (None once it has
+        gone half a turn)."""
+        if self._orbit is None:
+            return None
+        body, side, left = self._orbit
+        if left <= 1e-6:
+            self._orbit = None
+            return None
+        step = min(left, math.pi / 3.0)
+        self._orbit = (body, side, left - step)
+        p = self.params
+        clearance = 2.0 * self.context.geometry.body_radius_m + p.law.d_m
+        clearance += p.barrier.margin_m + 0.03
+        angle = math.atan2(point[1] - body[1], point[0] - body[0]) + side * step
+        way = body + clearance * np.array([math.cos(angle), math.sin(angle)])
+        self._detour = (way, until)
+        return way
 
     def _way_round(
         self, point: np.ndarray, target: np.ndarray, clearance: float

@@ -3,9 +3,15 @@
 - formation (shape) error: per tick, the RMS distance of the working robots from their slots
   after the best rigid fit of the slot pattern onto them (2-D Procrustes, rotation and
   translation), so it needs no leader — the team's leader changes when one fails;
-- recovery time: after a fault, how long until the 1 s mean of the formation error is back
-  under 1.5 × its mean before the fault (from 5 s on, or from half the fault time if that
-  is earlier) and stays there for ``hold_s``;
+- recovery time (issue 26: "formation error under 1.5 × pre-failure"): how long after a fault
+  until the 1 s mean of the formation error is under 1.5 × the *band the team held before the
+  fault* for good — the end of the last excursion over that threshold in the ``horizon_s``
+  (15 s) after the fault, so a consequence that shows seconds after the fault (a follower
+  wedged once the new leader is elected) counts. The band is the largest 1 s mean over the
+  ``window_s`` before the fault (the error the team was holding just then, wherever it was,
+  not the open start), and at least ``floor_m`` (a fixed tolerance: the error a team that lost
+  nothing shows passing obstacles, so that a fault in the open is not judged against the few
+  millimetres of the open start). A fault that changes nothing is recovered at once (0 s);
 - the paper's fitness: control steps to the goal + w_rr · robot contacts + w_ro · obstacle,
   wall and moving-obstacle contacts (docs/hybrid.md).
 """
@@ -47,19 +53,40 @@ def moving_mean(values: np.ndarray, window: int) -> np.ndarray:
     return (sums[idx] - sums[start]) / (idx - start)
 
 
+RECOVERY_WINDOW_S = 5.0  # the pre-fault band: the last 5 s before the fault
+RECOVERY_FLOOR_M = 0.05  # the band is at least this (fault-free runs: mean 0.04 m, 1 s peaks 0.07)
+RECOVERY_HORIZON_S = 15.0  # excursions looked for up to this long after the fault (10 s + 5 s)
+
+
 def recovery_time(
-    t: np.ndarray, error: np.ndarray, fault_s: float, dt: float, hold_s: float = 5.0
+    t: np.ndarray,
+    error: np.ndarray,
+    fault_s: float,
+    dt: float,
+    horizon_s: float = RECOVERY_HORIZON_S,
+    window_s: float = RECOVERY_WINDOW_S,
+    floor_m: float = RECOVERY_FLOOR_M,
 ) -> tuple[float, float]:
-    """(seconds after ``fault_s`` until the error is back under 1.5 × its pre-fault mean and
-    stays there for ``hold_s`` or to the run's end, that pre-fault mean); inf if never."""
-    before = (t >= min(5.0, 0.5 * fault_s)) & (t < fault_s)
-    reference = float(np.mean(error[before])) if np.any(before) else float(np.mean(error))
-    bad = moving_mean(error, max(1, int(round(1.0 / dt)))) > 1.5 * reference
-    hold = max(1, int(round(hold_s / dt)))
-    for k in np.flatnonzero(t >= fault_s):
-        if not bad[k : k + hold].any():
-            return float(t[k] - fault_s), reference
-    return math.inf, reference
+    """(seconds after ``fault_s`` at which the last excursion of the 1 s mean of ``error`` over
+    1.5 × the pre-fault band within ``horizon_s`` ends — 0 if there is none, inf if it is still
+    over at the horizon (or the run's end) —, that band).
+
+    The band is the largest 1 s mean of ``error`` over the ``window_s`` before ``fault_s``
+    (from the start if the fault is earlier), and at least ``floor_m``."""
+    smooth = moving_mean(error, max(1, int(round(1.0 / dt))))
+    before = (t >= fault_s - window_s - 1e-9) & (t < fault_s - 1e-9)
+    band = float(np.max(smooth[before])) if np.any(before) else 0.0
+    reference = max(band, floor_m)
+    inside = np.flatnonzero((t >= fault_s - 1e-9) & (t <= fault_s + horizon_s + 1e-9))
+    if not len(inside):
+        return 0.0, reference
+    over = inside[smooth[inside] > 1.5 * reference]
+    if not len(over):
+        return 0.0, reference
+    last = int(over[-1])
+    if last == inside[-1]:
+        return math.inf, reference
+    return float(t[last + 1] - fault_s), reference
 
 
 def seed_fitness(time_s: float, control_dt: float, collisions: dict[str, int]) -> float:

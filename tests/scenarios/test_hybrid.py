@@ -160,6 +160,40 @@ faults: [{kind: motor_failure, robot: r1, start_s: 3.0}]
     assert changes[1:].max() <= 12
 
 
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_a_follower_wedged_by_its_stopped_leader_against_a_box_gets_out(side):
+    """An unseen scene (and its mirror): the leader's motors stop at 3.6 s, 0.18 m (centre to
+    face) short of a box; a follower whose slot lies beside the box runs into the pocket
+    between the stopped body and the box face. The gap between the bodies (0.11 m) fits the
+    follower's body but not the safety barrier's clearances on both sides, so before the orbit
+    the follower detoured into the gap again and again and stayed there to the end of the run.
+    Now, held beside a stalled body, it goes round the body's far side and catches up."""
+    y = 0.15 * side
+    spec = world(f"""
+name: hybrid_pocket
+sim: {{duration_s: 45, stop: any_at_goal, engine: kinematic}}
+arena: {{size: [2.6, 1.6]}}
+goal: {{position: [0.7, 0.0], tolerance: 0.1}}
+obstacles: [{{shape: box, center: [-0.05, {-0.1 * side}], size: [0.2, 0.6]}}]
+robots:
+  - {{name: r1, role: member, pose: [-0.6, 0.0, 0.0]}}
+  - {{name: r2, role: member, pose: [-0.8, {-y}, 0.0]}}
+  - {{name: r3, role: member, pose: [-0.8, {y}, 0.0]}}
+formation: {{offsets: {{r1: [0.0, 0.0], r2: [-0.2, {-y}], r3: [-0.2, {y}]}}}}
+agents:
+  member: {{stack: hybrid_formation}}
+sensors: {{member: {{ring: {{rays: 16, range_m: 0.3}}}}}}
+faults: [{{kind: motor_failure, robot: r1, start_s: 3.6}}]
+""")
+    result = run_world(spec)
+    assert result.stop_reason == "any_at_goal"
+    assert [(c.t, c.robot, c.kind) for c in result.trajectory.contacts] == []
+    end = result.trajectory.pose[-1, :, :2]
+    assert end[0, 0] < -0.3  # the leader stopped before the box
+    assert end[1, 0] > 0.1  # the wedged follower is past the box (it stayed at x = -0.25)
+    assert np.hypot(*(end[1] - end[2])) < 0.4  # and with the new leader at the goal
+
+
 @pytest.mark.parametrize(
     "faults, working",
     [

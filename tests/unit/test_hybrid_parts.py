@@ -154,13 +154,73 @@ def test_recovery_time_is_when_the_error_is_back_and_stays():
 
     dt = 0.05
     t = np.arange(0.0, 40.0, dt)
-    error = np.full_like(t, 0.02)
+    error = np.full_like(t, 0.06)
     error[(t >= 20.0) & (t < 26.0)] = 0.2  # disturbed for 6 s after a fault at 20 s
     recovery, before = recovery_time(t, error, 20.0, dt)
-    assert before == pytest.approx(0.02)
-    assert recovery == pytest.approx(6.0 + 1.0, abs=0.1)  # plus the 1 s mean's memory
+    assert before == pytest.approx(0.06)
+    assert 6.0 < recovery <= 7.0  # plus part of the 1 s mean's memory
     error[t >= 26.0] = 0.2  # never recovers
     assert recovery_time(t, error, 20.0, dt)[0] == math.inf
+
+
+def _trace(dt: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+    """A fault-free run's formation error: 1 cm in the open start, 6 cm among the obstacles
+    from 10 s to 30 s (peaks of 7 cm), 1 cm after."""
+    t = np.arange(0.0, 50.0, dt)
+    error = np.full_like(t, 0.01)
+    among = (t >= 10.0) & (t < 30.0)
+    error[among] = 0.06 + 0.01 * np.sin(t[among])
+    return t, error
+
+
+def test_recovery_of_a_fault_that_changes_nothing_is_immediate():
+    """Wherever the fault falls — in the open start, just before the obstacles, among them —
+    the trace of a team that lost nothing is recovered at once. The old measure (1.5 × the mean
+    from 5 s on, or half the fault time) said "never" for a fault at 8 s: the error among the
+    obstacles is 6 × that of the open start."""
+    from lfbullet.studies.hybrid_metrics import recovery_time
+
+    dt = 0.05
+    t, error = _trace(dt)
+    for fault in (2.0, 5.0, 8.0, 10.0, 17.3, 29.0, 35.0):
+        recovery, band = recovery_time(t, error, fault, dt)
+        assert recovery == 0.0, fault
+        assert band >= 0.05
+    # The fixed tolerance is what covers a fault in the open: without it, not back in 10 s.
+    assert recovery_time(t, error, 8.0, dt, floor_m=0.0)[0] > 10.0
+
+
+def test_recovery_band_is_the_one_held_just_before_the_fault():
+    from lfbullet.studies.hybrid_metrics import recovery_time
+
+    dt = 0.05
+    t, error = _trace(dt)
+    hit = (t >= 20.0) & (t < 24.0)
+    error[hit] = 0.3  # a fault among the obstacles at 20 s costs 4 s
+    recovery, band = recovery_time(t, error, 20.0, dt)
+    assert band == pytest.approx(0.07, abs=0.002)  # the obstacles' band, not the open start
+    assert 4.0 < recovery <= 5.0
+    # A dip under the threshold that does not last hold_s is not a recovery.
+    error[(t >= 21.0) & (t < 22.0)] = 0.05
+    assert recovery_time(t, error, 20.0, dt)[0] == pytest.approx(recovery)
+    # Back, but only to twice the band: never recovered.
+    error[t >= 24.0] = 0.16
+    assert recovery_time(t, error, 20.0, dt)[0] == math.inf
+
+
+def test_recovery_counts_a_consequence_that_shows_seconds_after_the_fault():
+    """A leader stopping at 5 s: the followers keep their shape on the virtual leader for a
+    while, and only once the new leader is elected is one of them wedged (7 s after the fault,
+    for 5 s). Judged by "back under the threshold and stays there 5 s" it would be recovered
+    at 0 s; it is recovered when that excursion ends, 12 s (more than 10 s) after the fault."""
+    from lfbullet.studies.hybrid_metrics import recovery_time
+
+    dt = 0.05
+    t, error = _trace(dt)
+    error[(t >= 12.0) & (t < 17.0)] = 0.25
+    recovery, band = recovery_time(t, error, 5.0, dt)
+    assert band == pytest.approx(0.05)
+    assert 11.0 < recovery <= 13.0
 
 
 def test_study_table_round_trips_through_its_csv(tmp_path):
@@ -321,3 +381,29 @@ def test_settle_time_is_from_the_radio_back_to_one_leader_for_good():
     assert settle_time(t, leaders, 1.0) == pytest.approx(2.5)  # one for good from 3.5 s
     assert settle_time(t, np.ones(10, dtype=int), 1.0) == 0.0
     assert settle_time(t, np.r_[np.ones(9, dtype=int), 2], 1.0) == math.inf
+
+
+def test_the_unseen_check_draws_other_faults_than_the_sweep_and_its_scene_loads():
+    from lfbullet.studies.hybrid_sweep import (
+        SWEEP_BLACKOUT_S,
+        SWEEP_FAILURE_S,
+        UNSEEN_SCENE,
+        sweep_scenarios,
+        unseen_scenarios,
+    )
+    from lfbullet.world import parse_world
+
+    plan = unseen_scenarios()
+    assert plan == unseen_scenarios()  # a fixed generator seed: the same check every time
+    names = [n for n, _ in plan]
+    assert len(set(names)) == len(names) and not set(names) & {n for n, _ in sweep_scenarios()}
+    blackouts = [f.end_s - f.start_s for _, fs in plan for f in fs if f.kind == "radio_blackout"]
+    assert blackouts and not any(
+        min(abs(b - s) for s in SWEEP_BLACKOUT_S) < 1e-6 for b in blackouts
+    )
+    failures = [f.start_s for _, fs in plan for f in fs if f.kind == "motor_failure"]
+    assert not set(failures) & set(SWEEP_FAILURE_S)
+    # A follower failing while the team follows its virtual leader (within 3 s of the leader).
+    assert any({f.robot for f in fs if f.kind == "motor_failure"} == {"r1", "r3"} for _, fs in plan)
+    scene = parse_world(UNSEEN_SCENE, "UNSEEN_SCENE")
+    assert [r.name for r in scene.robots] == ["r1", "r2", "r3", "r4"]
