@@ -1,9 +1,12 @@
 """An exclusive lock on a run directory, so two runs never write into the same one.
 
-The lock is ``flock`` on ``RUN_DIR/.lock`` (which holds the owner's pid): the kernel drops it
-when the process ends, however it ends, so a crashed run never leaves a stale lock. The file
-itself stays (removing it would let a third run lock a new file while a second still holds the
-old one).
+The lock is ``flock`` on the run directory itself (Linux locks a directory's file descriptor
+like a file's): the kernel drops it when the process ends, however it ends, so a crashed run
+never leaves a stale lock, and a finished run leaves no lock file behind (issue 30). A refusal
+names the holder's pid, read from ``/proc/locks``. On a file system that cannot lock a
+directory the lock falls back to ``RUN_DIR/.lock``, which then stays (removing it would let a
+third run lock a new file while a second still holds the old one). A ``.lock`` an older version
+left is removed once no process holds it.
 
 A directory also knows what wrote it: ``RunDirLock(directory, kind)`` records ``kind`` (``run``
 for a world's run, ``tuning`` for scripts/tune.py) in ``RUN_DIR/.written-by`` and refuses a
@@ -34,7 +37,7 @@ class RunDirBusy(Exception):
 
 
 class RunDirLock:
-    """Context manager holding the lock of ``directory`` (created if missing) while it is open;
+    """Context manager holding the lock of ``directory`` (which must exist) while it is open;
     with ``kind``, also refusing (RunDirBusy) a directory another kind of run wrote."""
 
     def __init__(self, directory: Path, kind: str | None = None) -> None:
@@ -45,20 +48,23 @@ class RunDirLock:
         self._fd: int | None = None
 
     def __enter__(self) -> RunDirLock:
-        path = self.directory / LOCK_NAME
-        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+        fd = os.open(self.directory, os.O_RDONLY | os.O_DIRECTORY)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            owner = os.read(fd, 32).decode("ascii", "replace").strip() or "unknown"
+            owner = _flock_owner(fd)
             os.close(fd)
-            raise RunDirBusy(
-                f"{self.directory} is in use by another lfbullet run (pid {owner}); "
-                "wait for it to finish or choose another --out"
-            ) from None
-        os.ftruncate(fd, 0)
-        os.write(fd, f"{os.getpid()}\n".encode("ascii"))
-        self._fd = fd
+            raise self._busy(owner) from None
+        except OSError:  # a file system that cannot lock a directory: the lock file
+            os.close(fd)
+            self._fd = self._lock_file()
+        else:
+            self._fd = fd
+            try:
+                self._remove_old_lock_file()
+            except BaseException:
+                self.__exit__(None, None, None)
+                raise
         if self.kind is not None:
             try:
                 self._claim(self.kind)
@@ -66,6 +72,45 @@ class RunDirLock:
                 self.__exit__(None, None, None)
                 raise
         return self
+
+    def _busy(self, owner: str | None) -> RunDirBusy:
+        holder = f" (pid {owner})" if owner else ""
+        return RunDirBusy(
+            f"{self.directory} is in use by another lfbullet run{holder}; "
+            "wait for it to finish or choose another --out"
+        )
+
+    def _lock_file(self) -> int:
+        """The fallback: flock on ``RUN_DIR/.lock``, which holds the owner's pid."""
+        fd = os.open(self.directory / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o666)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = os.read(fd, 32).decode("ascii", "replace").strip()
+            os.close(fd)
+            raise self._busy(owner) from None
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode("ascii"))
+        return fd
+
+    def _remove_old_lock_file(self) -> None:
+        """Remove a ``.lock`` an older version left; refuse the directory if a process (of
+        that version) still holds it."""
+        path = self.directory / LOCK_NAME
+        try:
+            fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW)
+        except OSError:
+            return
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = os.read(fd, 32).decode("ascii", "replace").strip()
+            raise self._busy(owner) from None
+        except OSError:
+            return
+        finally:
+            os.close(fd)
+        path.unlink(missing_ok=True)
 
     def _claim(self, kind: str) -> None:
         """Refuse a directory another kind wrote; record ``kind`` in a new one."""
@@ -89,6 +134,24 @@ class RunDirLock:
         if self._fd is not None:
             os.close(self._fd)  # closing drops the flock
             self._fd = None
+
+
+def _flock_owner(fd: int) -> str | None:
+    """The pid holding a flock on ``fd``'s inode, from /proc/locks (None if unknown)."""
+    info = os.fstat(fd)
+    inode = f"{os.major(info.st_dev):02x}:{os.minor(info.st_dev):02x}:{info.st_ino}"
+    try:
+        with open("/proc/locks", encoding="ascii", errors="replace") as handle:
+            lines = handle.read().splitlines()
+    except OSError:
+        return None
+    for line in lines:
+        fields = line.split()
+        if "FLOCK" in fields and inode in fields:
+            pid = fields[fields.index(inode) - 1]
+            if pid.isdigit():
+                return pid
+    return None
 
 
 def written_by(directory: Path) -> str | None:

@@ -41,7 +41,7 @@ def test_sigterm_ends_the_run_like_ctrl_c(tmp_path):
         cwd=tmp_path,
     )
     deadline = time.monotonic() + 30
-    while not (out / ".lock").exists() and time.monotonic() < deadline:
+    while not (out / ".written-by").exists() and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(5.0)  # the world is built and the control loop is running (even under load)
     proc.send_signal(signal.SIGTERM)

@@ -141,3 +141,43 @@ def test_tune_quick_then_the_full_run_are_not_refused(tmp_path, monkeypatch):
     _, full, lock = open_run(tuning_file, None, None, quick=False)
     lock.__exit__(None, None, None)
     assert quick != full and full == Path("runs/tune") / full.name
+    assert not (quick / ".lock").exists() and not (full / ".lock").exists()
+
+
+def test_a_finished_run_leaves_no_lock_file_and_a_running_one_still_refuses(tmp_path, capsys):
+    import subprocess
+    import sys
+
+    from lfbullet.system.run_lock import RunDirLock
+
+    out = tmp_path / "run"
+    assert main(["empty", "--out", str(out), *SHORT]) == 0
+    assert not (out / ".lock").exists()
+    capsys.readouterr()
+    # Another process holding the folder (the lock is the directory's own flock): refused.
+    holder = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "import sys; from pathlib import Path\n"
+            "from lfbullet.system.run_lock import RunDirLock\n"
+            f"with RunDirLock(Path({str(out)!r})):\n    print('held', flush=True); sys.stdin.read()",
+        ],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert holder.stdout is not None and holder.stdout.readline() == "held\n"
+        assert main(["empty", "--out", str(out), *SHORT]) == 2
+        err = capsys.readouterr().err
+        assert "in use by another lfbullet run" in err and f"pid {holder.pid}" in err
+    finally:
+        holder.communicate("", timeout=30)
+    assert main(["empty", "--out", str(out), *SHORT]) == 0
+    assert not (out / ".lock").exists()
+    # A .lock an older version left is removed once nobody holds it.
+    (out / ".lock").write_text("12345\n")
+    with RunDirLock(out):
+        pass
+    assert not (out / ".lock").exists()
