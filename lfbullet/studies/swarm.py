@@ -313,16 +313,24 @@ def _table1_png(path: Path, summary: list[dict]) -> Path:
         family = r["world"].replace("swarm/", "").rsplit("_n", 1)[0]
         groups.setdefault(f"{family}, {r['variant']}", []).append(r)
     series = []
-    for label, rows in groups.items():
+    for i, (label, rows) in enumerate(groups.items()):
         rows = sorted(rows, key=lambda r: int(r["world"].rsplit("n", 1)[1]))
+        # Each family a little apart in N, so their ±95 % error bars do not overlap.
         n = np.array([int(r["world"].rsplit("n", 1)[1]) for r in rows], dtype=float)
-        series.append(Series(label, n, np.array([r["mean"] for r in rows]), kind="line+markers"))
+        n += 0.1 * (i - (len(groups) - 1) / 2)
+        mean = np.array([r["mean"] for r in rows], dtype=float)
+        half = np.array([r["ci95"] for r in rows], dtype=float)
+        series.append(
+            Series(label, n, mean, kind="line+markers", low=mean - half, high=mean + half)
+        )
     paper = sorted(PAPER_TABLE_I.items())
     series.append(Series("paper", np.array([k for k, _ in paper], dtype=float),
-                         np.array([v for _, v in paper]), kind="line+markers"))  # fmt: skip
+                         np.array([v for _, v in paper]), color=(60, 60, 60),
+                         kind="dashed"))  # fmt: skip
     return save_plot(
         path, series, title="Table I: Mataric PI, formation metric against N",
         xlabel="N robots", ylabel="formation metric (mean over seeds)", ylim=(0.0, 0.7),
+        xticks=[(float(k), str(k)) for k, _ in paper], note="bars: 95 % interval of the mean",
     )  # fmt: skip
 
 

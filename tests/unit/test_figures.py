@@ -101,3 +101,23 @@ def test_the_recorder_sees_clipped_text():
     with style.clipped_text() as clipped:
         style.text(np.zeros((20, 40, 3), np.uint8), "far too long for this", (0, 15))
     assert clipped == ["far too long for this"]
+
+
+def test_table1_draws_its_95_intervals_as_error_bars_not_legend_series(tmp_path, monkeypatch):
+    import lfbullet.render.plots as plots
+    from lfbullet.studies.swarm import _table1_png
+
+    drawn: list = []
+    monkeypatch.setattr(plots, "save_plot", lambda path, series, **kw: drawn.extend(series))
+    rows = [
+        {"world": f"swarm/{family}_n{n}", "variant": "leader 0.060 m/s", "mean": 0.3, "ci95": 0.05}
+        for family in ("test_obstacles", "corridor")
+        for n in (3, 5, 7)
+    ]
+    _table1_png(tmp_path / "table1.png", rows)
+    labels = [s.label for s in drawn]
+    assert labels == ["test_obstacles, leader 0.060 m/s", "corridor, leader 0.060 m/s", "paper"]
+    for s in drawn[:2]:  # each family's bounds are its own whiskers
+        np.testing.assert_allclose(s.low, 0.25)
+        np.testing.assert_allclose(s.high, 0.35)
+    assert not np.allclose(drawn[0].x, drawn[1].x)  # set apart so the bars do not overlap
