@@ -16,74 +16,15 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 
-from lfbullet.system.files import DATA_ROOT
+from lfbullet.bench.claim import REPO, Check, Claim, check
+from lfbullet.bench.claims_bench import bench_claims, loop_overhead
 
-REPO = DATA_ROOT
-
-
-@dataclass(frozen=True)
-class Claim:
-    """One number in a doc: where (``doc``, ``pattern`` with one group), what produced it
-    (``command``), how to re-measure it (``measure``, returning the value; a pattern with two
-    groups reads a range such as ``8–9``, stated as its middle) and its spread:
-    ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor])."""
-
-    name: str
-    doc: str
-    pattern: str
-    command: str
-    measure: Callable[[], float]
-    tolerance: float | None = None
-    factor: float | None = None
-    cheap: bool = False
-
-    def stated(self, root: Path = REPO) -> float:
-        """The number as the doc states it now (ValueError when the doc no longer says it)."""
-        text = " ".join((root / self.doc).read_text(encoding="utf-8").split())
-        match = re.search(self.pattern, text)
-        if match is None:
-            raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
-        return float(np.mean([float(g) for g in match.groups()]))  # a range "8–9": its middle
-
-    def holds(self, stated: float, measured: float) -> bool:
-        if not np.isfinite(measured):
-            return False
-        if self.factor is not None:
-            return stated / self.factor <= measured <= stated * self.factor
-        assert self.tolerance is not None
-        return abs(measured - stated) <= self.tolerance
-
-
-@dataclass(frozen=True)
-class Check:
-    claim: Claim
-    stated: float
-    measured: float
-
-    @property
-    def ok(self) -> bool:
-        return self.claim.holds(self.stated, self.measured)
-
-    def line(self) -> str:
-        spread = (
-            f"within ×{self.claim.factor:g}"
-            if self.claim.factor is not None
-            else f"within ±{self.claim.tolerance:g}"
-        )
-        verdict = "ok" if self.ok else "DRIFTED"
-        return (
-            f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, re-run "
-            f"{self.measured:.4g} ({spread}; {self.claim.command})"
-        )
-
-
-def check(claim: Claim, root: Path = REPO) -> Check:
-    return Check(claim, claim.stated(root), claim.measure())
+__all__ = ["CLAIMS", "Check", "Claim", "check"]
 
 
 # --- measurements -------------------------------------------------------------------------
@@ -116,14 +57,6 @@ def fuzzy_single_us() -> float:
             controller(a, b)
         best = min(best, (time.process_time() - t0) / len(singles))
     return float(best * 1e6)
-
-
-def loop_overhead(n: int) -> float:
-    """Full-loop vs bare-stepping CPU-time ratio at N robots, 20 s sim (scripts/bench.py loop)."""
-    from lfbullet.bench.loop import measure
-
-    full, bare = measure(n, 20.0)
-    return bare / full
 
 
 _TRACKING: dict[str, list[dict[str, str]]] = {}
@@ -204,7 +137,7 @@ CLAIMS: tuple[Claim, ...] = (
         "BENCHMARKS.md",
         r"\| 100 \| [0-9.]+ \| [0-9.]+ \| ([0-9.]+) \| [0-9.]+ \|",
         "python scripts/bench.py loop",
-        lambda: loop_overhead(100),
+        partial(loop_overhead, 100),
         factor=1.25,
     ),
     *(
@@ -230,4 +163,5 @@ CLAIMS: tuple[Claim, ...] = (
         )
         for condition in ("payload", "disturbance", "payload+disturbance")
     ),
+    *bench_claims(),
 )

@@ -74,10 +74,10 @@ def _best_us(call, inputs, repeats: int) -> float:
     """Best over ``repeats`` passes of the mean µs per call over ``inputs``."""
     best = np.inf
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for a, b in inputs:
             call(a, b)
-        best = min(best, (time.perf_counter() - t0) / len(inputs))
+        best = min(best, (time.process_time() - t0) / len(inputs))
     return best * 1e6
 
 
@@ -97,13 +97,13 @@ def run(quick: bool) -> str:
         skf_single = min(
             skf_single, _best_us(lambda a, b: skfuzzy_outputs(sim_single, a, b), singles, 1)
         )
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         controller(e_d, e_theta)
-        ours_batch = min(ours_batch, (time.perf_counter() - t0) / e_d.size * 1e6)
+        ours_batch = min(ours_batch, (time.process_time() - t0) / e_d.size * 1e6)
         if not quick or skf_batch == np.inf:
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             skfuzzy_outputs(sim, e_d, e_theta)
-            skf_batch = min(skf_batch, (time.perf_counter() - t0) / e_d.size * 1e6)
+            skf_batch = min(skf_batch, (time.process_time() - t0) / e_d.size * 1e6)
 
     rows = [
         ("single evaluation (scalar inputs)", ours_single, skf_single),

@@ -4,7 +4,8 @@ Each robot draws its ring, IR, accelerometer and GPS noise from its own stream
 (``sensors/<robot>/<sensor>``, :class:`lfbullet.core.rng.NormalBlocks`), so one robot's noise does
 not change when robots are added or reordered. The baseline is what that replaced: one Generator per
 sensor kind drawing every robot's noise in one call per tick. Both are timed on the same draws
-(16 ring rays, 8 IR, 2 accelerometer and 2 GPS values per robot per tick), best of 7 repeats.
+(16 ring rays, 8 IR, 2 accelerometer and 2 GPS values per robot per tick), best of 7 repeats, on the
+process's CPU time.
 """
 
 from __future__ import annotations
@@ -22,10 +23,10 @@ TICKS = 640  # ten refills of a 64-tick block
 def _per_tick_us(draw: Callable[[], object], repeats: int) -> float:
     best = float("inf")
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()
         for _ in range(TICKS):
             draw()
-        best = min(best, (time.perf_counter() - start) / TICKS)
+        best = min(best, (time.process_time() - start) / TICKS)
     return best * 1e6
 
 

@@ -4,7 +4,8 @@ Same swarm size, same number of swarm evaluations, clip-to-bounds on both sides;
 with the constriction-equivalent inertia coefficients (w = 0.7298, c1 = c2 = 1.4962) and no
 velocity clamp, like our ``constriction`` variant. pyswarms draws from numpy's global generator
 internally (it takes no Generator), so only its initial positions are seeded from ours.
-Timings are per ask/tell round on Sphere (cheap, so the optimiser's own cost dominates), best
+Timings (CPU time of this process, so other processes' load does not count) are per ask/tell
+round on Sphere (cheap, so the optimiser's own cost dominates), best
 of interleaved repeats so that load from other processes hits both sides alike.
 """
 
@@ -36,9 +37,9 @@ def _ours(name: str, fn, half: float, d: int, iters: int, seed: int) -> tuple[fl
     swarm = Swarm(
         variant, lo, -lo, PARTICLES, np.random.default_rng(seed), budget=iters, topology=topology
     )
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     stats = swarm.step(iters, fn)
-    return stats.best_value, (time.perf_counter() - t0) / iters
+    return stats.best_value, (time.process_time() - t0) / iters
 
 
 def _pyswarms(fn, half: float, d: int, iters: int, seed: int) -> tuple[float, float]:
@@ -55,9 +56,9 @@ def _pyswarms(fn, half: float, d: int, iters: int, seed: int) -> tuple[float, fl
         bh_strategy="nearest",
         init_pos=init,
     )
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     best, _ = opt.optimize(fn, iters, verbose=False)
-    return float(best), (time.perf_counter() - t0) / iters
+    return float(best), (time.process_time() - t0) / iters
 
 
 def _onboard_cost(variant_name: str, rounds: int, repeats: int = 5) -> tuple[float, float]:
@@ -75,15 +76,15 @@ def _onboard_cost(variant_name: str, rounds: int, repeats: int = 5) -> tuple[flo
     swarm.step(10, sphere)
     total = fit = np.inf
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(rounds):
             swarm.tell(sphere(swarm.ask()))
-        total = min(total, (time.perf_counter() - t0) / rounds)
+        total = min(total, (time.process_time() - t0) / rounds)
         rows = swarm._eval[: swarm.n]
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(rounds):
             sphere(rows)
-        fit = min(fit, (time.perf_counter() - t0) / rounds)
+        fit = min(fit, (time.process_time() - t0) / rounds)
     return total * 1e6, (total - fit) * 1e6
 
 

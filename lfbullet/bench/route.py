@@ -2,10 +2,10 @@
 iteration.
 
 A planner is driven with synthetic ring scans of a wall (no pybullet) for each variant and swarm
-size; the table gives mean CPU time per control tick, split into the part with a fresh scan
-(map integration + geodesic relaxation) and without, and the tracemalloc peak working memory of
-a tick. The baseline is the same variant's bare ``Swarm.step(iterations_per_tick)`` on a
-quadratic, measured in the same run.
+size; the table gives mean CPU time (``time.process_time``) per control tick, split into the
+part with a fresh scan (map integration + geodesic relaxation) and without, and the
+tracemalloc peak working memory of a tick. The baseline is the same variant's bare
+``Swarm.step(iterations_per_tick)`` on a quadratic, measured in the same run.
 """
 
 from __future__ import annotations
@@ -51,9 +51,9 @@ def measure(variant: str, particles: int, ticks: int) -> tuple[float, float, flo
     timed = {True: 0.0, False: 0.0}
     for k in range(ticks):
         with_scan = k % 2 == 0
-        start = time.perf_counter()
+        start = time.process_time()
         planner.step(poses[k % 50], scans[k % 50] if with_scan else None)
-        timed[with_scan] += time.perf_counter() - start
+        timed[with_scan] += time.process_time() - start
     tracemalloc.start()
     peak = 0
     for k in range(100):
@@ -64,10 +64,10 @@ def measure(variant: str, particles: int, ticks: int) -> tuple[float, float, flo
     tracemalloc.stop()
     swarm = Swarm(VARIANTS[variant](), -np.ones(2), np.ones(2), particles, np.random.default_rng(0))
     sphere = lambda x: np.einsum("ij,ij->i", x, x)  # noqa: E731
-    start = time.perf_counter()
+    start = time.process_time()
     for _ in range(ticks):
         swarm.step(params.iterations_per_tick, sphere)
-    bare = time.perf_counter() - start
+    bare = time.process_time() - start
     half = ticks / 2
     return 1e3 * timed[True] / half, 1e3 * timed[False] / half, peak / 1024, 1e3 * bare / ticks
 

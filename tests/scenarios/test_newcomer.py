@@ -161,7 +161,8 @@ def test_a_finished_run_leaves_no_lock_file_and_a_running_one_still_refuses(tmp_
             "-c",
             "import sys; from pathlib import Path\n"
             "from lfbullet.system.run_lock import RunDirLock\n"
-            f"with RunDirLock(Path({str(out)!r})):\n    print('held', flush=True); sys.stdin.read()",
+            f"with RunDirLock(Path({str(out)!r})):\n"
+            "    print('held', flush=True); sys.stdin.read()",
         ],
         stdin=subprocess.PIPE,
         stdout=subprocess.PIPE,

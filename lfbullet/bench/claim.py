@@ -1,0 +1,75 @@
+"""One number a doc states (:class:`Claim`) and its re-measurement (:func:`check`); the list of
+claims is ``lfbullet.bench.claims.CLAIMS``."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lfbullet.system.files import DATA_ROOT
+
+REPO = DATA_ROOT
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One number in a doc: where (``doc``, ``pattern`` with one group), what produced it
+    (``command``), how to re-measure it (``measure``, returning the value; a pattern with two
+    groups reads a range such as ``8–9``, stated as its middle) and its spread:
+    ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor])."""
+
+    name: str
+    doc: str
+    pattern: str
+    command: str
+    measure: Callable[[], float]
+    tolerance: float | None = None
+    factor: float | None = None
+    cheap: bool = False
+
+    def stated(self, root: Path = REPO) -> float:
+        """The number as the doc states it now (ValueError when the doc no longer says it)."""
+        text = " ".join((root / self.doc).read_text(encoding="utf-8").split())
+        match = re.search(self.pattern, text)
+        if match is None:
+            raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
+        return float(np.mean([float(g) for g in match.groups()]))  # a range "8–9": its middle
+
+    def holds(self, stated: float, measured: float) -> bool:
+        if not np.isfinite(measured):
+            return False
+        if self.factor is not None:
+            return stated / self.factor <= measured <= stated * self.factor
+        assert self.tolerance is not None
+        return abs(measured - stated) <= self.tolerance
+
+
+@dataclass(frozen=True)
+class Check:
+    claim: Claim
+    stated: float
+    measured: float
+
+    @property
+    def ok(self) -> bool:
+        return self.claim.holds(self.stated, self.measured)
+
+    def line(self) -> str:
+        spread = (
+            f"within ×{self.claim.factor:g}"
+            if self.claim.factor is not None
+            else f"within ±{self.claim.tolerance:g}"
+        )
+        verdict = "ok" if self.ok else "DRIFTED"
+        return (
+            f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, re-run "
+            f"{self.measured:.4g} ({spread}; {self.claim.command})"
+        )
+
+
+def check(claim: Claim, root: Path = REPO) -> Check:
+    return Check(claim, claim.stated(root), claim.measure())
