@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.bench.claim import REPO, Check, Claim, check
 from lfbullet.bench.claims_bench import bench_claims, loop_overhead
+from lfbullet.bench.doc_claim import REPO, Check, Claim, check
 
 __all__ = ["CLAIMS", "Check", "Claim", "check"]
 

@@ -14,7 +14,7 @@ from functools import cache, partial
 
 import numpy as np
 
-from lfbullet.bench.claim import Claim
+from lfbullet.bench.doc_claim import Claim
 
 BENCH = "BENCHMARKS.md"
 NUMBER = r"([-+]?[0-9][0-9.]*(?:e[-+]?[0-9]+)?)"
