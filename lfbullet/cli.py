@@ -35,8 +35,8 @@ from lfbullet.system.files import (
 )
 from lfbullet.system.run_lock import RunDirBusy, RunDirLock
 from lfbullet.world import WorldError, load_world
-from lfbullet.world.convert import did_you_mean
 from lfbullet.world.errors import one_line
+from lfbullet.world.load import no_such_world
 from lfbullet.world.safe_yaml import MAX_FILE_BYTES
 from lfbullet.world.spec import MAX_DURATION_S, WorldSpec
 from lfbullet.world.stack_checks import world_warnings
@@ -116,13 +116,7 @@ def resolve_world(name: str) -> Path:
         raise UsageError(str(error)) from None
     if path.exists() or os.path.islink(path):
         return path
-    bundled = bundled_worlds()
-    names = {*bundled, *(listed.rsplit("/", 1)[-1] for listed in bundled)}
-    raise UsageError(
-        f"{name}: no such world file, nor a bundled world"
-        f"{did_you_mean(Path(name).with_suffix('').as_posix(), names, False)}"
-        " (lfbullet --list-worlds lists them)"
-    )
+    raise UsageError(no_such_world(name))
 
 
 def list_worlds() -> int:

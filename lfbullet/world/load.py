@@ -14,9 +14,9 @@ import weakref
 from typing import Any
 
 from lfbullet.core.registry import DEFAULT_STACK_FOR_ROLE, stacks
-from lfbullet.system.files import AmbiguousWorld, resolve_world_file
+from lfbullet.system.files import AmbiguousWorld, bundled_worlds, resolve_world_file
 from lfbullet.world.checks import check_world
-from lfbullet.world.convert import from_mapping, kind
+from lfbullet.world.convert import did_you_mean, from_mapping, kind
 from lfbullet.world.errors import WorldError
 from lfbullet.world.estimate import check_estimate
 from lfbullet.world.groups import expand_groups, group_of
@@ -38,8 +38,20 @@ def load_world(path: str | os.PathLike[str], seed_override: int | None = None) -
         resolved = resolve_world_file(path)
     except AmbiguousWorld as exc:
         raise WorldError("", str(exc)) from None
+    if not (resolved.exists() or os.path.islink(resolved)):
+        raise WorldError("", no_such_world(os.fspath(path)))
     source = os.fspath(path) if os.fspath(resolved) == os.fspath(path) else os.fspath(resolved)
     return parse_world(read_yaml_text(source, source), source, seed_override)
+
+
+def no_such_world(name: str) -> str:
+    """What to say when ``name`` is neither a file nor a bundled world: the nearest bundled
+    names and where to list them."""
+    bundled = bundled_worlds()
+    names = {*bundled, *(listed.rsplit("/", 1)[-1] for listed in bundled)}
+    guess = did_you_mean(os.path.splitext(name)[0].replace(os.sep, "/"), names, False)
+    listing = "(lfbullet --list-worlds lists them)"
+    return f"{name}: no such world file, nor a bundled world{guess} {listing}"
 
 
 def as_world(world: WorldSpec | str | os.PathLike[str], seed: int | None = None) -> WorldSpec:

@@ -285,8 +285,19 @@ def test_unreadable_file_is_a_one_line_error(tmp_path, monkeypatch, make) -> Non
         (tmp_path / "w.yaml").write_bytes(b"name: \xff\xfe\n")
     with pytest.raises(WorldError) as info:
         load_world("w.yaml")
-    assert str(info.value).startswith("w.yaml: cannot read file: ")
+    reason = (
+        "no such world file, nor a bundled world" if make == "missing" else "cannot read file: "
+    )
+    assert str(info.value).startswith(f"w.yaml: {reason}")
     assert "\n" not in str(info.value)
+
+
+def test_a_misspelt_world_name_gets_the_nearest_bundled_names(tmp_path, monkeypatch) -> None:
+    """The Python API says what the command line says: not a file, not a bundled world, and the
+    bundled names nearest to the one given."""
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(WorldError, match=r"^u_trapp: no such world file.*'u_trap'.*--list-worlds"):
+        load_world("u_trapp")
 
 
 def _leaves(node: Any, path: tuple = ()) -> list[tuple]:
