@@ -34,7 +34,8 @@ def _program() -> str:
     return os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else "script"
 
 
-def _say(line: str) -> None:
+def say(line: str) -> None:
+    """One line on stderr, ``<script>: <line>``, as every script reports what went wrong."""
     try:
         sys.stderr.write(f"{_program()}: {line}\n")
         sys.stderr.flush()
@@ -76,7 +77,7 @@ def _excepthook(kind, value, tb) -> None:  # type: ignore[no-untyped-def]
     """An interrupt nothing caught (Ctrl-C while modules import, before ``run``): one line and
     exit 130 (nothing was written yet); anything else as Python reports it."""
     if _from_interrupt(value):
-        _say("interrupted")
+        say("interrupted")
         os._exit(EXIT_INTERRUPTED)
     sys.__excepthook__(kind, value, tb)
 
@@ -144,10 +145,10 @@ def run(main: Callable[[], int | None]) -> NoReturn:
         if _from_interrupt(error):
             signal.signal(signal.SIGINT, _exit_now)
             signal.signal(signal.SIGTERM, _exit_now)
-            _say("interrupted (what was written is kept)")
+            say("interrupted (what was written is kept)")
             code = EXIT_INTERRUPTED
         elif isinstance(error, _usage_errors()):
-            _say(" ".join(str(error).split()))
+            say(" ".join(str(error).split()))
             code = EXIT_USAGE
         else:
             raise

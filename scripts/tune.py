@@ -16,7 +16,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import exit_on_interrupt, run, script_parser
+from scripts._support import exit_on_interrupt, run, say, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         tuning, out, lock = open_run(args.tuning, args.resume, args.out, args.quick)
     except (WorldError, RunDirBusy, OSError) as exc:
-        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
+        say(" ".join(str(exc).split()))
         return 2
     try:  # the lock is held to the end: a second tune.py into this --out is refused
         return _tune(args, tuning, out)
@@ -97,13 +97,13 @@ def _tune(args, tuning, out: Path) -> int:  # noqa: ANN001
             stop=lambda: flag.requested,
         )
     except (WorldError, RayClusterError) as exc:  # a bad checkpoint, no free random spawn, ...
-        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
+        say(" ".join(str(exc).split()))
         return 2
     except TuningFailed as exc:
-        print(f"error: {tuning.spec.name}: {exc}", file=sys.stderr)
+        say(f"{tuning.spec.name}: {exc}")
         return 1
     except KeyboardInterrupt:  # a second Ctrl-C / SIGTERM: the last checkpoint is kept
-        print(f"error: aborted; resume with: scripts/tune.py --resume {out}", file=sys.stderr)
+        say(f"aborted; resume with: scripts/tune.py --resume {out}")
         return 130
     finally:
         for signum, handler in previous.items():

@@ -95,5 +95,6 @@ def test_the_script_exits_2_with_one_line(tmp_path, capsys):
     path = tuning_file(tmp_path, WEIGHTS + "particles: 0\n")
     assert main([str(path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip()
-    assert err == f"error: {path}: particles: must be at least 2, got 0"
+    assert err.endswith(f": {path}: particles: must be at least 2, got 0")  # "<script>: ..."
+    assert "\n" not in err
     assert not (tmp_path / "out").exists()
