@@ -57,6 +57,7 @@ def check_stacks(world: WorldSpec) -> None:
                 f"role '{role}' has no range_bearing sensor (add range_bearing: {{}})",
             )
         _check_team_needs(world, role, agent.stack, wanted)
+    check_default_slots(world)
 
 
 def _check_team_needs(world: WorldSpec, role: str, stack: str, wanted: tuple[str, ...]) -> None:
@@ -103,22 +104,36 @@ def _check_team_needs(world: WorldSpec, role: str, stack: str, wanted: tuple[str
                 )
 
 
-def world_warnings(world: WorldSpec) -> tuple[str, ...]:
-    """One-line warnings for what loads and runs but is likely a slip (kept in results.json)."""
+def _on_the_default_slot(world: WorldSpec) -> list[tuple[int, str]]:
+    """(index, name) of the leader's followers that formation.offsets gives no slot."""
     offsets = world.formation.offsets if world.formation else {}
-    default_slot = [
+    return [
         (i, r.name)
         for i, r in enumerate(world.robots)
         if r.role in world.agents
         and "leader" in needs(world.agents[r.role].stack)
         and r.name not in offsets
     ]
-    warnings = [
+
+
+def check_default_slots(world: WorldSpec) -> None:
+    """Two or more followers left on the default slot would drive to the same place and push
+    each other: refused (issue 25: two followers given the same slot), naming the first."""
+    shared = _on_the_default_slot(world)
+    if len(shared) > 1:
+        names = ", ".join(f"'{name}'" for _, name in shared)
+        raise WorldError(
+            "formation.offsets",
+            f"followers {names} have no slot, so they would share the default slot "
+            f"{DEFAULT_SLOT_M} m in the leader's frame and crowd each other: give each its own "
+            "(formation: {offsets: {NAME: [x, y]}})",
+        )
+
+
+def world_warnings(world: WorldSpec) -> tuple[str, ...]:
+    """One-line warnings for what loads and runs but is likely a slip (kept in results.json)."""
+    return tuple(
         f"robots[{i}] ('{name}') follows the leader but formation.offsets has no entry for it: "
         f"it takes the default slot {DEFAULT_SLOT_M} m in the leader's frame"
-        for i, name in default_slot
-    ]
-    if len(default_slot) > 1:
-        names = ", ".join(name for _, name in default_slot)
-        warnings.append(f"followers {names} share the default slot: they will crowd each other")
-    return tuple(warnings)
+        for i, name in _on_the_default_slot(world)
+    )

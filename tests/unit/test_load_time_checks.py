@@ -160,10 +160,15 @@ def test_refused_at_load_naming_the_field(case):
 
 
 def test_a_follower_without_an_offset_loads_with_a_warning():
-    world = parse_world(_world(("leader", "follower", "follower2")), "w.yaml")
+    world = parse_world(_world(("leader", "follower")), "w.yaml")
     warnings = world_warnings(world)
     assert any("'f1'" in w and "default slot" in w for w in warnings)
-    assert any("share the default slot" in w for w in warnings)
     assert all(w.isprintable() for w in warnings)
     with_offsets = _world(("leader", "follower"), extra="formation: {offsets: {f1: [-0.2, 0.0]}}\n")
     assert world_warnings(parse_world(with_offsets, "w.yaml")) == ()
+
+
+def test_two_followers_on_the_default_slot_are_refused():
+    """They would drive to the same place (issue 25: two followers given the same slot)."""
+    message = _refused(_world(("leader", "follower", "follower2")))
+    assert ": formation.offsets: " in message and "share the default slot" in message, message
