@@ -91,7 +91,8 @@ Beyond types, the loader checks:
   at their start) and of each other; robot names are unique;
 - world, robot and role names use only letters, digits, `_`, `.` and `-`;
 - the goal is inside the arena and not inside a static obstacle;
-- `formation.offsets` name existing robots other than the single `leader`;
+- `formation.offsets` name existing robots other than the single `leader`; slots are at least
+  one robot diameter apart, and at most one follower is left on the default slot;
 - `agents` and `sensors` keys are roles some robot has; a role with no `agents` entry runs its
   default stack (table below), and a role with neither is an error;
 - an agent's `estimator` is a known one, its `estimator_params` build it, and its role has the
