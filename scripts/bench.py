@@ -34,7 +34,11 @@ def main() -> int:
     )
     for name in args.suites or SUITES:
         module = importlib.import_module(f"lfbullet.bench.{name}")
-        print(module.run(args.quick), flush=True)
+        try:
+            print(module.run(args.quick), flush=True)
+        except ModuleNotFoundError as missing:  # its baseline is an optional peer
+            extra = "the bench or test extra"
+            print(f"## {name}: skipped, its baseline needs {missing.name} ({extra})", flush=True)
     return 0
 
 

@@ -4,6 +4,8 @@ A benchmark returns a markdown section (tables with the machine-independent base
 compared against, measured in the same run) for BENCHMARKS.md.
 """
 
+import importlib.util
+
 SUITES: tuple[str, ...] = (
     "loop",
     "scale",
@@ -15,3 +17,9 @@ SUITES: tuple[str, ...] = (
     "noise",
     "tuning",
 )
+
+
+def installed(module: str) -> bool:
+    """Whether the optional peer ``module`` (pyswarms, irsim: the ``bench`` extra) is importable;
+    a suite leaves its column empty and says so when it is not."""
+    return importlib.util.find_spec(module) is not None

@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 
+from lfbullet.bench import installed
 from lfbullet.pso.swarm import Swarm
 from lfbullet.pso.testfunctions import FUNCTIONS, sphere
 from lfbullet.pso.variants import DPSO, GPSO, OPSO, Constriction
@@ -102,12 +103,7 @@ def _timing(d: int, iters: int, repeats: int, have_pyswarms: bool) -> dict[str, 
 
 def run(quick: bool) -> str:
     seeds, iters = (3, 200) if quick else (10, 1000)
-    try:
-        import pyswarms  # noqa: F401
-
-        have_pyswarms = True
-    except ImportError:
-        have_pyswarms = False
+    have_pyswarms = installed("pyswarms")
     names = [*VARIANTS, "pyswarms"] if have_pyswarms else list(VARIANTS)
     lines = [
         "## PSO family",

@@ -22,6 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from lfbullet.bench import installed
 from lfbullet.simulation.loop import Simulation
 from lfbullet.world import parse_world
 from lfbullet.world.spec import WorldSpec
@@ -151,6 +152,7 @@ def _duration(n: int, side: str, quick: bool) -> float:
 
 def run(quick: bool) -> str:
     counts = COUNTS[:3] if quick else COUNTS
+    have_irsim = installed("irsim")
     rows = [
         "## Scale: kinematic and dynamic engines beside IR-SIM",
         "",
@@ -159,7 +161,8 @@ def run(quick: bool) -> str:
         "same robots with `dash` go-to-goal and a 16-beam lidar. RTF = sim time / time, on the "
         "wall clock and on this process's CPU time (what an idle core gives); ms per robot-second "
         "= CPU ms / (N x sim s). Dynamic and IR-SIM are skipped at N = 5000 (tens of minutes per "
-        "run); IR-SIM runs fewer steps at large N (its lidar costs O(N²)).",
+        "run); IR-SIM runs fewer steps at large N (its lidar costs O(N²))."
+        + ("" if have_irsim else " IR-SIM is not installed (the bench extra): no peer column."),
         "",
         "| N | sim s (kin / dyn / IR-SIM) | RTF wall: kin / dyn / IR-SIM "
         "| RTF CPU: kin / dyn / IR-SIM | kin / IR-SIM (CPU) "
@@ -172,7 +175,7 @@ def run(quick: bool) -> str:
         seconds = [_duration(n, side, quick) for side in ("kinematic", "dynamic", "irsim")]
         kinematic = lfbullet_rtf(n, seconds[0], "kinematic")
         dynamic = nan if big else lfbullet_rtf(n, seconds[1], "dynamic")
-        yardstick = nan if big else irsim_rtf(n, seconds[2])
+        yardstick = nan if big or not have_irsim else irsim_rtf(n, seconds[2])
         sides = (kinematic, dynamic, yardstick)
         rows.append(
             f"| {n} | {' / '.join(f'{x:g}' for x in seconds)} | "
