@@ -23,6 +23,7 @@ from lfbullet.sim.interface import TruthState
 from lfbullet.sim.range_bearing import RangeBearingSensor
 from lfbullet.simulation.agents_setup import build_agents
 from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.outcome import RunOptions
 from lfbullet.world import load_world
 from lfbullet.world.sensor_spec import SensorSuiteSpec
 from lfbullet.world.spec import AgentSpec, WorldSpec
@@ -56,7 +57,7 @@ def agent_us_per_robot_tick(world: WorldSpec) -> float:
     """CPU time (µs) of one agent tick, mean over robots: the run's observations are recorded,
     then fed to fresh agents under ``time.process_time`` (robust to a loaded machine), fastest of
     ``REPEATS`` replays."""
-    sim = Simulation(world)
+    sim = Simulation(world, RunOptions(batch=False))  # each agent's own tick is recorded
     seen: list[list[Observation]] = [[] for _ in sim.agents]
     for agent, log in zip(sim.agents, seen, strict=True):
         agent.tick = _recording(agent.tick, log)  # type: ignore[method-assign]

@@ -72,7 +72,8 @@ class Simulation:
         self.faults = FaultLayer(self.world)
         self.agents = build_agents(self.world, rngs)
         # Robots sharing a stack run as one batch (peak memory is measured per robot).
-        self.batches = [] if self.options.trace_memory else build_batches(self.world, self.agents)
+        batching = self.options.batch and not self.options.trace_memory
+        self.batches = build_batches(self.world, self.agents) if batching else []
         self.budget = Budget(self.names, trace_memory=self.options.trace_memory)
         self.recorder: Recorder | ContactLog = (
             Recorder(len(self.names), self._ring_rays()) if self.options.record else ContactLog()

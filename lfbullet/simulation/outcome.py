@@ -36,6 +36,8 @@ class RunOptions:
     trace_memory: bool = False
     # False: keep only contact episodes (no trajectory, no spool files; run() is unavailable).
     record: bool = True
+    # False: every robot ticks its own agent, never a batch (a benchmark that times agents' ticks).
+    batch: bool = True
 
 
 @dataclass(frozen=True)
