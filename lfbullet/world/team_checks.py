@@ -113,6 +113,36 @@ def _check_formation_team(world: WorldSpec, team: TeamSpec, path: str) -> None:
         if name == team.leader:
             raise WorldError(f"{path}.friends.{name}", "the leader follows no friend")
         _friend_chain(team, name, f"{path}.friends.{name}")
+    _targets_within_hearing(world, team, path)
+
+
+def _targets_within_hearing(world: WorldSpec, team: TeamSpec, path: str) -> None:
+    """A follower whose target keeps a mate farther away than its range-and-bearing sensor
+    hears could never hold its place: a Mataric friend's target range, a Laplacian neighbour's
+    distance between slots."""
+    slots = {team.leader: (0.0, 0.0), **team.slots} if team.leader else dict(team.slots)
+    for name in team_members(team):
+        sensor = world.sensors_for(world.robot(name).role).range_bearing
+        if sensor is None:
+            continue  # refused where the stack's needs are checked
+        stack, entry = _stack_of(world, name), team.friends.get(name)
+        if stack == MATARIC_STACK and entry is not None and entry.range_m > sensor.range_m:
+            raise WorldError(
+                f"{path}.friends.{name}.range_m",
+                f"target {entry.range_m:g} m is beyond what '{name}' hears "
+                f"(sensors.{world.robot(name).role}.range_bearing.range_m = {sensor.range_m:g})",
+            )
+        if stack != LAPLACIAN_STACK or name not in slots:
+            continue
+        for mate in listened_neighbours(team, name):
+            if mate in slots and math.dist(slots[name], slots[mate]) > sensor.range_m:
+                raise WorldError(
+                    f"{path}.edges",
+                    f"'{name}' and '{mate}' keep {math.dist(slots[name], slots[mate]):.3g} m "
+                    f"apart in the formation, beyond what '{name}' hears "
+                    f"(sensors.{world.robot(name).role}.range_bearing.range_m = "
+                    f"{sensor.range_m:g})",
+                )
 
 
 def _distinct_slots(team: TeamSpec, path: str) -> None:

@@ -183,3 +183,23 @@ def test_bad_team_file_exits_2(tmp_path, capsys) -> None:
     assert main([str(path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and f"{path}: formation.teams[0].edges[2]: no robot" in err
+
+
+def test_a_mataric_target_beyond_the_followers_hearing_is_refused():
+    """A friend kept farther away than the range-and-bearing sensor hears is never held."""
+    data = mataric(base())
+    data["sensors"]["follower"]["range_bearing"] = {"range_m": 0.12}
+    with pytest.raises(WorldError, match=r"friends\.a\.range_m: target 0\.1414 m is beyond"):
+        load(data)
+    data["sensors"]["follower"]["range_bearing"] = {"range_m": 0.15}
+    assert load(data).formation is not None
+
+
+def test_laplacian_neighbours_beyond_hearing_in_the_formation_are_refused():
+    """Slots of two Laplacian neighbours farther apart than the sensor's range: never heard."""
+    data = base()
+    data["sensors"]["follower"]["range_bearing"] = {"range_m": 0.13}  # a-L is 0.141 m
+    with pytest.raises(WorldError, match=r"teams\[0\]\.edges: 'a' and 'L' keep 0\.141 m apart"):
+        load(data)
+    data["sensors"]["follower"]["range_bearing"] = {"range_m": 0.15}
+    assert load(data).formation is not None
