@@ -150,6 +150,11 @@ class RouteCost:
         one[self.k - m :] = vertices[1:-1]
         return float(self(self._one, vertices[0], vertices[-1])[0])
 
+    def crosses_blocked(self, vertices: np.ndarray) -> bool:
+        """True if the polyline passes through a blocked cell at the cost's own samples."""
+        s, ends = self.params.samples, zip(vertices[:-1], vertices[1:], strict=True)
+        return any(self.blocked(tuple(a), tuple(b), s) for a, b in ends)
+
     def blocked(self, a: tuple[float, float], b: tuple[float, float], samples: int = 8) -> bool:
         """True if some of ``samples`` points on the segment a → b lies in a blocked cell."""
         t = np.linspace(0.0, 1.0, samples)

@@ -85,9 +85,18 @@ class SensedGrid:
     """Evidence grid, clearance, cost and geodesic distance to one goal; see module docstring."""
 
     def __init__(
-        self, params: GridParams, centre: tuple[float, float], goal: tuple[float, float]
+        self,
+        params: GridParams,
+        centre: tuple[float, float],
+        goal: tuple[float, float],
+        *,
+        geodesic: bool = True,
     ) -> None:
+        """``geodesic=False``: no cost-to-goal (``dist``, its edge weights and relaxation
+        buffers are not allocated; ``relax`` does nothing) — for planners that only read
+        ``cost`` (``cost: global``)."""
         self.params = p = params
+        self.geodesic = geodesic
         n = int(math.ceil(p.size_m / p.cell_m))
         self.n, self.cell = n, p.cell_m
         self.origin = np.array(centre, dtype=float) - 0.5 * n * p.cell_m
@@ -101,8 +110,9 @@ class SensedGrid:
         self.clear = np.full(shape, p.safe_m, dtype=np.float32)
         self.cost = np.ones(shape, dtype=np.float32)
         self._cost_old = np.ones(shape, dtype=np.float32)
-        self.dist = np.full(shape, np.inf, dtype=np.float32)
-        self._prev = np.empty(shape, dtype=np.float32)
+        no_geodesic = (0, 0)
+        self.dist = np.full(shape if geodesic else no_geodesic, np.inf, dtype=np.float32)
+        self._prev = np.empty(shape if geodesic else no_geodesic, dtype=np.float32)
         self._tmp = np.empty(shape, dtype=np.float32)
         self._mask = np.empty(shape, dtype=bool)
         self._border = np.ones(shape, dtype=bool)
@@ -112,13 +122,18 @@ class SensedGrid:
         self._offsets = [dy * w + dx for dy, dx in _SHIFTS]
         self._shifted = [slice(w + 1 + o, size - w - 1 + o) for o in self._offsets]
         self._steps = [np.float32(p.cell_m * math.hypot(dy, dx)) for dy, dx in _SHIFTS]
-        self._edge = [np.empty(size - 2 * w - 2, dtype=np.float32) for _ in _SHIFTS]
+        self._edge = [np.empty(size - 2 * w - 2, dtype=np.float32) for _ in _SHIFTS * geodesic]
+        # Known static layout (preload): its cells stay occupied, and hits within one cell of
+        # it are that layout seen through the grid's quantisation, not new obstacles.
+        self._known: np.ndarray | None = None
+        self._near_known: np.ndarray | None = None
         self._scan_buffers: tuple[np.ndarray, ...] | None = None
         gi = self.cell_of(np.asarray(goal, dtype=float))
         if gi is None:
             raise ValueError("the goal lies outside the obstacle memory; enlarge size_m")
         self.goal_cell = gi
-        self.dist[gi] = 0.0
+        if geodesic:
+            self.dist[gi] = 0.0
         self._edges()
         self.converged = False
         self.changes = 0
@@ -147,6 +162,8 @@ class SensedGrid:
 
     def distance_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Geodesic cost-to-goal, bilinear between cell centres (inf where blocked or unknown)."""
+        if not self.geodesic:
+            raise RuntimeError("this obstacle memory keeps no geodesic (geodesic=False)")
         fx = (x - self.origin[0]) / self.cell + 0.5
         fy = (y - self.origin[1]) / self.cell + 0.5
         c0, r0 = np.floor(fx), np.floor(fy)
@@ -181,6 +198,14 @@ class SensedGrid:
             known |= (np.abs(x) >= hx - margin) | (np.abs(y) >= hy - margin)
         self.evidence[1:-1, 1:-1][known] = self.params.evidence_max
         self.occupied[1:-1, 1:-1] |= known
+        self._known = np.zeros_like(self.occupied)
+        self._known[1:-1, 1:-1] = known
+        near = self._known.copy()
+        for dy, dx in _SHIFTS:  # one-cell (8-neighbour) dilation, inside the border
+            near[1:-1, 1:-1] |= self._known[
+                1 + dy : self.width - 1 + dy, 1 + dx : self.width - 1 + dx
+            ]
+        self._near_known = near
         self.seen[1:-1, 1:-1] = True  # the whole layout is known
         self._on_map_change()
         self.relax(4 * self.n)
@@ -240,6 +265,8 @@ class SensedGrid:
         np.multiply(row, w, out=row)
         np.add(row, col, out=row)
         cleared = row[free]
+        if self._known is not None:  # rays do not clear the known layout
+            cleared = cleared[~self._known.reshape(-1)[cleared]]
         hx, hy = pose.x + cos * reach, pose.y + sin * reach
         keep = scan.hits.copy()
         if ignore is not None and len(ignore):
@@ -247,6 +274,8 @@ class SensedGrid:
             keep &= ~np.any(near < ignore[None, :, 2], axis=1)
         hrow, hcol = self._indices(hx[keep], hy[keep])
         hit = hrow * w + hcol
+        if self._near_known is not None:
+            hit = hit[~self._near_known.reshape(-1)[hit]]
         ev = self.evidence.reshape(-1)
         ev[cleared] = np.maximum(ev[cleared], 1) - 1
         ev[hit] = np.minimum(ev[hit].astype(np.int16) + p.hit_gain, p.evidence_max)
@@ -283,11 +312,12 @@ class SensedGrid:
         self._edges()
         # Cells whose value may have depended on a cell that became dearer: reset them.
         np.greater(self.cost, self._cost_old, out=self._mask)
-        if np.any(self._mask):
+        if self.geodesic and np.any(self._mask):
             floor = float(np.min(self.dist, where=self._mask, initial=np.inf))
             np.greater_equal(self.dist, floor, out=self._mask)
             np.copyto(self.dist, np.inf, where=self._mask)
-            self.dist[self.goal_cell] = 0.0
+            if self.geodesic:
+                self.dist[self.goal_cell] = 0.0
         self.converged = False
         self.changes += 1
 
@@ -310,6 +340,8 @@ class SensedGrid:
         np.logical_or(self._mask, self._border, out=self._mask)
         np.copyto(cost, np.inf, where=self._mask)
         cost[self.goal_cell] = 1.0
+        if not self.geodesic:
+            return
         flat, span = cost.reshape(-1), self._span
         for shifted, step, edge in zip(self._shifted, self._steps, self._edge, strict=True):
             np.add(flat[span], flat[shifted], out=edge)
@@ -317,7 +349,7 @@ class SensedGrid:
 
     def relax(self, max_sweeps: int | None = None) -> int:
         """Bellman–Ford sweeps until nothing changes or ``max_sweeps``; returns sweeps done."""
-        if self.converged:
+        if self.converged or not self.geodesic:
             return 0
         d, tmp, span = self.dist.reshape(-1), self._tmp.reshape(-1), self._span
         limit = self.params.relax_iters if max_sweeps is None else max_sweeps

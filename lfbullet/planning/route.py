@@ -123,7 +123,7 @@ class RoutePlanner:
         self.scan_cost: ScanCost | None = None
         if p.cost != "paper":
             centre = (0.5 * (start.x + goal[0]), 0.5 * (start.y + goal[1]))
-            self.grid = SensedGrid(p.grid, centre, goal)
+            self.grid = SensedGrid(p.grid, centre, goal, geodesic=p.cost != "global")
             if known is not None:
                 self.grid.preload(*known)
             if ring is not None:
@@ -281,8 +281,8 @@ class RoutePlanner:
         if changed and self._planning:
             swarm.notify_change()  # the map moved under the event: re-evaluate, re-diversify
             self._event_best, self._event_last = math.inf, self._event_iters
-        elif changed and self._rest_cost(here) > rest_before + g.replan_m:
-            replan = True
+        elif changed and not replan and self._rest_cost(here) > rest_before + g.replan_m:
+            replan = True  # (before the first event there is no route to cost yet)
         if replan:
             self._start_event(pose)
         ran = 0
@@ -300,6 +300,11 @@ class RoutePlanner:
             ):
                 self._planning = False
                 self.events.finished(self._event_iters, self._event_last)
+                if rc.crosses_blocked(self._route):
+                    # The search ended on a route through a blocked cell (a local minimum of
+                    # J): plan again from here at once (DPSO re-initialises part of its swarm
+                    # over the whole space; the others restart their schedule).
+                    self._start_event(pose)
         route = self._route
         segment, t = project(route, 0 if self._planning else self._segment, here)
         if not self._planning:
