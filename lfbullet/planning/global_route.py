@@ -151,9 +151,12 @@ class RouteCost:
         return float(self(self._one, vertices[0], vertices[-1])[0])
 
     def crosses_blocked(self, vertices: np.ndarray) -> bool:
-        """True if the polyline passes through a blocked cell at the cost's own samples."""
-        s, ends = self.params.samples, zip(vertices[:-1], vertices[1:], strict=True)
-        return any(self.blocked(tuple(a), tuple(b), s) for a, b in ends)
+        """True if one of J's own samples (fractions (j + ½)/S of each segment) of the polyline
+        lies in a blocked cell: the route J charged c_block for."""
+        a, b = vertices[:-1, None, :], vertices[1:, None, :]
+        frac = self._frac[0, 0, :, None].astype(float)  # (S, 1)
+        points = (a + frac * (b - a)).reshape(-1, 2)
+        return bool(np.isinf(self.grid.lookup(self.grid.cost, points[:, 0], points[:, 1])).any())
 
     def blocked(self, a: tuple[float, float], b: tuple[float, float], samples: int = 8) -> bool:
         """True if some of ``samples`` points on the segment a → b lies in a blocked cell."""
