@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import tracemalloc
+import warnings
 
 import numpy as np
 import pytest
@@ -169,3 +170,92 @@ def test_memory_is_fixed_and_a_tick_allocates_little():
     assert p.state_bytes() == state
     assert peak < 48 * 1024  # per-particle vectors only, never a rows x segments x samples array
     assert grown < 16 * 1024
+
+
+def test_no_array_is_read_before_it_is_written(monkeypatch):
+    """Arrays from np.empty hold whatever the allocator hands back — in a study worker that has
+    run before, stale NaNs and infs (the "invalid value encountered" warnings of the study's
+    workers). Fill every float np.empty of the planner with NaN and run the first ticks, the
+    first with a map change, with numpy's invalid-value warnings as errors: nothing unwritten is
+    read (the first tick used to cost the route the first event had not written yet)."""
+    real = np.empty
+
+    def poisoned(shape, dtype=float, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        out = real(shape, dtype, *args, **kwargs)
+        if np.dtype(dtype).kind == "f":
+            out.fill(np.nan)
+        return out
+
+    monkeypatch.setattr(np, "empty", poisoned)
+    p = known_planner("dpso", 0, iterations_per_tick=10)
+    monkeypatch.undo()
+    pose = Pose2D(*START, 0.0)
+    with warnings.catch_warnings(), np.errstate(invalid="raise"):
+        warnings.simplefilter("error", RuntimeWarning)
+        step = p.step(pose, scan_of_wall(pose, -0.5, 0.2))  # a wall the map lacks: a change
+        assert step.map_changed
+        for _ in range(5):
+            step = p.step(pose, scan_of_wall(pose, -0.5, 0.2))
+    assert np.isfinite(p._route).all() and math.isfinite(step.cost)
+
+
+def test_the_known_layout_seen_by_the_ring_is_no_map_change():
+    """With the map known, the ring seeing a known wall changes nothing: no cell of the layout
+    is cleared by rays, hits within a cell of it are it, so the first route is the only one."""
+    p = known_planner("dpso", 0)
+    plan(p)
+    pose = Pose2D(-0.1, 0.05, 0.0)  # inside the pocket, the back wall (face x = 0.28) ahead
+    occupied = p.grid.occupied.copy()
+    # 25 scans, ranges up to 1.5 cm short (ring noise): the hits fall in the cells in front of
+    # the known face, and the rays to the arms (this scan does not see them) cross their cells.
+    for k in range(25):
+        shifted = Pose2D(pose.x, pose.y + 0.004 * (k % 3), 0.0)
+        face = 0.28 - 0.015 * (k % 2)
+        assert not p.step(shifted, scan_of_wall(shifted, face, 0.3)).map_changed
+    assert np.array_equal(p.grid.occupied, occupied)
+    assert p.events.started == 1
+    # A wall the map lacks is still sensed.
+    assert p.step(pose, scan_of_wall(pose, 0.15, 0.1)).map_changed
+
+
+def test_global_mode_keeps_no_geodesic():
+    """cost: global reads only the memory's cost field: no cost-to-goal arrays are kept."""
+    glob = known_planner("dpso", 0)
+    params = RouteParams(planner="dpso", cost="geodesic", map_known=True, particles=50)
+    geo = RoutePlanner(
+        params, Pose2D(*START, 0.0), GOAL, 0.05, np.random.default_rng(0), (ARENA, U_TRAP)
+    )
+    assert glob.grid.dist.size == 0 and geo.grid.dist.size > 0
+    assert glob.grid.relax() == 0
+    with pytest.raises(RuntimeError):
+        glob.grid.distance_at(np.zeros(1), np.zeros(1))
+    saved = geo.grid.dist.nbytes * 2 + sum(e.nbytes for e in geo.grid._edge)
+    assert saved > 300 * 1024
+    assert glob.grid.cost.shape == geo.grid.cost.shape
+
+
+def test_an_event_that_ends_on_a_blocked_route_plans_again():
+    """A search that stops on a route through a wall (a local minimum of J: here 3 particles
+    and a 1-iteration budget, across the U) is not the end: a new event starts at once from
+    where the robot is, until an event ends on a free route."""
+    params = RouteParams(
+        planner="dpso",
+        cost="global",
+        map_known=True,
+        particles=3,
+        iterations_per_tick=1,
+        global_route=GlobalRouteParams(iterations=1),
+    )
+    p = RoutePlanner(
+        params, Pose2D(*START, 0.0), GOAL, 0.05, np.random.default_rng(0), (ARENA, U_TRAP)
+    )
+    pose = Pose2D(*START, 0.0)
+    p.step(pose, None)
+    assert p.events.ended == 1 and p.route_cost.crosses_blocked(p._route)  # this seed's first
+    assert p.events.started == 2 and p._planning  # ... so it plans again at once
+    for _ in range(400):
+        p.step(pose, None)
+        if not p._planning:
+            break
+    assert not p._planning and not p.route_cost.crosses_blocked(p._route)
+    assert p.events.started == p.events.ended > 2
