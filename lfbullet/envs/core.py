@@ -24,6 +24,7 @@ from lfbullet.agents.messages import StateMessage
 from lfbullet.control.wheels import twist_to_wheels
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import AgentOutput, Observation, Pose2D, Twist
+from lfbullet.envs.episodes import episode_world
 from lfbullet.envs.errors import (
     ActionShapeError,
     EnvClosedError,
@@ -113,7 +114,8 @@ def to_twist(action: Any) -> Twist:
 
 def rl_spec(world: WorldSpec, overrides: Mapping[str, Any]) -> RlSpec:
     """The world's ``rl`` block with make()'s keywords applied: ``reward_weights`` (a dict of
-    :class:`RewardSpec` fields), ``terminate_on_goal``, ``terminate_on_collision``."""
+    :class:`RewardSpec` fields), ``terminate_on_goal``, ``terminate_on_collision``,
+    ``random_start_goal``."""
     spec = world.rl
     weights = dict(overrides.get("reward_weights") or {})
     unknown = set(weights) - {f.name for f in dataclasses.fields(RewardSpec)}
@@ -126,7 +128,7 @@ def rl_spec(world: WorldSpec, overrides: Mapping[str, Any]) -> RlSpec:
     reward = dataclasses.replace(spec.reward, **{k: float(v) for k, v in weights.items()})
     ends = {
         k: bool(overrides[k])
-        for k in ("terminate_on_goal", "terminate_on_collision")
+        for k in ("terminate_on_goal", "terminate_on_collision", "random_start_goal")
         if overrides.get(k) is not None
     }
     return dataclasses.replace(spec, reward=reward, **ends)
@@ -160,6 +162,8 @@ class Driver:
             if self.world.robot(name).drive != "velocity":
                 raise ValueError(f"robot {name!r} has drive: torque; the envs command (v, omega)")
         self.rl = rl_spec(self.world, rl)
+        if self.rl.random_start_goal and self.world.goal is None:
+            raise ValueError(f"random_start_goal needs a goal; {self.world.source} has none")
         self.custom_reward = reward
         self.termination = termination
         self.record = record
@@ -191,19 +195,32 @@ class Driver:
         """A fresh run of the world with root seed ``seed``; the controlled robots' observations."""
         if self.closed:
             raise EnvClosedError("the environment is closed; make a new one")
+        episode = self.episode_world(seed)
         if self.sim is None:
-            self.sim = Simulation(self.world, RunOptions(record=self.record))
+            self.sim = Simulation(episode, RunOptions(record=self.record))
+        self.sim.world = episode
         self.sim.reset(seed)
+        for encoder in self.encoders.values():
+            encoder.world = episode  # its goal entries
         agents = dict(zip(self.sim.names, self.sim.agents, strict=True))
         self._estimators = {n: agents[n].context.new_estimator() for n in self.controlled}
         for encoder in self.encoders.values():
             encoder.reset()
+        goal = episode.goal.position if episode.goal is not None else None
         for r in self._rewards.values():
-            r.reset(self.sim.truth.xy)
+            r.reset(self.sim.truth.xy, goal)
         self._contacts_seen = len(self.sim.recorder.contact_log)
         self.done = {n: False for n in self.controlled}
         self.outcomes = {}
         return self._observe()
+
+    def episode_world(self, seed: int) -> WorldSpec:
+        """The world an episode with root seed ``seed`` runs: the world itself, or with
+        ``rl.random_start_goal`` the controlled robots' starts and the goal drawn from the seed
+        (:mod:`lfbullet.envs.episodes`)."""
+        if not self.rl.random_start_goal:
+            return self.world
+        return episode_world(dataclasses.replace(self.world, rl=self.rl), self.controlled, seed)
 
     def _observe(self) -> dict[str, np.ndarray]:
         """This tick's observations: each estimator folds in this tick's readings once."""

@@ -46,6 +46,7 @@ class WorldEnv(gym.Env):
         reward_weights: dict[str, float] | None = None,
         terminate_on_goal: bool | None = None,
         terminate_on_collision: bool | None = None,
+        random_start_goal: bool | None = None,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
@@ -61,6 +62,7 @@ class WorldEnv(gym.Env):
             reward_weights=reward_weights,
             terminate_on_goal=terminate_on_goal,
             terminate_on_collision=terminate_on_collision,
+            random_start_goal=random_start_goal,
         )
         self.robot = robot
         layout = self.driver.layouts[robot]

@@ -44,6 +44,7 @@ class WorldParallelEnv(ParallelEnv):
         reward_weights: dict[str, float] | None = None,
         terminate_on_goal: bool | None = None,
         terminate_on_collision: bool | None = None,
+        random_start_goal: bool | None = None,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
@@ -57,6 +58,7 @@ class WorldParallelEnv(ParallelEnv):
             reward_weights=reward_weights,
             terminate_on_goal=terminate_on_goal,
             terminate_on_collision=terminate_on_collision,
+            random_start_goal=random_start_goal,
         )
         self.possible_agents = list(self.driver.controlled)
         self.agents: list[str] = []

@@ -64,13 +64,18 @@ class MissionReward:
         self.has_goal = world.goal is not None and not self.has_slot
         self.index = [r.name for r in world.robots].index(name)
         self.dt = world.sim.control_dt
+        self.goal = None if world.goal is None else np.asarray(world.goal.position, float)
         self._distance: float | None = None
 
     def goal_distance(self, xy: np.ndarray) -> float:
-        assert self.world.goal is not None
-        return float(np.hypot(*(xy[self.index] - np.asarray(self.world.goal.position))))
+        assert self.goal is not None
+        return float(np.hypot(*(xy[self.index] - self.goal)))
 
-    def reset(self, xy: np.ndarray) -> None:
+    def reset(self, xy: np.ndarray, goal: tuple[float, float] | None = None) -> None:
+        """A new episode from true positions ``xy``, toward ``goal`` when given (an episode's
+        drawn goal, :mod:`lfbullet.envs.episodes`), else the world's."""
+        if goal is not None:
+            self.goal = np.asarray(goal, float)
         self._distance = self.goal_distance(xy) if self.has_goal else None
 
     def tick(self, xy: np.ndarray, yaw: np.ndarray, contacts: int) -> Outcome:

@@ -34,9 +34,11 @@ from gymnasium.vector import AutoresetMode
 
 from lfbullet.agents.batched import BatchEstimator, BatchObservation
 from lfbullet.control.wheels import twist_to_wheels
+from lfbullet.core.rng import RngBank
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import AgentOutput, Observation, Pose2D, Twist
 from lfbullet.envs.core import env_world, rl_spec
+from lfbullet.envs.episodes import draw_start_goal
 from lfbullet.envs.errors import EnvClosedError, EnvNotResetError, NonFiniteActionError
 from lfbullet.envs.observation import (
     ACCEL_SCALE,
@@ -139,6 +141,7 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         reward_weights: dict[str, float] | None = None,
         terminate_on_goal: bool | None = None,
         terminate_on_collision: bool | None = None,
+        random_start_goal: bool | None = None,
     ) -> None:
         if not (isinstance(num_envs, int) and 1 <= num_envs <= MAX_COPIES):
             raise ValueError(
@@ -155,8 +158,12 @@ class WorldVectorEnv(gym.vector.VectorEnv):
                 "reward_weights": reward_weights,
                 "terminate_on_goal": terminate_on_goal,
                 "terminate_on_collision": terminate_on_collision,
+                "random_start_goal": random_start_goal,
             },
         )
+        if self.rl.random_start_goal and self.world.goal is None:
+            raise ValueError(f"random_start_goal needs a goal; {self.world.source} has none")
+        self._drawn = dataclasses.replace(self.world, rl=self.rl)
         layout = layout_of(self.world, self.robot, options)
         self._options = options
         self._suite = self.world.sensors_for(self.world.robots[0].role)
@@ -177,7 +184,23 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         self._limit = round(self.world.sim.duration_s * self.world.sim.control_hz)
         self.sim: Simulation | None = None
         self.closed = False
-        self._start = self.world.robots[0].pose
+        start = self.world.robots[0].pose
+        self._starts = np.tile([start.x, start.y, start.yaw], (num_envs, 1))
+        goal = (0.0, 0.0) if self.world.goal is None else self.world.goal.position
+        self._goals = np.tile(np.asarray(goal, float), (num_envs, 1))
+        self._draws: np.random.Generator | None = None
+
+    def _draw(self, rows: np.ndarray) -> None:
+        """New start poses and goals (each copy's own frame) for copies ``rows``, in row order,
+        when the world draws them (``rl.random_start_goal``)."""
+        if not self.rl.random_start_goal:
+            return
+        assert self._draws is not None
+        for k in rows:
+            poses, goal = draw_start_goal(self._drawn, [self.robot], self._draws)
+            pose = poses[self.robot]
+            self._starts[k] = pose.x, pose.y, pose.yaw
+            self._goals[k] = goal
 
     def _restart(self, rows: np.ndarray, observations: Sequence[Observation | None]) -> None:
         """Restart copies ``rows`` (their robots already on their start poses): estimator,
@@ -186,17 +209,14 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         assert sim is not None
         if not len(rows):
             return
-        starts = [
-            Pose2D(self._start.x + dx, self._start.y + dy, self._start.yaw)
-            for dx, dy in self.offsets[rows]
-        ]
+        starts = [self._tile_pose(int(k)) for k in rows]
         self._estimator.reset_rows(list(rows), starts)
         for k in rows:
             obs = observations[k]
             assert obs is not None  # no faults in a vector env's world
             enc = obs.encoders
             self._baseline[k] = enc.left_ticks, enc.right_ticks
-            self._scorers[k].reset(sim.truth.xy[k : k + 1] - self.offsets[k])
+            self._scorers[k].reset(sim.truth.xy[k : k + 1] - self.offsets[k], tuple(self._goals[k]))
         self._prev_ticks[rows] = 0
         self._ring[rows] = 1.0
         self._gps_t[rows] = -np.inf
@@ -208,11 +228,22 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         if self.closed:
             raise EnvClosedError("the environment is closed; make a new one")
         seed = self.world.seed if seed is None else seed
+        n = self.num_envs
+        # Copy 0's first draw is the single env's draw for the same seed.
+        self._draws = RngBank(seed).get("rl/start_goal")
+        self._draw(np.arange(n))
+        tiled = dataclasses.replace(
+            self.tiled,
+            robots=tuple(
+                dataclasses.replace(r, pose=self._tile_pose(k))
+                for k, r in enumerate(self.tiled.robots)
+            ),
+        )
         if self.sim is None:
-            self.sim = Simulation(self.tiled, RunOptions(record=False))
+            self.sim = Simulation(tiled, RunOptions(record=False))
+        self.sim.world = tiled
         self.sim.reset(seed)
         sim = self.sim
-        n = self.num_envs
         self._estimator = BatchEstimator([a.context for a in sim.agents])
         self._baseline = np.zeros((n, 2), np.int64)
         self._prev_ticks = np.zeros((n, 2), np.int64)
@@ -285,10 +316,9 @@ class WorldVectorEnv(gym.vector.VectorEnv):
                     [est[:, 0] / hx, est[:, 1] / hy, np.cos(est[:, 2]), np.sin(est[:, 2])]
                 )
             )
-        goal = self.world.goal
-        if goal is not None:
-            gx, gy = goal.position
-            cols.append(np.tile([gx / hx, gy / hy], (n, 1)))
+        if self.world.goal is not None:
+            gx, gy = self._goals[:, 0], self._goals[:, 1]
+            cols.append(np.column_stack([gx / hx, gy / hy]))
             if options.pose_estimate:
                 dx, dy = gx - est[:, 0], gy - est[:, 1]
                 bearing = np.arctan2(dy, dx) - est[:, 2]
@@ -319,11 +349,9 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         restart = np.flatnonzero(self._reset_next)
         engine = sim.engine
         assert engine is not None
+        self._draw(restart)
         for row in restart:
-            dx, dy = self.offsets[row]
-            engine.place_robot(
-                int(row), Pose2D(self._start.x + dx, self._start.y + dy, self._start.yaw)
-            )
+            engine.place_robot(int(row), self._tile_pose(int(row)))
         a = np.clip(actions, -1.0, 1.0)
         a[restart] = 0.0
         v, w = a[:, 0] * EPUCK.max_speed_mps, a[:, 1] * EPUCK.max_turn_rate
@@ -356,6 +384,12 @@ class WorldVectorEnv(gym.vector.VectorEnv):
         obs = self._observe()
         self._reset_next = terminated | truncated
         return obs, rewards, terminated, truncated, {"is_success": success}
+
+    def _tile_pose(self, k: int) -> Pose2D:
+        """Copy ``k``'s start pose in the tiled world's frame."""
+        x, y, yaw = self._starts[k]
+        dx, dy = self.offsets[k]
+        return Pose2D(float(x + dx), float(y + dy), float(yaw))
 
     def close_extras(self, **kwargs: Any) -> None:
         if self.sim is not None:

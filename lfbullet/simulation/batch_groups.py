@@ -73,11 +73,15 @@ def tick_batches(
 ) -> dict[int, AgentOutput]:
     """Every batch's outputs this tick, by robot index; a batch's CPU time is shared out.
 
-    Robots named in ``external`` are driven by the caller: their rows still tick (rows never
-    see each other) but their outputs are left out.
+    Robots named in ``external`` are driven by the caller: their outputs are left out, and a
+    batch whose robots are all external does not tick at all (the RL vector env drives every
+    copy: its stacks' work would be thrown away). In a mixed batch the external rows still
+    tick (rows never see each other).
     """
     outputs: dict[int, AgentOutput] = {}
     for batch in batches:
+        if all(name in external for name in batch.names):
+            continue
         rows = [observations[i] for i in batch.rows]
         present = [o for o in rows if o is not None]
         if len(present) != len(rows):  # batches are built only for worlds without faults

@@ -351,6 +351,19 @@ class RlSpec:
     terminate_on_collision: bool = spec_field(
         True, doc="an agent's episode ends (terminated) when its robot touches anything"
     )
+    random_start_goal: bool = spec_field(
+        False,
+        doc="each reset draws the learned robots' start poses (any heading) and the goal anew, "
+        "uniform over the arena clear of walls and obstacles, from the reset's seed (the envs "
+        "only; a run of the world keeps its poses)",
+    )
+    min_goal_distance_m: float = spec_field(
+        0.3,
+        doc="random_start_goal: the least distance from a start to the goal",
+        unit="m",
+        ge=0.0,
+        le=100.0,
+    )
 
 
 @dataclass(frozen=True)
