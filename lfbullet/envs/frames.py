@@ -1,5 +1,7 @@
-"""``render_mode="rgb_array"`` for the environments: the world from the overhead camera, rendered
-off-screen by the same scene renderer and camera matrices as the videos."""
+"""The environments' render modes: ``"rgb_array"``, the world from the overhead camera rendered
+off-screen by the same scene renderer and camera matrices as the videos, and ``"human"``, those
+frames shown in a window as the env steps (nothing is shown, or rendered, on a machine without a
+screen: :func:`lfbullet.render.window.can_show`)."""
 
 from __future__ import annotations
 
@@ -7,6 +9,7 @@ import numpy as np
 
 from lfbullet.render import style
 from lfbullet.render.camera import parse_camera, track
+from lfbullet.render.window import FrameWindow
 from lfbullet.sim.scene_renderer import SceneRenderer
 from lfbullet.simulation.loop import Simulation
 
@@ -17,6 +20,7 @@ class Frames:
     def __init__(self, size: tuple[int, int] = (320, 240), camera: str = "overhead") -> None:
         self.size, self.camera = size, camera
         self._scene: SceneRenderer | None = None
+        self._window: FrameWindow | None = None
 
     def frame(self, sim: Simulation) -> np.ndarray:
         """(H, W, 3) uint8 RGB image of the robots and moving obstacles where they are now."""
@@ -33,7 +37,24 @@ class Frames:
         )
         return self._scene.render(view.views[0], view.projection, self.size)
 
+    def show(self, sim: Simulation) -> None:
+        """Show this tick's frame in the window (``render_mode="human"``); nothing is rendered
+        where no window can open."""
+        if self._window is None:
+            self._window = FrameWindow(f"lfbullet: {sim.world.name}")
+        if self._window.enabled:
+            self._window.show(self.frame(sim))
+
+    def new_episode(self) -> None:
+        """Build the scene anew on the next frame (an episode with a drawn goal and start)."""
+        if self._scene is not None:
+            self._scene.close()
+            self._scene = None
+
     def close(self) -> None:
+        if self._window is not None:
+            self._window.close()
+            self._window = None
         if self._scene is not None:
             self._scene.close()
             self._scene = None

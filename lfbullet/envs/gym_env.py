@@ -31,7 +31,7 @@ class WorldEnv(gym.Env):
     episode, as run_world does; without a seed the first episode uses the world's seed and
     later ones the next seeds in turn."""
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 20}
 
     def __init__(
         self,
@@ -48,8 +48,10 @@ class WorldEnv(gym.Env):
         terminate_on_collision: bool | None = None,
         random_start_goal: bool | None = None,
     ) -> None:
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(
+                f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}"
+            )
         spec = env_world(world)
         if robot is None:
             robot = next((r.name for r in spec.robots if r.role == "leader"), spec.robots[0].name)
@@ -80,18 +82,28 @@ class WorldEnv(gym.Env):
         if seed is None:
             seed = self.driver.world.seed if self._seed is None else self._seed + 1
         self._seed = seed
-        return self.driver.reset(seed)[self.robot], {"seed": seed}
+        observation = self.driver.reset(seed)[self.robot]
+        if self.driver.rl.random_start_goal:
+            self._frames.new_episode()  # the goal marker moved
+        if self.render_mode == "human":
+            self.render()
+        return observation, {"seed": seed}
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         observation = self.driver.step({self.robot: action})[self.robot]
         terminated, truncated = self.driver.ends(self.robot)
         reward = self.driver.outcomes[self.robot].reward
+        if self.render_mode == "human":
+            self.render()
         return observation, reward, terminated, truncated, self.driver.info(self.robot)
 
     def render(self) -> np.ndarray | None:
         if self.driver.closed:
             raise EnvClosedError("the environment is closed; make a new one")
         if self.render_mode is None or self.driver.sim is None:
+            return None
+        if self.render_mode == "human":  # a window where there is a screen, else nothing
+            self._frames.show(self.driver.sim)
             return None
         return self._frames.frame(self.driver.sim)
 

@@ -28,7 +28,11 @@ class WorldParallelEnv(ParallelEnv):
     observation to the longest (one size across roles). ``reset(seed=...)`` reruns the world
     with that root seed, so an episode is as deterministic as ``run_world`` with that seed."""
 
-    metadata = {"name": "lfbullet_world_v0", "render_modes": ["rgb_array"], "render_fps": 20}
+    metadata = {
+        "name": "lfbullet_world_v0",
+        "render_modes": ["rgb_array", "human"],
+        "render_fps": 20,
+    }
 
     def __init__(
         self,
@@ -46,8 +50,10 @@ class WorldParallelEnv(ParallelEnv):
         terminate_on_collision: bool | None = None,
         random_start_goal: bool | None = None,
     ) -> None:
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        if render_mode not in (None, "rgb_array", "human"):
+            raise ValueError(
+                f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}"
+            )
         self.driver = Driver(
             world,
             agents,
@@ -85,6 +91,10 @@ class WorldParallelEnv(ParallelEnv):
         self._seed = seed
         observations = self.driver.reset(seed)
         self.agents = list(self.possible_agents)
+        if self.driver.rl.random_start_goal:
+            self._frames.new_episode()  # the goal marker moved
+        if self.render_mode == "human":
+            self.render()
         return observations, {a: {"seed": seed} for a in self.agents}
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
@@ -104,6 +114,8 @@ class WorldParallelEnv(ParallelEnv):
         agents = self.agents
         ends = {a: self.driver.ends(a) for a in agents}
         self.agents = [a for a in agents if not any(ends[a])]
+        if self.render_mode == "human":
+            self.render()
         return (
             {a: observations[a] for a in agents},
             {a: self.driver.outcomes[a].reward for a in agents},
@@ -119,6 +131,9 @@ class WorldParallelEnv(ParallelEnv):
         if self.driver.closed:
             raise EnvClosedError("the environment is closed; make a new one")
         if self.render_mode is None or self.driver.sim is None:
+            return None
+        if self.render_mode == "human":  # a window where there is a screen, else nothing
+            self._frames.show(self.driver.sim)
             return None
         return self._frames.frame(self.driver.sim)
 

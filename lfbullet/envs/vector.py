@@ -11,9 +11,11 @@ layout and spaces are the same; a test checks it).
 
 A copy whose episode ended is reset on the next step (Gymnasium's default ``NEXT_STEP``
 autoreset): that step returns its reset observation with reward 0, terminated and truncated
-False, and ignores its action. Its robot is put back on its start pose; its encoders, estimator
-and reward restart from there. The copies' sensor noise comes from one root seed
-(``reset(seed=...)``); the same seed gives the same rollouts.
+False, and ignores its action. Its robot is put back on its start pose (with
+``random_start_goal``, on a newly drawn start toward a newly drawn goal:
+:mod:`lfbullet.envs.episodes`); its encoders, estimator and reward restart from there. The
+copies' sensor noise (and draws) come from one root seed (``reset(seed=...)``); the same seed
+gives the same rollouts.
 
 Worlds with several robots, moving obstacles or faults are refused: their robots would hear
 and meet the other copies' (use ``gymnasium.vector.SyncVectorEnv`` over ``lfbullet/World-v0``).

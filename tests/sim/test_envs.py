@@ -107,4 +107,4 @@ def test_unknown_robot_and_render_mode_are_refused():
     with pytest.raises(ValueError, match="no robot 'nobody'"):
         lfbullet.envs.parallel_env(pair(1.0), agents=["nobody"])
     with pytest.raises(ValueError, match="render_mode"):
-        lfbullet.envs.WorldEnv(pair(1.0), render_mode="human")
+        lfbullet.envs.WorldEnv(pair(1.0), render_mode="ansi")

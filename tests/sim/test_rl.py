@@ -254,3 +254,115 @@ def test_the_generated_reference_in_docs_envs_md_is_current():
     assert env_docs.replaced(env_docs.DOC_PATH.read_text(encoding="utf-8")) == (
         env_docs.DOC_PATH.read_text(encoding="utf-8")
     ), "run python -m lfbullet.envs.docs"
+
+
+def _start_and_goal(env):
+    spec = env.driver.sim.world
+    return spec.robots[0].pose, spec.goal.position
+
+
+def test_random_start_goal_draws_each_episode_from_its_seed_and_scores_toward_that_goal():
+    from lfbullet.envs.episodes import CLEARANCE_M
+
+    env = lfbullet.envs.WorldEnv("rl_goal", random_start_goal=True)
+    try:
+        base = env.driver.world
+        first, _ = env.reset(seed=5)
+        start, goal = _start_and_goal(env)
+        again, _ = env.reset(seed=5)
+        np.testing.assert_array_equal(again, first)
+        assert _start_and_goal(env) == (start, goal)
+        draws = set()
+        for seed in range(6, 16):
+            env.reset(seed=seed)
+            s, g = _start_and_goal(env)
+            draws.add((round(s.x, 6), round(g[0], 6)))
+            assert math.dist((s.x, s.y), g) >= base.rl.min_goal_distance_m
+            for x, y in ((s.x, s.y), g):  # inside the arena and clear of the post
+                assert abs(x) <= 0.6 - CLEARANCE_M and abs(y) <= 0.5 - CLEARANCE_M
+                post = base.obstacles[0]
+                assert math.dist((x, y), post.center) >= post.radius + CLEARANCE_M
+        assert len(draws) == 10  # a new start and goal every episode
+        env.reset(seed=5)
+        half = np.array([0.6, 0.5])
+        np.testing.assert_allclose(first[14:16], np.array(goal) / half, atol=1e-6)  # goal_x, y
+        before = env.driver.sim.truth.xy[0].copy()
+        _, _, _, _, info = env.step(np.array([1.0, 0.0], np.float32))
+        after = env.driver.sim.truth.xy[0]
+        progress = 10.0 * (math.dist(before, goal) - math.dist(after, goal))
+        assert info["reward_terms"]["progress"] == pytest.approx(progress, abs=1e-9)
+    finally:
+        env.close()
+    # The world's own poses unless asked (a run of rl_goal is unchanged).
+    plain = lfbullet.envs.WorldEnv("rl_goal")
+    try:
+        plain.reset(seed=5)
+        assert _start_and_goal(plain) == (base.robots[0].pose, base.goal.position)
+    finally:
+        plain.close()
+
+
+def test_the_vector_env_draws_the_single_envs_start_and_goal_and_a_new_one_per_episode():
+    spec = _quiet_rings(env_world("rl_goal"))
+    single = lfbullet.envs.WorldEnv(spec, random_start_goal=True)
+    vec = lfbullet.envs.vector_env(spec, 2, random_start_goal=True)
+    try:
+        a, _ = single.reset(seed=3)
+        b, _ = vec.reset(seed=3)
+        np.testing.assert_allclose(b[0], a, atol=1e-5)  # copy 0's first draw is the env's
+        assert not np.allclose(b[1, 14:16], b[0, 14:16])  # copy 1 has its own goal
+        drive = np.array([[1.0, 0.0], [0.0, 0.0]])  # copy 0 drives straight till it stops
+        for _ in range(400):
+            obs, _, terminated, truncated, _ = vec.step(drive)
+            if terminated[0]:
+                break
+        obs, *_ = vec.step(drive)  # copy 0's reset observation: a new goal
+        assert not np.allclose(obs[0, 14:16], b[0, 14:16])
+        np.testing.assert_allclose(obs[1, 14:16], b[1, 14:16])  # copy 1 still on its episode
+    finally:
+        single.close()
+        vec.close()
+
+
+def test_pettingzoo_render_test_passes_with_rgb_frames_and_a_windowless_human_mode():
+    from pettingzoo.test import render_test
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    from lfbullet.render.window import can_show
+
+    def make(render_mode=None):
+        return parallel_to_aec(lfbullet.envs.parallel_env(world(PAIR), render_mode=render_mode))
+
+    render_test(make)
+    env = lfbullet.envs.WorldEnv(world(PAIR), render_mode="human")
+    try:
+        env.reset(seed=0)
+        assert env.render() is None  # a window, where there is a screen; None either way
+        if not can_show():  # here nothing was rendered at all
+            assert env._frames._scene is None
+    finally:
+        env.close()
+
+
+def test_a_batch_whose_robots_are_all_driven_by_the_program_does_not_tick():
+    from lfbullet.control.wheels import twist_to_wheels
+    from lfbullet.core.types import AgentOutput, Twist
+    from lfbullet.envs.vector import tiled_world
+    from lfbullet.simulation.loop import Simulation
+
+    tiled, _ = tiled_world(env_world("rl_goal"), 4)
+    sim = Simulation(tiled)
+    try:
+        assert sim.batches, "the tiled copies share one go_to_goal batch"
+        calls = []
+        for batch in sim.batches:
+            tick = batch.stack.tick
+            batch.stack.tick = lambda obs, tick=tick: calls.append(1) or tick(obs)
+        stop = AgentOutput(twist_to_wheels(Twist(0.0, 0.0)), mode="program")
+        observations = sim.observe()
+        sim.decide(observations, {name: stop for name in sim.names})
+        assert calls == []  # all four driven from outside: the stack's work would be wasted
+        sim.decide(observations, {name: stop for name in sim.names[1:]})
+        assert calls == [1]  # one robot left to its stack: the batch ticks
+    finally:
+        sim.close()
