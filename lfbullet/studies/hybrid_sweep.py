@@ -179,12 +179,20 @@ def sweep_table(rows: list[dict[str, Any]], within_s: float = 10.0) -> str:
         "|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
-    scenarios = sorted(dict.fromkeys(r["scenario"] for r in rows), key=_scenario_key) + ["all"]
-    for scenario in scenarios:
+    names = sorted(dict.fromkeys(r["scenario"] for r in rows), key=_scenario_key)
+    kinds = [k for k in dict.fromkeys(_scenario_key(n)[0] for n in names)]
+    pooled = [k for k in kinds if sum(_scenario_key(n)[0] == k for n in names) > 1]
+
+    def member(scenario: str, row: dict[str, Any]) -> bool:
+        if scenario == "all":
+            return True
+        if scenario.startswith("all: "):
+            return _scenario_key(row["scenario"])[0] == scenario[5:]
+        return bool(row["scenario"] == scenario)
+
+    for scenario in names + [f"all: {k}" for k in pooled] + ["all"]:
         for variant in SWEEP_VARIANTS:
-            cell = [
-                r for r in rows if r["variant"] == variant and scenario in ("all", r["scenario"])
-            ]
+            cell = [r for r in rows if r["variant"] == variant and member(scenario, r)]
             if not cell:
                 continue
             ok = [r for r in cell if r["success"]]
@@ -202,7 +210,8 @@ def sweep_table(rows: list[dict[str, Any]], within_s: float = 10.0) -> str:
             settle = [r.get("leader_settle_s", math.nan) for r in cell]
             settle = [x for x in settle if isinstance(x, float) and not math.isnan(x)]
             changes = [int(r["max_mode_changes"]) for r in cell]
-            label = "**all**" if scenario == "all" else scenario
+            label = scenario.rstrip(",").removesuffix(" at")
+            label = f"**{label}**" if scenario.startswith("all") else scenario
             lines.append(
                 f"| {label} | {variant} | {len(cell)} | {100.0 * len(ok) / len(cell):.0f} | "
                 f"{mean_cell([r['time_s'] for r in ok])} | "

@@ -407,3 +407,36 @@ def test_the_unseen_check_draws_other_faults_than_the_sweep_and_its_scene_loads(
     assert any({f.robot for f in fs if f.kind == "motor_failure"} == {"r1", "r3"} for _, fs in plan)
     scene = parse_world(UNSEEN_SCENE, "UNSEEN_SCENE")
     assert [r.name for r in scene.robots] == ["r1", "r2", "r3", "r4"]
+
+
+def test_sweep_table_pools_each_kind_of_fault_and_everything():
+    from lfbullet.studies.hybrid_sweep import sweep_table
+
+    def row(scenario: str, variant: str, recovery: float) -> dict:
+        return {
+            "scenario": scenario,
+            "variant": variant,
+            "success": True,
+            "time_s": 40.0,
+            "path_ratio": 1.2,
+            "collisions_robot": 0,
+            "collisions_obstacle": 0,
+            "collisions_wall": 0,
+            "collisions_moving_obstacle": 0,
+            "recovery_s": recovery,
+            "leader_settle_s": math.nan,
+            "max_mode_changes": 3,
+        }
+
+    rows = [
+        row("leader motors stop at 5 s", "hybrid", 12.0),
+        row("leader motors stop at 10 s", "hybrid", 2.0),
+        row("blackout of all, 0.5 s", "hybrid", 0.0),
+        row("blackout of all, 1 s", "paper_only", math.inf),
+    ]
+    lines = sweep_table(rows).splitlines()
+    pooled = next(x for x in lines if x.startswith("| **all: leader motors stop** | hybrid |"))
+    assert "| 1/2 |" in pooled
+    assert any(x.startswith("| **all** | hybrid | 3 |") and "| 2/3 |" in x for x in lines)
+    blackouts = next(x for x in lines if x.startswith("| **all: blackout of all** | paper_only"))
+    assert "| 0/1 |" in blackouts
