@@ -288,8 +288,46 @@ class HybridFormation(Agent):
         ]
         lag = float(np.mean(lags)) if lags else 0.0
         wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
-        twist = self._field(pose, goal, wait)
+        target = goal
+        if self.params.detour and not self.team.told_failed:
+            target = self._lead_round(pose, t, goal)
+        twist = self._field(pose, target, wait)
         return self._safe(pose, twist.v, twist.omega, self.gains.speed_mps, t)
+
+    def _lead_round(self, pose: Pose2D, t: float, goal: tuple[float, float]) -> tuple[float, float]:
+        """The leader's way round a stalled mate's body: held still for ``stuck_s`` beside one
+        (a leader elected behind the old one, which stopped against an obstacle), it orbits
+        the body as a held follower does (:meth:`_start_orbit`), then heads for the goal."""
+        p = self.params
+        d, r = p.law.d_m, self.context.geometry.body_radius_m
+        point = pose.xy + d * heading(np.array(pose.yaw))
+        self._track.append((t, float(pose.x), float(pose.y)))
+        while self._track and self._track[0][0] < t - p.stuck_s - 1e-9:
+            self._track.pop(0)
+        if self._detour is not None:
+            waypoint, until = self._detour
+            if t > until:
+                self._detour, self._orbit, self._track = None, None, [self._track[-1]]
+            elif float(np.hypot(*(waypoint - pose.xy))) < 0.06:  # before _field stops at it
+                way = self._orbit_step(point, t + p.detour_s)
+                if way is None:
+                    self._detour, self._track = None, [self._track[-1]]
+                    return goal
+                return (float(way[0]), float(way[1]))
+            else:
+                return (float(waypoint[0]), float(waypoint[1]))
+        first = self._track[0]
+        held = (
+            t - first[0] >= p.stuck_s - 1e-6
+            and math.hypot(pose.x - first[1], pose.y - first[2]) < p.stuck_m
+            and math.hypot(goal[0] - pose.x, goal[1] - pose.y) > self.context.goal_tolerance
+        )
+        if held:
+            clearance = 2.0 * r + d + p.barrier.margin_m + 0.03
+            way = self._start_orbit(point, clearance, t + p.detour_s)
+            if way is not None:
+                return (float(way[0]), float(way[1]))
+        return goal
 
     def _follow(self, pose: Pose2D, ref: Reference, t: float) -> Twist:
         """The offset-point law on the reference (+ field and speed-up in the hybrid)."""
