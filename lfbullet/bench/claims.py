@@ -10,7 +10,6 @@ spread as a factor (machine load moves them); deterministic ones as an absolute 
 from __future__ import annotations
 
 import csv
-import re
 import subprocess
 import sys
 import tempfile
@@ -21,7 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lfbullet.bench.claims_bench import bench_claims, loop_overhead
+from lfbullet.bench.claims_bench import LOOP, bench_claims, cell, loop_overhead
+from lfbullet.bench.claims_docs import docs_claims
 from lfbullet.bench.doc_claim import REPO, Check, Claim, check
 
 __all__ = ["CLAIMS", "Check", "Claim", "check"]
@@ -68,7 +68,7 @@ def tracking_rows() -> list[dict[str, str]]:
         with tempfile.TemporaryDirectory() as tmp:
             subprocess.run(
                 [sys.executable, str(REPO / "scripts/study_tracking.py"), "--seeds", "10"]
-                + ["--workers", "2", "--out", tmp],
+                + ["--workers", "1", "--out", tmp],
                 check=True,
                 stdout=subprocess.DEVNULL,
             )
@@ -106,12 +106,21 @@ def tracking_within(condition: str, limit: float = 1.5) -> Callable[[], float]:
     return measure
 
 
-TRACKING_COMMAND = "nice python scripts/study_tracking.py --seeds 10 --workers 2"
+TRACKING_COMMAND = "nice python scripts/study_tracking.py --seeds 10 --workers 1"
 
 
-def _row(controller: str, condition: str) -> str:
-    """The doc's RMS-error cell of a docs/torque_nn.md table row (mean before the ±)."""
-    return rf"\| {re.escape(controller)} \| {re.escape(condition)} \| ([0-9.]+) ±"
+TRACKING_ROWS = (
+    ("kinematic", "kinematic (velocity motors)", ("nominal", "payload+disturbance")),
+    ("pd", "PD torque", ("nominal", "payload", "disturbance", "payload+disturbance")),
+    ("nn", "adaptive NN", ("nominal", "payload", "disturbance", "payload+disturbance")),
+)
+TRACKING_COLUMNS = (("rms_mm", "true RMS error"), ("max_mm", "max error"),
+                    ("rms_onboard_mm", "on-board RMS error"))  # fmt: skip
+COUNT_PATTERNS = {  # docs/torque_nn.md: "... on 9 (payload), 8 (disturbance) and 6 (both) of 10"
+    "payload": r"its nominal value on (\d+) \(payload\)",
+    "disturbance": r"its nominal value on \d+ \(payload\), (\d+) \(disturbance\)",
+    "payload+disturbance": r"\(disturbance\) and (\d+) \(both\) of 10 seeds for the true error",
+}
 
 
 CLAIMS: tuple[Claim, ...] = (
@@ -135,33 +144,35 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "loop: overhead full/bare at N = 100",
         "BENCHMARKS.md",
-        r"\| 100 \| [0-9.]+ \| [0-9.]+ \| ([0-9.]+) \| [0-9.]+ \|",
+        cell(("100",), 3, after=LOOP),
         "python scripts/bench.py loop",
         partial(loop_overhead, 100),
         factor=1.25,
     ),
     *(
         Claim(
-            f"tracking: {controller} {condition} true RMS error, mm",
+            f"tracking: {label} {condition} {what}, mm",
             "docs/torque_nn.md",
-            _row(label, condition.replace("+", " + ")),
+            cell((label, condition.replace("+", " + ")), 2 + column),
             TRACKING_COMMAND,
-            tracking_mean(key, condition),
+            tracking_mean(key, condition, field),
             tolerance=0.05,
         )
-        for controller, label, key in (("PD", "PD torque", "pd"), ("NN", "adaptive NN", "nn"))
-        for condition in ("nominal", "payload", "disturbance", "payload+disturbance")
+        for key, label, conditions in TRACKING_ROWS
+        for condition in conditions
+        for column, (field, what) in enumerate(TRACKING_COLUMNS)
     ),
     *(
         Claim(
             f"tracking: NN within 1.5× nominal with {condition}, seeds of 10",
             "docs/torque_nn.md",
-            r"stays within 1\.5× its nominal value on (\d+)–(\d+) of 10 seeds for the true error",
+            pattern,
             TRACKING_COMMAND,
             tracking_within(condition),
-            tolerance=0.5,
+            tolerance=0.0,
         )
-        for condition in ("payload", "disturbance", "payload+disturbance")
+        for condition, pattern in COUNT_PATTERNS.items()
     ),
     *bench_claims(),
+    *docs_claims(),
 )

@@ -23,3 +23,25 @@ def test_a_cheap_claim_reproduces_within_its_spread(claim):
 def test_a_drifted_number_fails():
     claim = next(c for c in CLAIMS if c.cheap)
     assert not claim.holds(claim.stated(), claim.stated() + 2 * (claim.tolerance or 1.0))
+
+
+def test_a_study_table_cell_is_found_by_its_row_and_header():
+    from lfbullet.bench.claims_docs import table_value
+
+    text = "\n".join(
+        [
+            "## Other",
+            "| world | cost | opso |",
+            "|---|---|---:|",
+            "| u_trap | paper | 1/10 |",
+            "",
+            "## Leader success",
+            "",
+            "| world | cost | gpso | opso |",
+            "|---|---|---:|---:|",
+            "| u_trap | paper | 0/10 | 7/10, 1.07–1.10 (1.08) |",
+        ]
+    )
+    assert table_value(text, "## Leader success", ("u_trap", "paper"), "opso") == 7.0
+    with pytest.raises(ValueError):
+        table_value(text, "## Leader success", ("deep_u", "paper"), "opso")
