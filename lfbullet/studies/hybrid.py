@@ -36,7 +36,7 @@ VARIANTS = ("leader_following", "potential_field", "hybrid", "hybrid_pso", "pape
 PAPER = {"success_pct": 100.0, "time_s": 120.0, "path_length": 202.0}  # units of 202 not given
 # A smoke run's sim seconds per cell (under 20 s of CPU in all): the failure world runs past
 # its leader's motor failure at 15 s.
-QUICK_S = {"hybrid_formation": 10.0, "hybrid_formation_leader_failure": 16.0}
+QUICK_S = {"hybrid_formation": 5.0, "hybrid_formation_leader_failure": 15.5}
 FAILING = frozenset({"motor_failure", "robot_removed"})
 LEADS = ("lead", "at_goal")
 
