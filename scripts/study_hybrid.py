@@ -32,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--worlds", nargs="+", choices=hybrid.WORLDS, default=list(hybrid.WORLDS))
     p.add_argument("--variants", nargs="+", choices=hybrid.VARIANTS, default=list(hybrid.VARIANTS))
     p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
-    p.add_argument("--quick", action="store_true", help="smoke run: one short seed per cell (5 s; 15.5 s with the 15 s motor failure)")
+    p.add_argument("--quick", action="store_true", help="smoke run: one short seed per cell")
     p.add_argument("--report", action="store_true", help="only re-make table.md from runs.csv")
     p.add_argument("--sweep", action="store_true", help="the fault sweep (sweep_table.md)")
     p.add_argument("--engine", choices=("dynamic", "kinematic"), default=None)
