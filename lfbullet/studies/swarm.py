@@ -323,13 +323,15 @@ def _table1_png(path: Path, summary: list[dict]) -> Path:
         series.append(
             Series(label, n, mean, kind="line+markers", low=mean - half, high=mean + half)
         )
+    highs = [h for s in series if s.high is not None for h in s.high if np.isfinite(h)]
+    top = max([0.7, *[h + 0.02 for h in highs]])  # no error bar cut off at the top
     paper = sorted(PAPER_TABLE_I.items())
     series.append(Series("paper", np.array([k for k, _ in paper], dtype=float),
                          np.array([v for _, v in paper]), color=(60, 60, 60),
                          kind="dashed"))  # fmt: skip
     return save_plot(
         path, series, title="Table I: Mataric PI, formation metric against N",
-        xlabel="N robots", ylabel="formation metric (mean over seeds)", ylim=(0.0, 0.7),
+        xlabel="N robots", ylabel="formation metric (mean over seeds)", ylim=(0.0, top),
         xticks=[(float(k), str(k)) for k, _ in paper], note="bars: 95 % interval of the mean",
     )  # fmt: skip
 
