@@ -39,6 +39,7 @@ from lfbullet.simulation.outcome import (
     SimulationClosed,
 )
 from lfbullet.simulation.recorder import ContactLog, Recorder
+from lfbullet.system import interrupts
 from lfbullet.world.load import checked_world
 from lfbullet.world.spec import WorldSpec
 from lfbullet.world.teams import leader_goals
@@ -334,6 +335,7 @@ class Simulation:
         except KeyboardInterrupt:
             interrupted = True
             reason = "interrupted"
+            interrupts.note_caught()  # a caller running many simulations stops after this one
         finally:
             gc.unfreeze()
         wall = time.perf_counter() - start

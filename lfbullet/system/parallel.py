@@ -31,6 +31,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from dataclasses import dataclass
 from typing import Any, Literal, TypeVar
 
+from lfbullet.system.interrupts import take_caught
 from lfbullet.system.progress import RunCounter
 
 Task = TypeVar("Task")
@@ -174,10 +175,15 @@ def evaluate(
 
 
 def _run_serial(fn: Callable, tasks: Sequence, counter: RunCounter) -> list[_Outcome]:
+    """In this process, one after another; a run that ended early on Ctrl-C / SIGTERM (it keeps
+    its results, :mod:`lfbullet.system.interrupts`) stops the rest with KeyboardInterrupt."""
     outcomes = []
+    take_caught()  # one caught before this evaluation (an earlier run in a notebook) is old
     for task in tasks:
         outcomes.append(_guarded(fn, task))
         counter.advance()
+        if take_caught():
+            raise KeyboardInterrupt
     return outcomes
 
 

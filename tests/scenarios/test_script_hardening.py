@@ -116,7 +116,12 @@ def _interrupt(script: str, argv: list[str], delay_s: float, signum: int, cwd: P
     )
     time.sleep(delay_s)
     proc.send_signal(signum)
-    _, err = proc.communicate(timeout=300)
+    try:
+        _, err = proc.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(f"{script} went on for 300 s after the signal")
     return proc.returncode, err.decode()
 
 
@@ -163,3 +168,15 @@ def test_an_interrupt_a_c_extension_turned_into_an_import_error_still_exits_130(
     assert done.returncode == 130, done.stderr
     assert "Traceback" not in done.stderr and "interrupted" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1, done.stderr
+
+
+def test_a_signal_stops_a_serial_study_after_the_run_it_ended(tmp_path):
+    """With --workers 1 the runs are in the script's own process: the run that catches SIGTERM
+    ends early and keeps its results, and the study stops there (it went on with every other
+    run before: 10 seeds of 60 s here, minutes of work)."""
+    argv = ["--only", "fig4a", "--seeds", "10", "--duration", "60", "--workers", "1"]
+    code, err = _interrupt(
+        "study_swarm.py", [*argv, "--out", str(tmp_path / "o")], 5.0, signal.SIGTERM, tmp_path
+    )
+    assert code == 130, err
+    assert "Traceback" not in err and "interrupted" in err

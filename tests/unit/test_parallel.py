@@ -104,3 +104,23 @@ def test_ray_gives_the_process_pool_results_and_failures(local_ray):
     assert ray_out[:3] == pool_out[:3] and ray_out[4:] == pool_out[4:]
     assert ray_out[3].error == pool_out[3].error
     assert "square_but_not_three" in ray_out[3].traceback
+
+
+def test_a_run_that_caught_an_interrupt_stops_a_serial_evaluation():
+    """Simulation.run ends early on Ctrl-C / SIGTERM and notes it; a study running its
+    simulations in this process stops after that run instead of starting the next one."""
+    from lfbullet.system import interrupts
+
+    ran = []
+
+    def task(k: int) -> int:
+        ran.append(k)
+        if k == 1:
+            interrupts.note_caught()
+        return k
+
+    interrupts.note_caught()  # an old one, from before this evaluation, is not counted
+    with pytest.raises(KeyboardInterrupt):
+        evaluate(task, [0, 1, 2, 3], backend="serial")
+    assert ran == [0, 1]
+    assert evaluate(task, [2, 3], backend="serial") == [2, 3]
