@@ -109,6 +109,7 @@ if _started_as_a_script():
 import argparse  # noqa: E402
 import math  # noqa: E402
 from collections.abc import Callable  # noqa: E402
+from pathlib import Path  # noqa: E402
 from typing import NoReturn  # noqa: E402
 
 MAX_COUNT = 100_000  # seeds, runs, particles, iterations: far above any study, far below a hang
@@ -181,6 +182,24 @@ def count(least: int = 1, most: int = MAX_COUNT) -> Callable[[str], int]:
 
     parse.__name__ = "count"  # argparse names the type in "invalid count value"
     return parse
+
+
+def output_dir(text: str) -> Path:
+    """An argparse type: a folder to write into (made if missing); an existing file there is a
+    usage error before any work, not a FileExistsError traceback after the runs."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} exists and is not a folder")
+    return path
+
+
+def output_file(text: str) -> Path:
+    """An argparse type: a file to write (its folder made if missing); an existing folder of
+    that name is a usage error before any work."""
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder; give the file to write")
+    return path
 
 
 def seconds(most: float = MAX_SECONDS) -> Callable[[str], float]:

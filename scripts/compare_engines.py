@@ -13,7 +13,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_file, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -29,7 +29,9 @@ QUICK_DURATION_S = 2.0
 
 def main(argv: list[str] | None = None) -> int:
     ap = script_parser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", type=Path, default=Path("runs/engines.csv"), help="CSV written here")
+    ap.add_argument(
+        "--out", type=output_file, default=Path("runs/engines.csv"), help="CSV written here"
+    )
     ap.add_argument("--seeds", type=count(), default=1, help="seeds 0 … N-1 per world (default 1)")
     ap.add_argument("--worlds", help="comma-separated subset of the worlds (default: all)")
     quick = f"smoke run: static_simple, one seed, every run {QUICK_DURATION_S:g} s long"

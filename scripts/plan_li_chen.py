@@ -7,7 +7,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -19,7 +19,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = script_parser(description=__doc__)
     ap.add_argument("--seed", type=count(least=0, most=2**63 - 1), default=0)
     ap.add_argument("--iterations", type=count(), default=1200)
-    ap.add_argument("--out", default="runs/li_chen")
+    ap.add_argument("--out", type=output_dir, default="runs/li_chen")
     ap.add_argument(
         "--crosspoints",
         choices=("foot", "particle"),

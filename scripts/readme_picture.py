@@ -15,7 +15,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import exit_on_interrupt, run, script_parser
+from scripts._support import exit_on_interrupt, output_file, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -34,7 +34,9 @@ WORLDS = (
 
 def main(argv: list[str] | None = None) -> int:
     p = script_parser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", type=Path, default=Path("docs/readme.png"), help="PNG written here")
+    p.add_argument(
+        "--out", type=output_file, default=Path("docs/readme.png"), help="PNG written here"
+    )
     p.add_argument("--width", type=int, default=560, help="each picture's long side, px")
     args = p.parse_args(argv)
     images, captions = [], []

@@ -12,7 +12,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -50,7 +50,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
         "--costs", default=followers.OWN, help=f"cost modes: {', '.join(COSTS)} or {followers.OWN}"
     )
     p.add_argument("--baseline", type=Path, help="an earlier run's runs.csv to compare against")
-    p.add_argument("--out", type=Path, default=Path("runs/study_followers"))
+    p.add_argument("--out", type=output_dir, default=Path("runs/study_followers"))
     p.add_argument("--quick", action="store_true", help="smoke run: moving_1, one seed")
     add_parallel_arguments(p, workers=2)
     a = p.parse_args(argv)

@@ -10,7 +10,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser, seconds
 
 exit_on_interrupt(__name__)
 
@@ -51,7 +51,7 @@ def study_main(argv: list[str] | None = None) -> int:
         "--quick", action="store_true", help="smoke run: one seed, the leader, one Fig. 10 world"
     )
     ap.add_argument("--fig10-seeds", type=count(), default=1)
-    ap.add_argument("--out", type=Path, default=Path("runs/study_fuzzy"))
+    ap.add_argument("--out", type=output_dir, default=Path("runs/study_fuzzy"))
     add_parallel_arguments(ap)
     args = ap.parse_args(argv)
     if args.quick:

@@ -16,7 +16,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seeds", type=count(), default=20)
     p.add_argument("--worlds", nargs="+", choices=hybrid.WORLDS, default=list(hybrid.WORLDS))
     p.add_argument("--variants", nargs="+", choices=hybrid.VARIANTS, default=list(hybrid.VARIANTS))
-    p.add_argument("--out", type=Path, default=Path("runs/study_hybrid"))
+    p.add_argument("--out", type=output_dir, default=Path("runs/study_hybrid"))
     p.add_argument("--quick", action="store_true", help="smoke run: one short seed per cell")
     p.add_argument("--report", action="store_true", help="only re-make table.md from runs.csv")
     p.add_argument("--sweep", action="store_true", help="the fault sweep (sweep_table.md)")

@@ -14,7 +14,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
         " global on the sensed obstacle memory)",
     )
     p.add_argument("--planners", help="comma-separated subset of opso,gpso,gpso_inertia,dpso")
-    p.add_argument("--out", type=Path, default=Path("runs/study_planners"))
+    p.add_argument("--out", type=output_dir, default=Path("runs/study_planners"))
     p.add_argument(
         "--quick", action="store_true", help="smoke run: static_simple, one seed, no sweep/panels"
     )

@@ -12,7 +12,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, script_parser, seconds
+from scripts._support import count, exit_on_interrupt, output_dir, script_parser, seconds
 from scripts._support import run as run_script
 
 exit_on_interrupt(__name__)
@@ -63,7 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument(
         "--noise-duration", type=seconds(), default=10.0, help="noise study world length [s]"
     )
-    ap.add_argument("--out", type=Path, default=Path("runs/study_pso_tuning"))
+    ap.add_argument("--out", type=output_dir, default=Path("runs/study_pso_tuning"))
     ap.add_argument("--quick", action="store_true", help="smoke run: tiny budgets, 3 s worlds")
     add_parallel_arguments(ap, workers=2)
     return ap

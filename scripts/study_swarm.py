@@ -13,7 +13,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser, seconds
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser, seconds
 
 exit_on_interrupt(__name__)
 
@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--duration", type=seconds(), help="run the figure and table runs exactly this long (s)"
     )
-    p.add_argument("--out", type=Path, default=Path("runs/study_swarm"))
+    p.add_argument("--out", type=output_dir, default=Path("runs/study_swarm"))
     quick = f"smoke run: one seed, every run {QUICK_DURATION_S:g} s long"
     p.add_argument("--quick", action="store_true", help=quick)
     a = p.parse_args(argv)

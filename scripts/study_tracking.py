@@ -11,7 +11,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -27,7 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = script_parser(description=__doc__.splitlines()[0])
     ap.add_argument("world", nargs="?", default=str(REPO / "worlds" / "li_chen_2005_torque.yaml"))
     ap.add_argument("--seeds", type=count(), default=10, help="seeds per controller and condition")
-    ap.add_argument("--out", default="runs/study_tracking", help="output directory")
+    ap.add_argument(
+        "--out", type=output_dir, default="runs/study_tracking", help="output directory"
+    )
     ap.add_argument("--controllers", nargs="+", choices=tuple(tracking.CONTROLLERS),
                     default=tuple(tracking.CONTROLLERS))  # fmt: skip
     ap.add_argument("--conditions", nargs="+", choices=tracking.CONDITIONS,

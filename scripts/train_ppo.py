@@ -17,7 +17,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import count, exit_on_interrupt, run, script_parser
+from scripts._support import count, exit_on_interrupt, output_dir, run, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -35,7 +35,7 @@ def parse(argv: list[str] | None) -> argparse.Namespace:
     )
     parser.add_argument("--episodes", type=count(), default=20, help="evaluation episodes")
     parser.add_argument("--seed", type=int, default=0, help="training seed")
-    parser.add_argument("--out", type=Path, default=None, help="output folder")
+    parser.add_argument("--out", type=output_dir, default=None, help="output folder")
     parser.add_argument(
         "--random-start-goal",
         action="store_true",

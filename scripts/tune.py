@@ -16,7 +16,7 @@ import sys
 
 # Before anything slow: Ctrl-C / SIGTERM exit 130 with one line, also while modules import.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from scripts._support import exit_on_interrupt, run, say, script_parser
+from scripts._support import exit_on_interrupt, output_dir, run, say, script_parser
 
 exit_on_interrupt(__name__)
 
@@ -55,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     p.add_argument("tuning", nargs="?", help="tuning YAML file (e.g. worlds/tuning/avoidance.yaml)")
     p.add_argument("--resume", type=Path, help="continue the run saved in this directory")
-    p.add_argument("--out", type=Path, help="output directory (default runs/tune/<name>)")
+    p.add_argument("--out", type=output_dir, help="output directory (default runs/tune/<name>)")
     p.add_argument(
         "--quick", action="store_true", help="smoke run: 4 particles, 1 iteration, a 3 s world"
     )

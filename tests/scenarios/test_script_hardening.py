@@ -180,3 +180,26 @@ def test_a_signal_stops_a_serial_study_after_the_run_it_ended(tmp_path):
     )
     assert code == 130, err
     assert "Traceback" not in err and "interrupted" in err
+
+
+FOLDER_OUTS = ["study_fuzzy", "tune", "study_hybrid", "study_planners", "train_ppo",
+               "study_followers", "study_tracking", "plan_li_chen", "study_swarm",
+               "study_pso_tuning"]  # fmt: skip
+FILE_OUTS = ["compare_engines", "readme_picture"]
+
+
+@pytest.mark.parametrize("script", FOLDER_OUTS + FILE_OUTS)
+def test_an_out_of_the_wrong_kind_is_one_line_and_exit_2_before_any_work(script, capsys, tmp_path):
+    """--out naming a file where a folder is written (or a folder where a file is) was a
+    FileExistsError / IsADirectoryError traceback after the runs."""
+    wrong = tmp_path / "taken"
+    if script in FILE_OUTS:
+        wrong.mkdir()
+    else:
+        wrong.write_text("a file the user keeps\n")
+    with pytest.raises(SystemExit) as caught:
+        _main(script)(["--out", str(wrong)])
+    assert caught.value.code == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "--out" in lines[0] and "Traceback" not in lines[0], lines
+    assert wrong.is_dir() if script in FILE_OUTS else wrong.read_text() == "a file the user keeps\n"
