@@ -20,3 +20,12 @@ def die_on_two(x: int) -> int:
     if x == 2:
         os._exit(3)  # a worker that dies, as a segfaulting simulation would
     return x
+
+
+def note_pid_and_sleep(folder: str) -> None:
+    """Write this worker's pid into ``folder``, then sit for a minute (a long simulation)."""
+    import time
+    from pathlib import Path
+
+    (Path(folder) / str(os.getpid())).touch()
+    time.sleep(60)

@@ -94,8 +94,11 @@ def _guarded(fn: Callable[[Any], Any], task: Any) -> _Outcome:
 
 
 def _ignore_sigint() -> None:
-    """Pool workers leave Ctrl-C to the caller (a tuner finishes its iteration, then stops)."""
+    """Pool workers leave Ctrl-C to the caller (a tuner finishes its iteration, then stops);
+    a SIGTERM sent to the whole group ends a worker outright (not the caller's handler, which a
+    forked worker inherits and which would only end its current run early)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def available_cores() -> int:
@@ -205,10 +208,22 @@ def _run_pool(fn: Callable, tasks: Sequence, n: int, counter: RunCounter) -> lis
                     outcomes[index[future]] = _Outcome(None, _Raised(detail, ""))
                 counter.advance()
     except BaseException:
+        workers = list((getattr(pool, "_processes", None) or {}).values())  # gone after shutdown
         pool.shutdown(wait=False, cancel_futures=True)
+        _stop_workers(workers)
         raise
     pool.shutdown(wait=True)
     return outcomes  # type: ignore[return-value]
+
+
+def _stop_workers(workers: list[Any]) -> None:
+    """Terminate a pool's worker processes (the pool's own list: no public API before Python
+    3.14): on Ctrl-C / SIGTERM the caller stops now, and a worker's run in progress (minutes,
+    for a trapped robot) and the tasks queued to it would otherwise go on after the script has
+    exited. Workers write nothing; results come back to the caller, which keeps its own."""
+    for process in workers:
+        if process.is_alive():
+            process.terminate()
 
 
 def _run_ray(

@@ -124,3 +124,50 @@ def test_a_run_that_caught_an_interrupt_stops_a_serial_evaluation():
         evaluate(task, [0, 1, 2, 3], backend="serial")
     assert ran == [0, 1]
     assert evaluate(task, [2, 3], backend="serial") == [2, 3]
+
+
+def test_an_interrupted_process_pool_leaves_no_worker_running(tmp_path):
+    """Ctrl-C in the caller ends the evaluation now: the workers' runs in progress and the
+    tasks queued to them do not go on after the script has exited (they did, for minutes)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    from tests.helpers import default_sigint
+
+    program = (
+        "import sys\nfrom lfbullet.system.parallel import evaluate\n"
+        "from tests.tasks import note_pid_and_sleep\n"
+        "try:\n"
+        f"    evaluate(note_pid_and_sleep, [{str(tmp_path)!r}] * 6, backend='process', workers=2)\n"
+        "except KeyboardInterrupt:\n    sys.exit(130)\n"
+    )
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    caller = subprocess.Popen(
+        [sys.executable, "-c", program], cwd=repo, preexec_fn=default_sigint,
+        env={**os.environ, "PYTHONPATH": repo},
+    )  # fmt: skip
+    for _ in range(600):  # both workers started their task
+        if len(list(tmp_path.iterdir())) == 2:
+            break
+        time.sleep(0.1)
+    workers = [int(p.name) for p in tmp_path.iterdir()]
+    assert len(workers) == 2
+    caller.send_signal(signal.SIGINT)
+    assert caller.wait(timeout=60) == 130
+
+    def alive(pid: int) -> bool:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"  # a zombie is gone
+
+    for _ in range(100):
+        if not any(alive(pid) for pid in workers):
+            break
+        time.sleep(0.1)
+    assert not any(alive(pid) for pid in workers)
