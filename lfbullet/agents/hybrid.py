@@ -301,9 +301,7 @@ class HybridFormation(Agent):
         p = self.params
         d, r = p.law.d_m, self.context.geometry.body_radius_m
         point = pose.xy + d * heading(np.array(pose.yaw))
-        self._track.append((t, float(pose.x), float(pose.y)))
-        while self._track and self._track[0][0] < t - p.stuck_s - 1e-9:
-            self._track.pop(0)
+        self._note_track(t, pose)
         if self._detour is not None:
             waypoint, until = self._detour
             if t > until:
@@ -387,9 +385,7 @@ class HybridFormation(Agent):
                 away = away / max(float(np.hypot(*away)), 1e-9)
                 target = self._bodies[k] + clearance * away
         point = pose.xy + d * heading(np.array(pose.yaw))
-        self._track.append((t, float(pose.x), float(pose.y)))
-        while self._track and self._track[0][0] < t - p.stuck_s - 1e-9:
-            self._track.pop(0)
+        self._note_track(t, pose)
         if self._detour is not None:
             waypoint, until = self._detour
             if t > until:
@@ -416,6 +412,12 @@ class HybridFormation(Agent):
             if way is not None:
                 return way, np.zeros(2)
         return target, np.asarray(velocity, dtype=float)
+
+    def _note_track(self, t: float, pose: Pose2D) -> None:
+        """Keep the last ``stuck_s`` of own positions: what the held-still test reads."""
+        self._track.append((t, float(pose.x), float(pose.y)))
+        while self._track and self._track[0][0] < t - self.params.stuck_s - 1e-9:
+            self._track.pop(0)
 
     def _start_orbit(self, point: np.ndarray, clearance: float, until: float) -> np.ndarray | None:
         """When a stalled mate's body is what holds this follower (within ``clearance`` + 5 cm
