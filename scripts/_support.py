@@ -121,7 +121,7 @@ def _usage_errors() -> tuple[type[BaseException], ...]:
     errors: list[type[BaseException]] = []
     for module, name in (
         ("lfbullet.world.errors", "WorldError"),
-        ("lfbullet.system.parallel", "RayClusterError"),
+        ("lfbullet.system.ray_cluster", "RayClusterError"),
         ("lfbullet.system.run_lock", "RunDirBusy"),
     ):
         loaded = sys.modules.get(module)

@@ -25,7 +25,8 @@ import signal
 from pathlib import Path
 from types import FrameType
 
-from lfbullet.system.parallel import RayClusterError, add_parallel_arguments, resolve_workers
+from lfbullet.system.parallel import add_parallel_arguments, resolve_workers
+from lfbullet.system.ray_cluster import RayClusterError
 from lfbullet.system.run_lock import RunDirBusy
 from lfbullet.tuning.run import TuningFailed, run_tuning
 from lfbullet.tuning.session import finish_run, interrupted_line, open_run

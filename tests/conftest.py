@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from lfbullet.system.parallel import start_local_ray
+from lfbullet.system.ray_cluster import start_local_ray
 
 # Tests never attach to a Ray cluster they did not start: --backend ray in a test (and in the
 # scripts it runs) starts a private local instance even where RAY_ADDRESS names a cluster.

@@ -25,7 +25,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from lfbullet.system.parallel import start_local_ray
+from lfbullet.system.ray_cluster import start_local_ray
 from lfbullet.tuning.checkpoint import CHECKPOINT
 from lfbullet.tuning.run import run_tuning
 from lfbullet.tuning.spec import Tuning, load_tuning, short_world

@@ -11,14 +11,9 @@ import sys
 
 import pytest
 
-from lfbullet.system import parallel
-from lfbullet.system.parallel import (
-    RayClusterError,
-    add_parallel_arguments,
-    check_ray_nodes,
-    evaluate,
-    start_local_ray,
-)
+from lfbullet.system import ray_cluster
+from lfbullet.system.parallel import add_parallel_arguments, evaluate
+from lfbullet.system.ray_cluster import RayClusterError, check_ray_nodes, start_local_ray
 from tests.tasks import square
 
 ray = pytest.importorskip("ray", reason="the ray extra is part of the test extra")
@@ -71,7 +66,7 @@ def test_without_an_address_evaluate_starts_a_private_instance(fake_init, no_add
 def test_a_named_cluster_is_joined_with_lfbullet_shipped_or_refused_in_one_line(
     fake_init, no_address, address, monkeypatch
 ):
-    monkeypatch.setattr(parallel, "_unreachable", lambda address: "")  # something answers
+    monkeypatch.setattr(ray_cluster, "_unreachable", lambda address: "")  # something answers
     os.environ["RAY_ADDRESS"] = address
     with pytest.raises(RayClusterError) as caught:
         evaluate(square, [1, 2], backend="ray", workers=1)
@@ -88,7 +83,7 @@ def test_the_ray_address_option_names_the_cluster_for_every_evaluation(no_addres
     add_parallel_arguments(parser)
     args = parser.parse_args(["--backend", "ray", "--ray-address", "ray://head:10001"])
     assert args.ray_address == "ray://head:10001"
-    assert parallel.ray_address() == "ray://head:10001"
+    assert ray_cluster.ray_address() == "ray://head:10001"
     for bad in ("", "   ", "ray://head\n:1"):
         with pytest.raises(SystemExit):
             parser.parse_args(["--ray-address", bad])
@@ -96,7 +91,7 @@ def test_the_ray_address_option_names_the_cluster_for_every_evaluation(no_addres
 
 def test_an_empty_variable_means_no_cluster(no_address):
     os.environ["RAY_ADDRESS"] = "  "
-    assert parallel.ray_address() is None
+    assert ray_cluster.ray_address() is None
 
 
 def test_a_node_that_cannot_import_the_evaluation_is_named_before_any_work(local_ray, tmp_path):
