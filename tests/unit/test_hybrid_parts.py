@@ -340,7 +340,8 @@ def test_silence_is_not_taken_for_a_stall_and_a_heard_mate_counts_again():
 
 def _follower():
     from lfbullet.agents.base import AgentContext
-    from lfbullet.agents.hybrid import HybridFormation, HybridParams
+    from lfbullet.agents.hybrid import HybridFormation
+    from lfbullet.agents.hybrid_params import HybridParams
 
     context = AgentContext(
         "r3",
