@@ -164,8 +164,14 @@ class HybridFormation(Agent):
             if self._detour is not None:
                 mode = "detour"
         if twist.v == 0.0 and twist.omega == 0.0 and mode in ("lead", "field"):
-            mode = "at_goal"
-        broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps)
+            # Stopped at its target — for a leader only if that is the goal: a leader that
+            # reached a waypoint round a stalled body, or that the barrier holds, still leads
+            # (it flickered lead / at_goal, dozens of mode changes).
+            goal = self.context.goal
+            assert goal is not None
+            near = math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= self.context.goal_tolerance
+            mode = "at_goal" if mode == "field" or near else mode
+        broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps, obs.t)
         self._last_u = _point_velocity(pose, twist, p.law.d_m)
         command = twist_to_wheels(twist, self.context.geometry)
         stats = {"iterations": iterations} if iterations else {}
@@ -211,7 +217,7 @@ class HybridFormation(Agent):
         lag = float(np.mean(lags)) if lags else 0.0
         wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
         target = goal
-        if self.params.detour and not self.team.told_failed:
+        if self.params.detour and not self.team.counted_failed():
             target = self._lead_round(pose, t, goal)
         twist = self._field(pose, target, wait)
         return self._safe(pose, twist.v, twist.omega, self.gains.speed_mps, t)
@@ -259,7 +265,7 @@ class HybridFormation(Agent):
         )
         extra = None
         limit = p.follower_speed_mps
-        if p.strategy == "hybrid" and p.detour and not self.team.told_failed:
+        if p.strategy == "hybrid" and p.detour and not self.team.counted_failed():
             target, velocity = self._free_target(pose, target, velocity, t)
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)

@@ -143,6 +143,10 @@ class TeamRadio:
         self._own: TeamMessage | None = None
         self.radio = RadioWarnings("hybrid_formation")
         self.told_failed = False  # a heard mate counts this robot stalled (never claims then)
+        self.own_stalled = False  # its own pose has not followed its commands (motors gone)
+        self._own_anchor: tuple[float, float, float] | None = None  # (x, y, since t)
+        self._own_stall_xy = (0.0, 0.0)
+        self._deaf = False  # heard nobody while on the virtual leader (an outage)
         self._elected: str | None = None  # whom this robot's election chose, until it claims
         self._elected_t = -math.inf
         self._heard_since = -math.inf  # since when it hears at least one mate (after silence)
@@ -151,13 +155,44 @@ class TeamRadio:
 
     # -- radio ---------------------------------------------------------------------------
     def broadcast(
-        self, pose: Pose2D, twist: Twist, slot: tuple[float, float], cruise: float
+        self,
+        pose: Pose2D,
+        twist: Twist,
+        slot: tuple[float, float],
+        cruise: float,
+        t: float | None = None,
     ) -> TeamMessage:
         """The message this robot sends (remembered: the election uses it for this robot).
-        ``failed`` lists the mates it counts stalled (a silent one cannot hear it anyway)."""
-        failed = tuple(sorted(n for n, m in self.mates.items() if m.stalled))
+        ``failed`` lists the mates it counts stalled (a silent one cannot hear it anyway), and
+        itself once its own pose has not followed its commands (:meth:`_watch_self`, when
+        ``t`` is given)."""
+        if t is not None and self.params.detect_failures:
+            self._watch_self(pose, twist, t)
+        stalled = [n for n, m in self.mates.items() if m.stalled]
+        failed = tuple(sorted([*stalled, self.name] if self.own_stalled else stalled))
         self._own = TeamMessage(pose, twist, (slot[0], slot[1]), cruise, self.leader, failed)
         return self._own
+
+    def _watch_self(self, pose: Pose2D, twist: Twist, t: float) -> None:
+        """The stall test a mate applies to this robot (:meth:`_watch`), on its own pose: a
+        robot commanding at least ``stall_speed_mps`` whose pose moved less than ``stall_m``
+        over ``stall_s`` knows its motors are gone — it does not wait for the radio to tell
+        it, which it cannot while the radio is out. Kept until it moved ``recover_m``."""
+        p = self.params
+        if self.own_stalled:
+            moved = math.hypot(pose.x - self._own_stall_xy[0], pose.y - self._own_stall_xy[1])
+            if moved > p.recover_m:
+                self.own_stalled, self._own_anchor = False, None
+            return
+        anchor = self._own_anchor
+        if anchor is None or math.hypot(pose.x - anchor[0], pose.y - anchor[1]) > p.stall_m:
+            anchor = (pose.x, pose.y, t)
+        if abs(twist.v) < p.stall_speed_mps:
+            anchor = (anchor[0], anchor[1], t)  # not commanded to move: no evidence
+        self._own_anchor = anchor
+        if t - anchor[2] > p.stall_s + 1e-9:
+            self.own_stalled, self._own_stall_xy = True, (pose.x, pose.y)
+            self.events.append((t, "own motors stalled"))
 
     def hear(self, inbox: tuple[Message, ...], t: float) -> None:
         p = self.params
@@ -187,6 +222,8 @@ class TeamRadio:
             if abs(twist.v) < p.stall_speed_mps:
                 mate.anchor_t = message.sent_t  # not commanded to move: no evidence of a stall
             told = told or self.name in payload.failed
+            if message.sender in payload.failed and not mate.stalled:  # it knows it stalled
+                mate.stalled, mate.stall_xy = True, (pose.x, pose.y)
         if inbox:
             self.told_failed = told
 
@@ -216,6 +253,7 @@ class TeamRadio:
         heard = [n for n, m in self.mates.items() if not self._silent(m, t)]
         if not heard:
             self._heard_since = math.inf
+            self._deaf = self._deaf or self.virtual is not None
         elif self._heard_since == math.inf or self._heard_since == -math.inf:
             self._heard_since = t
         if not self._started:
@@ -227,7 +265,9 @@ class TeamRadio:
             n for n in heard if self.mates[n].claim == n and not self.mates[n].failed
         )
         if self.leader == self.name:
-            if self.told_failed and self.params.detect_failures:
+            if self.own_stalled:
+                self._stand_down(t, claimants, "own motors stalled")
+            elif self.told_failed and self.params.detect_failures:
                 self._stand_down(t, claimants, "counted failed")
             elif claimants and claimants[0] < self.name:
                 self._stand_down(t, claimants, f"bully: {claimants[0]} outranks")
@@ -249,7 +289,7 @@ class TeamRadio:
             self.events.append((t, f"follows {leader}"))
         elif self.leader is not None and self.leader != leader:
             self.events.append((t, f"follows {leader} (was {self.leader})"))
-        self.leader, self.virtual, self._elected = leader, None, None
+        self.leader, self.virtual, self._elected, self._deaf = leader, None, None, False
 
     def _stand_down(self, t: float, claimants: list[str], why: str) -> None:
         self.events.append((t, f"stood down ({why})"))
@@ -261,15 +301,18 @@ class TeamRadio:
 
     def _virtual_decision(self, t: float, heard: list[str]) -> None:
         """While the virtual leader leads: elect once ``virtual_s`` is over (among the mates
-        heard for ``election_s``); hearing nobody, lead alone once the virtual leader is at the
-        goal."""
+        heard for ``election_s``) — or, after an outage (it heard nobody while on the virtual
+        leader, which has led through the outage already) and nobody claims, as soon as it has
+        heard mates for ``election_s``, so that the team has one leader within a second of the
+        radio returning; hearing nobody, lead alone once the virtual leader is at the goal."""
         p = self.params
-        if t + 1e-9 < self.virtual_since + p.virtual_s:
+        if t + 1e-9 < self.virtual_since + p.virtual_s and not (heard and self._deaf):
             return
         if not heard:
             v = self.virtual
             assert v is not None
-            if math.hypot(self.goal[0] - v.x, self.goal[1] - v.y) <= 0.5 * self.goal_tolerance:
+            at_goal = math.hypot(self.goal[0] - v.x, self.goal[1] - v.y)
+            if at_goal <= 0.5 * self.goal_tolerance and not self.counted_failed():
                 self._claim(t, "alone, the virtual leader is at the goal")
             return
         if t + 1e-9 < self._heard_since + p.election_s:
@@ -280,14 +323,18 @@ class TeamRadio:
             # The elected robot did not claim (the mates' views differed): the smallest live
             # name claims (bully), the same on every robot.
             candidates = [n for n in heard if not self.mates[n].failed]
-            if not self.told_failed:
+            if not self.counted_failed():
                 candidates.append(self.name)
             if candidates and min(candidates) == self.name:
                 self._claim(t, "bully: no claimant")
 
     def _claim(self, t: float, why: str) -> None:
         self.events.append((t, f"leads ({why})"))
-        self.leader, self.virtual, self._elected = self.name, None, None
+        self.leader, self.virtual, self._elected, self._deaf = self.name, None, None, False
+
+    def counted_failed(self) -> bool:
+        """This robot knows, or a heard mate says, that its motors are gone: it never claims."""
+        return self.own_stalled or (self.told_failed and self.params.detect_failures)
 
     def alive(self) -> dict[str, Mate]:
         return {n: m for n, m in self.mates.items() if not m.failed}
@@ -299,7 +346,7 @@ class TeamRadio:
     def _elect(self, t: float, first: bool = False) -> None:
         """The live robot nearest the goal (broadcast poses, ties by name)."""
         candidates = {n: m.pose for n, m in self.alive().items()}
-        if self._own is not None and not (self.told_failed and self.params.detect_failures):
+        if self._own is not None and not self.counted_failed():
             candidates[self.name] = self._own.pose
         if not candidates:
             return
@@ -333,6 +380,7 @@ class TeamRadio:
             self.failed_leader = self.leader
         self.leader, self._elected = None, None
         self.virtual, self.virtual_since = start, t
+        self._deaf = False
         self.virtual_cruise, self.virtual_slot = cruise, slot
         self.events.append((t, f"virtual leader for {self.failed_leader}"))
 

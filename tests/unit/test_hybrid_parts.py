@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -441,3 +442,56 @@ def test_sweep_table_pools_each_kind_of_fault_and_everything():
     assert any(x.startswith("| **all** | hybrid | 3 |") and "| 2/3 |" in x for x in lines)
     blackouts = next(x for x in lines if x.startswith("| **all: blackout of all** | paper_only"))
     assert "| 0/1 |" in blackouts
+
+
+def test_a_leader_held_short_of_the_goal_leads_and_only_at_the_goal_is_at_goal(monkeypatch):
+    """A leader whose command is (0, 0) short of the goal (the barrier holds it, or it stands
+    on a waypoint round a stalled body) still leads: its mode flickered lead / at_goal, 41
+    mode changes in a sweep run (leader stopping at 10 s, seed 0)."""
+    from lfbullet.core.types import EncoderReading, Observation
+
+    agent = _follower()  # alone: it elects itself
+    monkeypatch.setattr(agent, "_lead", lambda pose, t: Twist(0.0, 0.0))
+    enc = EncoderReading(0, 0, 1000)
+    modes = [
+        agent.tick(Observation(t=0.05 * k, dt=0.05, name="r3", role="member", encoders=enc)).mode
+        for k in range(1, 10)
+    ]
+    assert modes[-1] == "lead"
+    agent.context = dataclasses.replace(agent.context, goal=(0.04, 0.0))  # now at the goal
+    out = agent.tick(Observation(t=0.5, dt=0.05, name="r3", role="member", encoders=enc))
+    assert out.mode == "at_goal"
+
+
+@pytest.mark.parametrize("back_s", [3.0, 6.0])  # a blackout shorter and longer than virtual_s
+def test_a_leader_failing_inside_a_blackout_of_everyone_is_replaced_within_a_second(back_s):
+    """Everyone deaf from 1 s; the leader a's motors stop at 1.5 s (it keeps commanding).
+    a finds from its own pose that it stalled and says so in its heartbeat; when the radio is
+    back nobody follows a, and the followers — on the virtual leader through the outage —
+    elect at once instead of starting virtual_s over: one working leader within 1 s of the
+    radio returning, for good (before: they followed a, found it stalled 0.75 s later, went
+    virtual for 3 s more; 0/2 in the unseen check)."""
+    views = _team_views()
+    poses = {"a": (1.0, 0.0), "b": (0.8, 0.2), "c": (0.8, -0.2)}
+    t, dt = 0.0, 0.05
+    leaders: list[tuple[str, ...]] = []
+    while t < back_s + 3.0:
+        radio = not 1.0 <= t < back_s
+        sent = {}
+        for name, view in views.items():
+            pose = Pose2D(*poses[name], 0.0)
+            sent[name] = view.broadcast(pose, Twist(0.07, 0.0), (0.0, 0.0), 0.07, t)
+        for name, view in views.items():
+            inbox = tuple(Message(n, t, m) for n, m in sent.items() if n != name) if radio else ()
+            view.hear(inbox, t + dt)
+            view.update(t + dt)
+        t = round(t + dt, 10)
+        leading = tuple(n for n, v in views.items() if v.leader == n and v.virtual is None)
+        leaders.append(leading)
+        moving = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+        poses = moving if t < 1.5 else {**moving, "a": poses["a"]}
+    assert views["a"].own_stalled
+    first = int(round((back_s + 1.0) / dt))  # 1 s after the radio is back
+    working = [tuple(n for n in row if n != "a") for row in leaders[first - 1 :]]
+    assert all(len(row) == 1 for row in working) and len(set(working)) == 1
+    assert all("a" not in row for row in leaders[int(round(2.5 / dt)) :])
