@@ -14,44 +14,118 @@ from dataclasses import dataclass
 from functools import cache, partial
 from pathlib import Path
 
-from lfbullet.bench.claims_bench import NUMBER, cell
-from lfbullet.bench.doc_claim import REPO, Claim
+from lfbullet.bench.doc_claim import REPO, Claim, numbers
 
 
 @cache
-def study_output(command: tuple[str, ...], output: str) -> str:
-    """The text of ``output`` that ``python <command> --out TMP`` writes (run once a process)."""
+def study_output(command: tuple[str, ...], output: str, out_name: str = "") -> str:
+    """The text of ``output`` that ``python <command> --out TMP[/out_name]`` writes into TMP
+    (run once a process; ``out_name``: for a study whose --out names a file)."""
     with tempfile.TemporaryDirectory() as tmp:
+        target = str(Path(tmp, out_name))
         subprocess.run(
-            [sys.executable, str(REPO / command[0]), *command[1:], "--out", tmp],
+            [sys.executable, str(REPO / command[0]), *command[1:], "--out", target],
             check=True,
             stdout=subprocess.DEVNULL,
         )
         return (Path(tmp) / output).read_text(encoding="utf-8")
 
 
-def table_value(text: str, heading: str, key: tuple[str, ...], column: str) -> float:
-    """The first number of the cell in column ``column`` (its header) of the row whose first
-    cells are ``key``, in the first markdown table after the line ``heading``."""
+def study_outputs(command: tuple[str, ...], output: str, out_name: str = "") -> list[str]:
+    """The texts to read a study's table from: with ``FROM`` set (``check_doc_numbers.py
+    --from DIR ...``), ``output`` of every one of those folders holding it (nothing is run);
+    otherwise the one the command writes (:func:`study_output`)."""
+    if not FROM:
+        return [study_output(command, output, out_name)]
+    found = [(f / output).read_text(encoding="utf-8") for f in FROM if (f / output).is_file()]
+    if not found:
+        raise FileNotFoundError(f"{output}: in none of {', '.join(map(str, FROM))}")
+    return found
+
+
+FROM: list[Path] = []
+"""Study output folders to read instead of re-running the studies (``--from``)."""
+
+
+def markdown_table(text: str, heading: str | None) -> list[list[str]]:
+    """The cells of the first markdown table after the line ``heading`` (None: the text's first
+    table): the header row, then the body rows (the |---| line dropped)."""
     lines = text.splitlines()
-    start = next(i for i, line in enumerate(lines) if line.strip() == heading)
+    start = 0
+    if heading is not None:
+        try:
+            start = next(i for i, line in enumerate(lines) if line.strip() == heading) + 1
+        except StopIteration:
+            raise ValueError(f"no heading {heading!r}") from None
     table = []
-    for line in lines[start + 1 :]:
+    for line in lines[start:]:
         if line.startswith("|"):
             table.append([c.strip() for c in line.strip().strip("|").split("|")])
         elif table:
             break
-    header = table[0]
-    for row in table[2:]:
+    if not table:
+        raise ValueError(f"no table after {heading!r}")
+    return [table[0], *table[2:]]
+
+
+def table_value(
+    text: str, heading: str | None, key: tuple[str, ...], column: str | int, part: int = 0
+) -> float:
+    """The ``part``-th number (0: the first) of the cell in column ``column`` (its header, or
+    its 0-based position where two headers read alike) of the row whose first cells are
+    ``key``, in the first markdown table after the line ``heading`` (None: the first table)."""
+    header, *rows = markdown_table(text, heading)
+    index = column if isinstance(column, int) else header.index(column)
+    for row in rows:
         if tuple(row[: len(key)]) == key:
-            match = re.search(NUMBER, row[header.index(column)])
-            return float(match.group(1)) if match else float("nan")
+            found = numbers(row[index])
+            return found[part] if len(found) > part else float("nan")
     raise ValueError(f"{heading}: no row {key}")
 
 
 @dataclass(frozen=True)
+class Mismatch:
+    row: str
+    column: str
+    doc: str
+    study: str
+
+
+def compare_tables(
+    doc_text: str,
+    doc_heading: str,
+    study_text: str,
+    study_heading: str | None,
+    tolerance: float = 0.0,
+) -> tuple[int, list[Mismatch]]:
+    """Every cell of a doc table against the study table's cell of the same row (its first
+    cell) and column (its header): (cells compared, the cells whose numbers differ by more
+    than ``tolerance``). A row or column the study table lacks is a mismatch; the doc's
+    parenthesised paper figures are compared too (the study writes them beside ours)."""
+    doc_header, *doc_rows = markdown_table(doc_text, doc_heading)
+    study_header, *study_rows = markdown_table(study_text, study_heading)
+    by_key = {row[0]: row for row in study_rows}
+    compared, bad = 0, []
+    for row in doc_rows:
+        for column, value in zip(doc_header[1:], row[1:], strict=False):
+            if not numbers(value):
+                continue
+            compared += 1
+            other = by_key.get(row[0])
+            if other is None or column not in study_header:
+                bad.append(Mismatch(row[0], column, value, "(not in the study's table)"))
+                continue
+            theirs = other[study_header.index(column)]
+            a, b = numbers(value), numbers(theirs)
+            if len(a) != len(b) or any(abs(x - y) > tolerance for x, y in zip(a, b, strict=True)):
+                bad.append(Mismatch(row[0], column, value, theirs))
+    return compared, bad
+
+
+@dataclass(frozen=True)
 class DocTable:
-    """A doc's result table and the study table it copies."""
+    """A doc's result table and the study table it copies (``output``: the file the command
+    writes into its ``--out`` folder; a ``.md`` beside a ``.csv`` when ``--out`` names the CSV)."""
 
     name: str
     doc: str
@@ -59,24 +133,60 @@ class DocTable:
     doc_columns: tuple[str, ...]  # the doc table's header cells
     command: tuple[str, ...]  # scripts/X.py and its arguments (the doc's command, without --out)
     output: str
-    output_heading: str
+    output_heading: str | None
     tolerance: float
+    out_name: str = ""  # --out TMP/out_name (a study whose --out is a file)
 
-    def claim(self, key: tuple[str, ...], column: str) -> Claim:
+    def claim(
+        self,
+        key: tuple[str, ...],
+        column: str | int,
+        part: int = 0,
+        study_key: tuple[str, ...] | None = None,
+        study_column: str | int | None = None,
+        tolerance: float | None = None,
+        what: str = "",
+        study_part: int | None = None,
+    ) -> Claim:
+        """The ``part``-th number of the doc's cell (``key``, ``column``) against the
+        ``study_part``-th of the study's (``study_key``, ``study_column``; by default the
+        same)."""
         text = " ".join(str(p) for p in ("python", *self.command))
+        index = column if isinstance(column, int) else self.doc_columns.index(column)
+        label = self.doc_columns[index] or "value"
         return Claim(
-            f"{self.name}: {' '.join(key)}: {column}",
+            f"{self.name}: {' '.join(key)}: {label}{what}",
             self.doc,
-            cell(key, self.doc_columns.index(column), after=self.doc_heading),
+            cell_text(key, index, after=self.doc_heading),
             text,
-            partial(_measure, self, key, column),
-            tolerance=self.tolerance,
+            partial(
+                _measure,
+                self,
+                study_key or key,
+                column if study_column is None else study_column,
+                part,
+            ),
+            tolerance=self.tolerance if tolerance is None else tolerance,
+            part=part,
         )
 
 
-def _measure(table: DocTable, key: tuple[str, ...], column: str) -> float:
-    text = study_output(table.command, table.output)
-    return table_value(text, table.output_heading, key, column)
+def cell_text(key: tuple[str, ...], column: int, after: str = "") -> str:
+    """Pattern whose one group is the whole text of cell ``column`` (0-based) of the markdown
+    row whose first cells are ``key``, after the text ``after``."""
+    head = re.escape(after) + ".*?" if after else ""
+    row = r"\| " + r" \| ".join(re.escape(k) for k in key) + r" \|"
+    return head + row + r"[^|]*\|" * (column - len(key)) + r"([^|]*)\|"
+
+
+def _measure(table: DocTable, key: tuple[str, ...], column: str | int, part: int = 0) -> float:
+    texts = study_outputs(table.command, table.output, table.out_name)
+    for text in texts[:-1]:  # --from: the first folder whose table has the row
+        try:
+            return table_value(text, table.output_heading, key, column, part)
+        except ValueError:
+            continue
+    return table_value(texts[-1], table.output_heading, key, column, part)
 
 
 PLANNERS = ("opso", "gpso", "gpso_inertia", "dpso")

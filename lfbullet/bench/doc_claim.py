@@ -13,6 +13,13 @@ import numpy as np
 from lfbullet.system.files import DATA_ROOT
 
 REPO = DATA_ROOT
+CELL_NUMBER = r"([-+]?[0-9][0-9,]*(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?)"
+
+
+def numbers(text: str) -> list[float]:
+    """Every number in ``text`` in order ("−" read as a minus sign, "224,301" as one number)."""
+    plain = text.replace("−", "-")
+    return [float(m.replace(",", "")) for m in re.findall(CELL_NUMBER, plain)]
 
 
 @dataclass(frozen=True)
@@ -20,7 +27,9 @@ class Claim:
     """One number in a doc: where (``doc``, ``pattern`` with one group), what produced it
     (``command``), how to re-measure it (``measure``, returning the value; a pattern with two
     groups reads a range such as ``8–9``, stated as its middle) and its spread:
-    ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor])."""
+    ``tolerance`` (absolute) or ``factor`` (the re-run within [doc / factor, doc × factor]).
+    With ``part``, the pattern's one group is a whole table cell such as ``3 / 2 / 2`` and the
+    number stated is its ``part``-th (0-based)."""
 
     name: str
     doc: str
@@ -30,6 +39,7 @@ class Claim:
     tolerance: float | None = None
     factor: float | None = None
     cheap: bool = False
+    part: int | None = None
 
     def stated(self, root: Path = REPO) -> float:
         """The number as the doc states it now (ValueError when the doc no longer says it)."""
@@ -37,6 +47,11 @@ class Claim:
         match = re.search(self.pattern, text)
         if match is None:
             raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
+        if self.part is not None:
+            found = numbers(match.group(1))
+            if len(found) <= self.part:
+                raise ValueError(f"{self.doc}: {self.name}: the cell has no number {self.part}")
+            return found[self.part]
         return float(np.mean([float(g) for g in match.groups()]))  # a range "8–9": its middle
 
     def holds(self, stated: float, measured: float) -> bool:
@@ -53,6 +68,8 @@ class Check:
     claim: Claim
     stated: float
     measured: float
+    skipped: str = ""
+    """Why the claim was not re-measured (an optional package its command needs is missing)."""
 
     @property
     def ok(self) -> bool:
@@ -64,6 +81,11 @@ class Check:
             if self.claim.factor is not None
             else f"within ±{self.claim.tolerance:g}"
         )
+        if self.skipped:
+            return (
+                f"{'skipped':8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, "
+                f"not re-run: {self.skipped} ({self.claim.command})"
+            )
         verdict = "ok" if self.ok else "DRIFTED"
         return (
             f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, re-run "
@@ -72,4 +94,11 @@ class Check:
 
 
 def check(claim: Claim, root: Path = REPO) -> Check:
-    return Check(claim, claim.stated(root), claim.measure())
+    """Re-measure ``claim``; a measurement whose optional package is not installed (the bench,
+    rl-train or video extra) is skipped, not failed."""
+    stated = claim.stated(root)
+    try:
+        measured = claim.measure()
+    except ModuleNotFoundError as missing:
+        return Check(claim, stated, float("nan"), f"needs {missing.name}")
+    return Check(claim, stated, measured)

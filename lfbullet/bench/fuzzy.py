@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -81,33 +82,60 @@ def _best_us(call, inputs, repeats: int) -> float:
     return best * 1e6
 
 
-def run(quick: bool) -> str:
+@dataclass(frozen=True)
+class FuzzyFigures:
+    """One run of the comparison: the grid's side, the largest output difference on it, and
+    µs per evaluation (CPU time) of ours and scikit-fuzzy's, single and in a batch."""
+
+    side: int
+    error: float
+    ours_single: float
+    skf_single: float
+    ours_batch: float
+    skf_batch: float
+
+
+def measure(quick: bool) -> FuzzyFigures:
     controller = FuzzyController()
     sim, sim_single = skfuzzy_equivalent(controller), skfuzzy_equivalent(controller)
-    e_d, e_theta = input_grid(controller)
+    side = 20 if quick else 50  # quick: a 20×20 grid, scikit-fuzzy's batch timed once
+    e_d, e_theta = input_grid(controller, side)
+    t0 = time.process_time()
     v_ref, omega_ref = skfuzzy_outputs(sim, e_d, e_theta)
+    skf_batch = (time.process_time() - t0) / e_d.size * 1e6
     v, omega = controller(e_d, e_theta)
     error = max(np.abs(v - v_ref).max(), np.abs(omega - omega_ref).max())
 
-    singles = list(zip(e_d[::50].tolist(), e_theta[::50].tolist(), strict=True))  # 50 inputs
-    rounds = 2 if quick else 5
-    ours_single = skf_single = ours_batch = skf_batch = np.inf
+    step = max(1, e_d.size // 50)
+    singles = list(zip(e_d[::step].tolist(), e_theta[::step].tolist(), strict=True))[:50]
+    rounds = 1 if quick else 5
+    ours_single = skf_single = ours_batch = np.inf
     for _ in range(rounds):  # interleaved: load from other processes hits both sides alike
         ours_single = min(ours_single, _best_us(controller, singles * 20, 3))
         skf_single = min(
-            skf_single, _best_us(lambda a, b: skfuzzy_outputs(sim_single, a, b), singles, 1)
+            skf_single,
+            _best_us(
+                lambda a, b: skfuzzy_outputs(sim_single, a, b), singles[:: 5 if quick else 1], 1
+            ),
         )
         t0 = time.process_time()
         controller(e_d, e_theta)
         ours_batch = min(ours_batch, (time.process_time() - t0) / e_d.size * 1e6)
-        if not quick or skf_batch == np.inf:
+        if not quick:
             t0 = time.process_time()
             skfuzzy_outputs(sim, e_d, e_theta)
             skf_batch = min(skf_batch, (time.process_time() - t0) / e_d.size * 1e6)
 
+    return FuzzyFigures(side, float(error), ours_single, skf_single, ours_batch, skf_batch)
+
+
+def run(quick: bool) -> str:
+    controller = FuzzyController()
+    f = measure(quick)
+    side, error = f.side, f.error
     rows = [
-        ("single evaluation (scalar inputs)", ours_single, skf_single),
-        (f"batch of {e_d.size} (µs per evaluation)", ours_batch, skf_batch),
+        ("single evaluation (scalar inputs)", f.ours_single, f.skf_single),
+        (f"batch of {side * side} (µs per evaluation)", f.ours_batch, f.skf_batch),
     ]
     lines = [
         "## Fuzzy controller vs scikit-fuzzy",
@@ -115,11 +143,11 @@ def run(quick: bool) -> str:
         f"Default untuned controller, {controller.grid.shape[1]}-point output grids, the 9 rules "
         f"of docs/algorithms.md §7; scikit-fuzzy ControlSystemSimulation(cache=False) on the same "
         "terms. "
-        f"Largest |difference| in v or ω on the 50×50 input grid: {error:.1e}.",
+        f"Largest |difference| in v or ω on the {side}×{side} input grid: {error:.1e}.",
         "",
         "| case | lfbullet µs | scikit-fuzzy µs | speed-up |",
         "|---|---:|---:|---:|",
     ]
     lines += [f"| {name} | {a:.1f} | {b:.1f} | {b / a:.0f}× |" for name, a, b in rows]
-    lines.append(f"\nBatch throughput: {1e6 / ours_batch:,.0f} evaluations/s.\n")
+    lines.append(f"\nBatch throughput: {1e6 / f.ours_batch:,.0f} evaluations/s.\n")
     return "\n".join(lines)

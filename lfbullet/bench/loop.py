@@ -64,7 +64,7 @@ def measure(n: int, duration_s: float) -> tuple[float, float]:
 
 
 def run(quick: bool) -> str:
-    duration = 5.0 if quick else 20.0
+    duration = 2.0 if quick else 20.0
     counts = COUNTS[:3] if quick else COUNTS
     rows = [
         "## Full loop vs bare pybullet stepping",

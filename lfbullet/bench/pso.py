@@ -102,7 +102,7 @@ def _timing(d: int, iters: int, repeats: int, have_pyswarms: bool) -> dict[str, 
 
 
 def run(quick: bool) -> str:
-    seeds, iters = (3, 200) if quick else (10, 1000)
+    seeds, iters = (2, 100) if quick else (10, 1000)
     have_pyswarms = installed("pyswarms")
     names = [*VARIANTS, "pyswarms"] if have_pyswarms else list(VARIANTS)
     lines = [
@@ -148,7 +148,7 @@ def run(quick: bool) -> str:
             row += " | ".join(f" {timing[d][name] / timing[d]['pyswarms']:.2f}" for d in (10, 30))
             row += " |"
         lines.append(row)
-    rounds = 2000 if quick else 20000
+    rounds = 500 if quick else 20000
     lines += [
         "",
         f"On-board cost, 30 particles in 2-D, Sphere, best of 5 x {rounds} rounds "

@@ -56,7 +56,7 @@ def measure(variant: str, particles: int, ticks: int) -> tuple[float, float, flo
         timed[with_scan] += time.process_time() - start
     tracemalloc.start()
     peak = 0
-    for k in range(100):
+    for k in range(min(100, ticks)):
         tracemalloc.reset_peak()
         before = tracemalloc.get_traced_memory()[0]
         planner.step(poses[k % 50], scans[k % 50])
@@ -73,7 +73,7 @@ def measure(variant: str, particles: int, ticks: int) -> tuple[float, float, flo
 
 
 def run(quick: bool) -> str:
-    ticks = 200 if quick else 2000
+    ticks = 50 if quick else 2000
     sizes = (30,) if quick else (10, 30, 50)
     rows = [
         "## Route planner per control tick (Tutuko et al. 2019)",

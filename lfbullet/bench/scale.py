@@ -144,14 +144,14 @@ def peak_rss_mb(n: int, duration_s: float, engine: str = "kinematic") -> float:
 def _duration(n: int, side: str, quick: bool) -> float:
     """Sim seconds to time ``side`` at N robots: 20 s at N <= 100 for lfbullet, less as N grows
     (at least one second); IR-SIM gets fewer steps at large N (minutes per second there)."""
-    base = 4.0 if quick else 20.0
+    base = 1.0 if quick else 20.0
     if side == "irsim":
         return max(0.1, min(base, 2.0 * (100.0 / n) ** 2))
     return max(1.0, base * min(1.0, 100.0 / n))
 
 
 def run(quick: bool) -> str:
-    counts = COUNTS[:3] if quick else COUNTS
+    counts = COUNTS[:2] if quick else COUNTS
     have_irsim = installed("irsim")
     rows = [
         "## Scale: kinematic and dynamic engines beside IR-SIM",
@@ -187,7 +187,7 @@ def run(quick: bool) -> str:
             + " |"
         )
     rows.append("")
-    rss_n, rss_s = (100, 60.0) if quick else (1000, 600.0)
+    rss_n, rss_s = (10, 2.0) if quick else (1000, 600.0)
     rows.append(
         f"Peak RSS of one {rss_n}-robot, {rss_s:g} s kinematic run (child process): "
         f"{peak_rss_mb(rss_n, rss_s):.0f} MB."

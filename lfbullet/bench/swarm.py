@@ -53,10 +53,10 @@ def go_to_goal_twin(world: WorldSpec) -> WorldSpec:
     )
 
 
-def agent_us_per_robot_tick(world: WorldSpec) -> float:
+def agent_us_per_robot_tick(world: WorldSpec, repeats: int = REPEATS) -> float:
     """CPU time (µs) of one agent tick, mean over robots: the run's observations are recorded,
     then fed to fresh agents under ``time.process_time`` (robust to a loaded machine), fastest of
-    ``REPEATS`` replays."""
+    ``repeats`` replays."""
     sim = Simulation(world, RunOptions(batch=False))  # each agent's own tick is recorded
     seen: list[list[Observation]] = [[] for _ in sim.agents]
     for agent, log in zip(sim.agents, seen, strict=True):
@@ -67,7 +67,7 @@ def agent_us_per_robot_tick(world: WorldSpec) -> float:
         sim.close()
     ticks = min(len(log) for log in seen)
     best = math.inf
-    for _ in range(REPEATS):  # the fastest replay: the least disturbed by other processes
+    for _ in range(repeats):  # the fastest replay: the least disturbed by other processes
         agents = build_agents(world, RngBank(world.seed))
         start = time.process_time()
         for k in range(ticks):
@@ -105,7 +105,8 @@ def sensor_us_per_robot_tick(n: int, calls: int) -> float:
 
 
 def run(quick: bool) -> str:
-    duration = 3.0 if quick else 10.0
+    duration = 1.0 if quick else 10.0
+    repeats = 1 if quick else REPEATS
     rows = [
         "## Swarm stacks: on-board cost per robot-tick",
         "",
@@ -118,10 +119,10 @@ def run(quick: bool) -> str:
     ]
     for label, name in CASES:
         world = _shortened(load_world(WORLDS / f"{name}.yaml"), duration)
-        ours = agent_us_per_robot_tick(world)
-        base = agent_us_per_robot_tick(go_to_goal_twin(world))
+        ours = agent_us_per_robot_tick(world, repeats)
+        base = agent_us_per_robot_tick(go_to_goal_twin(world), repeats)
         rows.append(f"| {label} | {name} | {ours:.1f} | {base:.1f} | {ours - base:+.1f} |")
     rows += ["", "| range-and-bearing sensor, robots | µs per robot-tick |", "|---:|---:|"]
     for n in (5, 20, 100):
-        rows.append(f"| {n} | {sensor_us_per_robot_tick(n, 200 if quick else 1000):.1f} |")
+        rows.append(f"| {n} | {sensor_us_per_robot_tick(n, 50 if quick else 1000):.1f} |")
     return "\n".join(rows) + "\n"

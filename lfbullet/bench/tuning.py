@@ -9,9 +9,11 @@ shown: on a shared machine the kernel's fair share, not the backend, can bound a
 speed-up (Linux's autogroup scheduling divides the cores between login sessions, so a
 session's two workers may get no more than its one serial process). Every run must end in
 the identical swarm state; the load average before and after is printed because the machine
-may be shared. The simulations keep the setup's 20 s length (``--quick``: 5 s): a parallel
-backend pays a fixed cost per batch of simulations (starting the pool, about 0.1 s), which
-simulations of a fraction of a second, unlike a real tuning's, would let dominate.
+may be shared. The simulations keep the setup's 20 s length: a parallel backend pays a fixed
+cost per batch of simulations (starting the pool, about 0.1 s), which simulations of a fraction
+of a second, unlike a real tuning's, would let dominate. ``--quick`` is a smoke check of the
+serial and pool rows only (4 particles, 2 s simulations, no Ray: starting a Ray instance costs
+more CPU than the whole quick check; tests/unit/test_parallel.py runs the Ray backend).
 """
 
 from __future__ import annotations
@@ -36,11 +38,14 @@ REPEATS = 2
 
 
 def small_tuning(quick: bool) -> Tuning:
-    """The avoidance setup cut down: 8 particles, 2 (quick: 1) iterations, no final
-    selection, its 20 s world (quick: 5 s)."""
+    """The avoidance setup cut down: 8 (quick: 4) particles, 2 (quick: 1) iterations, no final
+    selection, its 20 s world (quick: 2 s)."""
     tuning = load_tuning(SETUP)
-    world = short_world(tuning.world, 5.0) if quick else tuning.world
-    spec = dataclasses.replace(tuning.spec, iterations=1 if quick else 2, final_runs=0)
+    world = short_world(tuning.world, 2.0) if quick else tuning.world
+    spec = dataclasses.replace(
+        tuning.spec, particles=4 if quick else tuning.spec.particles,
+        iterations=1 if quick else 2, final_runs=0,
+    )  # fmt: skip
     return dataclasses.replace(tuning, spec=spec, world=world)
 
 
@@ -73,31 +78,54 @@ def _timed(tuning: Tuning, backend: str, workers: int) -> Timing:
     return Timing(wall, used, outcome.state.evaluations, outcome.state.simulations, state)
 
 
-def run(quick: bool) -> str:
-    import ray
+@dataclass(frozen=True)
+class Throughput:
+    """One run of the suite: the tuning timed, its rows (label, fastest timing), whether every
+    backend ended in the same swarm state, and the 1-minute load average before and after."""
 
+    tuning: Tuning
+    rows: list[tuple[str, Timing]]
+    identical: bool
+    load: tuple[float, float]
+
+
+def measure(quick: bool) -> Throughput:
     tuning = small_tuning(quick)
     load_before = os.getloadavg()
-    start_local_ray(2)
-    cold = _timed(tuning, "ray", 2)  # the Ray workers' first tasks: their imports included
+    backends: tuple[tuple[str, int], ...] = (("serial", 1), ("process", 2))
+    states = []
+    cold = None
+    if not quick:
+        import ray
+
+        start_local_ray(2)
+        cold = _timed(tuning, "ray", 2)  # the Ray workers' first tasks: their imports included
+        states.append(cold.state)
+        backends += (("ray", 2),)
     best: dict[str, Timing] = {}
-    states = [cold.state]
     for _ in range(1 if quick else REPEATS):  # interleaved, so a change of load hits all
-        for backend, workers in (("serial", 1), ("process", 2), ("ray", 2)):
+        for backend, workers in backends:
             timing = _timed(tuning, backend, workers)
             states.append(timing.state)
             if backend not in best or timing.wall < best[backend].wall:
                 best[backend] = timing
-    ray.shutdown()
+    if cold is not None:
+        ray.shutdown()
     load_after = os.getloadavg()
-    rows = [
-        ("serial", best["serial"]),
-        ("process pool, 2 workers", best["process"]),
-        ("Ray, local, 2 CPUs (cold: workers import lfbullet)", cold),
-        ("Ray, local, 2 CPUs (warm workers)", best["ray"]),
-    ]
-    base = best["serial"].evaluations / best["serial"].wall
+    rows = [("serial", best["serial"]), ("process pool, 2 workers", best["process"])]
+    if cold is not None:
+        rows += [
+            ("Ray, local, 2 CPUs (cold: workers import lfbullet)", cold),
+            ("Ray, local, 2 CPUs (warm workers)", best["ray"]),
+        ]
     identical = all(s == states[0] for s in states[1:])
+    return Throughput(tuning, rows, identical, (load_before[0], load_after[0]))
+
+
+def run(quick: bool) -> str:
+    figures = measure(quick)
+    tuning, rows = figures.tuning, figures.rows
+    base = rows[0][1].evaluations / rows[0][1].wall
     lines = [
         "## Tuning throughput (serial vs process pool vs Ray)",
         "",
@@ -105,7 +133,7 @@ def run(quick: bool) -> str:
         f"{tuning.spec.iterations} noise-resistant iteration(s), a "
         f"{tuning.world.sim.duration_s:g} s "
         f"world with 4 robots (one simulation scores 4 candidates). Load average (1 min) "
-        f"{load_before[0]:.1f} before, {load_after[0]:.1f} after, on {os.cpu_count()} cores.",
+        f"{figures.load[0]:.1f} before, {figures.load[1]:.1f} after, on {os.cpu_count()} cores.",
         "",
         f"Fastest of {1 if quick else REPEATS} interleaved runs per backend (Ray cold: its first). "
         "CPU cores obtained = CPU seconds of the run's own processes / wall (not measurable for "
@@ -124,7 +152,7 @@ def run(quick: bool) -> str:
         )
     lines += [
         "",
-        f"Identical final swarm state on every backend: {'yes' if identical else 'NO'}.",
+        f"Identical final swarm state on every backend: {'yes' if figures.identical else 'NO'}.",
         "",
     ]
     return "\n".join(lines)

@@ -92,6 +92,34 @@ def comparison_table(rows: list[Comparison]) -> str:
     return "\n".join(lines)
 
 
+FIG5_HEADING = "## Fig. 5: hand-tuned vs PSO-tuned on held-back seeds"
+
+
+def comparison_markdown(rows: list[Comparison]) -> str:
+    """The comparison as a markdown table (``fig5.md``; docs/tuning.md copies its cells and
+    scripts/check_doc_numbers.py reads them back): mean ± 95 % interval of each parameter set
+    and of the paired difference, and the seeds on which the tuned set scored higher."""
+    lines = [
+        FIG5_HEADING,
+        "",
+        "Mean ± 95 % Student-t interval over the held-back seeds; the difference is paired "
+        "(same seeds and spawns).",
+        "",
+        "| setup | hand-tuned | PSO-tuned | tuned − hand, paired | seeds better |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for row in rows:
+        (hand, hh), (tuned, th), (diff, dh) = (
+            interval95(v) for v in (row.hand, row.tuned, row.tuned - row.hand)
+        )
+        better = int(np.sum(row.tuned > row.hand))
+        lines.append(
+            f"| {row.setup} | {hand:.4f} ± {hh:.4f} | {tuned:.4f} ± {th:.4f} "
+            f"| {diff:+.4f} ± {dh:.4f} | {better} of {row.hand.size} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
 def bar_chart(path: Path, rows: list[Comparison], title: str) -> Path:
     """Fig. 5: a filled bar per setup and parameter set, with its 95 % interval as a whisker."""
     series = []
@@ -121,6 +149,12 @@ def write_comparison(out: Path, rows: list[Comparison]) -> Path:
         for k, (h, t) in enumerate(zip(row.hand, row.tuned, strict=True)):
             body.append([row.setup, k, round(float(h), 6), round(float(t), 6)])
     write_csv(path, ["setup", "held_back_seed_index", "hand_tuned", "pso_tuned"], body)
+    return path
+
+
+def write_comparison_markdown(out: Path, rows: list[Comparison]) -> Path:
+    path = out / "fig5.md"
+    path.write_text(comparison_markdown(rows), encoding="utf-8")
     return path
 
 
@@ -189,6 +223,7 @@ def figure5(
     rows = compare(entries, seeds, backend, workers)
     title = f"hand-tuned vs PSO-tuned, {len(seeds)} held-back seeds"
     wrote += [bar_chart(out / "fig5.png", rows, title), write_comparison(out, rows)]
+    wrote.append(write_comparison_markdown(out, rows))
     return tuned, [comparison_table(rows), PAPER_FIG5], wrote
 
 

@@ -45,3 +45,107 @@ def test_a_study_table_cell_is_found_by_its_row_and_header():
     assert table_value(text, "## Leader success", ("u_trap", "paper"), "opso") == 7.0
     with pytest.raises(ValueError):
         table_value(text, "## Leader success", ("deep_u", "paper"), "opso")
+
+
+def test_a_cell_of_several_numbers_states_the_one_asked_for():
+    from lfbullet.bench.claims_docs import cell_text
+    from lfbullet.bench.doc_claim import Claim
+
+    doc = "BENCHMARKS.md"
+    claim = Claim(
+        "kin",
+        doc,
+        cell_text(("dense_clutter", "10 × 3"), 2, after="## Kinematic vs dynamic fidelity"),
+        "python scripts/compare_engines.py",
+        lambda: 9.0,
+        tolerance=0.0,
+        part=1,
+    )
+    assert claim.stated() == 9.0  # "10 / 9 / 9": the kinematic count, not the first number
+
+
+def test_the_tuning_study_writes_a_table_the_checker_reads():
+    import numpy as np
+
+    from lfbullet.bench.claims_docs import table_value
+    from lfbullet.studies.pso_tuning import FIG5_HEADING, Comparison, comparison_markdown
+
+    rows = [Comparison("formation", np.array([0.40, 0.41, 0.42]), np.array([0.43, 0.40, 0.45]))]
+    text = comparison_markdown(rows)
+    assert table_value(text, FIG5_HEADING, ("formation",), "hand-tuned") == 0.41
+    assert table_value(text, FIG5_HEADING, ("formation",), "PSO-tuned") == pytest.approx(
+        0.4267, abs=1e-4
+    )
+    assert table_value(text, FIG5_HEADING, ("formation",), "tuned − hand, paired") == pytest.approx(
+        0.0167, abs=1e-4
+    )
+    assert table_value(text, FIG5_HEADING, ("formation",), "seeds better") == 2.0
+
+
+def test_a_doc_table_is_compared_with_the_study_table_cell_by_cell():
+    from lfbullet.bench.claims_docs import compare_tables
+
+    doc = "\n".join(
+        [
+            "### Ours",
+            "",
+            "| | OPSO leader | DPSO leader |",
+            "|---|---:|---:|",
+            "| Time (s) | 29.06 (23.32) | 29.79 |",
+            "| Success rate | 0.80 | 1.00 |",
+        ]
+    )
+    study = "\n".join(
+        [
+            "## T",
+            "",
+            "| | OPSO leader | OPSO follower | DPSO leader |",
+            "|---|---:|---:|---:|",
+            "| Success rate | 0.80 | 0.80 | 0.90 |",
+            "| Time (s) | 29.06 (23.32) | – | 29.79 (14.94) |",
+        ]
+    )
+    compared, bad = compare_tables(doc, "### Ours", study, "## T")
+    assert compared == 4
+    assert [(m.row, m.column) for m in bad] == [
+        ("Time (s)", "DPSO leader"),
+        ("Success rate", "DPSO leader"),
+    ]
+    assert compare_tables(doc, "### Ours", study, "## T", tolerance=0.1)[1][0].row == "Time (s)"
+
+
+def test_the_checker_reads_finished_study_folders_and_compares_tables(tmp_path, capsys):
+    from tests.helpers import script_main
+
+    main = script_main("check_doc_numbers")
+    geodesic, paper = tmp_path / "geodesic", tmp_path / "paper"
+    for folder, cost, count in (
+        (geodesic, "geodesic", "10/10, 1.08–1.10"),
+        (paper, "paper", "3/10"),
+    ):
+        folder.mkdir()
+        (folder / "table.md").write_text(
+            "## Leader success and path / A* shortest\n\n| world | cost | opso |\n|---|---|---:|\n"
+            f"| u_trap | {cost} | {count} |\n",
+            encoding="utf-8",
+        )
+    code = main(
+        [
+            "--only",
+            "u_trap geodesic: opso",
+            "u_trap paper: opso",
+            "--from",
+            str(geodesic),
+            str(paper),
+        ]
+    )
+    out = capsys.readouterr().out
+    assert "u_trap geodesic: opso" in out and "u_trap paper: opso" in out
+    assert code == (1 if "DRIFTED" in out else 0)
+    assert "not re-run" in out.splitlines()[-1]
+    doc = tmp_path / "doc.md"
+    doc.write_text("### A\n\n| | x |\n|---|---:|\n| u_trap | 7 |\n", encoding="utf-8")
+    study = tmp_path / "study.md"
+    study.write_text("| | x |\n|---|---:|\n| u_trap | 7 |\n", encoding="utf-8")
+    assert main(["--compare", str(doc), "### A", str(study)]) == 0
+    assert main(["--compare", str(doc), "### B", str(study)]) == 2
