@@ -12,17 +12,14 @@ import dataclasses
 import re
 import time
 from functools import cache, partial
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from lfbullet.bench.doc_claim import Claim
-
-if TYPE_CHECKING:
-    from lfbullet.bench.fuzzy import FuzzyFigures
-    from lfbullet.bench.render import ExportFigures
-    from lfbullet.simulation.recorder import Trajectory
-    from lfbullet.world.spec import WorldSpec
+from lfbullet.bench.fuzzy import FuzzyFigures
+from lfbullet.bench.render import ExportFigures
+from lfbullet.simulation.recorder import Trajectory
+from lfbullet.world.spec import WorldSpec
 
 BENCH = "BENCHMARKS.md"
 NUMBER = r"([-+]?[0-9][0-9.]*(?:e[-+]?[0-9]+)?)"
@@ -152,15 +149,20 @@ def noise_us(n: int) -> float:
     return measure(n)[0]
 
 
-def swarm_stack_us(world: str) -> float:
-    import dataclasses
-
-    from lfbullet.bench.swarm import WORLDS, agent_us_per_robot_tick
+@cache
+def swarm_stack_us(world: str) -> tuple[float, float]:
+    """(the stack's, go_to_goal's) µs per robot-tick on ``world`` cut to 10 s, as the suite."""
+    from lfbullet.bench.swarm import WORLDS, _shortened, agent_us_per_robot_tick, go_to_goal_twin
     from lfbullet.world import load_world
 
-    spec = load_world(WORLDS / f"{world}.yaml")
-    sim = dataclasses.replace(spec.sim, duration_s=3.0, stop="duration")
-    return agent_us_per_robot_tick(dataclasses.replace(spec, sim=sim))
+    spec = _shortened(load_world(WORLDS / f"{world}.yaml"), 10.0)
+    return agent_us_per_robot_tick(spec), agent_us_per_robot_tick(go_to_goal_twin(spec))
+
+
+def range_bearing_us(n: int) -> float:
+    from lfbullet.bench.swarm import sensor_us_per_robot_tick
+
+    return sensor_us_per_robot_tick(n, 1000)
 
 
 def kinematic_rtf_cpu(n: int, duration_s: float) -> float:
@@ -245,11 +247,11 @@ def _other_claims() -> list[Claim]:
     ]
     claims += [
         Claim(
-            f"swarm: {label} µs per robot-tick",
+            f"swarm: {label} {what}",
             BENCH,
-            cell((label, world), 2),
-            "python scripts/bench.py swarm --quick",
-            partial(swarm_stack_us, world),
+            cell((label, world), column),
+            "python scripts/bench.py swarm",
+            partial(lambda world, which: swarm_stack_us(world)[which], world, which),
             factor=3.0,
         )
         for label, world in (
@@ -257,6 +259,18 @@ def _other_claims() -> list[Claim]:
             ("mataric_follower (PI) + swarm_leader", "swarm/mataric_n5"),
             ("flocking", "swarm_flocking"),
         )
+        for column, which, what in ((2, 0, "µs per robot-tick"), (3, 1, "go_to_goal µs"))
+    ]
+    claims += [
+        Claim(
+            f"swarm: range-and-bearing sensor µs per robot-tick, {n} robots",
+            BENCH,
+            cell((str(n),), 1, after="| range-and-bearing sensor, robots |"),
+            "python scripts/bench.py swarm",
+            partial(range_bearing_us, n),
+            factor=3.0,
+        )
+        for n in (5, 20, 100)
     ]
     claims += [
         Claim(
