@@ -100,12 +100,18 @@ def main(argv: list[str] | None = None) -> int:
         claim.stated()  # a doc that no longer states the number fails here, --from or not
         try:
             result = check(claim)
-        except (FileNotFoundError, ValueError) as missing:
+        except FileNotFoundError as missing:
             if not args.folders:
                 raise
+            result = None
+            note = str(missing)
+        else:
+            note = result.note if args.folders else ""
+        if note:  # --from: the folders hold no table with this row (another run's)
             skipped += 1
-            print(f"{'absent':8s} {claim.doc}: {claim.name}: {missing}", flush=True)
+            print(f"{'absent':8s} {claim.doc}: {claim.name}: {note}", flush=True)
             continue
+        assert result is not None
         skipped += bool(result.skipped)
         drifted += not result.skipped and not result.ok
         print(result.line(), flush=True)

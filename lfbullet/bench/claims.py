@@ -22,6 +22,7 @@ import numpy as np
 
 from lfbullet.bench.claims_bench import LOOP, bench_claims, cell, loop_overhead
 from lfbullet.bench.claims_docs import docs_claims
+from lfbullet.bench.claims_envs import envs_claims
 from lfbullet.bench.claims_studies import study_claims
 from lfbullet.bench.doc_claim import REPO, Check, Claim, check
 
@@ -177,4 +178,5 @@ CLAIMS: tuple[Claim, ...] = (
     *bench_claims(),
     *docs_claims(),
     *study_claims(),
+    *envs_claims(),
 )

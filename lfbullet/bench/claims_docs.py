@@ -6,6 +6,7 @@ first cells and the column's header. The studies take minutes to hours, so these
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import subprocess
 import sys
@@ -212,3 +213,38 @@ def docs_claims() -> tuple[Claim, ...]:
         for cost in ("paper", "geodesic")
         for planner in PLANNERS
     )
+
+
+def table_claims(
+    table: DocTable,
+    keys: int = 1,
+    tolerance: float | None = None,
+    skip: tuple[str, ...] = (),
+) -> list[Claim]:
+    """A claim for every number of every cell of the doc table after ``table.doc_heading``
+    (rows keyed by their first ``keys`` cells; columns whose header is in ``skip`` left out),
+    read from the doc as it is now: the doc may be re-measured, and its claims follow it. A doc
+    without that table gives one claim that fails, so the tests say so."""
+    text = (REPO / table.doc).read_text(encoding="utf-8")
+    try:
+        header, *rows = markdown_table(text, table.doc_heading)
+    except ValueError:
+        return [table.claim(("(the table is gone)",), 0)]
+    table = dataclasses.replace(table, doc_columns=tuple(header))
+    claims = []
+    for row in rows:
+        for index in range(keys, min(len(row), len(header))):
+            if header[index] in skip:
+                continue
+            for part in range(len(numbers(row[index]))):
+                claims.append(
+                    table.claim(
+                        tuple(row[:keys]),
+                        index,
+                        part,
+                        study_column=header[index],
+                        tolerance=tolerance,
+                        what=f" [{part}]" if part else "",
+                    )
+                )
+    return claims

@@ -12,7 +12,7 @@ dense_clutter, where any change to the code moves single runs) a wider path marg
 
 from __future__ import annotations
 
-from lfbullet.bench.claims_docs import DocTable
+from lfbullet.bench.claims_docs import DocTable, table_claims
 from lfbullet.bench.doc_claim import Claim
 from lfbullet.studies.pso_tuning import FIG5_HEADING
 
@@ -163,5 +163,49 @@ def _engine_claims() -> list[Claim]:
     return claims
 
 
+HYBRID = "docs/hybrid.md"
+SWEEP = DocTable(
+    "hybrid sweep: 3 seeds",
+    HYBRID,
+    "## The fault sweep (issue 26): 3 seeds, kinematic engine",
+    (),
+    ("scripts/study_hybrid.py", "--sweep", "--seeds", "3", "--engine", "kinematic")
+    + ("--workers", "2"),
+    "sweep_table.md",
+    None,
+    tolerance=0.05,
+)
+UNSEEN = DocTable(
+    "hybrid unseen: 1 seed",
+    HYBRID,
+    "## Unseen faults and an unseen scene (issue 26's check)",
+    (),
+    ("scripts/study_hybrid.py", "--sweep", "--unseen", "--seeds", "1", "--variants", "hybrid")
+    + ("--engine", "kinematic", "--workers", "2"),
+    "unseen_table.md",
+    None,
+    tolerance=0.05,
+)
+BEFORE_26 = DocTable(
+    "hybrid before issue 26: 20 seeds",
+    HYBRID,
+    "## Results before issue 26 (20 seeds; machine shared by 3 engineers, load 5–10 on 2 cores)",
+    (),
+    ("scripts/study_hybrid.py", "--seeds", "20", "--workers", "2"),
+    "table.md",
+    None,
+    tolerance=0.05,
+)
+
+
+def _hybrid_claims() -> list[Claim]:
+    """Every number of docs/hybrid.md's three study tables, keyed by (scenario or world,
+    variant), read from the doc as main has it: the study is deterministic per seed, so each
+    number is held to its printed precision (±0.05: a count, a percentage or a 0.1 s time moves
+    past it when a run changes). The third table is marked stale in the doc (measured before
+    issue 26), so its claims are expected to drift until it is re-run."""
+    return [claim for table in (SWEEP, UNSEEN, BEFORE_26) for claim in table_claims(table, keys=2)]
+
+
 def study_claims() -> tuple[Claim, ...]:
-    return (*_tuning_claims(), *_engine_claims())
+    return (*_tuning_claims(), *_engine_claims(), *_hybrid_claims())

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +21,12 @@ def numbers(text: str) -> list[float]:
     """Every number in ``text`` in order ("−" read as a minus sign, "224,301" as one number)."""
     plain = text.replace("−", "-")
     return [float(m.replace(",", "")) for m in re.findall(CELL_NUMBER, plain)]
+
+
+@lru_cache(maxsize=32)
+def _normalised(path: Path, mtime_ns: int) -> str:
+    """The doc's text on one line (runs of whitespace as one space); re-read when it changes."""
+    return " ".join(path.read_text(encoding="utf-8").split())
 
 
 @dataclass(frozen=True)
@@ -43,7 +50,8 @@ class Claim:
 
     def stated(self, root: Path = REPO) -> float:
         """The number as the doc states it now (ValueError when the doc no longer says it)."""
-        text = " ".join((root / self.doc).read_text(encoding="utf-8").split())
+        path = root / self.doc
+        text = _normalised(path, path.stat().st_mtime_ns)
         match = re.search(self.pattern, text)
         if match is None:
             raise ValueError(f"{self.doc}: {self.name}: the doc no longer states this number")
@@ -70,6 +78,8 @@ class Check:
     measured: float
     skipped: str = ""
     """Why the claim was not re-measured (an optional package its command needs is missing)."""
+    note: str = ""
+    """Why the re-run has no value (its table lacks the doc's row): the claim drifted."""
 
     @property
     def ok(self) -> bool:
@@ -87,6 +97,11 @@ class Check:
                 f"not re-run: {self.skipped} ({self.claim.command})"
             )
         verdict = "ok" if self.ok else "DRIFTED"
+        if self.note:
+            return (
+                f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, "
+                f"re-run: {self.note} ({self.claim.command})"
+            )
         return (
             f"{verdict:8s} {self.claim.doc}: {self.claim.name}: doc {self.stated:g}, re-run "
             f"{self.measured:.4g} ({spread}; {self.claim.command})"
@@ -101,4 +116,6 @@ def check(claim: Claim, root: Path = REPO) -> Check:
         measured = claim.measure()
     except ModuleNotFoundError as missing:
         return Check(claim, stated, float("nan"), f"needs {missing.name}")
+    except ValueError as absent:  # the study's table has no such row or column
+        return Check(claim, stated, float("nan"), note=str(absent))
     return Check(claim, stated, measured)

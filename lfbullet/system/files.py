@@ -185,7 +185,9 @@ def world_summary(path: Path, width: int = 110) -> str:
     if len(text) <= width:
         return text
     cut = text[: width - 1]
-    ends = [m.end() for m in _SENTENCE_END.finditer(cut + " ") if m.end() >= width // 3]
+    # A sentence end of the whole text (a full stop inside "docs/hybrid.md" that the cut leaves
+    # last is none)
+    ends = [m.end() for m in _SENTENCE_END.finditer(text + " ") if width // 3 <= m.end() < width]
     if ends:  # whole sentences, when they fill a fair part of the line
         return cut[: ends[-1]].rstrip()
     space = cut.rfind(" ")

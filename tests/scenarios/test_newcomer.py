@@ -129,6 +129,15 @@ def test_a_summary_is_cut_after_a_word(tmp_path):
     assert text[:-1].split()[-1] in ("alpha", "beta-gamma")
 
 
+def test_a_full_stop_inside_a_path_the_cut_leaves_last_is_no_sentence_end(tmp_path):
+    world = tmp_path / "w.yaml"
+    head = "the test of the hybrid control (docs/hybrid.md): four robots cross a room"
+    world.write_text(f"# w: {head} with obstacles to a goal far away\nname: w\n")
+    cut = head.index("hybrid.") + len("hybrid.") + 1  # the cut ends on "docs/hybrid."
+    text = world_summary(world, width=cut)
+    assert text.endswith("…") and not text.endswith("hybrid.") and "(docs/" not in text[-3:]
+
+
 def test_tune_quick_then_the_full_run_are_not_refused(tmp_path, monkeypatch):
     from lfbullet.system.files import DATA_ROOT
     from lfbullet.tuning.session import open_run
