@@ -13,7 +13,8 @@ folder holding the file counts, and a claim whose row is not in it is reported, 
 
 ``--compare`` checks a doc table copied from a study's markdown table cell by cell: every number
 of the table after the line DOC HEADING in DOC against the cell of the same row (first cell) and
-column (header) of the table after STUDY HEADING in STUDY_FILE (no heading: its first table);
+column (header) of the table after STUDY HEADING in STUDY_FILE (no heading: its first table;
+a heading "## A >> ### B" is the first line B after line A, for a heading that recurs);
 ``--tolerance`` allows a difference. Exit 0 when every claim or cell holds, 1 when one drifted,
 2 for bad arguments. The cheap claims also run in the test suite (tests/unit/test_doc_numbers.py).
 """

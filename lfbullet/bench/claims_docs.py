@@ -50,14 +50,15 @@ FROM: list[Path] = []
 
 def markdown_table(text: str, heading: str | None) -> list[list[str]]:
     """The cells of the first markdown table after the line ``heading`` (None: the text's first
-    table): the header row, then the body rows (the |---| line dropped)."""
+    table; ``"## A >> ### B"``: the first line B after the first line A): the header row, then
+    the body rows (the |---| line dropped)."""
     lines = text.splitlines()
     start = 0
-    if heading is not None:
+    for part in heading.split(" >> ") if heading is not None else ():  # "## A >> ### B"
         try:
-            start = next(i for i, line in enumerate(lines) if line.strip() == heading) + 1
+            start = next(i for i in range(start, len(lines)) if lines[i].strip() == part) + 1
         except StopIteration:
-            raise ValueError(f"no heading {heading!r}") from None
+            raise ValueError(f"no heading {part!r}") from None
     table = []
     for line in lines[start:]:
         if line.startswith("|"):

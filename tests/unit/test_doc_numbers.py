@@ -149,3 +149,14 @@ def test_the_checker_reads_finished_study_folders_and_compares_tables(tmp_path, 
     study.write_text("| | x |\n|---|---:|\n| u_trap | 7 |\n", encoding="utf-8")
     assert main(["--compare", str(doc), "### A", str(study)]) == 0
     assert main(["--compare", str(doc), "### B", str(study)]) == 2
+
+
+def test_a_recurring_heading_is_named_by_the_heading_above_it():
+    from lfbullet.bench.claims_docs import markdown_table
+
+    block = "### moving\n| a |\n|---|\n| {} |\n"
+    text = "## paper\n" + block.format(1) + "## geodesic\n" + block.format(2)
+    assert markdown_table(text, "### moving")[1] == ["1"]
+    assert markdown_table(text, "## geodesic >> ### moving")[1] == ["2"]
+    with pytest.raises(ValueError):
+        markdown_table(text, "## global >> ### moving")
