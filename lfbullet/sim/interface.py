@@ -70,6 +70,7 @@ class Engine(Protocol):
         lengths: np.ndarray,
         owners: np.ndarray,
         robot_xy: np.ndarray,
+        headings: np.ndarray | None = None,
     ) -> np.ndarray:
         """Hit fraction (1: no hit) of horizontal rays at sensor height; see
         :meth:`lfbullet.sim.plan.PlanScene.cast_rays` for the arguments."""

@@ -96,26 +96,28 @@ class PlanScene:
         owners: np.ndarray,
         robot_xy: np.ndarray,
         moving_xy: np.ndarray,
+        headings: np.ndarray | None = None,
     ) -> np.ndarray:
         """Hit fraction (1: nothing within ``lengths``) of horizontal rays at sensor height.
 
         ``origins``/``directions`` are (M, 2) plan-view starts and unit directions, ``owners``
         the robot each ray belongs to, ``robot_xy`` every robot's centre (robots are circles of
-        the body radius) and ``moving_xy`` the moving obstacles' centres now.
+        the body radius) and ``moving_xy`` the moving obstacles' centres now; ``headings``
+        the rays' angles if known (:func:`lfbullet.sim.raycast.cast`).
         """
         moving_circles, moving_boxes = self.moving_shapes(moving_xy)
         circles = raycast.Circles(
-            np.vstack([self.circles.centres, robot_xy, moving_circles.centres]),
-            np.concatenate(
-                [self.circles.radii, np.full(len(robot_xy), BODY_RADIUS_M), moving_circles.radii]
-            ),
+            np.vstack([self.circles.centres, moving_circles.centres]),
+            np.concatenate([self.circles.radii, moving_circles.radii]),
         )
         boxes = raycast.Boxes(
             np.vstack([self.boxes.centres, moving_boxes.centres]),
             np.vstack([self.boxes.half, moving_boxes.half]),
             np.concatenate([self.boxes.yaw, moving_boxes.yaw]),
         )
-        return raycast.cast(origins, directions, lengths, owners, robot_xy, circles, boxes)
+        return raycast.cast(
+            origins, directions, lengths, owners, robot_xy, circles, boxes, BODY_RADIUS_M, headings
+        )
 
 
 def _circles(obstacles: list[ObstacleSpec]) -> raycast.Circles:
@@ -166,9 +168,12 @@ class PlanViewSensing:
         lengths: np.ndarray,
         owners: np.ndarray,
         robot_xy: np.ndarray,
+        headings: np.ndarray | None = None,
     ) -> np.ndarray:
         """Hit fraction of horizontal rays at sensor height, solved exactly in plan."""
-        robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
+        if self._removed.any():
+            robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
+        moving = self.moving_obstacle_positions()
         return self._ray_scene.cast_rays(
-            origins, directions, lengths, owners, robot_xy, self.moving_obstacle_positions()
+            origins, directions, lengths, owners, robot_xy, moving, headings
         )

@@ -18,6 +18,8 @@ from scipy.spatial import cKDTree
 
 _NO_HIT = np.inf
 _DENSE_PAIRS = 20_000  # up to this many (robot, shape) pairs a dense test is faster
+_ALL_PAIRS = 4096  # up to this many (ray, shape) pairs every ray is tested on every shape
+_FEW_SHAPES = 32  # up to this many shapes (the walls, a few obstacles) a dense test is faster
 
 
 @dataclass
@@ -95,11 +97,11 @@ def _near_pairs(
 ) -> tuple[np.ndarray, np.ndarray]:
     """(robot, shape) pairs whose bounding circles are within reach, sorted by robot.
 
-    Small scenes test every pair; large ones (many robots, so many robot circles) ask k-d
+    Small scenes and few shapes test every pair; many shapes near many robots ask k-d
     trees for the pairs within the largest reach, so the cost grows with the pairs that are
     near rather than with robots x shapes.
     """
-    if len(owner_xy) * len(shape_xy) <= _DENSE_PAIRS:
+    if len(owner_xy) * len(shape_xy) <= _DENSE_PAIRS or len(shape_xy) <= _FEW_SHAPES:
         gap = np.hypot(*(owner_xy[:, None, :] - shape_xy[None, :, :]).transpose(2, 0, 1))
         robots, shapes = np.nonzero(gap <= reach[:, None] + shape_r[None, :])
         return robots, shapes
@@ -113,6 +115,23 @@ def _near_pairs(
     return robot[order], shape[order]
 
 
+def near_boxes(xy: np.ndarray, reach: np.ndarray, boxes: Boxes) -> tuple[np.ndarray, np.ndarray]:
+    """(point, box) pairs where a box's axis-aligned bounds come within ``reach`` (per point)
+    of the point: every pair whose box is within reach, and a few more (a wall's bounding
+    circle spans the arena; its bounds are a thin strip)."""
+    if not len(xy) or not len(boxes.yaw):
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+    if len(xy) * len(boxes.yaw) > _DENSE_PAIRS and len(boxes.yaw) > _FEW_SHAPES:
+        return _near_pairs(xy, reach, boxes.centres, boxes.bounding_radii)
+    c, s = np.abs(np.cos(boxes.yaw)), np.abs(np.sin(boxes.yaw))
+    hx, hy = boxes.half[:, 0], boxes.half[:, 1]
+    limit = reach[:, None] + 1e-9
+    near = np.abs(xy[:, None, 0] - boxes.centres[None, :, 0]) - (c * hx + s * hy) <= limit
+    near &= np.abs(xy[:, None, 1] - boxes.centres[None, :, 1]) - (s * hx + c * hy) <= limit
+    robots, shapes = np.nonzero(near)
+    return robots, shapes
+
+
 def _ray_pairs(
     owners: np.ndarray, n_robots: int, robot: np.ndarray, shape: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -124,6 +143,95 @@ def _ray_pairs(
     return rays, shape[np.repeat(first[owners], per_ray) + within]
 
 
+def _close_pairs(xy: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
+    """Index pairs (i < j) of points at most ``cutoff`` apart (a superset is fine: callers
+    filter by their own reach)."""
+    n = len(xy)
+    if n < 2:
+        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+    if n * n <= _DENSE_PAIRS:
+        gap = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
+        i, j = np.nonzero(np.triu(gap <= cutoff, 1))
+        return i, j
+    pairs = cKDTree(xy).query_pairs(cutoff, output_type="ndarray")
+    return pairs[:, 0], pairs[:, 1]
+
+
+_TURN = 2.0 * np.pi
+_SECTORS = 32  # heading bins per robot in which the rays aimed at a shape are looked up
+_AIM_SLACK = 1e-7  # rad added to every aiming window (rounding of headings and bins)
+
+
+class _Fan:
+    """Every robot's rays binned by heading into :data:`_SECTORS` sectors and sorted by
+    (robot, sector), so the rays of one robot that may point into an interval of headings are
+    one contiguous run (those of the sectors the interval overlaps: a superset)."""
+
+    def __init__(self, headings: np.ndarray, owners: np.ndarray, n_robots: int) -> None:
+        key = owners * _SECTORS + _sector(headings)
+        # Rays come robot by robot, each robot's keys a rotated sorted run: a stable (merge)
+        # sort is quick on such runs.
+        self.order = np.argsort(key, kind="stable")
+        self.first = np.zeros(n_robots * _SECTORS + 1, dtype=np.intp)
+        np.cumsum(np.bincount(key, minlength=n_robots * _SECTORS), out=self.first[1:])
+
+    def per_robot_max(self, values: np.ndarray) -> np.ndarray:
+        """The largest of each robot's ray ``values`` (0 for a robot without rays)."""
+        starts = self.first[:-1:_SECTORS]
+        has = self.first[_SECTORS::_SECTORS] > starts
+        out = np.zeros(len(starts))
+        if has.any():
+            out[has] = np.maximum.reduceat(values[self.order], starts[has])
+        return out
+
+    def aimed(
+        self, robot: np.ndarray, bearing: np.ndarray, window: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(ray, pair) for every ray of ``robot[p]`` whose heading may be within ``window[p]``
+        of ``bearing[p]`` (angles in [-pi, pi]; a window of pi or more takes all its rays)."""
+        lo, hi = bearing - window, bearing + window
+        full = window >= np.pi
+        base = robot * _SECTORS
+        # The interval wraps at most once (window < pi): a main part inside [-pi, pi], and for
+        # the few pairs whose interval wrapped round, the part beyond.
+        first_sector = np.where(full, 0, _sector(np.maximum(lo, -np.pi)))
+        last_sector = np.where(full, _SECTORS - 1, _sector(np.minimum(hi, np.pi)))
+        start = [self.first[base + first_sector]]
+        end = [self.first[base + last_sector + 1]]
+        owner = [np.arange(len(robot))]
+        wrapped = np.flatnonzero(~full & ((lo < -np.pi) | (hi > np.pi)))
+        if len(wrapped):
+            below = lo[wrapped] < -np.pi
+            first_sector = np.where(below, _sector(lo[wrapped] + _TURN), 0)
+            last_sector = np.where(below, _SECTORS - 1, _sector(hi[wrapped] - _TURN))
+            start.append(self.first[base[wrapped] + first_sector])
+            end.append(self.first[base[wrapped] + last_sector + 1])
+            owner.append(wrapped)
+        starts = np.concatenate(start)
+        count = np.concatenate(end) - starts
+        pair = np.repeat(np.concatenate(owner), count)
+        within = np.arange(len(pair)) - np.repeat(np.cumsum(count) - count, count)
+        return self.order[np.repeat(starts, count) + within], pair
+
+
+def _sector(heading: np.ndarray) -> np.ndarray:
+    """Sector index (0 .. _SECTORS - 1) of headings in [-pi, pi]."""
+    sector = ((heading + np.pi) * (_SECTORS / _TURN)).astype(np.intp)
+    return np.minimum(sector, _SECTORS - 1)
+
+
+def _aim_windows(rel: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(bearing, half-width, distance) of the headings from which a ray whose line passes
+    through a robot's centre can meet a circle at ``rel`` from it: the line passes the circle's
+    centre at d |sin Δ| (Δ: ray heading minus the bearing, d: the distance), so rays with
+    |Δ| > asin(R / d) miss; a robot inside the circle (R >= d) may see it in any heading."""
+    distance = np.hypot(rel[:, 0], rel[:, 1])
+    bearing = np.arctan2(rel[:, 1], rel[:, 0])
+    ratio = radius / np.maximum(distance, 1e-12)
+    window = np.where(ratio < 1.0, np.arcsin(np.minimum(ratio, 1.0)), np.pi) + _AIM_SLACK
+    return bearing, window, distance
+
+
 def cast(
     origins: np.ndarray,
     directions: np.ndarray,
@@ -132,43 +240,126 @@ def cast(
     owner_xy: np.ndarray,
     circles: Circles,
     boxes: Boxes,
+    robot_radius: float | None = None,
+    headings: np.ndarray | None = None,
 ) -> np.ndarray:
     """Hit fraction of each ray (1 where it reaches its full length unobstructed).
 
     ``origins``/``directions`` (M, 2) are ray starts and unit directions, ``lengths`` (M,) their
     ranges; ``owners`` (M,) index the robot each ray belongs to, whose centre is ``owner_xy``.
-    Rays that start inside a shape do not see it (as with pybullet's ray test).
+    Every ray starts on the half-line from its owner's centre along its direction. With
+    ``robot_radius`` the owners are also circles of that radius that the rays can hit (found
+    pair by pair among near robots instead of as one more set of circles). ``headings`` (M,)
+    are the directions' angles if the caller has them (any branch: within 1e-8 rad of the
+    direction's angle modulo 2 pi). Rays that start inside a shape do not see it (as with
+    pybullet's ray test).
+
+    Candidate (ray, shape) pairs are only the rays of a robot within reach of the shape, and for
+    circles only those aimed at it (:func:`_aim_windows`, from the rays binned by heading,
+    :class:`_Fan`); every other pair cannot hit, so the result is that of testing every ray
+    against every shape.
     """
-    best = np.full(len(origins), _NO_HIT)
-    reach = np.zeros(len(owner_xy))
-    np.maximum.at(reach, owners, lengths)
-    reach += 0.05  # rays start a little outside the robot's centre
     n = len(owner_xy)
-    if len(circles.radii) and len(owners):
+    if not len(owners):
+        return np.ones(0)
+    robots = robot_radius is not None and n > 1
+    if len(owners) * (len(circles.radii) + len(boxes.yaw) + (n if robots else 0)) <= _ALL_PAIRS:
+        if robots:
+            assert robot_radius is not None
+            circles = Circles(
+                np.vstack([circles.centres, owner_xy]),
+                np.concatenate([circles.radii, np.full(n, robot_radius)]),
+            )
+        return _every_pair(origins, directions, lengths, circles, boxes)
+    if headings is None:
+        headings = np.arctan2(directions[:, 1], directions[:, 0])
+    else:
+        headings = headings - _TURN * np.floor((headings + np.pi) / _TURN)  # [-pi, pi)
+    fan = _Fan(headings, owners, n)
+    reach = fan.per_robot_max(lengths) + 0.05  # rays start a little outside the centre
+    robot_parts, centre_parts, radius_parts, bearing_parts, window_parts = [], [], [], [], []
+    if len(circles.radii):
         robot, k = _near_pairs(owner_xy, reach, circles.centres, circles.radii)
-        rays, pair = _ray_pairs(owners, n, robot, np.arange(len(robot)))
-        # A ray can only meet a circle it points at: the ray's line passes the centre c at
-        # d |sin Δ| (Δ: ray heading minus the bearing of c from the robot's centre, d: their
-        # distance) wherever on the ray's line it starts, so rays with |Δ| > asin(R / d) miss.
-        rel = circles.centres[k] - owner_xy[robot]
-        distance = np.hypot(rel[:, 0], rel[:, 1])
-        bearing = np.arctan2(rel[:, 1], rel[:, 0])
-        ratio = circles.radii[k] / np.maximum(distance, 1e-12)
-        window = np.where(ratio < 1.0, np.arcsin(np.minimum(ratio, 1.0)), np.pi) + 1e-9
-        heading = np.arctan2(directions[:, 1], directions[:, 0])
-        off = np.abs((heading[rays] - bearing[pair] + np.pi) % (2.0 * np.pi) - np.pi)
-        aimed = off <= window[pair]
-        rays, k = rays[aimed], k[pair[aimed]]
-        t = ray_circles(origins[rays], directions[rays], circles.centres[k], circles.radii[k])
-        np.minimum.at(best, rays, t)
-    if len(boxes.yaw) and len(owners):
-        robot, k = _near_pairs(owner_xy, reach, boxes.centres, boxes.bounding_radii)
-        # Bounding circles of walls span the arena: keep the boxes really within reach.
+        bearing, window, distance = _aim_windows(
+            circles.centres[k] - owner_xy[robot], circles.radii[k]
+        )
+        # A circle centred on the robot's centre is behind every ray's start (or around it):
+        # no ray of the robot can enter it.
+        keep = distance > 0.0
+        robot_parts.append(robot[keep])
+        centre_parts.append(circles.centres[k[keep]])
+        radius_parts.append(circles.radii[k[keep]])
+        bearing_parts.append(bearing[keep])
+        window_parts.append(window[keep])
+    if robots:
+        assert robot_radius is not None
+        a, b = _close_pairs(owner_xy, float(reach.max()) + robot_radius)
+        radius = np.full(len(a), robot_radius)
+        bearing, window, distance = _aim_windows(owner_xy[b] - owner_xy[a], radius)
+        back = np.where(bearing > 0.0, bearing - np.pi, bearing + np.pi)  # b towards a
+        for me, other, towards in ((a, b, bearing), (b, a, back)):
+            keep = (distance > 0.0) & (distance <= reach[me] + robot_radius)
+            robot_parts.append(me[keep])
+            centre_parts.append(owner_xy[other[keep]])
+            radius_parts.append(radius[keep])
+            bearing_parts.append(towards[keep])
+            window_parts.append(window[keep])
+    hit_rays, hit_t = [], []
+    if robot_parts:
+        rays, pair = fan.aimed(
+            np.concatenate(robot_parts), np.concatenate(bearing_parts), np.concatenate(window_parts)
+        )
+        centre, radius = np.concatenate(centre_parts)[pair], np.concatenate(radius_parts)[pair]
+        t = ray_circles(origins[rays], directions[rays], centre, radius)
+        hit = t < _NO_HIT
+        hit_rays.append(rays[hit])
+        hit_t.append(t[hit])
+    if len(boxes.yaw):
+        robot, k = near_boxes(owner_xy, reach, boxes)  # then the boxes really within reach
         close = box_distances(owner_xy[robot], boxes.centres[k], boxes.half[k], boxes.yaw[k])
         keep = close <= reach[robot]
-        rays, k = _ray_pairs(owners, n, robot[keep], k[keep])
+        robot, k = robot[keep], k[keep]
+        every = np.full(len(robot), np.pi)  # all the robot's rays
+        rays, pair = fan.aimed(robot, np.zeros(len(robot)), every)
+        k = k[pair]
         t = ray_boxes(
             origins[rays], directions[rays], boxes.centres[k], boxes.half[k], boxes.yaw[k]
         )
-        np.minimum.at(best, rays, t)
+        hit = t < _NO_HIT
+        hit_rays.append(rays[hit])
+        hit_t.append(t[hit])
+    best = np.full(len(origins), _NO_HIT)
+    if hit_rays:
+        np.minimum.at(best, np.concatenate(hit_rays), np.concatenate(hit_t))
+    return np.minimum(best / lengths, 1.0)
+
+
+def _every_pair(
+    origins: np.ndarray,
+    directions: np.ndarray,
+    lengths: np.ndarray,
+    circles: Circles,
+    boxes: Boxes,
+) -> np.ndarray:
+    """:func:`cast` by testing every ray on every shape (few rays and shapes: the fewest
+    steps)."""
+    best = np.full(len(origins), _NO_HIT)
+    rays = np.arange(len(origins))
+    for count, solve in (
+        (
+            len(circles.radii),
+            lambda r, k: ray_circles(
+                origins[r], directions[r], circles.centres[k], circles.radii[k]
+            ),
+        ),
+        (
+            len(boxes.yaw),
+            lambda r, k: ray_boxes(
+                origins[r], directions[r], boxes.centres[k], boxes.half[k], boxes.yaw[k]
+            ),
+        ),
+    ):
+        if count:
+            ray, shape = np.repeat(rays, count), np.tile(np.arange(count), len(rays))
+            best = np.minimum(best, solve(ray, shape).reshape(len(rays), count).min(axis=1))
     return np.minimum(best / lengths, 1.0)

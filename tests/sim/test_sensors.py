@@ -119,7 +119,7 @@ class _OpenSpace:
     def __init__(self, n_robots: int) -> None:
         self.n_robots = n_robots
 
-    def cast_rays(self, starts, directions, lengths, owners, robot_xy):
+    def cast_rays(self, starts, directions, lengths, owners, robot_xy, headings=None):
         return np.full(len(lengths), 0.5)
 
 

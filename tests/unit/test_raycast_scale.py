@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from lfbullet.sim import raycast
 
@@ -62,3 +63,65 @@ def test_candidate_culling_never_drops_a_hit():
     np.minimum.at(best, ray, t)
     assert 300 < np.isfinite(best).sum() < 1900
     assert np.array_equal(ours, np.minimum(best / lengths, 1.0))
+
+
+def _brute_force(origins, directions, lengths, circles, boxes):
+    """Every ray against every circle and box: the fractions with no culling at all."""
+    m = len(origins)
+    best = np.full(m, np.inf)
+    for shapes, solve in (
+        (
+            len(circles.radii),
+            lambda r, s: raycast.ray_circles(
+                origins[r], directions[r], circles.centres[s], circles.radii[s]
+            ),
+        ),
+        (
+            len(boxes.yaw),
+            lambda r, s: raycast.ray_boxes(
+                origins[r], directions[r], boxes.centres[s], boxes.half[s], boxes.yaw[s]
+            ),
+        ),
+    ):
+        ray, shape = np.meshgrid(np.arange(m), np.arange(shapes), indexing="ij")
+        np.minimum.at(best, ray.ravel(), solve(ray.ravel(), shape.ravel()))
+    return np.minimum(best / lengths, 1.0)
+
+
+@pytest.mark.parametrize("search", ["tree", "dense", "every pair"])
+def test_robots_as_near_pairs_see_what_every_ray_against_every_robot_sees(search, monkeypatch):
+    """Robots given as ``robot_radius`` (near pairs, rays picked by heading; or for few rays
+    every pair) see exactly what they see as one more set of circles tested against every ray, on crowded 16-ray rings
+    (touching robots, a robot inside an obstacle, two robots on the same spot, rays whose
+    window wraps round +-pi)."""
+    if search == "dense":
+        monkeypatch.setattr(raycast, "_DENSE_PAIRS", 10**9)
+    if search == "every pair":
+        monkeypatch.setattr(raycast, "_ALL_PAIRS", 10**9)
+    rng = np.random.default_rng(3)
+    robots = rng.uniform(-1.2, 1.2, (150, 2))
+    robots[1] = robots[0] + [0.074, 0.0]  # touching
+    robots[3] = robots[2]  # the same spot
+    robots[5] = robots[4] + [-0.3, 1e-9]  # right behind: bearings near +-pi
+    obstacles = raycast.Circles(
+        np.vstack([rng.uniform(-1.2, 1.2, (12, 2)), robots[6:7]]),
+        np.concatenate([rng.uniform(0.02, 0.2, 12), [0.1]]),  # robot 6 stands inside one
+    )
+    boxes = raycast.Boxes(
+        rng.uniform(-1.2, 1.2, (6, 2)), rng.uniform(0.02, 0.3, (6, 2)), rng.uniform(-3, 3, 6)
+    )
+    owners = np.repeat(np.arange(150), 16)
+    yaw = rng.uniform(-np.pi, np.pi, 150)
+    heading = yaw[owners] + np.tile(np.linspace(-np.pi, np.pi, 16, endpoint=False), 150)
+    directions = np.column_stack([np.cos(heading), np.sin(heading)])
+    origins = robots[owners] + 0.038 * directions
+    lengths = np.repeat(rng.uniform(0.1, 0.7, 150), 16)
+    ours = raycast.cast(origins, directions, lengths, owners, robots, obstacles, boxes, 0.037)
+    every = raycast.Circles(
+        np.vstack([obstacles.centres, robots]),
+        np.concatenate([obstacles.radii, np.full(150, 0.037)]),
+    )
+    expected = _brute_force(origins, directions, lengths, every, boxes)
+    assert 300 < (expected < 1.0).sum() < 2000  # both outcomes occur
+    assert (expected[owners == 0] < 1.0).any()  # robot 0 sees the robot touching it
+    assert np.array_equal(ours, expected)
