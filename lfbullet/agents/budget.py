@@ -13,6 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeVar
 
+import numpy as np
+
 from lfbullet.core.types import AgentOutput
 
 T = TypeVar("T")
@@ -36,38 +38,58 @@ class AgentBudget:
 
 
 class Budget:
-    """Accounts the ticks of every agent of a run."""
+    """Accounts the ticks of every agent of a run (counters kept as arrays over robots, so a
+    batch of thousands of robots is accounted in one step)."""
 
     def __init__(self, names: list[str], trace_memory: bool = False) -> None:
-        self.per_agent = {name: AgentBudget() for name in names}
+        self.names = list(names)
+        self._index = {name: i for i, name in enumerate(self.names)}
+        n = len(self.names)
+        self._ticks = np.zeros(n, dtype=np.int64)
+        self._iterations = np.zeros(n, dtype=np.int64)
+        self._cpu_s = np.zeros(n)
+        self._peak = np.zeros(n, dtype=np.int64)
         self.trace_memory = trace_memory
         if trace_memory and not tracemalloc.is_tracing():
             tracemalloc.start()
 
+    @property
+    def per_agent(self) -> dict[str, AgentBudget]:
+        """Every agent's account so far, by name (a snapshot)."""
+        return {
+            name: AgentBudget(int(ticks), int(iterations), float(cpu), int(peak))
+            for name, ticks, iterations, cpu, peak in zip(
+                self.names,
+                self._ticks.tolist(),
+                self._iterations.tolist(),
+                self._cpu_s.tolist(),
+                self._peak.tolist(),
+                strict=True,
+            )
+        }
+
     def measure(self, name: str, tick: Callable[[], AgentOutput]) -> AgentOutput:
-        account = self.per_agent[name]
+        i = self._index[name]
         if self.trace_memory:
             tracemalloc.reset_peak()
             base = tracemalloc.get_traced_memory()[0]
         start = time.perf_counter()
         output = tick()
-        account.cpu_s += time.perf_counter() - start
+        self._cpu_s[i] += time.perf_counter() - start
         if self.trace_memory:
             peak = tracemalloc.get_traced_memory()[1] - base
-            account.peak_memory_bytes = max(account.peak_memory_bytes, peak)
-        account.ticks += 1
-        account.iterations += int(output.stats.get("iterations", 0))
+            self._peak[i] = max(int(self._peak[i]), peak)
+        self._ticks[i] += 1
+        self._iterations[i] += int(output.stats.get("iterations", 0))
         return output
 
-    def measure_batch(self, names: list[str], tick: Callable[[], T]) -> T:
-        """Account one tick of a batch of robots: its CPU time shared equally by its robots."""
+    def measure_batch(self, rows: np.ndarray, tick: Callable[[], T]) -> T:
+        """Account one tick of a batch of robots (indices ``rows`` into the names): its CPU
+        time shared equally by its robots."""
         start = time.perf_counter()
         result = tick()
-        share = (time.perf_counter() - start) / len(names)
-        for name in names:
-            account = self.per_agent[name]
-            account.cpu_s += share
-            account.ticks += 1
+        self._cpu_s[rows] += (time.perf_counter() - start) / len(rows)
+        self._ticks[rows] += 1
         return result
 
     def close(self) -> None:

@@ -44,10 +44,11 @@ from lfbullet.sim.interface import (
 )
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.sim.plan import PlanScene, PlanViewSensing
-from lfbullet.sim.raycast import Boxes, Circles
+from lfbullet.sim.raycast import Boxes, Circles, near_boxes
 from lfbullet.world.spec import WorldSpec
 
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim
+_REACH_SLACK_M = 1e-6  # added to a move's length where shapes out of its reach are skipped
 _ROBOT_PASSES = 4  # robot-robot sweeps per tick before robots still meeting are held in place
 
 
@@ -176,8 +177,12 @@ class KinematicEngine(PlanViewSensing):
         if len(i):
             hit = contact.sweep_circles(start[i], disp[i], r, circles.centres[k], circles.radii[k])
             np.minimum.at(share, i, hit)
-        i, k = _near(start, reach + r, boxes.centres, boxes.bounding_radii)
+        i, k = near_boxes(start, reach + r + _REACH_SLACK_M, boxes)
         if len(i):
+            # Sweep only the boxes the move can reach (any other sweep makes the whole move).
+            gap = contact.box_gaps(start[i], r, boxes.centres[k], boxes.half[k], boxes.yaw[k])
+            close = gap <= reach[i] + _REACH_SLACK_M
+            i, k = i[close], k[close]
             hit = contact.sweep_boxes(
                 start[i], disp[i], r, boxes.centres[k], boxes.half[k], boxes.yaw[k]
             )
@@ -228,7 +233,7 @@ class KinematicEngine(PlanViewSensing):
             rel = self._xy[i] - circles.centres[k]
             normal = rel / np.maximum(np.hypot(*rel.T), 1e-300)[:, None]
             self._shove(i, gap, normal)
-        i, k = _near(self._xy, np.full(self.n_robots, r), boxes.centres, boxes.bounding_radii)
+        i, k = near_boxes(self._xy, np.full(self.n_robots, r), boxes)
         if len(i):
             p, c, h, y = self._xy[i], boxes.centres[k], boxes.half[k], boxes.yaw[k]
             self._shove(i, contact.box_gaps(p, r, c, h, y), contact.box_normals(p, c, h, y))
@@ -248,7 +253,7 @@ class KinematicEngine(PlanViewSensing):
             (circles, _circle_gaps, self._circle_labels),
             (boxes, _box_gaps, self._box_labels),
         ):
-            i, k = _near(xy, np.full(len(xy), BODY_RADIUS_M + CONTACT_GAP_M), *_bounds(shapes))
+            i, k = _near_shapes(xy, np.full(len(xy), BODY_RADIUS_M + CONTACT_GAP_M), shapes)
             on = gaps(xy[i], shapes, k) <= CONTACT_GAP_M
             hits = zip(i[on], k[on], strict=True)
             touching |= {(int(a), str(kinds[s]), int(ids[s])) for a, s in hits}
@@ -290,11 +295,13 @@ def _near(
     return robots, shapes
 
 
-def _bounds(shapes: Circles | Boxes) -> tuple[np.ndarray, np.ndarray]:
-    """Centres and bounding radii of circles or boxes."""
+def _near_shapes(
+    xy: np.ndarray, reach: np.ndarray, shapes: Circles | Boxes
+) -> tuple[np.ndarray, np.ndarray]:
+    """(robot, shape) index pairs of circles or boxes that may be within ``reach``."""
     if isinstance(shapes, Circles):
-        return shapes.centres, shapes.radii
-    return shapes.centres, shapes.bounding_radii
+        return _near(xy, reach, shapes.centres, shapes.radii)
+    return near_boxes(xy, reach, shapes)
 
 
 def _circle_gaps(xy: np.ndarray, circles: Circles, k: np.ndarray) -> np.ndarray:

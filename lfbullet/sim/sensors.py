@@ -89,11 +89,12 @@ class _RayGroup:
         """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
         return tick % self.every == 0
 
-    def geometry(self, truth: TruthState) -> tuple[np.ndarray, np.ndarray]:
-        """Plan-view starts (on the rim) and unit directions of every ray of the group."""
+    def geometry(self, truth: TruthState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Plan-view starts (on the rim), unit directions and headings (rad, unwrapped) of
+        every ray of the group."""
         heading = truth.yaw[self.owner] + self.ray_yaw
         direction = np.column_stack([np.cos(heading), np.sin(heading)])
-        return truth.xy[self.owner] + RAY_ORIGIN_M * direction, direction
+        return truth.xy[self.owner] + RAY_ORIGIN_M * direction, direction, heading
 
 
 class Sensors:
@@ -151,7 +152,18 @@ class Sensors:
         )
         self._tick = 0
         self._range_bearing = RangeBearingSensor(world, rngs)
-        self._any_gps = any(s.gps is not None for s in suites)
+        gps = [s.gps for s in suites]
+        outages = [(i, w) for i, g in enumerate(gps) if g is not None for w in g.outages]
+        self._gps_specs = (  # fitted?, fix period, noise: per robot; outage windows, flat
+            np.array([g is not None for g in gps], dtype=bool),
+            np.array([1.0 / g.rate_hz if g else 0.0 for g in gps], dtype=float),
+            np.array([g.noise_std if g else 0.0 for g in gps], dtype=float),
+            (
+                np.array([i for i, _ in outages], dtype=np.intp),
+                np.array([w[0] for _, w in outages], dtype=float),
+                np.array([w[1] for _, w in outages], dtype=float),
+            ),
+        )
 
     def read(self, truth: TruthState, t: float) -> SensorFrame:
         """All robots' readings for the tick at sim time ``t``."""
@@ -201,11 +213,12 @@ class Sensors:
         geometry = [g.geometry(truth) for g, _ in groups]
         pairs = list(zip(groups, geometry, ray_due, strict=True))
         fractions = self.engine.cast_rays(
-            np.concatenate([geo[0][m] for _, geo, m in pairs]),
-            np.concatenate([geo[1][m] for _, geo, m in pairs]),
-            np.concatenate([g.length[m] for (g, _), _, m in pairs]),
-            np.concatenate([g.owner[m] for (g, _), _, m in pairs]),
+            _joined([geo[0] for _, geo, _ in pairs], ray_due),
+            _joined([geo[1] for _, geo, _ in pairs], ray_due),
+            _joined([g.length for (g, _), _, _ in pairs], ray_due),
+            _joined([g.owner for (g, _), _, _ in pairs], ray_due),
             truth.xy,
+            headings=_joined([geo[2] for _, geo, _ in pairs], ray_due),
         )
         out = []
         offset = 0
@@ -214,8 +227,11 @@ class Sensors:
                 out.append((robot_due, np.zeros(0), np.zeros(0, dtype=bool)))
                 continue
             count = int(mask.sum())
-            frac = np.ones(len(mask))
-            frac[mask] = fractions[offset : offset + count]
+            if count == len(mask):
+                frac = fractions[offset : offset + count]
+            else:
+                frac = np.ones(len(mask))
+                frac[mask] = fractions[offset : offset + count]
             offset += count
             hits = frac < 1.0
             noisy = frac * group.length + noise.next() * group.noise
@@ -297,28 +313,38 @@ class Sensors:
         return np.column_stack([forward, lateral]) + (bias + drift * t) + std[:, None] * noise
 
     def _gps_rows(self, truth: TruthState, t: float) -> np.ndarray:
-        """(N, 2) GPS fixes, NaN rows where there is none this tick."""
-        if not self._any_gps:
-            self._noise_gps.next()  # drawn as read() draws it
-            return np.full((len(self.suites), 2), np.nan)
-        fixes = self._gps(truth, t)
-        return np.array([[f.x, f.y] if f else [np.nan, np.nan] for f in fixes]).reshape(-1, 2)
+        """(N, 2) GPS fixes, NaN rows where there is none this tick.
+
+        A fitted receiver fixes when its next fix time has come (then the next is one period
+        later, outage or not) and no outage window holds ``t``."""
+        noise = self._noise_gps.next().reshape(-1, 2)
+        fitted, period, std, outages = self._gps_specs
+        due = fitted & ~(t + 1e-9 < self._gps_next_t)
+        self._gps_next_t[due] += period[due]
+        robot, start, end = outages
+        out = np.zeros(len(due), dtype=bool)
+        out[robot[(start - 1e-9 <= t) & (t < end - 1e-9)]] = True
+        fix = due & ~out
+        rows = np.full((len(due), 2), np.nan)
+        rows[fix] = truth.xy[fix] + std[fix, None] * noise[fix]
+        return rows
 
     def _gps(self, truth: TruthState, t: float) -> list[GpsFix | None]:
-        noise = self._noise_gps.next().reshape(-1, 2)
-        fixes: list[GpsFix | None] = []
-        for i, suite in enumerate(self.suites):
-            spec = suite.gps
-            if spec is None or t + 1e-9 < self._gps_next_t[i]:
-                fixes.append(None)
-                continue
-            self._gps_next_t[i] += 1.0 / spec.rate_hz
-            if any(start - 1e-9 <= t < end - 1e-9 for start, end in spec.outages):
-                fixes.append(None)
-                continue
-            x, y = truth.xy[i] + spec.noise_std * noise[i]
-            fixes.append(GpsFix(x=float(x), y=float(y), t=t))
-        return fixes
+        rows = self._gps_rows(truth, t)
+        fix = ~np.isnan(rows[:, 0])
+        return [
+            GpsFix(x=x, y=y, t=t) if has else None
+            for (x, y), has in zip(rows.tolist(), fix.tolist(), strict=True)
+        ]
+
+
+def _joined(parts: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarray:
+    """The rows of ``parts`` that their ``masks`` keep, end to end (no copy when only one part
+    has rows and all of them are kept)."""
+    kept = [(p, m) for p, m in zip(parts, masks, strict=True) if len(m)]
+    if len(kept) == 1 and kept[0][1].all():
+        return kept[0][0]
+    return np.concatenate([p[m] for p, m in zip(parts, masks, strict=True)])
 
 
 class _SlipTable:

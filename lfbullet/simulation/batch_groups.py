@@ -87,7 +87,7 @@ def tick_batches(
         if len(present) != len(rows):  # batches are built only for worlds without faults
             raise RuntimeError("a robot of a batch was removed; batches run only without faults")
         obs = BatchObservation.of(present, batch.rays)
-        result = budget.measure_batch(batch.names, partial(batch.stack.tick, obs))
+        result = budget.measure_batch(batch.rows_index, partial(batch.stack.tick, obs))
         for i, name, out in zip(batch.rows, batch.names, result.rows(), strict=True):
             if name not in external:
                 outputs[i] = out

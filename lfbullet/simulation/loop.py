@@ -82,6 +82,7 @@ class Simulation:
         self.tick = 0
         self.t = 0.0
         self.status = {name: "ok" for name in self.names}
+        self._failed = False  # an agent reported "failed" in the last tick acted
         self.warnings: dict[str, None] = {}  # an ordered set: each note once
         self._leader = next(
             (i for i, r in enumerate(self.world.robots) if r.role == "leader"), None
@@ -209,6 +210,7 @@ class Simulation:
             self.status[self.names[i]] = out.status
             for warning in out.warnings:
                 self.warnings.setdefault(f"{self.names[i]}: {warning}")
+        self._failed = "failed" in self.status.values()
         senders = [
             i
             for i, out in enumerate(outputs)
@@ -255,7 +257,7 @@ class Simulation:
                 ring_angles=frame.ring_angles,
                 goal=goal,
             )
-            out = self.budget.measure_batch(batch.names, partial(batch.stack.tick, obs))
+            out = self.budget.measure_batch(batch.rows_index, partial(batch.stack.tick, obs))
             wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
         left, right = self.faults.wheels(wheels[:, 0], wheels[:, 1])
         engine.set_wheel_speeds(left, right)  # type: ignore[attr-defined]
@@ -298,7 +300,7 @@ class Simulation:
             return NON_FINITE  # the physics blew up: nothing after this tick means anything
         if self.t >= self.world.sim.duration_s - 1e-9:
             return "duration"
-        if any(s == "failed" for s in self.status.values()):
+        if self._failed:
             return "agent_failed"
         xy = self._truth.xy
         if self.world.sim.stop == "leader_at_goal" and self._team_goals:
@@ -342,7 +344,7 @@ class Simulation:
         self.budget.close()
         assert self.engine is not None
         # Log the state the run ended in, so metrics see the last tick's outcome too.
-        final = [AgentOutput(WheelCommand(0.0, 0.0), mode="end") for _ in self.names]
+        final = [AgentOutput(WheelCommand(0.0, 0.0), mode="end")] * len(self.names)
         self.recorder.record(self.t, self._truth, final, self.engine.moving_obstacle_positions())
         return RunResult(
             world=self.world,
