@@ -24,7 +24,6 @@ use the same plan-view scene (:class:`~lfbullet.sim.plan.PlanScene`) as the dyna
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from lfbullet.core.types import DriveCommand, Pose2D, TorqueCommand, wrap_angles
 from lfbullet.sim import contact
@@ -44,7 +43,7 @@ from lfbullet.sim.interface import (
 )
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.sim.plan import PlanScene, PlanViewSensing
-from lfbullet.sim.raycast import Boxes, Circles, near_boxes
+from lfbullet.sim.raycast import Boxes, Circles, close_pairs, near_boxes
 from lfbullet.world.spec import WorldSpec
 
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim
@@ -189,9 +188,11 @@ class KinematicEngine(PlanViewSensing):
             np.minimum.at(share, i, hit)
         if len(start) < 2:
             return share
-        pairs = cKDTree(start).query_pairs(2.0 * (r + reach.max()), output_type="ndarray")
-        pairs = pairs[~(self._removed[pairs[:, 0]] | self._removed[pairs[:, 1]])]
-        a, b = pairs[:, 0], pairs[:, 1]
+        # Robots that cannot meet on this move make their whole move whichever pairs are
+        # listed, so any search that finds every pair within reach gives the same shares.
+        a, b = close_pairs(start, 2.0 * (r + float(reach.max())) + _REACH_SLACK_M, self._trees)
+        keep = ~(self._removed[a] | self._removed[b])
+        a, b = a[keep], b[keep]
         for attempt in range(_ROBOT_PASSES):
             relative = share[a, None] * disp[a] - share[b, None] * disp[b]
             meet = contact.sweep_circles(
@@ -258,7 +259,7 @@ class KinematicEngine(PlanViewSensing):
             hits = zip(i[on], k[on], strict=True)
             touching |= {(int(a), str(kinds[s]), int(ids[s])) for a, s in hits}
         if len(xy) > 1:
-            pairs = cKDTree(xy).query_pairs(2.0 * BODY_RADIUS_M + CONTACT_GAP_M)
+            pairs = self._trees.of(xy).query_pairs(2.0 * BODY_RADIUS_M + CONTACT_GAP_M)
             touching |= {(a, KIND_ROBOT, b) for a, b in pairs}  # query_pairs gives a < b
         gone = self._removed
         touching = {k for k in touching if not (gone[k[0]] or (k[1] == KIND_ROBOT and gone[k[2]]))}

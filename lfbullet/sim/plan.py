@@ -97,13 +97,15 @@ class PlanScene:
         robot_xy: np.ndarray,
         moving_xy: np.ndarray,
         headings: np.ndarray | None = None,
+        trees: raycast.PointTree | None = None,
     ) -> np.ndarray:
         """Hit fraction (1: nothing within ``lengths``) of horizontal rays at sensor height.
 
         ``origins``/``directions`` are (M, 2) plan-view starts and unit directions, ``owners``
         the robot each ray belongs to, ``robot_xy`` every robot's centre (robots are circles of
         the body radius) and ``moving_xy`` the moving obstacles' centres now; ``headings``
-        the rays' angles if known (:func:`lfbullet.sim.raycast.cast`).
+        the rays' angles if known, ``trees`` a cache of the robots' k-d tree
+        (:func:`lfbullet.sim.raycast.cast`).
         """
         moving_circles, moving_boxes = self.moving_shapes(moving_xy)
         circles = raycast.Circles(
@@ -116,7 +118,16 @@ class PlanScene:
             np.concatenate([self.boxes.yaw, moving_boxes.yaw]),
         )
         return raycast.cast(
-            origins, directions, lengths, owners, robot_xy, circles, boxes, BODY_RADIUS_M, headings
+            origins,
+            directions,
+            lengths,
+            owners,
+            robot_xy,
+            circles,
+            boxes,
+            BODY_RADIUS_M,
+            headings,
+            trees,
         )
 
 
@@ -147,11 +158,13 @@ class PlanViewSensing:
 
     _ray_scene: PlanScene
     _removed: np.ndarray
+    _trees: raycast.PointTree
 
     def _init_sensing(self, world: WorldSpec) -> None:
         """The scene the rays see (static obstacles above sensor height, walls, movers)."""
         self._ray_scene = PlanScene.of(world, min_height=IR_HEIGHT_M)
         self._removed = np.zeros(len(world.robots), dtype=bool)
+        self._trees = raycast.PointTree()  # the robots' k-d tree, kept while they stand still
 
     def moving_obstacle_positions(self) -> np.ndarray:
         raise NotImplementedError
@@ -175,5 +188,5 @@ class PlanViewSensing:
             robot_xy = np.where(self._removed[:, None], _FAR_AWAY_M, robot_xy)  # nothing to see
         moving = self.moving_obstacle_positions()
         return self._ray_scene.cast_rays(
-            origins, directions, lengths, owners, robot_xy, moving, headings
+            origins, directions, lengths, owners, robot_xy, moving, headings, self._trees
         )

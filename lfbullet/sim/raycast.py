@@ -143,17 +143,36 @@ def _ray_pairs(
     return rays, shape[np.repeat(first[owners], per_ray) + within]
 
 
-def _close_pairs(xy: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
-    """Index pairs (i < j) of points at most ``cutoff`` apart (a superset is fine: callers
-    filter by their own reach)."""
+class PointTree:
+    """A k-d tree of a set of points, rebuilt only when the points change: the sensors, the
+    kinematic engine's sweep and its contact test all ask about the same robot positions."""
+
+    def __init__(self) -> None:
+        self._xy: np.ndarray | None = None
+        self._tree: cKDTree | None = None
+
+    def of(self, xy: np.ndarray) -> cKDTree:
+        """The tree of ``xy`` (built now unless these are the points of the last call)."""
+        if self._tree is None or self._xy is None or not np.array_equal(self._xy, xy):
+            self._xy = np.array(xy, dtype=float)
+            self._tree = cKDTree(self._xy)
+        return self._tree
+
+
+def close_pairs(
+    xy: np.ndarray, cutoff: float, trees: PointTree | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Index pairs (i < j) of points at most about ``cutoff`` apart, for callers that filter
+    by their own distance test (at exactly ``cutoff`` the two searches may differ)."""
     n = len(xy)
     if n < 2:
-        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
     if n * n <= _DENSE_PAIRS:
         gap = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
         i, j = np.nonzero(np.triu(gap <= cutoff, 1))
         return i, j
-    pairs = cKDTree(xy).query_pairs(cutoff, output_type="ndarray")
+    tree = trees.of(xy) if trees is not None else cKDTree(xy)
+    pairs = tree.query_pairs(cutoff, output_type="ndarray")
     return pairs[:, 0], pairs[:, 1]
 
 
@@ -242,6 +261,7 @@ def cast(
     boxes: Boxes,
     robot_radius: float | None = None,
     headings: np.ndarray | None = None,
+    trees: PointTree | None = None,
 ) -> np.ndarray:
     """Hit fraction of each ray (1 where it reaches its full length unobstructed).
 
@@ -251,7 +271,8 @@ def cast(
     ``robot_radius`` the owners are also circles of that radius that the rays can hit (found
     pair by pair among near robots instead of as one more set of circles). ``headings`` (M,)
     are the directions' angles if the caller has them (any branch: within 1e-8 rad of the
-    direction's angle modulo 2 pi). Rays that start inside a shape do not see it (as with
+    direction's angle modulo 2 pi); ``trees`` keeps the k-d tree of ``owner_xy`` for other
+    queries on the same positions. Rays that start inside a shape do not see it (as with
     pybullet's ray test).
 
     Candidate (ray, shape) pairs are only the rays of a robot within reach of the shape, and for
@@ -293,7 +314,7 @@ def cast(
         window_parts.append(window[keep])
     if robots:
         assert robot_radius is not None
-        a, b = _close_pairs(owner_xy, float(reach.max()) + robot_radius)
+        a, b = close_pairs(owner_xy, float(reach.max()) + robot_radius, trees)
         radius = np.full(len(a), robot_radius)
         bearing, window, distance = _aim_windows(owner_xy[b] - owner_xy[a], radius)
         back = np.where(bearing > 0.0, bearing - np.pi, bearing + np.pi)  # b towards a
