@@ -161,12 +161,9 @@ class Recorder:
         belief, commanded ``wheels`` (N, 2), ``modes`` (N,) names. Mode codes are given in the
         order the names first appear, as :meth:`record` gives them."""
         codes = self._mode_codes
-        names, first, inverse = np.unique(modes.astype(str), return_index=True, return_inverse=True)
-        for k in np.argsort(first, kind="stable").tolist():
-            codes.setdefault(str(names[k]), len(codes))
-        lookup = np.array([codes[str(name)] for name in names.tolist()], dtype=np.int32)
+        row = np.array([codes.setdefault(str(m), len(codes)) for m in modes.tolist()], np.int32)
         pose = np.column_stack([truth.xy, truth.yaw])
-        self._rows.append((t, pose, estimates, wheels, lookup[inverse.ravel()], moving))
+        self._rows.append((t, pose, estimates, wheels, row, moving))
         self._m = moving.shape[0]
         if len(self._rows) >= self.chunk_ticks:
             self._flush()
