@@ -58,6 +58,9 @@ class GoToGoalParams:
     )
 
 
+_MODES = np.array(["goal", "avoid", "at_goal"], dtype=object)
+
+
 @register_batch("go_to_goal")
 class GoToGoalBatch(BatchStack):
     """Every row: estimate the pose, add the goal's pull to the low-passed ring repulsion."""
@@ -82,7 +85,10 @@ class GoToGoalBatch(BatchStack):
         # A ring scan arrives at the ring's rate; hold the low-passed repulsion in between
         # (ray-by-ray changes would otherwise make the heading chatter).
         scanned = obs.ring_due & ~at_goal
-        if scanned.any():
+        if scanned.all():  # every row (the common case): no copies of the scans
+            fresh = repulsion_rows(obs.ring_ranges, obs.ring_hits, obs.ring_angles, p.potential)
+            self._avoid += p.smoothing * (fresh - self._avoid)
+        elif scanned.any():
             fresh = repulsion_rows(
                 obs.ring_ranges[scanned], obs.ring_hits[scanned], obs.ring_angles, p.potential
             )
@@ -93,7 +99,7 @@ class GoToGoalBatch(BatchStack):
         wheels = twists_to_wheels(speed, p.heading_gain * heading_error, self.geometry)
         wheels[at_goal] = 0.0
         avoiding = np.hypot(self._avoid[:, 0], self._avoid[:, 1]) > 0.05
-        modes = np.where(at_goal, "at_goal", np.where(avoiding, "avoid", "goal")).tolist()
+        modes = _MODES[np.where(at_goal, 2, avoiding.astype(np.intp))].tolist()
         return BatchOutput(wheels, modes, pose)
 
 

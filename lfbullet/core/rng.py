@@ -27,6 +27,9 @@ class RngBank:
         return self._issued[name]
 
 
+_STACKED = 64  # members from which a block is kept stacked rather than interleaved
+
+
 class NormalBlocks:
     """Standard-normal noise for several members (robots), each from its own named stream.
 
@@ -44,15 +47,42 @@ class NormalBlocks:
         self.block = block
         self._buffer = np.zeros((0, int(sum(widths))))
         self._row = 0
+        self._skipped = 0
+
+    def skip(self) -> None:
+        """Pass over this tick's draws: they are made (and thrown away) only if a later tick
+        is drawn, so a stream nobody reads costs nothing and one read later is unchanged."""
+        self._skipped += 1
+
+    def _pass_skipped(self) -> None:
+        ticks, self._skipped = self._skipped, 0
+        take = min(ticks, len(self._buffer) - self._row)
+        self._row += take
+        ticks -= take
+        while ticks:  # beyond the buffer: draw whole ticks and drop them, a block at a time
+            rows = min(ticks, self.block)
+            for g, w in zip(self.generators, self.widths, strict=True):
+                g.standard_normal((rows, w))
+            ticks -= rows
 
     def next(self) -> np.ndarray:
         """This tick's draws, members concatenated in order (a view: read, do not keep)."""
+        if self._skipped:
+            self._pass_skipped()
         if self._row == len(self._buffer):
             blocks = [
                 g.standard_normal((self.block, w))
                 for g, w in zip(self.generators, self.widths, strict=True)
             ]
-            self._buffer = np.concatenate(blocks, axis=1) if blocks else np.zeros((self.block, 0))
+            if len(blocks) >= _STACKED and len(set(self.widths)) == 1:
+                # Many equal members: stacked member by member (one copy), each tick's row
+                # gathered when drawn, instead of interleaving the whole block up front.
+                self._buffer = np.array(blocks).transpose(1, 0, 2)
+            elif blocks:
+                self._buffer = np.concatenate(blocks, axis=1)
+            else:
+                self._buffer = np.zeros((self.block, 0))
             self._row = 0
         self._row += 1
-        return self._buffer[self._row - 1]
+        row = self._buffer[self._row - 1]
+        return row.reshape(-1) if row.ndim > 1 else row

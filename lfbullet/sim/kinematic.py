@@ -43,7 +43,7 @@ from lfbullet.sim.interface import (
 )
 from lfbullet.sim.paths import obstacle_paths
 from lfbullet.sim.plan import PlanScene, PlanViewSensing
-from lfbullet.sim.raycast import Boxes, Circles, close_pairs, near_boxes
+from lfbullet.sim.raycast import Boxes, Circles, close_pairs, near_boxes, rows_of
 from lfbullet.world.spec import WorldSpec
 
 CONTACT_GAP_M = 1e-4  # a robot touches what is at most this far from its rim
@@ -174,13 +174,25 @@ class KinematicEngine(PlanViewSensing):
         circles, boxes = self._shapes(moving_end)
         i, k = _near(start, reach + r, circles.centres, circles.radii)
         if len(i):
-            hit = contact.sweep_circles(start[i], disp[i], r, circles.centres[k], circles.radii[k])
+            hit = contact.sweep_circles(
+                rows_of(start, i),
+                rows_of(disp, i),
+                r,
+                rows_of(circles.centres, k),
+                circles.radii[k],
+            )
             np.minimum.at(share, i, hit)
         i, k = near_boxes(start, reach + r + _REACH_SLACK_M, boxes)
         if len(i):
             # Sweep only the boxes the move can reach (any other sweep makes the whole move).
-            gap = contact.box_gaps(start[i], r, boxes.centres[k], boxes.half[k], boxes.yaw[k])
-            close = gap <= reach[i] + _REACH_SLACK_M
+            gap = contact.box_gaps(
+                rows_of(start, i),
+                r,
+                rows_of(boxes.centres, k),
+                rows_of(boxes.half, k),
+                boxes.yaw[k],
+            )
+            close = np.flatnonzero(gap <= reach[i] + _REACH_SLACK_M)
             i, k = i[close], k[close]
             hit = contact.sweep_boxes(
                 start[i], disp[i], r, boxes.centres[k], boxes.half[k], boxes.yaw[k]
@@ -255,7 +267,7 @@ class KinematicEngine(PlanViewSensing):
             (boxes, _box_gaps, self._box_labels),
         ):
             i, k = _near_shapes(xy, np.full(len(xy), BODY_RADIUS_M + CONTACT_GAP_M), shapes)
-            on = gaps(xy[i], shapes, k) <= CONTACT_GAP_M
+            on = gaps(rows_of(xy, i), shapes, k) <= CONTACT_GAP_M
             hits = zip(i[on], k[on], strict=True)
             touching |= {(int(a), str(kinds[s]), int(ids[s])) for a, s in hits}
         if len(xy) > 1:
@@ -306,8 +318,9 @@ def _near_shapes(
 
 
 def _circle_gaps(xy: np.ndarray, circles: Circles, k: np.ndarray) -> np.ndarray:
-    return contact.circle_gaps(xy, BODY_RADIUS_M, circles.centres[k], circles.radii[k])
+    return contact.circle_gaps(xy, BODY_RADIUS_M, rows_of(circles.centres, k), circles.radii[k])
 
 
 def _box_gaps(xy: np.ndarray, boxes: Boxes, k: np.ndarray) -> np.ndarray:
-    return contact.box_gaps(xy, BODY_RADIUS_M, boxes.centres[k], boxes.half[k], boxes.yaw[k])
+    c, h = rows_of(boxes.centres, k), rows_of(boxes.half, k)
+    return contact.box_gaps(xy, BODY_RADIUS_M, c, h, boxes.yaw[k])

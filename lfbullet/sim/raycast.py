@@ -302,13 +302,13 @@ def cast(
     if len(circles.radii):
         robot, k = _near_pairs(owner_xy, reach, circles.centres, circles.radii)
         bearing, window, distance = _aim_windows(
-            circles.centres[k] - owner_xy[robot], circles.radii[k]
+            rows_of(circles.centres, k) - rows_of(owner_xy, robot), circles.radii[k]
         )
         # A circle centred on the robot's centre is behind every ray's start (or around it):
         # no ray of the robot can enter it.
-        keep = distance > 0.0
+        keep = np.flatnonzero(distance > 0.0)
         robot_parts.append(robot[keep])
-        centre_parts.append(circles.centres[k[keep]])
+        centre_parts.append(rows_of(circles.centres, k[keep]))
         radius_parts.append(circles.radii[k[keep]])
         bearing_parts.append(bearing[keep])
         window_parts.append(window[keep])
@@ -316,12 +316,14 @@ def cast(
         assert robot_radius is not None
         a, b = close_pairs(owner_xy, float(reach.max()) + robot_radius, trees)
         radius = np.full(len(a), robot_radius)
-        bearing, window, distance = _aim_windows(owner_xy[b] - owner_xy[a], radius)
+        bearing, window, distance = _aim_windows(
+            rows_of(owner_xy, b) - rows_of(owner_xy, a), radius
+        )
         back = np.where(bearing > 0.0, bearing - np.pi, bearing + np.pi)  # b towards a
         for me, other, towards in ((a, b, bearing), (b, a, back)):
-            keep = (distance > 0.0) & (distance <= reach[me] + robot_radius)
+            keep = np.flatnonzero((distance > 0.0) & (distance <= reach[me] + robot_radius))
             robot_parts.append(me[keep])
-            centre_parts.append(owner_xy[other[keep]])
+            centre_parts.append(rows_of(owner_xy, other[keep]))
             radius_parts.append(radius[keep])
             bearing_parts.append(towards[keep])
             window_parts.append(window[keep])
@@ -330,29 +332,45 @@ def cast(
         rays, pair = fan.aimed(
             np.concatenate(robot_parts), np.concatenate(bearing_parts), np.concatenate(window_parts)
         )
-        centre, radius = np.concatenate(centre_parts)[pair], np.concatenate(radius_parts)[pair]
-        t = ray_circles(origins[rays], directions[rays], centre, radius)
-        hit = t < _NO_HIT
+        centre = rows_of(np.concatenate(centre_parts), pair)
+        radius = np.concatenate(radius_parts)[pair]
+        t = ray_circles(rows_of(origins, rays), rows_of(directions, rays), centre, radius)
+        hit = np.flatnonzero(t < _NO_HIT)
         hit_rays.append(rays[hit])
         hit_t.append(t[hit])
     if len(boxes.yaw):
         robot, k = near_boxes(owner_xy, reach, boxes)  # then the boxes really within reach
-        close = box_distances(owner_xy[robot], boxes.centres[k], boxes.half[k], boxes.yaw[k])
-        keep = close <= reach[robot]
+        close = box_distances(
+            rows_of(owner_xy, robot),
+            rows_of(boxes.centres, k),
+            rows_of(boxes.half, k),
+            boxes.yaw[k],
+        )
+        keep = np.flatnonzero(close <= reach[robot])
         robot, k = robot[keep], k[keep]
         every = np.full(len(robot), np.pi)  # all the robot's rays
         rays, pair = fan.aimed(robot, np.zeros(len(robot)), every)
         k = k[pair]
         t = ray_boxes(
-            origins[rays], directions[rays], boxes.centres[k], boxes.half[k], boxes.yaw[k]
+            rows_of(origins, rays),
+            rows_of(directions, rays),
+            rows_of(boxes.centres, k),
+            rows_of(boxes.half, k),
+            boxes.yaw[k],
         )
-        hit = t < _NO_HIT
+        hit = np.flatnonzero(t < _NO_HIT)
         hit_rays.append(rays[hit])
         hit_t.append(t[hit])
     best = np.full(len(origins), _NO_HIT)
     if hit_rays:
         np.minimum.at(best, np.concatenate(hit_rays), np.concatenate(hit_t))
     return np.minimum(best / lengths, 1.0)
+
+
+def rows_of(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``values[index]`` along the first axis (``np.take``: several times quicker than fancy
+    indexing for (K, 2) arrays)."""
+    return np.take(values, index, axis=0)
 
 
 def _every_pair(

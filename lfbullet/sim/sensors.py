@@ -94,7 +94,7 @@ class _RayGroup:
         every ray of the group."""
         heading = truth.yaw[self.owner] + self.ray_yaw
         direction = np.column_stack([np.cos(heading), np.sin(heading)])
-        return truth.xy[self.owner] + RAY_ORIGIN_M * direction, direction, heading
+        return np.take(truth.xy, self.owner, axis=0) + RAY_ORIGIN_M * direction, direction, heading
 
 
 class Sensors:
@@ -247,7 +247,10 @@ class Sensors:
         have no range-and-bearing sensor (:meth:`arrays_supported`)."""
         (ring_due, ring_ranges, ring_hits), _ = self._scan_arrays(truth)
         ticks = self._encoder_ticks(truth)
-        self._accelerometer_rows(truth, t)  # drawn as read() draws them; no stack here reads it
+        # No batched stack reads the accelerometer: its noise is passed over (a later read()
+        # draws what it would have), its velocity memory kept.
+        self._noise_accel.skip()
+        self._prev_velocity = truth.velocity.copy()
         gps = self._gps_rows(truth, t)
         self._tick += 1
         self._prev_t = t
@@ -256,7 +259,11 @@ class Sensors:
         due = np.zeros(n, dtype=bool)
         ranges = np.zeros((n, rays))
         hits = np.zeros((n, rays), dtype=bool)
-        if ring.robots:
+        if ring.robots and len(ring.robots) == n and ring_due.all():  # every robot scanned
+            due[:] = True
+            ranges = ring_ranges.reshape(n, rays)
+            hits = ring_hits.reshape(n, rays)
+        elif ring.robots:
             rows = np.asarray(ring.robots)
             due[rows] = ring_due
             ranges[rows] = np.where(ring_due[:, None], ring_ranges.reshape(len(rows), rays), 0.0)

@@ -245,20 +245,26 @@ class Simulation:
         goal = self.world.goal.position if self.world.goal else None
         for batch in self.batches:
             rows = batch.rows_index
+            # Rows are in world order: a batch of every robot takes the frame as it is.
+            pick = _whole if len(rows) == n else partial(np.take, indices=rows, axis=0)
             obs = BatchObservation(
                 t=self.t,
                 dt=self.control_dt,
-                ticks=frame.ticks[rows],
-                ticks_per_rev=frame.ticks_per_rev[rows],
-                gps=frame.gps[rows],
-                ring_due=frame.ring_due[rows],
-                ring_ranges=frame.ring_ranges[rows],
-                ring_hits=frame.ring_hits[rows],
+                ticks=pick(frame.ticks),
+                ticks_per_rev=pick(frame.ticks_per_rev),
+                gps=pick(frame.gps),
+                ring_due=pick(frame.ring_due),
+                ring_ranges=pick(frame.ring_ranges),
+                ring_hits=pick(frame.ring_hits),
                 ring_angles=frame.ring_angles,
                 goal=goal,
             )
             out = self.budget.measure_batch(batch.rows_index, partial(batch.stack.tick, obs))
-            wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
+            if len(rows) == n:
+                wheels, estimates = np.array(out.wheels, float), np.array(out.estimates, float)
+                modes[:] = out.modes
+            else:
+                wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
         left, right = self.faults.wheels(wheels[:, 0], wheels[:, 1])
         engine.set_wheel_speeds(left, right)  # type: ignore[attr-defined]
         moving = engine.moving_obstacle_positions()
@@ -389,6 +395,10 @@ class Simulation:
 
 
 _REMOVED = AgentOutput(WheelCommand(0.0, 0.0), mode="removed", status="removed")
+
+
+def _whole(values: np.ndarray) -> np.ndarray:
+    return values
 
 
 def _bind(agent: Agent, obs: Observation) -> Callable[[], AgentOutput]:

@@ -166,12 +166,27 @@ def test_adding_or_reordering_robots_leaves_another_robots_noise_unchanged():
     assert not np.array_equal(alone["gps"], seen_by_b["gps"])
 
 
-def test_noise_blocks_equal_drawing_tick_by_tick():
-    widths = [3, 1]
-    blocks = NormalBlocks([np.random.default_rng(s) for s in (1, 2)], widths, block=4)
-    direct = [np.random.default_rng(s) for s in (1, 2)]
+@pytest.mark.parametrize("widths", [[3, 1], [2] * 70])  # interleaved; stacked (many equal)
+def test_noise_blocks_equal_drawing_tick_by_tick(widths):
+    seeds = range(1, len(widths) + 1)
+    blocks = NormalBlocks([np.random.default_rng(s) for s in seeds], widths, block=4)
+    direct = [np.random.default_rng(s) for s in seeds]
     for _ in range(10):  # crosses two block refills
         expected = np.concatenate(
             [g.standard_normal(w) for g, w in zip(direct, widths, strict=True)]
         )
         np.testing.assert_array_equal(blocks.next(), expected)
+
+
+@pytest.mark.parametrize("skips", [(1,), (2, 3), (9,), (0, 1, 6)])
+def test_skipped_noise_ticks_are_the_ticks_drawn_and_thrown_away(skips):
+    """Skipping k ticks (the array path does not read the accelerometer) leaves the stream
+    where k draws would have: the next draws are the same, within a block and across refills."""
+    widths = [3, 1]
+    blocks = NormalBlocks([np.random.default_rng(s) for s in (1, 2)], widths, block=4)
+    direct = NormalBlocks([np.random.default_rng(s) for s in (1, 2)], widths, block=4)
+    for k in skips:
+        for _ in range(k):
+            blocks.skip()
+            direct.next()
+        np.testing.assert_array_equal(blocks.next(), direct.next())
