@@ -135,6 +135,8 @@ class KinematicEngine(PlanViewSensing):
         self._target = target
 
     def moving_obstacle_positions(self, t: float | None = None) -> np.ndarray:
+        if not self._paths:
+            return np.zeros((0, 2))
         t = self.time_s if t is None else t
         return np.array([p.position(t) for p in self._paths]).reshape(-1, 2)
 
@@ -222,22 +224,12 @@ class KinematicEngine(PlanViewSensing):
 
     def _shapes(self, moving_xy: np.ndarray) -> tuple[Circles, Boxes]:
         """Every solid shape (static and moving at ``moving_xy``) as one Circles and one Boxes."""
-        scene = self._solid
-        moving_circles, moving_boxes = scene.moving_shapes(moving_xy)
-        return (
-            Circles(
-                np.vstack([scene.circles.centres, moving_circles.centres]),
-                np.concatenate([scene.circles.radii, moving_circles.radii]),
-            ),
-            Boxes(
-                np.vstack([scene.boxes.centres, moving_boxes.centres]),
-                np.vstack([scene.boxes.half, moving_boxes.half]),
-                np.concatenate([scene.boxes.yaw, moving_boxes.yaw]),
-            ),
-        )
+        return self._solid.shapes(moving_xy)
 
     def _push_out(self, moving_xy: np.ndarray) -> None:
         """Moving obstacles shove the robots they run into out along the contact normal."""
+        if not self._paths:
+            return
         r = BODY_RADIUS_M
         circles, boxes = self._solid.moving_shapes(moving_xy)
         i, k = _near(self._xy, np.full(self.n_robots, r), circles.centres, circles.radii)

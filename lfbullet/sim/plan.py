@@ -88,6 +88,23 @@ class PlanScene:
         )
         return circles, boxes
 
+    def shapes(self, moving_xy: np.ndarray) -> tuple[raycast.Circles, raycast.Boxes]:
+        """Every shape of the scene (static, and moving at ``moving_xy``) as one set of circles
+        and one of boxes (without moving obstacles: the static sets themselves)."""
+        if not len(self.moving_index):
+            return self.circles, self.boxes
+        moving_circles, moving_boxes = self.moving_shapes(moving_xy)
+        circles = raycast.Circles(
+            np.vstack([self.circles.centres, moving_circles.centres]),
+            np.concatenate([self.circles.radii, moving_circles.radii]),
+        )
+        boxes = raycast.Boxes(
+            np.vstack([self.boxes.centres, moving_boxes.centres]),
+            np.vstack([self.boxes.half, moving_boxes.half]),
+            np.concatenate([self.boxes.yaw, moving_boxes.yaw]),
+        )
+        return circles, boxes
+
     def cast_rays(
         self,
         origins: np.ndarray,
@@ -107,16 +124,7 @@ class PlanScene:
         the rays' angles if known, ``trees`` a cache of the robots' k-d tree
         (:func:`lfbullet.sim.raycast.cast`).
         """
-        moving_circles, moving_boxes = self.moving_shapes(moving_xy)
-        circles = raycast.Circles(
-            np.vstack([self.circles.centres, moving_circles.centres]),
-            np.concatenate([self.circles.radii, moving_circles.radii]),
-        )
-        boxes = raycast.Boxes(
-            np.vstack([self.boxes.centres, moving_boxes.centres]),
-            np.vstack([self.boxes.half, moving_boxes.half]),
-            np.concatenate([self.boxes.yaw, moving_boxes.yaw]),
-        )
+        circles, boxes = self.shapes(moving_xy)
         return raycast.cast(
             origins,
             directions,

@@ -188,11 +188,14 @@ class _Fan:
 
     def __init__(self, headings: np.ndarray, owners: np.ndarray, n_robots: int) -> None:
         key = owners * _SECTORS + _sector(headings)
-        # Rays come robot by robot, each robot's keys a rotated sorted run: a stable (merge)
-        # sort is quick on such runs.
-        self.order = np.argsort(key, kind="stable")
+        counts = np.bincount(key, minlength=n_robots * _SECTORS)
         self.first = np.zeros(n_robots * _SECTORS + 1, dtype=np.intp)
-        np.cumsum(np.bincount(key, minlength=n_robots * _SECTORS), out=self.first[1:])
+        np.cumsum(counts, out=self.first[1:])
+        if counts.max(initial=0) <= 1:  # one ray per sector (even rings): place, no sort
+            self.order = np.empty(len(key), dtype=np.intp)
+            self.order[self.first[key]] = np.arange(len(key))
+        else:  # rays come robot by robot: a stable (merge) sort is quick on such runs
+            self.order = np.argsort(key, kind="stable")
 
     def per_robot_max(self, values: np.ndarray) -> np.ndarray:
         """The largest of each robot's ray ``values`` (0 for a robot without rays)."""
@@ -321,12 +324,13 @@ def cast(
         )
         back = np.where(bearing > 0.0, bearing - np.pi, bearing + np.pi)  # b towards a
         for me, other, towards in ((a, b, bearing), (b, a, back)):
-            keep = np.flatnonzero((distance > 0.0) & (distance <= reach[me] + robot_radius))
-            robot_parts.append(me[keep])
-            centre_parts.append(rows_of(owner_xy, other[keep]))
-            radius_parts.append(radius[keep])
-            bearing_parts.append(towards[keep])
-            window_parts.append(window[keep])
+            seen = (distance > 0.0) & (distance <= reach[me] + robot_radius)
+            picked: slice | np.ndarray = slice(None) if seen.all() else np.flatnonzero(seen)
+            robot_parts.append(me[picked])
+            centre_parts.append(rows_of(owner_xy, other[picked]))
+            radius_parts.append(radius[picked])
+            bearing_parts.append(towards[picked])
+            window_parts.append(window[picked])
     hit_rays, hit_t = [], []
     if robot_parts:
         rays, pair = fan.aimed(

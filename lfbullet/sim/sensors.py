@@ -210,7 +210,7 @@ class Sensors:
         groups = ((self.ring, self._noise_ring), (self.ir, self._noise_ir))
         due = [g.due_robots(self._tick) for g, _ in groups]
         ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
-        geometry = [g.geometry(truth) for g, _ in groups]
+        geometry = [g.geometry(truth) if g.robots else _NO_RAYS for g, _ in groups]
         pairs = list(zip(groups, geometry, ray_due, strict=True))
         fractions = self.engine.cast_rays(
             _joined([geo[0] for _, geo, _ in pairs], ray_due),
@@ -292,7 +292,9 @@ class Sensors:
         """(N, 2) cumulative [left, right] encoder ticks."""
         if self._prev_wheels is not None:
             turned = truth.wheel_angles - self._prev_wheels
-            self._counted += turned * self._slip.factors(self._prev_t)
+            if self._slip.any:  # (x * 1.0 is x: without slips the scale is left out)
+                turned = turned * self._slip.factors(self._prev_t)
+            self._counted += turned
         self._prev_wheels = truth.wheel_angles.copy()
         turns = self._counted / (2.0 * math.pi)
         return np.floor(turns * self.ticks_per_rev[:, None]).astype(int)
@@ -345,6 +347,9 @@ class Sensors:
         ]
 
 
+_NO_RAYS = (np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))  # geometry of a group without rays
+
+
 def _joined(parts: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarray:
     """The rows of ``parts`` that their ``masks`` keep, end to end (no copy when only one part
     has rows and all of them are kept)."""
@@ -365,6 +370,7 @@ class _SlipTable:
         self.factor = np.array([s.factor for _, s in slips], dtype=float)
         self.start = np.array([s.start_s for _, s in slips], dtype=float)
         self.end = np.array([s.end_s for _, s in slips], dtype=float)
+        self.any = bool(slips)
 
     def factors(self, t: float) -> np.ndarray:
         """(N, 2) scale of each wheel's counted rotation for the tick that starts at ``t``."""
