@@ -14,7 +14,7 @@ def test_the_scale_world_is_a_grid_of_n_robots_in_the_arenas_corner(n):
     xy = np.array([[r.pose.x, r.pose.y] for r in world.robots])
     assert len(xy) == n and len({r.name for r in world.robots}) == n
     half = 0.5 * world.arena.size[0]
-    assert (xy > -half).all() and (xy < half - scale.MARGIN_M).all()
+    assert (xy > -half).all() and (xy < half - scale.MARGIN_M + 1e-9).all()  # far from the goal
     gap = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1)) + np.eye(n)
     assert gap.min() == pytest.approx(scale.SPACING_M)  # neighbours on the 0.3 m grid
     assert xy.min(axis=0) == pytest.approx([-half + 0.3, -half + 0.3])

@@ -91,9 +91,9 @@ def _brute_force(origins, directions, lengths, circles, boxes):
 @pytest.mark.parametrize("search", ["tree", "dense", "every pair"])
 def test_robots_as_near_pairs_see_what_every_ray_against_every_robot_sees(search, monkeypatch):
     """Robots given as ``robot_radius`` (near pairs, rays picked by heading; or for few rays
-    every pair) see exactly what they see as one more set of circles tested against every ray, on crowded 16-ray rings
-    (touching robots, a robot inside an obstacle, two robots on the same spot, rays whose
-    window wraps round +-pi)."""
+    every pair) see exactly what they see as one more set of circles tested against every
+    ray, on crowded 16-ray rings (touching robots, a robot inside an obstacle, two robots on
+    the same spot, rays whose window wraps round +-pi)."""
     if search == "dense":
         monkeypatch.setattr(raycast, "_DENSE_PAIRS", 10**9)
     if search == "every pair":
