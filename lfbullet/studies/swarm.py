@@ -31,15 +31,19 @@ import numpy as np
 
 from lfbullet.agents.swarm_base import SubsumedParams
 from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
+from lfbullet.control.arbitration import FRONT_IR
 from lfbullet.control.mataric import COURSE_K_I
 from lfbullet.metrics.swarm import team_series
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
+from lfbullet.simulation.recorder import Trajectory
 from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, WorldSpec
+from lfbullet.world.team_spec import TeamSpec
+from lfbullet.world.teams import team_members
 
 REPO = Path(__file__).resolve().parents[2]
 WORLDS = REPO / "worlds"
@@ -58,6 +62,14 @@ COURSE_EDGES = {
     "e8": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4)),
     "e10": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4), (1, 4), (0, 3)),
 }
+# The group's avoidance (obstacle_leader.c, obstacle_follower_mataric.c): enter above 1800 on
+# the front sensors ps0, ps1, ps6, ps7, leave once every sensor reads below 70, and wheel speed
+# units of 6.28 / 1000 rad/s (leader) and 6.28 / 801 rad/s (followers): the Braitenberg bias
+# 66 / 72 then creeps at about 0.009 m/s where our default mapping (0.045 rad/s) cruises at 0.06.
+COURSE_AVOID_ENTER = 1800.0
+COURSE_LEADER_UNIT_RAD_S = 6.28 / 1000.0
+COURSE_FOLLOWER_UNIT_RAD_S = 6.28 / 801.0
+AVOIDANCE_VARIANTS = ("course", "course-speed")
 SCENE = "swarm/test_obstacles_n"  # + N: the group's test_obstacles scene
 UNTIL_GOAL_S = 150.0  # the scene's acceptance runs: until the leader is at its goal, at most this
 
@@ -76,6 +88,9 @@ class SwarmRun:
     edges: str | None = None  # one of COURSE_EDGES: the team's Laplacian graph
     laplacian: str | None = None  # "course": ÷(|N_i| + 1), u = K_u Δr (obstacle code)
     until_goal_s: float | None = None  # stop: leader_at_goal, at most this long
+    # "course": the group's avoidance (thresholds, front sensors, speed units); "course-speed":
+    # only its speed units (the world's thresholds and sensors)
+    avoidance: str | None = None
 
 
 def configured(task: SwarmRun) -> WorldSpec:
@@ -105,6 +120,8 @@ def configured(task: SwarmRun) -> WorldSpec:
         spec = agents["leader"]
         params = dataclasses.replace(spec.params, max_speed_mps=task.leader_speed_mps)
         agents["leader"] = dataclasses.replace(spec, params=params)
+    if task.avoidance is not None:
+        agents = _course_avoidance(agents, task.avoidance)
     world = dataclasses.replace(world, agents=agents)
     if task.edges is not None:
         assert world.formation is not None
@@ -120,6 +137,28 @@ def configured(task: SwarmRun) -> WorldSpec:
         sim = dataclasses.replace(world.sim, duration_s=task.until_goal_s, stop="leader_at_goal")
         world = dataclasses.replace(world, sim=sim)
     return world
+
+
+def _course_avoidance(agents: dict[str, AgentSpec], variant: str) -> dict[str, AgentSpec]:
+    """The leader's and followers' avoidance as the group's code has it (``variant`` "course")
+    or only its wheel speed units ("course-speed")."""
+    if variant not in AVOIDANCE_VARIANTS:
+        raise ValueError(f"avoidance: one of {', '.join(AVOIDANCE_VARIANTS)}, got {variant!r}")
+    out = dict(agents)
+    for role, unit in (
+        ("leader", COURSE_LEADER_UNIT_RAD_S),
+        ("follower", COURSE_FOLLOWER_UNIT_RAD_S),
+    ):
+        spec = out.get(role)
+        if spec is None or not isinstance(spec.params, SubsumedParams):
+            continue
+        change: dict[str, Any] = {
+            "avoidance": dataclasses.replace(spec.params.avoidance, unit_rad_s=unit)
+        }
+        if variant == "course":
+            change.update(avoid_enter=COURSE_AVOID_ENTER, avoid_leave=70.0, avoid_sensors=FRONT_IR)
+        out[role] = dataclasses.replace(spec, params=dataclasses.replace(spec.params, **change))
+    return out
 
 
 def run_one(task: SwarmRun) -> list[dict[str, Any]]:
@@ -142,12 +181,14 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             "leader_speed_mps": _leader_speed(world),
             "edges": task.edges or "",
             "laplacian": task.laplacian or "",
+            "avoidance": task.avoidance or "",
             "seed": task.seed,
             "team": team.name,
             "kind": kind,
             "metric": entry["mean"],
             **{f"term_{k}": v for k, v in entry["terms_mean"].items()},
             "robot_contacts": entry["robot_contacts"],
+            "static_contacts": _static_contacts(world, result.trajectory, team),
             "sim_time_s": round(result.sim_time_s, 3),
             "leader_reached_goal": entry.get("leader_reached_goal", ""),
             "left_behind": " ".join(entry.get("left_behind", [])),
@@ -163,6 +204,13 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             )
         rows.append(row)
     return rows
+
+
+def _static_contacts(world: WorldSpec, traj: Trajectory, team: TeamSpec) -> int:
+    """Contact episodes of the team's robots with anything but a robot (rocks, walls, movers)."""
+    index = {r.name: i for i, r in enumerate(world.robots)}
+    members = {index[m] for m in team_members(team)}
+    return sum(1 for c in traj.contacts if c.kind != "robot" and c.robot in members)
 
 
 def _leader_speed(world: WorldSpec) -> float | str:
@@ -206,8 +254,10 @@ def experiments(
                            duration_s=d) for c, i in fig4a for k in s],
         "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d)
                   for e in ("e4", "e8", "e10") for k in s],
-        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, leader_speed_mps=v)
-                   for v in (None, COURSE_LEADER_SPEED_MPS) for n in (3, 5, 7) for k in s]
+        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, leader_speed_mps=v, avoidance=a)
+                   for v, a in ((None, None), (COURSE_LEADER_SPEED_MPS, None),
+                                (COURSE_LEADER_SPEED_MPS, "course"))
+                   for n in (3, 5, 7) for k in s]
                   + [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
                      for n in (3, 5, 7) for k in s],
         "compare": [SwarmRun(w, k, follower=f, laplacian=law, duration_s=own_duration_s)
@@ -234,7 +284,8 @@ def _label(name: str, row: dict[str, Any]) -> str:
     if name == "compare":
         return row["follower"] + (f" ({row['laplacian']})" if row["laplacian"] else "")
     if name == "table1":
-        return f"leader {float(row['leader_speed_mps']):.3f} m/s"
+        avoidance = f", {row['avoidance']} avoidance" if row.get("avoidance") else ""
+        return f"leader {float(row['leader_speed_mps']):.3f} m/s{avoidance}"
     return row["world"].replace("swarm/", "")
 
 
@@ -262,11 +313,13 @@ def acceptance(runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[d
     for task in runs:
         entry = per_world.setdefault(
             task.world, {"world": task.world, "runs": 0, "robot_contacts": 0,
-                         "leader_missed_goal": 0, "left_behind": 0, "flock_far": 0},
+                         "static_contacts": 0, "leader_missed_goal": 0, "left_behind": 0,
+                         "flock_far": 0},
         )  # fmt: skip
         entry["runs"] += 1
         for row in rows[task]:
             entry["robot_contacts"] += row["robot_contacts"]
+            entry["static_contacts"] += row.get("static_contacts", 0)
             if row["kind"] == "formation":
                 entry["leader_missed_goal"] += 0 if row["leader_reached_goal"] else 1
                 entry["left_behind"] += len(row["left_behind"].split())
@@ -274,8 +327,8 @@ def acceptance(runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[d
                 entry["flock_far"] += 1
     for entry in per_world.values():
         entry["passed"] = not (
-            entry["robot_contacts"] or entry["leader_missed_goal"] or entry["left_behind"]
-            or entry["flock_far"]
+            entry["robot_contacts"] or entry["static_contacts"] or entry["leader_missed_goal"]
+            or entry["left_behind"] or entry["flock_far"]
         )  # fmt: skip
     return list(per_world.values())
 
@@ -337,11 +390,12 @@ def _table1_png(path: Path, summary: list[dict]) -> Path:
 
 
 SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "paper"]
-ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "leader_missed_goal", "left_behind",
-                  "flock_far", "passed"]  # fmt: skip
+ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "static_contacts", "leader_missed_goal",
+                  "left_behind", "flock_far", "passed"]  # fmt: skip
 RUN_COLUMNS = ["world", "follower", "controller", "leader_speed_mps", "edges", "laplacian",
-               "seed", "team", "kind", "metric",
+               "avoidance", "seed", "team", "kind", "metric",
                "term_distance", "term_velocity", "term_orientation", "robot_contacts",
+               "static_contacts",
                "sim_time_s", "leader_reached_goal", "left_behind", "max_place_error_m",
                "flock_goal_distance_m"]  # fmt: skip
 

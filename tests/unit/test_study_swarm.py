@@ -1,0 +1,65 @@
+"""The swarm study's pieces that need no simulation: the group's avoidance variant and the
+acceptance table (static contacts fail a world)."""
+
+from __future__ import annotations
+
+import pytest
+
+from lfbullet.control.arbitration import FRONT_IR
+from lfbullet.studies import swarm
+
+
+def test_course_avoidance_sets_the_groups_thresholds_sensors_and_speed_units() -> None:
+    world = swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0, avoidance="course"))
+    leader, follower = world.agents["leader"].params, world.agents["follower"].params
+    for params in (leader, follower):
+        assert params.avoid_enter == swarm.COURSE_AVOID_ENTER
+        assert params.avoid_leave == 70.0
+        assert tuple(params.avoid_sensors) == FRONT_IR
+    assert leader.avoidance.unit_rad_s == pytest.approx(6.28 / 1000)
+    assert follower.avoidance.unit_rad_s == pytest.approx(6.28 / 801)
+    # the world's own thresholds differ: the variant is what changed them
+    own = swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0)).agents
+    assert own["leader"].params.avoid_enter != swarm.COURSE_AVOID_ENTER
+
+
+def test_course_speed_keeps_the_worlds_thresholds() -> None:
+    own = swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0)).agents
+    world = swarm.configured(
+        swarm.SwarmRun("swarm/test_obstacles_n3", 0, avoidance="course-speed")
+    )
+    follower = world.agents["follower"].params
+    assert follower.avoid_enter == own["follower"].params.avoid_enter
+    assert follower.avoid_sensors == own["follower"].params.avoid_sensors
+    assert follower.avoidance.unit_rad_s == pytest.approx(6.28 / 801)
+
+
+def test_unknown_avoidance_variant_is_refused() -> None:
+    with pytest.raises(ValueError, match="avoidance"):
+        swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0, avoidance="fast"))
+
+
+def _row(**change: object) -> dict:
+    row = {"robot_contacts": 0, "static_contacts": 0, "kind": "formation",
+           "leader_reached_goal": True, "left_behind": ""}  # fmt: skip
+    row.update(change)
+    return row
+
+
+def test_a_rock_contact_fails_the_world_in_the_acceptance_table() -> None:
+    clean, touched = swarm.SwarmRun("w", 0), swarm.SwarmRun("w", 1)
+    rows = {clean: [_row()], touched: [_row(static_contacts=1)]}
+    (entry,) = swarm.acceptance([clean, touched], rows)
+    assert entry["static_contacts"] == 1
+    assert entry["passed"] is False
+    (entry,) = swarm.acceptance([clean], rows)
+    assert entry["passed"] is True
+
+
+def test_table1_runs_the_scene_with_the_groups_avoidance_beside_ours() -> None:
+    runs = swarm.experiments(1)["table1"]
+    scene = [r for r in runs if r.world.startswith(swarm.SCENE)]
+    assert {r.avoidance for r in scene} == {None, "course"}
+    assert {r.leader_speed_mps for r in scene if r.avoidance == "course"} == {
+        swarm.COURSE_LEADER_SPEED_MPS
+    }
