@@ -55,6 +55,7 @@ FOLLOWER_PARAMS = {
 FLOCK_GOAL_M = 0.3
 # the course leader's top speed: 800 of its 1000 units at 6.28 rad/s per 1000, wheel 0.0205 m
 COURSE_LEADER_SPEED_MPS = 0.8 * 6.28 * 0.0205
+OUR_LEADER_SPEED_MPS = 0.06  # swarm_leader's default cap (the corridor worlds' speed)
 # the group's E = 4 / 8 / 10 edge sets (obstacle_follower_laplacian.c: the first 4, 8 or 10
 # columns of its 5-node incidence matrix; robot k is our r<k>)
 COURSE_EDGES = {
@@ -189,6 +190,7 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             **{f"term_{k}": v for k, v in entry["terms_mean"].items()},
             "robot_contacts": entry["robot_contacts"],
             "static_contacts": _static_contacts(world, result.trajectory, team),
+            **_avoid_shares(world, result.trajectory, team),
             "sim_time_s": round(result.sim_time_s, 3),
             "leader_reached_goal": entry.get("leader_reached_goal", ""),
             "left_behind": " ".join(entry.get("left_behind", [])),
@@ -211,6 +213,17 @@ def _static_contacts(world: WorldSpec, traj: Trajectory, team: TeamSpec) -> int:
     index = {r.name: i for i, r in enumerate(world.robots)}
     members = {index[m] for m in team_members(team)}
     return sum(1 for c in traj.contacts if c.kind != "robot" and c.robot in members)
+
+
+def _avoid_shares(world: WorldSpec, traj: Trajectory, team: TeamSpec) -> dict[str, float]:
+    """The share of ticks the team's robots (and its leader) spent in Braitenberg avoidance."""
+    index = {r.name: i for i, r in enumerate(world.robots)}
+    members = [index[m] for m in team_members(team)]
+    avoiding = np.array([[row[i] == "avoid" for i in members] for row in traj.modes], dtype=bool)
+    if avoiding.size == 0:
+        return {"avoid_share": 0.0, "leader_avoid_share": 0.0}
+    leader = float(avoiding[:, 0].mean()) if team.leader is not None else 0.0
+    return {"avoid_share": round(float(avoiding.mean()), 4), "leader_avoid_share": round(leader, 4)}
 
 
 def _leader_speed(world: WorldSpec) -> float | str:
@@ -255,8 +268,8 @@ def experiments(
         "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d)
                   for e in ("e4", "e8", "e10") for k in s],
         "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, leader_speed_mps=v, avoidance=a)
-                   for v, a in ((None, None), (COURSE_LEADER_SPEED_MPS, None),
-                                (COURSE_LEADER_SPEED_MPS, "course"))
+                   for v, a in ((None, None), (OUR_LEADER_SPEED_MPS, None),
+                                (None, "course"))
                    for n in (3, 5, 7) for k in s]
                   + [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
                      for n in (3, 5, 7) for k in s],
@@ -290,19 +303,25 @@ def _label(name: str, row: dict[str, Any]) -> str:
 
 
 def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[dict]:
-    """Mean and 95 % interval of the metric per variant of an experiment (teams pooled)."""
-    groups: dict[tuple[str, str], list[float]] = {}
+    """Mean and 95 % interval of the metric per variant of an experiment (teams pooled), with
+    the means of its terms, the share of ticks in avoidance and the contacts."""
+    groups: dict[tuple[str, str], list[dict]] = {}
     for task in runs:
         for row in rows[task]:
-            groups.setdefault((task.world, _label(name, row)), []).append(row["metric"])
+            groups.setdefault((task.world, _label(name, row)), []).append(row)
     out = []
-    for (world, label), values in groups.items():
-        mean, half = interval95(values, single_half=0.0)
-        entry = {"experiment": name, "world": world, "variant": label, "runs": len(values),
+    for (world, label), group in groups.items():
+        mean, half = interval95([r["metric"] for r in group], single_half=0.0)
+        entry = {"experiment": name, "world": world, "variant": label, "runs": len(group),
                  "mean": round(mean, 4), "ci95": round(half, 4)}  # fmt: skip
         if name == "table1":
             n = int(world.rsplit("n", 1)[1])
             entry["paper"] = PAPER_TABLE_I[n]
+        for column in ("term_distance", "term_velocity", "avoid_share", "leader_avoid_share"):
+            values = [r[column] for r in group if r.get(column, "") != ""]
+            entry[column.removeprefix("term_")] = round(float(np.mean(values)), 4) if values else ""
+        entry["contacts"] = sum(r.get("robot_contacts", 0) + r.get("static_contacts", 0)
+                                for r in group)  # fmt: skip
         out.append(entry)
     return out
 
@@ -389,13 +408,14 @@ def _table1_png(path: Path, summary: list[dict]) -> Path:
     )  # fmt: skip
 
 
-SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "paper"]
+SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "paper", "distance",
+                   "velocity", "avoid_share", "leader_avoid_share", "contacts"]  # fmt: skip
 ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "static_contacts", "leader_missed_goal",
                   "left_behind", "flock_far", "passed"]  # fmt: skip
 RUN_COLUMNS = ["world", "follower", "controller", "leader_speed_mps", "edges", "laplacian",
                "avoidance", "seed", "team", "kind", "metric",
                "term_distance", "term_velocity", "term_orientation", "robot_contacts",
-               "static_contacts",
+               "static_contacts", "avoid_share", "leader_avoid_share",
                "sim_time_s", "leader_reached_goal", "left_behind", "max_place_error_m",
                "flock_goal_distance_m"]  # fmt: skip
 

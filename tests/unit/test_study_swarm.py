@@ -25,9 +25,7 @@ def test_course_avoidance_sets_the_groups_thresholds_sensors_and_speed_units() -
 
 def test_course_speed_keeps_the_worlds_thresholds() -> None:
     own = swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0)).agents
-    world = swarm.configured(
-        swarm.SwarmRun("swarm/test_obstacles_n3", 0, avoidance="course-speed")
-    )
+    world = swarm.configured(swarm.SwarmRun("swarm/test_obstacles_n3", 0, avoidance="course-speed"))
     follower = world.agents["follower"].params
     assert follower.avoid_enter == own["follower"].params.avoid_enter
     assert follower.avoid_sensors == own["follower"].params.avoid_sensors
@@ -59,7 +57,19 @@ def test_a_rock_contact_fails_the_world_in_the_acceptance_table() -> None:
 def test_table1_runs_the_scene_with_the_groups_avoidance_beside_ours() -> None:
     runs = swarm.experiments(1)["table1"]
     scene = [r for r in runs if r.world.startswith(swarm.SCENE)]
-    assert {r.avoidance for r in scene} == {None, "course"}
-    assert {r.leader_speed_mps for r in scene if r.avoidance == "course"} == {
-        swarm.COURSE_LEADER_SPEED_MPS
+    assert {(r.leader_speed_mps, r.avoidance) for r in scene} == {
+        (None, None),
+        (swarm.OUR_LEADER_SPEED_MPS, None),
+        (None, "course"),
     }
+
+
+def test_the_scene_leader_runs_at_the_course_leaders_top_speed() -> None:
+    # at swarm_leader's default 0.06 m/s the 4.39 m to the goal take 73 s: more than the run
+    for n in (3, 5, 7):
+        world = swarm.configured(swarm.SwarmRun(f"{swarm.SCENE}{n}", 0))
+        speed = world.agents["leader"].params.max_speed_mps
+        assert speed == pytest.approx(swarm.COURSE_LEADER_SPEED_MPS, abs=5e-4)
+        assert world.goal is not None
+        start, goal = world.robots[0].pose, world.goal.position
+        assert ((goal[0] - start.x) ** 2 + (goal[1] - start.y) ** 2) ** 0.5 / speed < 45.0

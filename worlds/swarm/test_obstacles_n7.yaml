@@ -65,8 +65,11 @@ formation:
         r6: {friend: r4, range_m: 0.1414, bearing: 0.785398}
 agents:
   leader:  # enters avoidance at 2.8 cm on any sensor: at the course's 1800 (1 cm, front
-    # only) it touched the 0.37 m block on the start line
-    {stack: swarm_leader, avoid_enter: 400, avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
+    # only) it touched the 0.37 m block on the start line. Top speed: the course leader's
+    # (obstacle_leader.c saturates at 800/1000 x 6.28 rad/s x 0.0205 m = 0.103 m/s); at 0.06
+    # the 4.39 m to the goal take 73 s, more than the 45 s of the run
+    {stack: swarm_leader, avoid_enter: 400, avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7],
+     max_speed_mps: 0.103}
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
     {stack: mataric_follower, gains: {controller: PI}, avoid_enter: 400,
      avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
