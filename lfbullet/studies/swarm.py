@@ -7,8 +7,10 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
   bearing error), five robots, the group's test_obstacles scene (45 s);
 - Fig. 4b: Laplacian follower with the course code's law (÷(|N_i| + 1), u = K_u Δr) on the
   code's E = 4 / 8 / 10 edge sets, same scene;
-- Table I: Mataric PI with N = 3 / 5 / 7 in the scene at our leader speed (0.06 m/s) and the
-  course's (0.103 m/s), and in the corridor worlds; the paper's 0.3687 / 0.2508 / 0.1872 beside;
+- Table I: Mataric PI with N = 3 / 5 / 7 in the scene at the course's leader speed (0.103 m/s,
+  the worlds'), at ours (0.06 m/s) and with the group's avoidance, and in the corridor worlds;
+  the paper's 0.3687 / 0.2508 / 0.1872 beside; ``table1_code``: the same in the scene with the
+  group's code as a whole (its avoidance and its PI on the integrated bearing error);
 - Mataric against Laplacian on the crossing, the corridor and the scene (each world's own stop
   rule);
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
@@ -273,6 +275,9 @@ def experiments(
                    for n in (3, 5, 7) for k in s]
                   + [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
                      for n in (3, 5, 7) for k in s],
+        # the group's code as a whole: its avoidance, its PI on the integrated bearing error
+        "table1_code": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, integrand="bearing",
+                                 avoidance="course") for n in (3, 5, 7) for k in s],
         "compare": [SwarmRun(w, k, follower=f, laplacian=law, duration_s=own_duration_s)
                     for w, f, law in (("swarm_crossing", None, None),
                                       ("swarm_crossing", lap, None),
@@ -296,9 +301,10 @@ def _label(name: str, row: dict[str, Any]) -> str:
         return row["edges"]
     if name == "compare":
         return row["follower"] + (f" ({row['laplacian']})" if row["laplacian"] else "")
-    if name == "table1":
+    if name.startswith("table1"):
         avoidance = f", {row['avoidance']} avoidance" if row.get("avoidance") else ""
-        return f"leader {float(row['leader_speed_mps']):.3f} m/s{avoidance}"
+        law = f", {row['controller']}" if name == "table1_code" else ""
+        return f"leader {float(row['leader_speed_mps']):.3f} m/s{avoidance}{law}"
     return row["world"].replace("swarm/", "")
 
 
@@ -314,7 +320,7 @@ def summarise(name: str, runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]])
         mean, half = interval95([r["metric"] for r in group], single_half=0.0)
         entry = {"experiment": name, "world": world, "variant": label, "runs": len(group),
                  "mean": round(mean, 4), "ci95": round(half, 4)}  # fmt: skip
-        if name == "table1":
+        if name.startswith("table1"):
             n = int(world.rsplit("n", 1)[1])
             entry["paper"] = PAPER_TABLE_I[n]
         for column in ("term_distance", "term_velocity", "avoid_share", "leader_avoid_share"):

@@ -73,3 +73,11 @@ def test_the_scene_leader_runs_at_the_course_leaders_top_speed() -> None:
         assert world.goal is not None
         start, goal = world.robots[0].pose, world.goal.position
         assert ((goal[0] - start.x) ** 2 + (goal[1] - start.y) ** 2) ** 0.5 / speed < 45.0
+
+
+def test_table1_code_runs_the_groups_avoidance_and_pi_on_the_bearing() -> None:
+    runs = swarm.experiments(2)["table1_code"]
+    assert len(runs) == 3 * 2
+    assert {(r.integrand, r.avoidance) for r in runs} == {("bearing", "course")}
+    world = swarm.configured(runs[0])
+    assert world.agents["follower"].params.gains.integrand == "bearing"
