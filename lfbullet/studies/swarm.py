@@ -55,6 +55,7 @@ FOLLOWER_PARAMS = {
     "mataric_follower": MataricFollowerParams,
 }
 FLOCK_GOAL_M = 0.3
+FLOCK_BEHIND_SPACINGS = 3.0  # a flocker farther than this many spacings from the centroid is behind
 # the course leader's top speed: 800 of its 1000 units at 6.28 rad/s per 1000, wheel 0.0205 m
 COURSE_LEADER_SPEED_MPS = 0.8 * 6.28 * 0.0205
 OUR_LEADER_SPEED_MPS = 0.06  # swarm_leader's default cap (the corridor worlds' speed)
@@ -202,10 +203,17 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
         }
         if kind == "flocking":
             goal = team.goal or (world.goal.position if world.goal else None)
-            centroid = result.trajectory.pose[-1, :, :2].mean(axis=0)
+            index = {r.name: i for i, r in enumerate(world.robots)}
+            names = team_members(team)
+            final = result.trajectory.pose[-1, [index[m] for m in names], :2]
+            centroid = final.mean(axis=0)
             row["flock_goal_distance_m"] = (
                 round(float(np.hypot(*(centroid - goal))), 4) if goal else ""
             )
+            # a flocker pinned on a post or cut off by a wall ends far from its mates
+            apart = np.hypot(*(final - centroid).T)
+            far = FLOCK_BEHIND_SPACINGS * team.flock_spacing_m
+            row["left_behind"] = " ".join(m for m, d in zip(names, apart, strict=True) if d > far)
         rows.append(row)
     return rows
 
@@ -348,8 +356,10 @@ def acceptance(runs: list[SwarmRun], rows: dict[SwarmRun, list[dict]]) -> list[d
             if row["kind"] == "formation":
                 entry["leader_missed_goal"] += 0 if row["leader_reached_goal"] else 1
                 entry["left_behind"] += len(row["left_behind"].split())
-            elif (row.get("flock_goal_distance_m") or 0.0) > FLOCK_GOAL_M:
-                entry["flock_far"] += 1
+            else:
+                entry["left_behind"] += len(row["left_behind"].split())
+                if (row.get("flock_goal_distance_m") or 0.0) > FLOCK_GOAL_M:
+                    entry["flock_far"] += 1
     for entry in per_world.values():
         entry["passed"] = not (
             entry["robot_contacts"] or entry["static_contacts"] or entry["leader_missed_goal"]

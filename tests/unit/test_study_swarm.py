@@ -81,3 +81,12 @@ def test_table1_code_runs_the_groups_avoidance_and_pi_on_the_bearing() -> None:
     assert {(r.integrand, r.avoidance) for r in runs} == {("bearing", "course")}
     world = swarm.configured(runs[0])
     assert world.agents["follower"].params.gains.integrand == "bearing"
+
+
+def test_a_flocker_left_behind_fails_a_flock_world() -> None:
+    task = swarm.SwarmRun("flock", 0)
+    row = _row(kind="flocking", left_behind="f3", flock_goal_distance_m=0.1)
+    (entry,) = swarm.acceptance([task], {task: [row]})
+    assert entry["left_behind"] == 1
+    assert entry["flock_far"] == 0
+    assert entry["passed"] is False
