@@ -2,8 +2,8 @@
 """e-puck swarm study: Fig. 4a/4b, Table I, Mataric vs Laplacian, acceptance (studies/swarm.py).
 
 nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process|ray]
-                                   [--only fig4a fig4b table1 table1_code compare
-                                          acceptance] [--out DIR]
+                                   [--only fig4a fig4b table1 table1_code table1_speed
+                                          table1_corridor compare acceptance] [--out DIR]
                                    [--quick]
 """
 
@@ -23,7 +23,16 @@ from pathlib import Path
 from lfbullet.studies import swarm  # noqa: E402
 from lfbullet.system.parallel import add_parallel_arguments  # noqa: E402
 
-EXPERIMENTS = ("fig4a", "fig4b", "table1", "table1_code", "compare", "acceptance")
+EXPERIMENTS = (
+    "fig4a",
+    "fig4b",
+    "table1",
+    "table1_code",
+    "table1_speed",
+    "table1_corridor",
+    "compare",
+    "acceptance",
+)
 QUICK_DURATION_S = 2.0
 
 

@@ -277,12 +277,13 @@ def experiments(
                            duration_s=d) for c, i in fig4a for k in s],
         "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d)
                   for e in ("e4", "e8", "e10") for k in s],
-        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, leader_speed_mps=v, avoidance=a)
-                   for v, a in ((None, None), (OUR_LEADER_SPEED_MPS, None),
-                                (None, "course"))
-                   for n in (3, 5, 7) for k in s]
-                  + [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
-                     for n in (3, 5, 7) for k in s],
+        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, avoidance=a)
+                   for a in (None, "course") for n in (3, 5, 7) for k in s],
+        "table1_speed": [SwarmRun(f"{SCENE}{n}", k, duration_s=d,
+                                  leader_speed_mps=OUR_LEADER_SPEED_MPS)
+                         for n in (3, 5, 7) for k in s],
+        "table1_corridor": [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
+                            for n in (3, 5, 7) for k in s],
         # the group's code as a whole: its avoidance, its PI on the integrated bearing error
         "table1_code": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, integrand="bearing",
                                  avoidance="course") for n in (3, 5, 7) for k in s],

@@ -55,13 +55,12 @@ def test_a_rock_contact_fails_the_world_in_the_acceptance_table() -> None:
 
 
 def test_table1_runs_the_scene_with_the_groups_avoidance_beside_ours() -> None:
-    runs = swarm.experiments(1)["table1"]
-    scene = [r for r in runs if r.world.startswith(swarm.SCENE)]
-    assert {(r.leader_speed_mps, r.avoidance) for r in scene} == {
-        (None, None),
-        (swarm.OUR_LEADER_SPEED_MPS, None),
-        (None, "course"),
+    plan = swarm.experiments(1)
+    assert {(r.world, r.leader_speed_mps, r.avoidance) for r in plan["table1"]} == {
+        (f"{swarm.SCENE}{n}", None, a) for n in (3, 5, 7) for a in (None, "course")
     }
+    assert {r.leader_speed_mps for r in plan["table1_speed"]} == {swarm.OUR_LEADER_SPEED_MPS}
+    assert {r.world for r in plan["table1_corridor"]} == {f"swarm/mataric_n{n}" for n in (3, 5, 7)}
 
 
 def test_the_scene_leader_runs_at_the_course_leaders_top_speed() -> None:
