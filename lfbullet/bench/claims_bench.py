@@ -60,6 +60,20 @@ def pso_sphere_us(variant: str, d: int) -> float:
     return min(_ours(variant, sphere, half, d, 1000, r)[1] for r in range(5)) * 1e6
 
 
+@cache
+def pyswarms_sphere_us(d: int) -> float:
+    """pyswarms' µs per iteration on Sphere, best of 5 (needs the bench extra)."""
+    from lfbullet.bench.pso import _pyswarms
+    from lfbullet.pso.testfunctions import FUNCTIONS, sphere
+
+    return min(_pyswarms(sphere, FUNCTIONS["sphere"][1], d, 1000, r)[1] for r in range(5)) * 1e6
+
+
+def pso_ratio(variant: str, d: int) -> float:
+    """Ours over pyswarms' µs per iteration on Sphere (the timing table's ratio columns)."""
+    return pso_sphere_us(variant, d) / pyswarms_sphere_us(d)
+
+
 def pso_onboard_us(variant: str) -> float:
     """On-board µs per iteration excluding the fitness, 30 particles in 2-D."""
     from lfbullet.bench.pso import _onboard_cost
@@ -95,6 +109,30 @@ def _pso_claims() -> list[Claim]:
             factor=3.0,
         )
         for variant in PSO_VARIANTS
+        for d in (10, 30)
+    ]
+    timing = "Per-iteration time on Sphere"
+    claims += [
+        Claim(
+            f"pso: {variant} ratio to pyswarms on Sphere {d}-D",
+            BENCH,
+            cell((variant,), 3 + (d == 30), after=timing),
+            "python scripts/bench.py pso",
+            partial(pso_ratio, variant, d),
+            factor=1.5,
+        )
+        for variant in PSO_VARIANTS
+        for d in (10, 30)
+    ]
+    claims += [
+        Claim(
+            f"pso: pyswarms µs per iteration on Sphere {d}-D",
+            BENCH,
+            cell(("pyswarms",), 1 + (d == 30), after=timing),
+            "python scripts/bench.py pso",
+            partial(pyswarms_sphere_us, d),
+            factor=3.0,
+        )
         for d in (10, 30)
     ]
     claims += [
@@ -143,10 +181,12 @@ def route_measure(variant: str, particles: int) -> tuple[float, float, float, fl
     return measure(variant, particles, 2000)
 
 
-def noise_us(n: int) -> float:
+@cache
+def noise_us(n: int, which: int = 0) -> float:
+    """Per-robot streams' (0) or one stream per kind's (1) µs per tick for ``n`` robots."""
     from lfbullet.bench.noise import measure
 
-    return measure(n)[0]
+    return measure(n)[which]
 
 
 @cache
@@ -236,14 +276,15 @@ def _other_claims() -> list[Claim]:
     ]
     claims += [
         Claim(
-            f"noise: per-robot streams µs per tick, {n} robots",
+            f"noise: {label} µs per tick, {n} robots",
             BENCH,
-            cell((str(n),), 1, after="## Sensor noise"),
+            cell((str(n),), 1 + which, after="## Sensor noise"),
             "python scripts/bench.py noise",
-            partial(noise_us, n),
+            partial(noise_us, n, which),
             factor=3.0,
         )
         for n in (5, 20, 100)
+        for which, label in ((0, "per-robot streams"), (1, "one stream per kind"))
     ]
     claims += [
         Claim(

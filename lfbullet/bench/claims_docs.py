@@ -175,8 +175,8 @@ class DocTable:
 
 def cell_text(key: tuple[str, ...], column: int, after: str = "") -> str:
     """Pattern whose one group is the whole text of cell ``column`` (0-based) of the markdown
-    row whose first cells are ``key``, after the text ``after``."""
-    head = re.escape(after) + ".*?" if after else ""
+    row whose first cells are ``key``, after the text ``after`` ("A >> B": B after A)."""
+    head = "".join(re.escape(h) + ".*?" for h in after.split(" >> ")) if after else ""
     row = r"\| " + r" \| ".join(re.escape(k) for k in key) + r" \|"
     return head + row + r"[^|]*\|" * (column - len(key)) + r"([^|]*)\|"
 
@@ -207,13 +207,42 @@ ROUTE_SUCCESS = DocTable(
 )
 
 
+TABLE_I_BLOCKS = ("moving obstacles (moving_1, moving_2, moving_3, moving_4)",
+                  "static and moving obstacles (static_and_moving)")  # fmt: skip
+
+
+def table_i(cost: str, block: str) -> DocTable:
+    """route_planning.md's Table I block of ``cost`` against the study's (the doc's command: six
+    worlds, ``--costs COST``, 10 seeds): every number of every cell, paper figures included,
+    ±0.01 (the study is deterministic per seed; its printed precision)."""
+    return DocTable(
+        f"planners: Table I, {cost}, {block.split(' (')[0]}",
+        "docs/route_planning.md",
+        f"### Table I layout, cost: {cost} — ours (paper) >> #### {block}",
+        (),
+        ("scripts/study_planners.py", "--worlds",
+         "moving_1,moving_2,moving_3,moving_4,static_and_moving,u_trap", "--costs", cost,
+         "--seeds", "10", "--sweep-seeds", "0", "--no-panels", "--workers", "1"),
+        "table.md",
+        f"## Table I layout, cost: {cost} — ours (paper) >> ### {block}",
+        tolerance=0.01,
+    )  # fmt: skip
+
+
 def docs_claims() -> tuple[Claim, ...]:
-    return tuple(
+    success = [
         ROUTE_SUCCESS.claim((world, cost), planner)
         for world in PLANNER_WORLDS
         for cost in ("paper", "geodesic")
         for planner in PLANNERS
-    )
+    ]
+    blocks = [
+        claim
+        for cost in ("paper", "geodesic")
+        for block in TABLE_I_BLOCKS
+        for claim in table_claims(table_i(cost, block))
+    ]
+    return (*success, *blocks)
 
 
 def table_claims(
