@@ -91,6 +91,9 @@ class HybridFormation(Agent):
         self._track: list[tuple[float, float, float]] = []  # (t, x, y) over stuck_s
         self._detour: tuple[np.ndarray, float] | None = None  # (waypoint, until t)
         self._orbit: tuple[np.ndarray, float, float] | None = None  # (body, side, angle left)
+        self._round: tuple[np.ndarray, float] | None = None  # (body, side) being gone round
+        # (body, bearing, way round) where it was held going round a stalled body
+        self._held_at: list[tuple[np.ndarray, float, float]] = []
 
     # -- sensing -------------------------------------------------------------------------
     def _sense(self, obs: Observation, pose: Pose2D) -> None:
@@ -210,12 +213,17 @@ class HybridFormation(Agent):
         assert goal is not None
         if self.params.strategy != "hybrid":
             return self._field(pose, goal)
-        lags = [
-            math.hypot(*(np.asarray(_slot_of(pose, self.slot, m.slot)) - m.pose.xy))
-            for m in self.team.alive().values()
-        ]
-        lag = float(np.mean(lags)) if lags else 0.0
+        mates = list(self.team.alive().values())
+        offs = np.array([m.pose.xy - np.asarray(_slot_of(pose, self.slot, m.slot)) for m in mates])
+        offs = offs.reshape(-1, 2)
+        lag = float(np.mean(np.hypot(*offs.T))) if len(offs) else 0.0
         wait = max(0.5, 1.0 / (1.0 + self.params.wait_gain * lag))
+        if len(offs) and t - self.team.took_over_t < self.params.reform_s:
+            # Just took over: wait for the followers to re-form round the new leader (one may
+            # be going round the stopped body) before leading them on — the slots of a leader
+            # that drives on run away from a follower held up.
+            worst = float(np.max(np.hypot(*offs.T)))
+            wait = min(wait, max(0.0, 1.0 - worst / self.params.reform_m))
         target = goal
         if self.params.detour and not self.team.counted_failed():
             target = self._lead_round(pose, t, goal)
@@ -250,7 +258,7 @@ class HybridFormation(Agent):
         )
         if held:
             clearance = 2.0 * r + d + p.barrier.margin_m + 0.03
-            way = self._start_orbit(point, clearance, t + p.detour_s)
+            way = self._start_orbit(point, clearance, t + p.detour_s, np.asarray(goal))
             if way is not None:
                 return (float(way[0]), float(way[1]))
         return goal
@@ -332,14 +340,104 @@ class HybridFormation(Agent):
             and float(np.hypot(*(target - point))) > 0.1
         )
         if held:
-            way = self._start_orbit(point, clearance, t + p.detour_s)
+            way = self._start_orbit(point, clearance, t + p.detour_s, target)
             if way is None:
                 way = self._way_round(point, target, clearance)
                 if way is not None:
                     self._detour = (way, t + p.detour_s)
             if way is not None:
                 return way, np.zeros(2)
+        way = self._round_body(point, target, clearance)
+        if way is not None:
+            return way, np.zeros(2)
         return target, np.asarray(velocity, dtype=float)
+
+    def _round_body(
+        self, point: np.ndarray, target: np.ndarray, clearance: float
+    ) -> np.ndarray | None:
+        """When a stalled mate's body lies across the way from ``point`` to ``target`` (the
+        segment passes within ``clearance`` of it), the next point on the circle of
+        ``clearance`` round it, a sixth of a turn on, going round on the side away from the
+        body (the shorter way) unless the ring sees too little room there for the barrier —
+        then the other side; the side is kept until the way is clear. This is a tangent-bug
+        step round a known disc (Kamon, Rivlin & Rimon 1998, "TangentBug: a range-sensor-based
+        navigation algorithm", Int. J. Robotics Research 17(9)): the follower does not first
+        run into the body and wait ``stuck_s`` to be called held. None if the way is clear."""
+        if not len(self._bodies):
+            self._round = None
+            return None
+        seg = target - point
+        length2 = float(seg @ seg)
+        if length2 < 1e-12:
+            self._round = None
+            return None
+        s = np.clip((self._bodies - point) @ seg / length2, 0.0, 1.0)
+        gaps = np.hypot(*(point + s[:, None] * seg - self._bodies).T)
+        ahead = np.flatnonzero((gaps < clearance - 1e-9) & (s > 0.0) & (s < 1.0))
+        if not len(ahead):
+            self._round = None
+            return None
+        k = int(ahead[np.argmin(np.hypot(*(self._bodies[ahead] - point).T))])
+        body = self._bodies[k]
+        if self._round is None and float(np.hypot(*(point - body))) < clearance + 0.05:
+            return None  # already beside it: held, it orbits (_start_orbit)
+        start = math.atan2(point[1] - body[1], point[0] - body[0])
+        if self._round is not None and float(np.hypot(*(self._round[0] - body))) < 0.02:
+            side = self._round[1]
+        else:
+            side = self._side_round(point, body, target, clearance)
+        self._round = (body, side)
+        angle = start + side * math.pi / 3.0
+        return body + clearance * np.array([math.cos(angle), math.sin(angle)])
+
+    def _side_round(
+        self, point: np.ndarray, body: np.ndarray, target: np.ndarray, clearance: float
+    ) -> float:
+        """Which way round ``body`` (+1 counter-clockwise, −1 clockwise) from ``point``: the
+        shorter way to ``target`` (the side of the line from ``point`` to the body that the
+        target is on), unless the arc that way comes nearer than the barrier's clearance to
+        the ring's hits or to a working mate's body and the other way has more room."""
+        rel, seg = body - point, target - point
+        cross = float(seg[0] * rel[1] - seg[1] * rel[0])
+        side = 1.0 if cross > 0.0 else -1.0
+        start = math.atan2(point[1] - body[1], point[0] - body[0])
+        need = self.context.geometry.body_radius_m + self.params.law.d_m
+        need += self.params.barrier.margin_m
+        fixed = self._arc_room(body, start, clearance, mates=False)
+        for other, bearing, way in self._held_at:  # held going this way before (a pocket
+            if way == side and float(np.hypot(*(other - body))) < 0.02:  # it may not see)
+                ahead = float(np.angle(np.exp(1j * side * (bearing - start))))
+                if -math.pi / 4.0 <= ahead <= math.pi / 2.0:
+                    fixed[side] = min(fixed[side], 0.0)
+        if fixed[side] < need:  # an obstacle: go the other way if it has more room
+            return -side if fixed[-side] > fixed[side] else side
+        room = self._arc_room(body, start, clearance)  # a working mate in the way
+        if room[side] < need and min(room[-side], fixed[-side]) >= need:
+            side = -side
+        return side
+
+    def _arc_room(
+        self, body: np.ndarray, start: float, clearance: float, mates: bool = True
+    ) -> dict[float, float]:
+        """For each way round ``body`` (+1 counter-clockwise, −1 clockwise) from bearing
+        ``start``: how near the arc of a quarter to a half turn at ``clearance`` comes to the
+        ring's hits on anything but that body, or to a working mate's body (its radioed
+        position less a body radius, unless ``mates`` is false; 1 m if there is nothing)."""
+        r = self.context.geometry.body_radius_m
+        hits = self._points[np.hypot(*(self._points - body).T) > r + 0.03]
+        alive = [m.pose.xy for m in self.team.alive().values()] if mates else []
+        mate_xy = np.array(alive).reshape(-1, 2)
+        room = {}
+        for side in (1.0, -1.0):
+            arc = start + side * np.linspace(0.25, 0.5, 3) * math.pi
+            ring = body + clearance * np.column_stack([np.cos(arc), np.sin(arc)])
+            near = [1.0]
+            for others, radius in ((hits, 0.0), (mate_xy, r)):
+                if len(others):
+                    gap = ring[:, None, :] - others[None, :, :]
+                    near.append(float(np.min(np.hypot(gap[..., 0], gap[..., 1]))) - radius)
+            room[side] = min(near)
+        return room
 
     def _note_track(self, t: float, pose: Pose2D) -> None:
         """Keep the last ``stuck_s`` of own positions: what the held-still test reads."""
@@ -347,13 +445,15 @@ class HybridFormation(Agent):
         while self._track and self._track[0][0] < t - self.params.stuck_s - 1e-9:
             self._track.pop(0)
 
-    def _start_orbit(self, point: np.ndarray, clearance: float, until: float) -> np.ndarray | None:
-        """When a stalled mate's body is what holds this follower (within ``clearance`` + 5 cm
+    def _start_orbit(
+        self, point: np.ndarray, clearance: float, until: float, target: np.ndarray
+    ) -> np.ndarray | None:
+        """When a stalled mate's body is what holds this robot (within ``clearance`` + 5 cm
         of its offset point), the way round it: an orbit at ``clearance`` about the body, half a
-        turn, turning the way with more room — the arc whose points keep farther from the
-        ring's hits on anything else (the gap between the body and an obstacle beside it may
-        be too narrow for the barrier, whose clearances hold on both sides; the body's far
-        side is where the failed robot came from). None if no stalled body is that near."""
+        turn, the shorter way to ``target`` unless that way has no room (:meth:`_side_round`:
+        the gap between the body and an obstacle beside it may be too narrow for the barrier,
+        whose clearances hold on both sides; a working mate may stand in it). None if no
+        stalled body is that near."""
         if not len(self._bodies):
             return None
         gaps = np.hypot(*(self._bodies - point).T)
@@ -361,16 +461,14 @@ class HybridFormation(Agent):
         if gaps[k] > clearance + 0.05:
             return None
         body = self._bodies[k]
-        r = self.context.geometry.body_radius_m
-        others = self._points[np.hypot(*(self._points - body).T) > r + 0.03]
-        start = math.atan2(point[1] - body[1], point[0] - body[0])
-        room = {}
-        for side in (1.0, -1.0):
-            arc = start + side * np.linspace(0.25, 0.5, 3) * math.pi
-            ring = body + clearance * np.column_stack([np.cos(arc), np.sin(arc)])
-            gap = ring[:, None, :] - others[None, :, :]
-            room[side] = float(np.min(np.hypot(gap[..., 0], gap[..., 1]))) if len(others) else 1.0
-        side = 1.0 if room[1.0] >= room[-1.0] else -1.0
+        bearing = math.atan2(point[1] - body[1], point[0] - body[0])
+        if self._round is not None and float(np.hypot(*(self._round[0] - body))) < 0.02:
+            way = self._round[1]  # the way it was going round when held
+        else:
+            rel, seg = body - point, target - point
+            way = 1.0 if float(seg[0] * rel[1] - seg[1] * rel[0]) > 0.0 else -1.0
+        self._held_at.append((body, bearing, way))
+        side = self._side_round(point, body, target, clearance)
         self._orbit = (body, side, math.pi)
         return self._orbit_step(point, until)
 

@@ -61,6 +61,19 @@ class HybridParams:
         unit="1/m",
         ge=0.0,
     )
+    reform_s: float = spec_field(
+        8.0,
+        doc="after taking over the lead, how long the new leader waits for its followers",
+        unit="s",
+        ge=0.0,
+    )
+    reform_m: float = spec_field(
+        0.15,
+        doc="while reforming, the new leader stops when a follower is this far off its slot "
+        "(full speed at 0)",
+        unit="m",
+        gt=0.0,
+    )
     stop_m: float = spec_field(
         0.02, doc="ring range ahead where the leader stops", unit="m", ge=0.0
     )

@@ -147,6 +147,7 @@ class TeamRadio:
         self._own_anchor: tuple[float, float, float] | None = None  # (x, y, since t)
         self._own_stall_xy = (0.0, 0.0)
         self._deaf = False  # heard nobody while on the virtual leader (an outage)
+        self.took_over_t = -math.inf  # when it last claimed the lead after a failure or outage
         self._elected: str | None = None  # whom this robot's election chose, until it claims
         self._elected_t = -math.inf
         self._heard_since = -math.inf  # since when it hears at least one mate (after silence)
@@ -331,6 +332,7 @@ class TeamRadio:
     def _claim(self, t: float, why: str) -> None:
         self.events.append((t, f"leads ({why})"))
         self.leader, self.virtual, self._elected, self._deaf = self.name, None, None, False
+        self.took_over_t = t
 
     def counted_failed(self) -> bool:
         """This robot knows, or a heard mate says, that its motors are gone: it never claims."""

@@ -63,7 +63,12 @@ def variant_world(world: WorldSpec, variant: str, seed: int) -> WorldSpec:
             if paper:  # the paper's components alone: none of the product's additions
                 barrier = dataclasses.replace(params.barrier, enabled=False)
                 params = dataclasses.replace(
-                    params, barrier=barrier, vortex_share=0.0, wait_gain=0.0, detour=False
+                    params,
+                    barrier=barrier,
+                    vortex_share=0.0,
+                    wait_gain=0.0,
+                    detour=False,
+                    reform_s=0.0,
                 )
         agents[role] = dataclasses.replace(spec, params=params)
     return dataclasses.replace(world, agents=agents, seed=seed)

@@ -363,8 +363,9 @@ def test_a_slot_on_a_stalled_mates_body_is_shifted_off_it_and_a_held_follower_go
     pose = Pose2D(0.0, 0.0, 0.0)
     target, _ = agent._free_target(pose, body + [0.01, 0.0], np.zeros(2), 0.0)
     d, r = agent.params.law.d_m, agent.context.geometry.body_radius_m
-    assert np.hypot(*(target - body)) >= 2 * r + d - 1e-9  # off the body, on the far side
-    assert target[0] > body[0]
+    assert np.hypot(*(target - body)) >= 2 * r + d - 1e-9  # off the body
+    assert agent._round is not None  # and, the shifted slot being behind it, going round it
+    agent._round = None
     # Held still short of that target for stuck_s: a waypoint beside the body, not behind it.
     t = 0.0
     while t < agent.params.stuck_s + 0.1:
@@ -495,3 +496,39 @@ def test_a_leader_failing_inside_a_blackout_of_everyone_is_replaced_within_a_sec
     working = [tuple(n for n in row if n != "a") for row in leaders[first - 1 :]]
     assert all(len(row) == 1 for row in working) and len(set(working)) == 1
     assert all("a" not in row for row in leaders[int(round(2.5 / dt)) :])
+
+
+def test_a_stalled_body_across_the_way_is_gone_round_the_short_way_unless_blocked():
+    """Before it is held: the way from the follower's point to its slot passes the stalled
+    body, so it steers to a point on the circle round the body on the slot's side — or on the
+    other side when the ring sees an obstacle in that arc (before: it ran into the body, was
+    held stuck_s, and its orbit picked the side by the ring alone, often away from its slot,
+    ending on the wrong side of the formation)."""
+    agent = _follower()
+    d = agent.params.law.d_m
+    body = np.array([0.3, 0.0])
+    agent._bodies = body[None]
+    pose = Pose2D(-d, 0.0, 0.0)  # offset point at the origin
+    way, velocity = agent._free_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
+    assert way[1] > 0.0 and not np.any(velocity)  # the slot's side (north)
+    assert agent._free_target(pose, np.array([0.0, 0.5]), np.ones(2), 0.05)[0][1] == 0.5
+    agent = _follower()
+    agent._bodies = body[None]
+    agent._points = np.array([[0.3, 0.17], [0.25, 0.17], [0.35, 0.17]])  # a wall just north
+    way, _ = agent._free_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
+    assert way[1] < 0.0
+
+
+def test_a_new_leader_waits_for_a_follower_off_its_slot():
+    """Just after taking over, a leader with a follower 0.4 m off its slot stands (turning
+    only); once reform_s is over it drives on (wait_gain alone slows it)."""
+    from lfbullet.agents.team_radio import Mate
+
+    agent = _follower()
+    agent.team.leader = "r3"
+    far = Pose2D(-0.2, 0.4, 0.0)  # its slot is 0.2 m behind r3
+    agent.team.mates["r4"] = Mate(far, Twist(0.0, 0.0), (-0.4, 0.0), 0.08, 0.9, (-0.2, 0.4), 0.9)
+    agent.team.took_over_t = 0.5
+    assert agent._lead(Pose2D(0.0, 0.0, 0.0), 1.0).v == 0.0
+    agent.team.took_over_t = 1.0 - agent.params.reform_s - 0.1
+    assert agent._lead(Pose2D(0.0, 0.0, 0.0), 1.0).v > 0.0
