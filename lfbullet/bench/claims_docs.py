@@ -166,7 +166,7 @@ class DocTable:
                 self,
                 study_key or key,
                 column if study_column is None else study_column,
-                part,
+                part if study_part is None else study_part,
             ),
             tolerance=self.tolerance if tolerance is None else tolerance,
             part=part,

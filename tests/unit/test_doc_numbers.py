@@ -160,3 +160,20 @@ def test_a_recurring_heading_is_named_by_the_heading_above_it():
     assert markdown_table(text, "## geodesic >> ### moving")[1] == ["2"]
     with pytest.raises(ValueError):
         markdown_table(text, "## global >> ### moving")
+
+
+def test_a_doc_cell_is_read_against_another_part_of_the_study_cell(tmp_path):
+    from lfbullet.bench import claims_docs
+    from lfbullet.bench.claims_studies import FIG5
+
+    name = "tuning: Fig. 5: formation metric: tuned − hand, paired: seeds better"
+    claim = next(c for c in CLAIMS if c.name == name)
+    (tmp_path / "fig5.md").write_text(
+        f"{FIG5.output_heading}\n\n| setup | seeds better |\n|---|---:|\n| formation | 7 of 10 |\n",
+        encoding="utf-8",
+    )
+    claims_docs.FROM[:] = [tmp_path]
+    try:
+        assert claim.measure() == 7.0  # the doc's third number against the study's first
+    finally:
+        claims_docs.FROM.clear()
