@@ -165,11 +165,11 @@ def _engine_claims() -> list[Claim]:
 
 HYBRID = "docs/hybrid.md"
 SWEEP = DocTable(
-    "hybrid sweep: 3 seeds",
+    "hybrid sweep: 4 seeds",
     HYBRID,
-    "## The fault sweep (issue 26): 3 seeds, kinematic engine",
+    "## The fault sweep (issue 26): 4 seeds, kinematic engine",
     (),
-    ("scripts/study_hybrid.py", "--sweep", "--seeds", "3", "--engine", "kinematic")
+    ("scripts/study_hybrid.py", "--sweep", "--seeds", "4", "--engine", "kinematic")
     + ("--workers", "2"),
     "sweep_table.md",
     None,
@@ -186,25 +186,14 @@ UNSEEN = DocTable(
     None,
     tolerance=0.05,
 )
-BEFORE_26 = DocTable(
-    "hybrid before issue 26: 20 seeds",
-    HYBRID,
-    "## Results before issue 26 (20 seeds; machine shared by 3 engineers, load 5–10 on 2 cores)",
-    (),
-    ("scripts/study_hybrid.py", "--seeds", "20", "--workers", "2"),
-    "table.md",
-    None,
-    tolerance=0.05,
-)
 
 
 def _hybrid_claims() -> list[Claim]:
-    """Every number of docs/hybrid.md's three study tables, keyed by (scenario or world,
-    variant), read from the doc as main has it: the study is deterministic per seed, so each
-    number is held to its printed precision (±0.05: a count, a percentage or a 0.1 s time moves
-    past it when a run changes). The third table is marked stale in the doc (measured before
-    issue 26), so its claims are expected to drift until it is re-run."""
-    return [claim for table in (SWEEP, UNSEEN, BEFORE_26) for claim in table_claims(table, keys=2)]
+    """Every number of docs/hybrid.md's two study tables (the fault sweep and the unseen
+    check), keyed by (scenario, variant), read from the doc as main has it: the study is
+    deterministic per seed, so each number is held to its printed precision (±0.05: a count, a
+    percentage or a 0.1 s time moves past it when a run changes)."""
+    return [claim for table in (SWEEP, UNSEEN) for claim in table_claims(table, keys=2)]
 
 
 def study_claims() -> tuple[Claim, ...]:
