@@ -24,6 +24,7 @@ from lfbullet.bench.claims_bench import LOOP, bench_claims, cell, loop_overhead
 from lfbullet.bench.claims_docs import docs_claims
 from lfbullet.bench.claims_envs import envs_claims
 from lfbullet.bench.claims_studies import study_claims
+from lfbullet.bench.claims_suites import suite_claims
 from lfbullet.bench.doc_claim import REPO, Check, Claim, check
 
 __all__ = ["CLAIMS", "Check", "Claim", "check"]
@@ -176,6 +177,7 @@ CLAIMS: tuple[Claim, ...] = (
         for condition, pattern in COUNT_PATTERNS.items()
     ),
     *bench_claims(),
+    *suite_claims(),
     *docs_claims(),
     *study_claims(),
     *envs_claims(),
