@@ -359,19 +359,19 @@ def _follower():
 def test_a_slot_on_a_stalled_mates_body_is_shifted_off_it_and_a_held_follower_goes_round():
     agent = _follower()
     body = np.array([0.3, 0.0])
-    agent._bodies = body[None]  # a stalled mate radioing this position
+    agent.detour.bodies = body[None]  # a stalled mate radioing this position
     pose = Pose2D(0.0, 0.0, 0.0)
-    target, _ = agent._free_target(pose, body + [0.01, 0.0], np.zeros(2), 0.0)
+    target, _ = agent.detour.follower_target(pose, body + [0.01, 0.0], np.zeros(2), 0.0)
     d, r = agent.params.law.d_m, agent.context.geometry.body_radius_m
     assert np.hypot(*(target - body)) >= 2 * r + d - 1e-9  # off the body
-    assert agent._round is not None  # and, the shifted slot being behind it, going round it
-    agent._round = None
+    assert agent.detour._round is not None  # and, the shifted slot being behind it, going round it
+    agent.detour._round = None
     # Held still short of that target for stuck_s: a waypoint beside the body, not behind it.
     t = 0.0
     while t < agent.params.stuck_s + 0.1:
         t = round(t + 0.05, 10)
-        waypoint, velocity = agent._free_target(pose, body + [0.2, 0.0], np.zeros(2), t)
-    assert agent._detour is not None
+        waypoint, velocity = agent.detour.follower_target(pose, body + [0.2, 0.0], np.zeros(2), t)
+    assert agent.detour._detour is not None
     assert abs(waypoint[1]) >= 2 * r + d  # beside the body
     assert not np.any(velocity)
 
@@ -507,15 +507,15 @@ def test_a_stalled_body_across_the_way_is_gone_round_the_short_way_unless_blocke
     agent = _follower()
     d = agent.params.law.d_m
     body = np.array([0.3, 0.0])
-    agent._bodies = body[None]
+    agent.detour.bodies = body[None]
     pose = Pose2D(-d, 0.0, 0.0)  # offset point at the origin
-    way, velocity = agent._free_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
+    way, velocity = agent.detour.follower_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
     assert way[1] > 0.0 and not np.any(velocity)  # the slot's side (north)
-    assert agent._free_target(pose, np.array([0.0, 0.5]), np.ones(2), 0.05)[0][1] == 0.5
+    assert agent.detour.follower_target(pose, np.array([0.0, 0.5]), np.ones(2), 0.05)[0][1] == 0.5
     agent = _follower()
-    agent._bodies = body[None]
-    agent._points = np.array([[0.3, 0.17], [0.25, 0.17], [0.35, 0.17]])  # a wall just north
-    way, _ = agent._free_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
+    agent.detour.bodies = body[None]
+    agent.detour.points = np.array([[0.3, 0.17], [0.25, 0.17], [0.35, 0.17]])  # a wall just north
+    way, _ = agent.detour.follower_target(pose, np.array([0.6, 0.05]), np.ones(2), 0.0)
     assert way[1] < 0.0
 
 
