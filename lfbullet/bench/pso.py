@@ -3,7 +3,11 @@
 Same swarm size, same number of swarm evaluations, clip-to-bounds on both sides; pyswarms runs
 with the constriction-equivalent inertia coefficients (w = 0.7298, c1 = c2 = 1.4962) and no
 velocity clamp, like our ``constriction`` variant. pyswarms draws from numpy's global generator
-internally (it takes no Generator), so only its initial positions are seeded from ours.
+internally (it takes no Generator): each run seeds that generator with the run's seed and puts
+its state back afterwards, so pyswarms' medians are deterministic per seed too. pyswarms also
+configures the root logger when it is imported and each time it builds an optimiser, with a
+file handler writing ``report.log`` into the current directory; it runs in a temporary
+directory and the root logger's handlers are put back (:func:`_pyswarms_sandbox`).
 Timings (CPU time of this process, so other processes' load does not count) are per ask/tell
 round on Sphere (cheap, so the optimiser's own cost dominates), best
 of interleaved repeats so that load from other processes hits both sides alike.
@@ -11,8 +15,12 @@ of interleaved repeats so that load from other processes hits both sides alike.
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import os
+import tempfile
 import time
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -43,23 +51,50 @@ def _ours(name: str, fn, half: float, d: int, iters: int, seed: int) -> tuple[fl
     return stats.best_value, (time.process_time() - t0) / iters
 
 
-def _pyswarms(fn, half: float, d: int, iters: int, seed: int) -> tuple[float, float]:
-    from pyswarms.single import GlobalBestPSO
+@contextlib.contextmanager
+def _pyswarms_sandbox(seed: int) -> Iterator[None]:
+    """Run pyswarms without side effects: in a temporary working directory (its logging
+    configuration opens ``report.log`` in the current directory), numpy's global generator
+    seeded with ``seed`` (pyswarms draws from it) and restored after, the root logger's
+    handlers and level put back (pyswarms replaces them with its own)."""
+    root = logging.getLogger()
+    handlers, level = root.handlers[:], root.level
+    state = np.random.get_state()  # noqa: NPY002  (pyswarms draws from the legacy global one)
+    cwd = os.getcwd()
+    with tempfile.TemporaryDirectory() as tmp:
+        os.chdir(tmp)
+        np.random.seed(seed)  # noqa: NPY002
+        try:
+            yield
+        finally:
+            for handler in root.handlers:
+                if handler not in handlers:
+                    handler.close()
+            root.handlers[:] = handlers
+            root.setLevel(level)
+            np.random.set_state(state)  # noqa: NPY002
+            os.chdir(cwd)
 
-    logging.getLogger("pyswarms").setLevel(logging.ERROR)
-    lo = np.full(d, -half)
-    init = np.random.default_rng(seed).uniform(-half, half, (PARTICLES, d))
-    opt = GlobalBestPSO(
-        PARTICLES,
-        d,
-        options={"c1": 1.4962, "c2": 1.4962, "w": 0.7298},
-        bounds=(lo, -lo),
-        bh_strategy="nearest",
-        init_pos=init,
-    )
-    t0 = time.process_time()
-    best, _ = opt.optimize(fn, iters, verbose=False)
-    return float(best), (time.process_time() - t0) / iters
+
+def _pyswarms(fn, half: float, d: int, iters: int, seed: int) -> tuple[float, float]:
+    with _pyswarms_sandbox(seed):
+        from pyswarms.single import GlobalBestPSO
+
+        logging.getLogger("pyswarms").setLevel(logging.ERROR)
+        lo = np.full(d, -half)
+        init = np.random.default_rng(seed).uniform(-half, half, (PARTICLES, d))
+        opt = GlobalBestPSO(
+            PARTICLES,
+            d,
+            options={"c1": 1.4962, "c2": 1.4962, "w": 0.7298},
+            bounds=(lo, -lo),
+            bh_strategy="nearest",
+            init_pos=init,
+        )
+        t0 = time.process_time()
+        best, _ = opt.optimize(fn, iters, verbose=False)
+        elapsed = time.process_time() - t0
+    return float(best), elapsed / iters
 
 
 def _onboard_cost(variant_name: str, rounds: int, repeats: int = 5) -> tuple[float, float]:

@@ -6,15 +6,19 @@ notes); the EKF's heading moves at a fix only through its position–heading cov
 paper's kalman.c, where the heading "measurement" is the filter's own heading.
 
 Noise names follow the paper (R_t actuator, Q GPS); in filterpy they are ``Q`` and ``R``.
+
+filterpy is imported when a filter is built, not with this module: it imports scipy.stats, about
+a second of CPU that every script and run paid at start whether it used these filters or not.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cache
+from typing import Any
 
 import numpy as np
-from filterpy.kalman import ExtendedKalmanFilter, KalmanFilter
 
 from lfbullet.core.robot_model import DiffDriveGeometry
 from lfbullet.core.types import GpsFix, Observation, Pose2D, wrap_angle
@@ -94,6 +98,8 @@ class KfAccelGps(AccelDeadReckoning):
     def __init__(self, params: KfAccelGpsParams, geometry: DiffDriveGeometry, control_dt: float):
         super().__init__(params, geometry, control_dt)
         self._process = np.diag([params.k1, params.k1, params.k2, params.k2]) * control_dt
+        from filterpy.kalman import KalmanFilter
+
         self._kf = KalmanFilter(dim_x=4, dim_z=2)
         self._kf.H = _H_POS_VEL
         self._kf.R = _gps_noise(params.gps_std_m)
@@ -123,18 +129,35 @@ class KfAccelGps(AccelDeadReckoning):
         return Pose2D(float(x[0, 0]), float(x[1, 0]), wrap_angle(self._heading.yaw))
 
 
-class _ArcEKF(ExtendedKalmanFilter):
-    """filterpy's EKF with the arc-increment model as its state propagation."""
+@cache
+def _arc_ekf_class() -> type:
+    """filterpy's EKF with the arc-increment model as its state propagation (the class is made
+    on first use so that filterpy is imported only then; ``_ArcEKF`` of this module, so pickle
+    finds it by name)."""
+    from filterpy.kalman import ExtendedKalmanFilter
 
-    x: np.ndarray  # the state (3, 1), set by filterpy's constructor
+    class _ArcEKF(ExtendedKalmanFilter):
+        x: np.ndarray  # the state (3, 1), set by filterpy's constructor
 
-    def __init__(self, axle_m: float) -> None:
-        super().__init__(dim_x=3, dim_z=2)
-        self.axle_m = axle_m
+        def __init__(self, axle_m: float) -> None:
+            super().__init__(dim_x=3, dim_z=2)
+            self.axle_m = axle_m
 
-    def predict_x(self, u: tuple[float, float] = (0.0, 0.0)) -> None:
-        x, y, yaw = arc_step((self.x[0, 0], self.x[1, 0], self.x[2, 0]), u[0], u[1], self.axle_m)
-        self.x = np.array([[x], [y], [wrap_angle(yaw)]])
+        def predict_x(self, u: tuple[float, float] = (0.0, 0.0)) -> None:
+            x, y, yaw = arc_step(
+                (self.x[0, 0], self.x[1, 0], self.x[2, 0]), u[0], u[1], self.axle_m
+            )
+            self.x = np.array([[x], [y], [wrap_angle(yaw)]])
+
+    _ArcEKF.__qualname__ = "_ArcEKF"
+    globals()["_ArcEKF"] = _ArcEKF
+    return _ArcEKF
+
+
+def __getattr__(name: str) -> Any:  # PEP 562: ``_ArcEKF`` on demand (unpickling an EKF)
+    if name == "_ArcEKF":
+        return _arc_ekf_class()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _h_jacobian(_x: np.ndarray) -> np.ndarray:
@@ -159,7 +182,7 @@ class EkfEncoderGps:
         radius, axle = params.resolve(geometry)
         self._arcs = WheelArcs(radius)
         self._gps_noise = _gps_noise(params.gps_std_m)
-        self._ekf = _ArcEKF(axle)
+        self._ekf = _arc_ekf_class()(axle)
 
     @property
     def covariance(self) -> np.ndarray:

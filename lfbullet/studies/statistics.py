@@ -1,4 +1,7 @@
-"""The interval every study reports: a mean and the half-width of its 95 % Student-t interval."""
+"""The interval every study reports: a mean and the half-width of its 95 % Student-t interval.
+
+scipy.stats is imported on the first interval, not with this module (half a second of CPU that
+every script importing a study paid at start)."""
 
 from __future__ import annotations
 
@@ -6,7 +9,6 @@ import math
 from collections.abc import Iterable
 
 import numpy as np
-from scipy import stats
 
 
 def interval95(values: Iterable[float], single_half: float = math.nan) -> tuple[float, float]:
@@ -17,5 +19,7 @@ def interval95(values: Iterable[float], single_half: float = math.nan) -> tuple[
         return math.nan, math.nan
     if x.size == 1:
         return float(x[0]), single_half
+    from scipy import stats
+
     half = stats.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / math.sqrt(x.size)
     return float(x.mean()), float(half)
