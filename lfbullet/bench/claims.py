@@ -25,6 +25,7 @@ from lfbullet.bench.claims_docs import docs_claims
 from lfbullet.bench.claims_envs import envs_claims
 from lfbullet.bench.claims_studies import study_claims
 from lfbullet.bench.claims_suites import suite_claims
+from lfbullet.bench.claims_targets import target_claims
 from lfbullet.bench.doc_claim import REPO, Check, Claim, check
 
 __all__ = ["CLAIMS", "Check", "Claim", "check"]
@@ -181,4 +182,5 @@ CLAIMS: tuple[Claim, ...] = (
     *docs_claims(),
     *study_claims(),
     *envs_claims(),
+    *target_claims(),
 )

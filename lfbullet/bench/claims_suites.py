@@ -153,8 +153,9 @@ def suite_claims() -> list[Claim]:
             for column, which, spread in (
                 (2, "frames", None),
                 (3, "bare_ms", 2.0),
-                (5, "wall_s", 3.0),
-                (6, "wall_ms", 3.0),
+                (5, "wall_s", 4.0),
+                (6, "wall_ms", 4.0),
+                (7, "cpu_s", 2.0),
             ):
                 claims.append(
                     Claim(

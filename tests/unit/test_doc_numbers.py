@@ -177,3 +177,36 @@ def test_a_doc_cell_is_read_against_another_part_of_the_study_cell(tmp_path):
         assert claim.measure() == 7.0  # the doc's third number against the study's first
     finally:
         claims_docs.FROM.clear()
+
+
+def test_a_summary_figure_is_read_from_the_table_it_names(tmp_path):
+    from lfbullet.bench.claims_targets import Source
+
+    doc = tmp_path / "doc.md"
+    doc.write_text(
+        "\n".join(
+            [
+                "## Loop",
+                "",
+                "| robots | other |",
+                "|---:|---:|",
+                "| 5 | 99 |",
+                "",
+                "text",
+                "",
+                "| robots | rtf | ms |",
+                "|---:|---:|---:|",
+                "| 5 | 24.5 | 1.0 / 2.0 |",
+                "| 100 | 1.8 | 3.0 / 4.0 |",
+            ]
+        ),
+        encoding="utf-8",
+    )
+    only = Source("python scripts/bench.py loop", "## Loop", "rtf", (("5",),), doc=str(doc))
+    assert only.value() == 24.5
+    assert Source("x", "## Loop", "ms", (), part=1, pick="max", doc=str(doc)).value() == 4.0
+    assert Source("x", "## Loop", "rtf", (), pick="min", doc=str(doc)).value() == 1.8
+    with pytest.raises(ValueError):  # two rows where the summary copies one
+        Source("x", "## Loop", "rtf", (), doc=str(doc)).value()
+    with pytest.raises(ValueError):
+        Source("x", "## Loop", "rtf", (("50",),), doc=str(doc)).value()

@@ -38,10 +38,7 @@ def test_the_ekf_pickles_and_resumes_identically():
 
 def test_an_ekf_pickled_before_the_class_exists_unpickles_in_a_fresh_process():
     est = make_estimator("ekf_encoders_gps", control_dt=0.05)
-    code = (
-        "import pickle, sys\n"
-        "print(type(pickle.loads(sys.stdin.buffer.read())._ekf).__name__)"
-    )
+    code = "import pickle, sys\nprint(type(pickle.loads(sys.stdin.buffer.read())._ekf).__name__)"
     out = subprocess.run(
         [sys.executable, "-c", code], input=pickle.dumps(est), check=True, capture_output=True
     ).stdout
