@@ -23,10 +23,10 @@ ROUTE_DOC = "docs/route_planning.md"
 
 @dataclass(frozen=True)
 class Source:
-    """Cells of one table: the first table after ``heading`` in ``doc`` (``"A >> B"``: the line
-    B after the line A) whose header has ``column``; the ``part``-th number of that column's cell
-    in the rows whose first cells are one of ``rows`` (empty: every row), reduced by ``pick``
-    ("only", "min" or "max")."""
+    """Cells of one table: the first table after the line opening with ``heading`` in ``doc``
+    (``"A >> B"``: the line B after the line A) whose header has ``column``; the ``part``-th
+    number of that column's cell in the rows whose first cells are one of ``rows`` (empty: every
+    row), reduced by ``pick`` ("only", "min" or "max")."""
 
     command: str
     heading: str
@@ -48,7 +48,7 @@ class Source:
         lines = (REPO / self.doc).read_text(encoding="utf-8").splitlines()
         start = 0
         for part in self.heading.split(" >> "):
-            start = _line(lines, start, lambda line, part=part: line.strip() == part)
+            start = _line(lines, start, lambda line, part=part: line.strip().startswith(part))
         while True:  # the first table after the heading whose header has the column
             start = _line(lines, start, lambda line: line.startswith("|"))
             header, *rows = markdown_table("\n".join(lines[start:]), None)
@@ -111,7 +111,7 @@ FUZZY = "## Fuzzy controller vs scikit-fuzzy"
 FUZZY_CMD = "python scripts/bench.py fuzzy (the fuzzy table)"
 SWARM = "## Swarm stacks: on-board cost per robot-tick"
 SWARM_CMD = "python scripts/bench.py swarm (the swarm stacks table)"
-ROUTE = "## Route planner per control tick (seed 000)"
+ROUTE = "## Route planner per control tick"
 ROUTE_CMD = "python scripts/bench.py route (the route planner table)"
 TUNING = "## Tuning throughput (serial vs process pool vs Ray)"
 TUNING_CMD = "python scripts/bench.py tuning (the tuning throughput table)"

@@ -50,6 +50,9 @@ WRITES_STREAMS = ("lfbullet.cli", "lfbullet.system.progress")
 MAX_ROOT_MODULES = 6
 # numpy.random names that hold no global state (a Generator must still be given a seed).
 SEEDED_NP_RANDOM = {"Generator", "SeedSequence", "BitGenerator", "PCG64", "default_rng"}
+# The one use of numpy's global state allowed: pyswarms (the PSO bench's peer) draws only from
+# it, so the bench seeds it per run and puts its state back (lfbullet/bench/pso.py).
+GLOBAL_NP_RANDOM_IN = {"lfbullet.bench.pso": {"get_state", "seed", "set_state"}}
 
 
 @dataclass(frozen=True)
@@ -236,7 +239,8 @@ def random_state(root: Path) -> list[str]:
             elif isinstance(node, ast.Attribute) and _is_np_random(
                 node.value, numpy_names, np_random
             ):
-                if node.attr not in SEEDED_NP_RANDOM:
+                allowed = SEEDED_NP_RANDOM | GLOBAL_NP_RANDOM_IN.get(module, set())
+                if node.attr not in allowed:
                     bad.append(f"{where}: global numpy.random.{node.attr}")
             elif isinstance(node, ast.Call) and _names_default_rng(node.func):
                 seed = node.args[0] if node.args else None
