@@ -44,6 +44,16 @@ def pso_median(variant: str, function: str, d: int, seeds: int = 10, iters: int 
     return float(np.median([_ours(variant, fn, half, d, iters, s)[0] for s in range(seeds)]))
 
 
+@cache
+def pyswarms_median(function: str, d: int, seeds: int = 10, iters: int = 1000) -> float:
+    """pyswarms' median best value over ``seeds`` (seeded per run; needs the bench extra)."""
+    from lfbullet.bench.pso import _pyswarms
+    from lfbullet.pso.testfunctions import FUNCTIONS
+
+    fn, half = FUNCTIONS[function]
+    return float(np.median([_pyswarms(fn, half, d, iters, s)[0] for s in range(seeds)]))
+
+
 def pso_sphere_us(variant: str, d: int) -> float:
     """µs per iteration on Sphere incl. the fitness, best of 5 (as the suite's timing table)."""
     from lfbullet.bench.pso import _ours
@@ -93,6 +103,18 @@ def _pso_claims() -> list[Claim]:
         for function in FUNCTIONS
         for d in (10, 30)
         for variant in PSO_VARIANTS
+    ]
+    claims += [
+        Claim(
+            f"pso: pyswarms median best value, {function} {d}-D",
+            BENCH,
+            cell((function, str(d)), 2 + len(PSO_VARIANTS)),
+            "python scripts/bench.py pso",
+            partial(pyswarms_median, function, d),
+            factor=1.006,  # seeded per run since 2026-12-22 (numpy's global generator)
+        )
+        for function in FUNCTIONS
+        for d in (10, 30)
     ]
     claims += [
         Claim(

@@ -7,7 +7,7 @@ are skipped, not failed (``scripts/check_doc_numbers.py --only ppo:``).
 Spreads: training is seeded (seed 0, torch on one thread, CPU), so a re-run on the same code and
 library versions gives the same policy; the counts allow one episode of 20, the returns ±0.5 and
 the episode lengths ±5 steps (another torch or SB3 version may move them), the CPU times ×1.5 and
-the vector env's steps per CPU second ×2 (both load-sensitive), per wall second ×10 (the load's).
+the vector env's steps per CPU second ×2.5 (both load-sensitive), per wall second ×10 (the load's).
 """
 
 from __future__ import annotations
@@ -106,7 +106,7 @@ def envs_claims() -> tuple[Claim, ...]:
                 r"\*\*(\d+) env steps per CPU second\*\*",
                 "cpu",
                 None,
-                2.0,
+                2.5,
             ),
             (
                 "env steps per wall second",

@@ -53,7 +53,6 @@ from lfbullet.sim.plan import wall_specs
 from lfbullet.simulation.loop import Simulation
 from lfbullet.simulation.outcome import RunOptions
 from lfbullet.world import WorldSpec
-from lfbullet.world.spec import MAX_DURATION_S
 
 MAX_COPIES = 4096
 
@@ -121,9 +120,10 @@ def tiled_world(world: WorldSpec, n: int) -> tuple[WorldSpec, np.ndarray]:
         obstacles=obstacles,
         goal=goal,
         formation=None,
-        sim=dataclasses.replace(
-            world.sim, engine="kinematic", physics_hz=hz, duration_s=MAX_DURATION_S, stop="duration"
-        ),
+        # One episode's length: the env truncates each copy at it and steps the Simulation
+        # itself (never to its stop), and the load-time estimate sizes one episode of every
+        # copy (MAX_DURATION_S here made 64 copies of rl_goal "need" 25.6 GB and refused them).
+        sim=dataclasses.replace(world.sim, engine="kinematic", physics_hz=hz, stop="duration"),
     )
     return tiled, offsets
 

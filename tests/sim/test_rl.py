@@ -366,3 +366,21 @@ def test_a_batch_whose_robots_are_all_driven_by_the_program_does_not_tick():
         assert calls == [1]  # one robot left to its stack: the batch ticks
     finally:
         sim.close()
+
+
+def test_the_documented_64_copies_build_and_a_vector_env_runs_past_its_episode_length():
+    # 64 copies of rl_goal (docs/envs.md's benchmark) were refused at load ("about 25.6 GB").
+    vec = lfbullet.envs.vector_env("rl_goal", 64)
+    vec.reset(seed=0)
+    vec.step(np.zeros((64, 2)))
+    vec.close()
+    spec = lfbullet.load_world("rl_goal")
+    spec = dataclasses.replace(spec, sim=dataclasses.replace(spec.sim, duration_s=0.5))
+    vec = lfbullet.envs.vector_env(spec, 2)
+    vec.reset(seed=0)
+    truncated = np.zeros(2, bool)
+    for _ in range(round(0.5 * spec.sim.control_hz) + 5):  # past the episode's 10 ticks
+        _, _, _, trunc, _ = vec.step(np.zeros((2, 2)))
+        truncated |= trunc
+    assert truncated.all()
+    vec.close()

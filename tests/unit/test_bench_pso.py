@@ -11,6 +11,7 @@ import os
 import numpy as np
 import pytest
 
+from lfbullet.bench import installed
 from lfbullet.bench.pso import _pyswarms, _pyswarms_sandbox
 
 
@@ -51,7 +52,8 @@ def test_the_sandbox_leaves_no_file_and_restores_logging_and_numpy(tmp_path, mon
 
 
 def test_pyswarms_is_deterministic_per_seed_and_writes_nothing(tmp_path, monkeypatch):
-    pytest.importorskip("pyswarms")
+    if not installed("pyswarms"):  # not importorskip: importing pyswarms writes report.log
+        pytest.skip("pyswarms (the bench extra) is not installed")
     from lfbullet.pso.testfunctions import FUNCTIONS
 
     monkeypatch.chdir(tmp_path)
