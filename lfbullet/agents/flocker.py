@@ -18,7 +18,7 @@ import numpy as np
 
 from lfbullet.agents.base import Agent, AgentContext
 from lfbullet.control.arbitration import motor_schema
-from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_response
+from lfbullet.control.braitenberg import BraitenbergParams, braitenberg_response, ir_intensity
 from lfbullet.control.flocking import (
     FlockingParams,
     boosted_weight,
@@ -28,6 +28,7 @@ from lfbullet.control.flocking import (
     to_robot_frame,
     velocity_to_twist,
 )
+from lfbullet.control.tangent_escape import obstacle_direction, slide, tangent_side
 from lfbullet.control.wheels import twist_to_wheels, wheels_to_twist
 from lfbullet.core.registry import register_stack
 from lfbullet.core.schema import spec_field
@@ -52,6 +53,12 @@ class FlockerParams(FlockingParams):
     avoidance: BraitenbergParams = spec_field(
         factory=BraitenbergParams, doc="Braitenberg obstacle avoidance (the course weights)"
     )
+    escape_intensity: float = spec_field(
+        0.0,
+        doc="tangent escape: above this total IR reading a desired velocity into the obstacle "
+        "is turned along it (0: off)",
+        ge=0.0,
+    )
 
 
 @register_stack(
@@ -68,6 +75,7 @@ class Flocker(Agent):
         self.mates = set(team.members) - {context.name} if team is not None else set()
         self.goal = team.goal if team is not None and team.goal else context.goal
         self._last_world: dict[str, np.ndarray] = {}
+        self.escape_side: float | None = None  # the tangent escape's side, kept while sensed
 
     def tick(self, obs: Observation) -> AgentOutput:
         p = self.params
@@ -80,6 +88,8 @@ class Flocker(Agent):
             distance = float(np.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y))
             weight = boosted_weight(p.migration_weight, distance, p.boost_radius_m)
             velocity = velocity + migration_velocity(pose, self.goal, weight)
+        if obs.ir is not None and p.escape_intensity > 0.0:
+            velocity = self._escape(velocity, obs, rel)
         twist = velocity_to_twist(velocity, p.heading_gain)
         flock = twist_to_wheels(Twist(min(twist.v, p.max_speed_mps), twist.omega))
         schemas = [[flock.left, flock.right]]
@@ -90,6 +100,22 @@ class Flocker(Agent):
         left, right = motor_schema(np.array(schemas), np.array(gains))
         command = twist_to_wheels(wheels_to_twist(WheelCommand(float(left), float(right))))
         return AgentOutput(command, mode="flock", estimate=pose)
+
+    def _escape(self, velocity: np.ndarray, obs: Observation, rel: np.ndarray) -> np.ndarray:
+        """The desired velocity turned along an obstacle it would push into (tangent escape),
+        on the side of its tangential part, else towards the mates' centroid, else left."""
+        assert obs.ir is not None
+        intensity = ir_intensity(obs.ir, self.params.avoidance)
+        normal, total = obstacle_direction(intensity, obs.ir.angles)
+        if total <= self.params.escape_intensity:
+            if total <= 0.5 * self.params.escape_intensity:
+                self.escape_side = None
+            return velocity
+        if self.escape_side is None:
+            centroid = rel.mean(axis=0) if len(rel) else np.zeros(2)
+            towards = float(normal[0] * centroid[1] - normal[1] * centroid[0])
+            self.escape_side = tangent_side(velocity, normal, -1.0 if towards < 0.0 else 1.0)
+        return slide(velocity, normal, self.escape_side)
 
     def _relative_velocity(
         self, pings: list, rel: np.ndarray, yaw: float, dt: float

@@ -20,6 +20,11 @@ signed Δθ); integrating Δr as the paper writes needs a larger K_I to matter w
 0.1 1/s²). ``integrand: bearing`` is the course code's law: u = u_P + K_I ∫ Δθ (f(Δθ)) dt with
 K_I = 0.001 × 7.84 = 0.00784 m/s per rad·s through its wheel mapping (``COURSE_K_I``); the
 integral then adds forward speed while the friend is off its bearing on the left.
+
+``hold_margin_m`` (off by default) is a stop rule for a friend that stops: the integral has
+learned the friend's cruising speed and would carry the follower past it, so a follower more
+than the margin inside its target range keeps only a backing-off P command and drops its integral
+(conditional integration, an anti-windup; Åström & Hägglund, "Advanced PID control", 2006).
 """
 
 from __future__ import annotations
@@ -55,6 +60,13 @@ class MataricGains:
     alpha0: float = spec_field(
         math.pi / 4, doc="NPI: bearing error where the integrand changes sign", unit="rad", gt=0.0
     )
+    hold_margin_m: float = spec_field(
+        0.0,
+        doc="closer than the target range by more than this, the follower does not drive "
+        "forward and its integral is dropped (its friend stopped; 0: off)",
+        unit="m",
+        ge=0.0,
+    )
 
 
 def npi_weight(delta_theta: np.ndarray, gains: MataricGains) -> np.ndarray:
@@ -83,7 +95,8 @@ class FriendLaw:
         g = self.gains
         delta_r = np.asarray(range_m) - target_range
         delta_theta = wrap_angles(np.asarray(bearing) - target_bearing)
-        u = g.k_u * delta_r * np.cos(delta_theta)
+        u_p = g.k_u * delta_r * np.cos(delta_theta)
+        u = u_p
         if g.controller != "P":
             error = delta_r if g.integrand == "range" else delta_theta
             integrand = error if g.controller == "PI" else error * npi_weight(delta_theta, g)
@@ -93,4 +106,8 @@ class FriendLaw:
                 bound = g.i_limit_mps / g.k_i
                 self.integral = np.clip(self.integral, -bound, bound)
             u = u + g.k_i * self.integral
+        if g.hold_margin_m > 0.0:
+            held = delta_r < -g.hold_margin_m
+            self.integral = np.where(held, 0.0, self.integral)
+            u = np.where(held, np.minimum(u_p, 0.0), u)
         return u, g.k_omega * delta_theta

@@ -143,7 +143,8 @@ class TeamView:
     metric's target; ``None`` for the leader and for flock members); ``neighbours`` lists the
     robots whose pings the Laplacian law uses, each with its desired range (m); ``friend`` is the
     Mataric (friend, range m, bearing rad) target; ``goal`` the team's migration goal;
-    ``other_leaders`` the leaders of the other teams (for the crossing give-way rule).
+    ``other_leaders`` the leaders of the other teams (for the crossing give-way rule);
+    ``mate_slots`` (the leader's only) every team mate's slot, for formation feedback.
     """
 
     name: str
@@ -156,6 +157,7 @@ class TeamView:
     neighbour_offsets: tuple[tuple[str, float, float], ...] = ()
     friend: tuple[str, float, float] | None = None
     other_leaders: tuple[str, ...] = ()
+    mate_slots: tuple[tuple[str, float, float], ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

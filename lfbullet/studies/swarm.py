@@ -24,22 +24,28 @@ progress line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / 
 
 from __future__ import annotations
 
-import dataclasses
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from lfbullet.agents.swarm_base import SubsumedParams
-from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
-from lfbullet.control.arbitration import FRONT_IR
-from lfbullet.control.mataric import COURSE_K_I
 from lfbullet.metrics.swarm import team_series
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
 from lfbullet.simulation.recorder import Trajectory
 from lfbullet.studies.summary import StudySummary
+from lfbullet.studies.swarm_setup import (  # noqa: F401  (re-exported: the study's API)
+    AVOIDANCE_VARIANTS,
+    COURSE_AVOID_ENTER,
+    COURSE_EDGES,
+    COURSE_LEADER_SPEED_MPS,
+    OUR_LEADER_SPEED_MPS,
+    SCENE,
+    UNTIL_GOAL_S,
+    WORLDS,
+    SwarmRun,
+    configured,
+)
 from lfbullet.studies.swarm_summary import (
     PAPER_TABLE_I,
     acceptance,
@@ -47,125 +53,11 @@ from lfbullet.studies.swarm_summary import (
     summarise,
 )
 from lfbullet.system.parallel import evaluate
-from lfbullet.world import load_world
-from lfbullet.world.spec import AgentSpec, WorldSpec
+from lfbullet.world.spec import WorldSpec
 from lfbullet.world.team_spec import TeamSpec
 from lfbullet.world.teams import team_members
 
-REPO = Path(__file__).resolve().parents[2]
-WORLDS = REPO / "worlds"
-FOLLOWER_PARAMS = {
-    "laplacian_follower": LaplacianFollowerParams,
-    "mataric_follower": MataricFollowerParams,
-}
 FLOCK_BEHIND_SPACINGS = 3.0  # a flocker farther than this many spacings from the centroid is behind
-# the course leader's top speed: 800 of its 1000 units at 6.28 rad/s per 1000, wheel 0.0205 m
-COURSE_LEADER_SPEED_MPS = 0.8 * 6.28 * 0.0205
-OUR_LEADER_SPEED_MPS = 0.06  # swarm_leader's default cap (the corridor worlds' speed)
-# the group's E = 4 / 8 / 10 edge sets (obstacle_follower_laplacian.c: the first 4, 8 or 10
-# columns of its 5-node incidence matrix; robot k is our r<k>)
-COURSE_EDGES = {
-    "e4": ((1, 3), (0, 1), (0, 2), (2, 4)),
-    "e8": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4)),
-    "e10": ((1, 3), (0, 1), (0, 2), (2, 4), (3, 4), (2, 3), (1, 2), (0, 4), (1, 4), (0, 3)),
-}
-# The group's avoidance (obstacle_leader.c, obstacle_follower_mataric.c): enter above 1800 on
-# the front sensors ps0, ps1, ps6, ps7, leave once every sensor reads below 70, and wheel speed
-# units of 6.28 / 1000 rad/s (leader) and 6.28 / 801 rad/s (followers): the Braitenberg bias
-# 66 / 72 then creeps at about 0.009 m/s where our default mapping (0.045 rad/s) cruises at 0.06.
-COURSE_AVOID_ENTER = 1800.0
-COURSE_LEADER_UNIT_RAD_S = 6.28 / 1000.0
-COURSE_FOLLOWER_UNIT_RAD_S = 6.28 / 801.0
-AVOIDANCE_VARIANTS = ("course", "course-speed")
-SCENE = "swarm/test_obstacles_n"  # + N: the group's test_obstacles scene
-UNTIL_GOAL_S = 150.0  # the scene's acceptance runs: until the leader is at its goal, at most this
-
-
-@dataclass(frozen=True)
-class SwarmRun:
-    """One run of the study: a world file, a seed and what the experiment changes in it."""
-
-    world: str  # path relative to worlds/, without .yaml
-    seed: int
-    follower: str | None = None  # swap the follower role's stack (keeps its avoidance settings)
-    controller: str | None = None  # Mataric forward command: P, PI or NPI
-    duration_s: float | None = None  # run exactly this long (stop: duration)
-    integrand: str | None = None  # Mataric: "bearing" is the course code's PI / NPI
-    leader_speed_mps: float | None = None  # the leader's speed limit
-    edges: str | None = None  # one of COURSE_EDGES: the team's Laplacian graph
-    laplacian: str | None = None  # "course": ÷(|N_i| + 1), u = K_u Δr (obstacle code)
-    until_goal_s: float | None = None  # stop: leader_at_goal, at most this long
-    # "course": the group's avoidance (thresholds, front sensors, speed units); "course-speed":
-    # only its speed units (the world's thresholds and sensors)
-    avoidance: str | None = None
-
-
-def configured(task: SwarmRun) -> WorldSpec:
-    """The task's world with its follower stack, controller and duration applied."""
-    world = load_world(WORLDS / f"{task.world}.yaml", seed_override=task.seed)
-    agents = dict(world.agents)
-    follower = agents.get("follower")
-    if follower is not None and task.follower and task.follower != follower.stack:
-        shared = {
-            f.name: getattr(follower.params, f.name) for f in dataclasses.fields(SubsumedParams)
-        }
-        agents["follower"] = AgentSpec(task.follower, FOLLOWER_PARAMS[task.follower](**shared))
-    gains_change: dict[str, Any] = {}
-    if task.controller:
-        gains_change["controller"] = task.controller
-    if task.integrand == "bearing":
-        gains_change.update(integrand="bearing", k_i=COURSE_K_I)
-    if task.laplacian == "course":
-        gains_change.update(normalise=True, cos_factor=False)
-    if gains_change:
-        spec = agents["follower"]
-        gains = dataclasses.replace(spec.params.gains, **gains_change)
-        agents["follower"] = dataclasses.replace(
-            spec, params=dataclasses.replace(spec.params, gains=gains)
-        )
-    if task.leader_speed_mps is not None:
-        spec = agents["leader"]
-        params = dataclasses.replace(spec.params, max_speed_mps=task.leader_speed_mps)
-        agents["leader"] = dataclasses.replace(spec, params=params)
-    if task.avoidance is not None:
-        agents = _course_avoidance(agents, task.avoidance)
-    world = dataclasses.replace(world, agents=agents)
-    if task.edges is not None:
-        assert world.formation is not None
-        edges = tuple((f"r{a}", f"r{b}") for a, b in COURSE_EDGES[task.edges])
-        teams = tuple(dataclasses.replace(t, edges=edges) for t in world.formation.teams)
-        world = dataclasses.replace(
-            world, formation=dataclasses.replace(world.formation, teams=teams)
-        )
-    if task.duration_s is not None:
-        sim = dataclasses.replace(world.sim, duration_s=task.duration_s, stop="duration")
-        world = dataclasses.replace(world, sim=sim)
-    if task.until_goal_s is not None:
-        sim = dataclasses.replace(world.sim, duration_s=task.until_goal_s, stop="leader_at_goal")
-        world = dataclasses.replace(world, sim=sim)
-    return world
-
-
-def _course_avoidance(agents: dict[str, AgentSpec], variant: str) -> dict[str, AgentSpec]:
-    """The leader's and followers' avoidance as the group's code has it (``variant`` "course")
-    or only its wheel speed units ("course-speed")."""
-    if variant not in AVOIDANCE_VARIANTS:
-        raise ValueError(f"avoidance: one of {', '.join(AVOIDANCE_VARIANTS)}, got {variant!r}")
-    out = dict(agents)
-    for role, unit in (
-        ("leader", COURSE_LEADER_UNIT_RAD_S),
-        ("follower", COURSE_FOLLOWER_UNIT_RAD_S),
-    ):
-        spec = out.get(role)
-        if spec is None or not isinstance(spec.params, SubsumedParams):
-            continue
-        change: dict[str, Any] = {
-            "avoidance": dataclasses.replace(spec.params.avoidance, unit_rad_s=unit)
-        }
-        if variant == "course":
-            change.update(avoid_enter=COURSE_AVOID_ENTER, avoid_leave=70.0, avoid_sensors=FRONT_IR)
-        out[role] = dataclasses.replace(spec, params=dataclasses.replace(spec.params, **change))
-    return out
 
 
 def run_one(task: SwarmRun) -> list[dict[str, Any]]:
@@ -189,6 +81,7 @@ def run_one(task: SwarmRun) -> list[dict[str, Any]]:
             "edges": task.edges or "",
             "laplacian": task.laplacian or "",
             "avoidance": task.avoidance or "",
+            "laws": task.laws or "world",
             "seed": task.seed,
             "team": team.name,
             "kind": kind,
@@ -274,23 +167,28 @@ def experiments(
     scene = [w for w in bundled if w.startswith(SCENE)]
     five = f"{SCENE}5"
     lap = "laplacian_follower"
+    P = "paper"
     fig4a = [(c, None) for c in ("P", "PI", "NPI")] + [("PI", "bearing"), ("NPI", "bearing")]
     return {
         "fig4a": [SwarmRun(five, k, controller=None if c == "PI" else c, integrand=i,
-                           duration_s=d) for c, i in fig4a for k in s],
-        "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d)
-                  for e in ("e4", "e8", "e10") for k in s],
-        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, avoidance=a)
-                   for a in (None, "course") for n in (3, 5, 7) for k in s],
-        "table1_speed": [SwarmRun(f"{SCENE}{n}", k, duration_s=d,
+                           duration_s=d, laws=P) for c, i in fig4a for k in s],
+        "fig4b": [SwarmRun(five, k, follower=lap, edges=e, laplacian="course", duration_s=d,
+                           laws=P) for e in ("e4", "e8", "e10") for k in s],
+        # the paper's laws with our avoidance and with the group's; the worlds as they are
+        # (our formation feedback and hold rule on)
+        "table1": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, avoidance=a, laws=law)
+                   for a, law in ((None, P), ("course", P), (None, None))
+                   for n in (3, 5, 7) for k in s],
+        "table1_speed": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, laws=P,
                                   leader_speed_mps=OUR_LEADER_SPEED_MPS)
                          for n in (3, 5, 7) for k in s],
         "table1_corridor": [SwarmRun(f"swarm/mataric_n{n}", k, duration_s=d)
                             for n in (3, 5, 7) for k in s],
         # the group's code as a whole: its avoidance, its PI on the integrated bearing error
         "table1_code": [SwarmRun(f"{SCENE}{n}", k, duration_s=d, integrand="bearing",
-                                 avoidance="course") for n in (3, 5, 7) for k in s],
-        "compare": [SwarmRun(w, k, follower=f, laplacian=law, duration_s=own_duration_s)
+                                 avoidance="course", laws=P) for n in (3, 5, 7) for k in s],
+        "compare": [SwarmRun(w, k, follower=f, laplacian=law, duration_s=own_duration_s,
+                             laws=P if w == five else None)
                     for w, f, law in (("swarm_crossing", None, None),
                                       ("swarm_crossing", lap, None),
                                       ("swarm_obstacles", None, None),
@@ -366,7 +264,7 @@ SUMMARY_COLUMNS = ["experiment", "world", "variant", "runs", "mean", "ci95", "pa
 ACCEPT_COLUMNS = ["world", "runs", "robot_contacts", "static_contacts", "leader_missed_goal",
                   "left_behind", "flock_far", "passed"]  # fmt: skip
 RUN_COLUMNS = ["world", "follower", "controller", "leader_speed_mps", "edges", "laplacian",
-               "avoidance", "seed", "team", "kind", "metric",
+               "avoidance", "laws", "seed", "team", "kind", "metric",
                "term_distance", "term_velocity", "term_orientation", "robot_contacts",
                "static_contacts", "avoid_share", "leader_avoid_share",
                "sim_time_s", "leader_reached_goal", "left_behind", "max_place_error_m",

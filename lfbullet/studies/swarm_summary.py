@@ -33,7 +33,8 @@ def run_label(name: str, row: dict[str, Any]) -> str:
     if name.startswith("table1"):
         avoidance = f", {row['avoidance']} avoidance" if row.get("avoidance") else ""
         law = f", {row['controller']}" if name == "table1_code" else ""
-        return f"leader {float(row['leader_speed_mps']):.3f} m/s{avoidance}{law}"
+        rules = ", world rules" if row.get("laws") == "world" and name == "table1" else ""
+        return f"leader {float(row['leader_speed_mps']):.3f} m/s{avoidance}{law}{rules}"
     return row["world"].replace("swarm/", "")
 
 

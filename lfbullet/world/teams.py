@@ -82,6 +82,10 @@ def team_view(world: WorldSpec, name: str) -> TeamView | None:
     friend = team.friends.get(name)
     goal, tolerance = team_goal(world, team)
     rivals = tuple(t.leader for t in world.formation.teams if t.leader and t is not team)
+    mates = [(m, team_slot(team, m)) for m in team_members(team) if m != name]
+    mate_slots = (
+        tuple((m, s[0], s[1]) for m, s in mates if s is not None) if name == team.leader else ()
+    )
     return TeamView(
         name=team.name,
         leader=team.leader,
@@ -93,4 +97,5 @@ def team_view(world: WorldSpec, name: str) -> TeamView | None:
         neighbour_offsets=tuple(offsets),
         friend=(friend.friend, friend.range_m, friend.bearing) if friend else None,
         other_leaders=rivals,
+        mate_slots=mate_slots,
     )
