@@ -8,6 +8,7 @@ import importlib.util
 
 SUITES: tuple[str, ...] = (
     "loop",
+    "profile",
     "scale",
     "pso",
     "fuzzy",

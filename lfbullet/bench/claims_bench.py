@@ -282,14 +282,20 @@ def _other_claims() -> list[Claim]:
     ]
     claims += [
         Claim(
-            f"route: {variant} with 30 particles, ms per tick with a scan",
+            f"route: {variant} with {particles} particles, {what}",
             BENCH,
-            cell((variant, "30"), 2, after=route),
+            cell((variant, str(particles)), column, after=route),
             "python scripts/bench.py route",
-            partial(route_value, variant, 30, 0),
+            partial(route_value, variant, particles, which),
             factor=3.0,
         )
         for variant in ("opso", "gpso", "dpso")
+        for particles in (10, 30, 50)
+        for column, which, what in (
+            (2, 0, "ms per tick with a scan"),
+            (3, 1, "ms per tick without a scan"),
+            (5, 3, "bare Swarm.step(5) ms"),
+        )
     ]
     claims += [
         Claim(
@@ -354,5 +360,33 @@ def _other_claims() -> list[Claim]:
     return claims
 
 
+@cache
+def profile_shares(n: int) -> dict[str, float]:
+    from lfbullet.bench.profile import shares
+
+    return shares(n, 20.0)
+
+
+PROFILE_SPREAD = 5.0
+"""Percentage points a cProfile share may move between runs (see BENCHMARKS.md)."""
+
+
+def _profile_claims() -> list[Claim]:
+    from lfbullet.bench.profile import COUNTS, REST, STAGES
+
+    return [
+        Claim(
+            f"profile: {label}, N = {n}",
+            BENCH,
+            cell((label,), 1 + COUNTS.index(n), after="## Where the full loop's time goes"),
+            "python scripts/bench.py profile",
+            partial(lambda n, label: profile_shares(n)[label], n, label),
+            tolerance=PROFILE_SPREAD,
+        )
+        for label in [s.label for s in STAGES] + [REST]
+        for n in COUNTS
+    ]
+
+
 def bench_claims() -> tuple[Claim, ...]:
-    return (*_pso_claims(), *_other_claims())
+    return (*_pso_claims(), *_other_claims(), *_profile_claims())

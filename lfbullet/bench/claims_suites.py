@@ -62,15 +62,44 @@ def video_value(renderer: str, size: tuple[int, int], which: str) -> float:
     }[which]
 
 
+def quick_cpu_s() -> float:
+    """CPU seconds (user + sys, its reaped workers included, as ``/usr/bin/time`` counts) of
+    ``scripts/bench.py --quick``, all suites."""
+    import resource
+    import subprocess
+    import sys
+
+    from lfbullet.bench.doc_claim import REPO
+
+    def used() -> float:
+        usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return usage.ru_utime + usage.ru_stime
+
+    before = used()
+    subprocess.run(
+        [sys.executable, str(REPO / "scripts/bench.py"), "--quick"],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
+    return used() - before
+
+
 @cache
-def tuning_figures() -> dict[str, tuple[float, float, float, float]]:
-    """Per row label: (evaluations, simulations, evaluations/s, speed-up vs serial)."""
+def tuning_figures() -> dict[str, tuple[float, float, float, float, float]]:
+    """Per row label: (evaluations, simulations, evaluations/s, speed-up vs serial, evaluations
+    per CPU second (NaN for Ray's rows: its workers' CPU is not measurable))."""
     from lfbullet.bench.tuning import measure
 
     rows = measure(False).rows
     base = rows[0][1].evaluations / rows[0][1].wall
     return {
-        label: (t.evaluations, t.simulations, t.evaluations / t.wall, t.evaluations / t.wall / base)
+        label: (
+            t.evaluations,
+            t.simulations,
+            t.evaluations / t.wall,
+            t.evaluations / t.wall / base,
+            float("nan") if t.cpu is None else t.evaluations / t.cpu,
+        )
         for label, t in rows
     }
 
@@ -124,26 +153,36 @@ def suite_claims() -> list[Claim]:
     single, batch = "single evaluation (scalar inputs)", "batch of 2500 (µs per evaluation)"
     claims = [
         Claim(
-            f"fuzzy: {what}",
+            "bench --quick: CPU seconds, all suites",
             BENCH,
-            cell((row,), column, after=fuzzy) if row else pattern,
-            "python scripts/bench.py fuzzy",
-            partial(fuzzy_value, which),
-            factor=3.0,
-        )
-        for what, row, column, pattern, which in (
-            ("scikit-fuzzy µs per single evaluation", single, 2, "", "skf_single"),
-            ("scikit-fuzzy µs per evaluation in a batch", batch, 2, "", "skf_batch"),
-            ("speed-up, single evaluation", single, 3, "", "single_speedup"),
-            ("speed-up, batch", batch, 3, "", "batch_speedup"),
-            (
-                "batch throughput, evaluations/s",
-                "",
-                0,
-                r"Batch throughput: ([0-9,]+) evaluations/s",
-                "throughput",
-            ),
-        )  # fmt: skip
+            r"worlds without Ray\): ([0-9.]+) s of CPU for all",
+            "/usr/bin/time python scripts/bench.py --quick",
+            quick_cpu_s,
+            factor=1.5,
+        ),
+        *(
+            Claim(
+                f"fuzzy: {what}",
+                BENCH,
+                cell((row,), column, after=fuzzy) if row else pattern,
+                "python scripts/bench.py fuzzy",
+                partial(fuzzy_value, which),
+                factor=3.0,
+            )
+            for what, row, column, pattern, which in (
+                ("scikit-fuzzy µs per single evaluation", single, 2, "", "skf_single"),
+                ("scikit-fuzzy µs per evaluation in a batch", batch, 2, "", "skf_batch"),
+                ("speed-up, single evaluation", single, 3, "", "single_speedup"),
+                ("speed-up, batch", batch, 3, "", "batch_speedup"),
+                (
+                    "batch throughput, evaluations/s",
+                    "",
+                    0,
+                    r"Batch throughput: ([0-9,]+) evaluations/s",
+                    "throughput",
+                ),
+            )  # fmt: skip
+        ),
     ]
     # "224,301": the one-group pattern reads it through part 0 (commas allowed)
     claims[-1] = dataclasses.replace(claims[-1], part=0)
@@ -173,10 +212,11 @@ def suite_claims() -> list[Claim]:
         for column, index, what, spread in (
             (2, 0, "evaluations", None),
             (3, 1, "simulations", None),
-            (4, 2, "evaluations/s", 2.0),
+            (4, 2, "evaluations/s", 5.0),
             (5, 3, "speed-up vs serial", 1.6),
+            (7, 4, "evaluations per CPU s", 1.5),
         ):
-            if label == "serial" and index == 3:
+            if (label == "serial" and index == 3) or (label.startswith("Ray") and index == 4):
                 continue
             claims.append(
                 Claim(

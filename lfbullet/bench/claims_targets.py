@@ -200,8 +200,39 @@ TARGET_ROWS: tuple[tuple[str, tuple[Source | TextSource | Several, ...]], ...] =
 cell opens with, in order; the cell's words after them may hold other numbers (N = 5, ...)."""
 
 
+KINEMATIC_SPEED = "docs/kinematic.md"
+SUMMARIES: tuple[tuple[str, str, str, Source], ...] = (
+    ("kinematic.md: RTF at N = 1000", KINEMATIC_SPEED, r"1000 kinematic robots with 16-ray rings "
+     r"run at ([0-9.]+)× real time", Source(SCALE_CMD, SCALE, "RTF CPU: kin / dyn / IR-SIM",
+                                            (("1000",),))),
+    ("kinematic.md: ms per robot-second at N = 1000", KINEMATIC_SPEED,
+     r"× real time, ([0-9.]+) ms per robot-second", Source(SCALE_CMD, SCALE, KMS, (("1000",),))),
+    ("kinematic.md: kinematic RTF at N = 100", KINEMATIC_SPEED,
+     r"kinematic loop runs at ([0-9.]+)× real time", Source(SCALE_CMD, SCALE,
+                                                           "RTF CPU: kin / dyn / IR-SIM",
+                                                           (("100",),))),
+    ("kinematic.md: dynamic RTF at N = 100", KINEMATIC_SPEED, r"the dynamic engine's ([0-9.]+)×",
+     Source(SCALE_CMD, SCALE, "RTF CPU: kin / dyn / IR-SIM", (("100",),), part=1)),
+    ("kinematic.md: IR-SIM RTF at N = 100", KINEMATIC_SPEED, r"IR-SIM's ([0-9.]+)×\.",
+     Source(SCALE_CMD, SCALE, "RTF CPU: kin / dyn / IR-SIM", (("100",),), part=2)),
+)  # fmt: skip
+"""Figures in a doc's text that copy a BENCHMARKS.md cell: (name, doc, pattern, the cell)."""
+
+
 def target_claims() -> tuple[Claim, ...]:
-    return tuple(
+    summaries = tuple(
+        Claim(
+            f"summary: {name}",
+            doc,
+            pattern,
+            source.command,
+            source.value,
+            tolerance=0.0,
+            cheap=True,
+        )  # fmt: skip
+        for name, doc, pattern, source in SUMMARIES
+    )
+    return summaries + tuple(
         Claim(
             f"targets: {target[:60]}: number {part}",
             BENCH,

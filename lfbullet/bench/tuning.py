@@ -136,19 +136,21 @@ def run(quick: bool) -> str:
         f"{figures.load[0]:.1f} before, {figures.load[1]:.1f} after, on {os.cpu_count()} cores.",
         "",
         f"Fastest of {1 if quick else REPEATS} interleaved runs per backend (Ray cold: its first). "
-        "CPU cores obtained = CPU seconds of the run's own processes / wall (not measurable for "
-        "Ray's workers).",
+        "CPU cores obtained = CPU seconds of the run's own processes / wall, and evaluations per "
+        "CPU s = evaluations / those CPU seconds, the figure the load moves least (neither is "
+        "measurable for Ray's workers).",
         "",
         "| backend | wall [s] | evaluations | simulations | evaluations/s | speed-up vs serial "
-        "| CPU cores obtained |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| CPU cores obtained | evaluations per CPU s |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for label, t in rows:
         rate = t.evaluations / t.wall
         cores = "–" if t.cpu is None else f"{t.cpu / t.wall:.2f}"
+        per_cpu = "–" if t.cpu is None else f"{t.evaluations / t.cpu:.2f}"
         lines.append(
             f"| {label} | {t.wall:.1f} | {t.evaluations} | {t.simulations} | {rate:.2f} | "
-            f"{rate / base:.2f}× | {cores} |"
+            f"{rate / base:.2f}× | {cores} | {per_cpu} |"
         )
     lines += [
         "",
