@@ -1,8 +1,9 @@
-"""BENCHMARKS.md's targets table as claims (lfbullet/bench/claims.py): a summary, so each of its
-numbers must be the number (or the least / greatest of the numbers) of a named cell of a table
-it summarises, in BENCHMARKS.md or a doc; those cells are re-measured by their own claims. These
+"""Figures that summarise a table elsewhere, as claims (lfbullet/bench/claims.py): BENCHMARKS.md's
+targets table, docs/kinematic.md's speed figures and its nine-world fidelity row. Each number
+must be the number (or the least / greatest of the numbers) of a named cell of the table it
+summarises, in BENCHMARKS.md or a doc; those cells are re-measured by their own claims. These
 read the docs only, so they all run in the test suite: a table re-measured without its summary
-row fails there.
+updated fails there.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ class Source:
 
     command: str
     heading: str
-    column: str
+    column: str | int  # a header, or its 0-based position where two headers read alike
     rows: tuple[tuple[str, ...], ...] = ()
     part: int = 0
     pick: str = "only"
@@ -52,10 +53,10 @@ class Source:
         while True:  # the first table after the heading whose header has the column
             start = _line(lines, start, lambda line: line.startswith("|"))
             header, *rows = markdown_table("\n".join(lines[start:]), None)
-            if self.column in header:
+            if self.column in header or isinstance(self.column, int):
                 break
             start = _line(lines, start, lambda line: not line.startswith("|"))
-        index = header.index(self.column)
+        index = self.column if isinstance(self.column, int) else header.index(self.column)
         chosen = [r[index] for r in rows if not self.rows or any(_keyed(r, k) for k in self.rows)]
         if not chosen:
             raise ValueError(f"{self.doc}: {self.heading}: no row {self.rows}")
@@ -219,6 +220,44 @@ SUMMARIES: tuple[tuple[str, str, str, Source], ...] = (
 """Figures in a doc's text that copy a BENCHMARKS.md cell: (name, doc, pattern, the cell)."""
 
 
+FIDELITY = "## Kinematic vs dynamic fidelity"
+FIDELITY_CMD = "python scripts/compare_engines.py --seeds 3 (BENCHMARKS.md's fidelity table)"
+CALM = ("static_simple", "rectangular_room", "cluttered_1", "cluttered_2", "u_trap", "moving_3",
+        "moving_4", "static_and_moving", "deep_u")  # fmt: skip
+CALM_ROWS = tuple((world, "3 × 2") for world in CALM)
+
+
+def _calm(column: int, part: int, pick: str) -> Source:
+    return Source(FIDELITY_CMD, FIDELITY, column, CALM_ROWS, part=part, pick=pick)
+
+
+KINEMATIC_ROW = (
+    # docs/kinematic.md's first fidelity row summarises nine worlds of BENCHMARKS.md's table:
+    # (its column, the number's part in the cell, the source)
+    (2, 0, _calm(2, 0, "min")), (2, 1, _calm(2, 1, "min")), (2, 2, _calm(2, 2, "min")),
+    (3, 0, _calm(3, 0, "max")), (3, 1, _calm(3, 1, "max")), (3, 2, _calm(3, 2, "max")),
+    (4, 0, _calm(4, 0, "min")), (4, 1, _calm(4, 0, "max")), (4, 2, _calm(5, 0, "max")),
+    (5, 0, _calm(7, 0, "max")), (6, 0, _calm(8, 0, "min")), (6, 1, _calm(8, 0, "max")),
+)  # fmt: skip
+
+
+def _kinematic_row_claims() -> tuple[Claim, ...]:
+    key = (", ".join(CALM), "3 each")
+    return tuple(
+        Claim(
+            f"summary: kinematic.md: nine calm worlds: column {column} number {part}",
+            KINEMATIC_SPEED,
+            cell_text(key, column, after="## How close it is to the dynamic engine"),
+            source.command,
+            source.value,
+            tolerance=0.0,
+            cheap=True,
+            part=part,
+        )
+        for column, part, source in KINEMATIC_ROW
+    )
+
+
 def target_claims() -> tuple[Claim, ...]:
     summaries = tuple(
         Claim(
@@ -232,17 +271,21 @@ def target_claims() -> tuple[Claim, ...]:
         )  # fmt: skip
         for name, doc, pattern, source in SUMMARIES
     )
-    return summaries + tuple(
-        Claim(
-            f"targets: {target[:60]}: number {part}",
-            BENCH,
-            cell_text((target,), 1, after=TARGETS),
-            source.command,
-            source.value,
-            tolerance=0.0,
-            cheap=True,
-            part=part,
+    return (
+        summaries
+        + _kinematic_row_claims()
+        + tuple(
+            Claim(
+                f"targets: {target[:60]}: number {part}",
+                BENCH,
+                cell_text((target,), 1, after=TARGETS),
+                source.command,
+                source.value,
+                tolerance=0.0,
+                cheap=True,
+                part=part,
+            )
+            for target, sources in TARGET_ROWS
+            for part, source in enumerate(sources)
         )
-        for target, sources in TARGET_ROWS
-        for part, source in enumerate(sources)
     )
