@@ -12,6 +12,10 @@ dense_clutter, where any change to the code moves single runs) a wider path marg
 
 from __future__ import annotations
 
+from functools import partial
+
+import numpy as np
+
 from lfbullet.bench.claims_docs import DocTable, table_claims
 from lfbullet.bench.doc_claim import Claim
 from lfbullet.studies.pso_tuning import FIG5_HEADING
@@ -163,6 +167,59 @@ def _engine_claims() -> list[Claim]:
     return claims
 
 
+def calm_seeds(which: str, world: str = "dense_clutter") -> float:
+    """From the 10-seed fidelity run's engines.csv (one row per world, seed and robot): over the
+    seeds where all three runs' leaders reach the goal, their count ("seeds"), the mean |d| of
+    the kinematic and nudged paths ("kin_abs", "nudged_abs") and the mean d ("kin_bias",
+    "nudged_bias"), in %."""
+    import csv
+    import io
+
+    from lfbullet.bench.claims_docs import study_outputs
+
+    text = study_outputs(ENGINES_10.command, ENGINES_10.out_name, ENGINES_10.out_name)[0]
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["world"] == world]
+    calm = {
+        r["seed"]
+        for r in rows
+        if r["leader"] == "True"
+        and all(r[f"success_{k}"] == "True" for k in ("dynamic", "kinematic", "nudged"))
+    }
+    kept = [r for r in rows if r["seed"] in calm]
+    if which == "seeds":
+        return float(len(calm))
+    kind, stat = which.split("_")
+    d = np.array([float(r[f"path_diff_{'nudged' if kind == 'nudged' else 'kinematic'}_pct"])
+                  for r in kept])  # fmt: skip
+    return float(np.abs(d).mean() if stat == "abs" else d.mean())
+
+
+def _calm_claims() -> list[Claim]:
+    command = "python " + " ".join(ENGINES_10.command)
+    texts = (
+        ("BENCHMARKS.md", "seeds", r"Over the (\d+) of 10 dense_clutter seeds where all three"),
+        ("BENCHMARKS.md", "kin_abs", r"from the dynamic ones by ([0-9.]+) % on average \(bias"),
+        ("BENCHMARKS.md", "kin_bias", r"on average \(bias ([−-][0-9.]+) %\) and the nudged"),
+        ("BENCHMARKS.md", "nudged_abs", r"nudged dynamic paths by ([0-9.]+) % \(bias"),
+        ("BENCHMARKS.md", "nudged_bias", r"paths by [0-9.]+ % \(bias ([−-][0-9.]+) %"),
+        ("docs/kinematic.md", "seeds", r"On the (\d+) seeds where all three runs reach the goal"),
+        ("docs/kinematic.md", "kin_abs", r"the kinematic paths are ([0-9.]+) % from the dynamic"),
+        ("docs/kinematic.md", "nudged_abs", r"the nudged dynamic paths ([0-9.]+) % \(both read"),
+    )  # fmt: skip
+    return [
+        Claim(
+            f"engines: dense_clutter calm seeds: {which.replace('_', ' ')} ({doc})",
+            doc,
+            pattern,
+            command,
+            partial(calm_seeds, which),
+            tolerance=1.0 if which == "seeds" else 0.05,
+            part=0,  # reads "−1.1" (a typographic minus)
+        )
+        for doc, which, pattern in texts
+    ]
+
+
 HYBRID = "docs/hybrid.md"
 SWEEP = DocTable(
     "hybrid sweep: 4 seeds",
@@ -197,4 +254,4 @@ def _hybrid_claims() -> list[Claim]:
 
 
 def study_claims() -> tuple[Claim, ...]:
-    return (*_tuning_claims(), *_engine_claims(), *_hybrid_claims())
+    return (*_tuning_claims(), *_engine_claims(), *_calm_claims(), *_hybrid_claims())

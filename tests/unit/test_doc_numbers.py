@@ -210,3 +210,23 @@ def test_a_summary_figure_is_read_from_the_table_it_names(tmp_path):
         Source("x", "## Loop", "rtf", (), doc=str(doc)).value()
     with pytest.raises(ValueError):
         Source("x", "## Loop", "rtf", (("50",),), doc=str(doc)).value()
+
+
+def test_the_calm_seeds_are_those_where_all_three_leaders_reach_the_goal(tmp_path, monkeypatch):
+    from lfbullet.bench import claims_docs
+    from lfbullet.bench.claims_studies import calm_seeds
+
+    header = ("world,seed,robot,leader,success_dynamic,success_kinematic,success_nudged,"
+              "path_diff_kinematic_pct,path_diff_nudged_pct")  # fmt: skip
+    rows = [
+        "dense_clutter,0,0,True,True,True,True,2.0,-1.0",
+        "dense_clutter,0,1,False,True,True,True,-4.0,3.0",
+        "dense_clutter,1,0,True,True,False,True,50.0,50.0",  # kinematic leader failed
+        "dense_clutter,1,1,False,True,True,True,50.0,50.0",
+        "moving_2,0,0,True,True,True,True,9.0,9.0",
+    ]
+    (tmp_path / "engines.csv").write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
+    monkeypatch.setattr(claims_docs, "FROM", [tmp_path])
+    assert calm_seeds("seeds") == 1.0
+    assert calm_seeds("kin_abs") == 3.0 and calm_seeds("kin_bias") == -1.0
+    assert calm_seeds("nudged_abs") == 2.0 and calm_seeds("nudged_bias") == 1.0
