@@ -68,10 +68,35 @@ class BodyDetour:
         )
         if held:
             clearance = 2.0 * r + d + p.barrier.margin_m + 0.03
-            way = self._start_orbit(point, clearance, t + p.detour_s, np.asarray(goal))
+            way = self._escape(point, np.asarray(goal), clearance)
+            if way is not None:
+                self._detour = (way, t + p.detour_s)
+            else:
+                way = self._start_orbit(point, clearance, t + p.detour_s, np.asarray(goal))
             if way is not None:
                 return (float(way[0]), float(way[1]))
         return goal
+
+    def _escape(self, point: np.ndarray, goal: np.ndarray, clearance: float) -> np.ndarray | None:
+        """A leader held in the pocket between a stalled body and an obstacle face (the
+        field's local minimum: the goal's pull against the face, the body across the way
+        round on the goal's side) leaves along the face *away from the body*: a waypoint beside
+        the nearest ring hit off the body, on the side of the line to the goal away from the
+        body, a little past it (a wall-following step of Bug2: Lumelsky & Stepanov 1987,
+        "Path-planning strategies for a point mobile automaton moving amidst unknown obstacles
+        of arbitrary shape", Algorithmica 2). None when no stalled body is within ``clearance``
+        + 10 cm or the ring sees nothing else (then the body alone holds it: the orbit)."""
+        if not len(self.bodies) or not len(self.points):
+            return None
+        gaps = np.hypot(*(self.bodies - point).T)
+        k = int(np.argmin(gaps))
+        if gaps[k] > clearance + 0.1:
+            return None
+        body = self.bodies[k]
+        off = np.hypot(*(self.points - body).T) > self.body_radius_m + 0.03
+        if not np.any(off):
+            return None
+        return self._way_round(point, goal, clearance, self.points[off], body)
 
     def follower_target(
         self, pose: Pose2D, target: np.ndarray, velocity: np.ndarray, t: float
@@ -257,20 +282,30 @@ class BodyDetour:
         return way
 
     def _way_round(
-        self, point: np.ndarray, target: np.ndarray, clearance: float
+        self,
+        point: np.ndarray,
+        target: np.ndarray,
+        clearance: float,
+        blockers: np.ndarray | None = None,
+        away: np.ndarray | None = None,
     ) -> np.ndarray | None:
-        """A waypoint beside the nearest blocker (stalled body, else ring hit), on the side of
-        the line to ``target`` with fewer ring hits, a little past it towards the target."""
-        blockers = np.vstack([self.bodies, self.points])
+        """A waypoint beside the nearest blocker (stalled body, else ring hit; or of
+        ``blockers``), on the side of the line to ``target`` with fewer ring hits — or, given
+        ``away``, the side away from that point —, a little past it towards the target."""
+        bodies = self.bodies if blockers is None else np.zeros((0, 2))
+        blockers = np.vstack([bodies, self.points if blockers is None else blockers])
         if not len(blockers):
             return None
         k = int(np.argmin(np.hypot(*(blockers - point).T)))
         q = blockers[k]
-        if k >= len(self.bodies):
+        if k >= len(bodies):
             clearance = clearance + 0.05  # a ring hit is on a surface of unknown extent
         way = target - q
         way = way / max(float(np.hypot(*way)), 1e-9)
         normal = np.array([-way[1], way[0]])
+        if away is not None:
+            side = 1.0 if float((q - away) @ normal) >= 0.0 else -1.0
+            return q + clearance * (side * normal + 0.5 * way)
         near = self.points[np.hypot(*(self.points - q).T) < 0.3] if len(self.points) else []
         crowd = float(np.sum((np.asarray(near).reshape(-1, 2) - q) @ normal))
         own = float((point - q) @ normal)

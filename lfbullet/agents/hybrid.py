@@ -33,6 +33,7 @@ from lfbullet.agents.body_detour import BodyDetour
 from lfbullet.agents.formation_follower import MATE_RADIUS_M
 from lfbullet.agents.hybrid_params import HybridParams
 from lfbullet.agents.online_pso import OnlineTuner, TunedGains
+from lfbullet.agents.reform import Reform
 from lfbullet.agents.route_planner import front_range
 from lfbullet.agents.team_radio import Reference, TeamRadio, carried
 from lfbullet.control.barrier import barrier_rows, closest_feasible, limit_rows
@@ -67,7 +68,8 @@ class HybridFormation(Agent):
         if context.goal is None:
             raise ValueError("hybrid_formation needs a goal")
         self.estimator = context.new_estimator()
-        self.slot = context.formation_offset or (0.0, 0.0)
+        slot = context.formation_offset or (0.0, 0.0)
+        self.reform = Reform(context.name, slot, params.reassign and params.strategy == "hybrid")
         detect = params.team.detect_failures and params.strategy != "leader_following"
         self.team = TeamRadio(
             context.name,
@@ -113,6 +115,11 @@ class HybridFormation(Agent):
             [pose.x + reach * np.cos(bearing), pose.y + reach * np.sin(bearing)]
         )
 
+    @property
+    def slot(self) -> tuple[float, float]:
+        """This robot's slot now (its own, or the one a re-forming leader gave it)."""
+        return self.reform.slot
+
     def _mates_push(self, pose: Pose2D) -> np.ndarray:
         """World-frame repulsion of the alive mates' radioed positions (robot–robot spacing)."""
         mates = np.array([(m.pose.x, m.pose.y) for m in self.team.alive().values()]).reshape(-1, 2)
@@ -146,6 +153,7 @@ class HybridFormation(Agent):
         pose = self.estimator.update(obs)
         self.team.hear(obs.inbox, obs.t)
         self.team.update(obs.t)
+        self.reform.update(self.team, pose)
         self._sense(obs, pose)
         self.detour.see(self._bodies, self._points)
         reference = self.team.reference(obs.t)
@@ -171,7 +179,9 @@ class HybridFormation(Agent):
             assert goal is not None
             near = math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= self.context.goal_tolerance
             mode = "at_goal" if mode == "field" or near else mode
-        broadcast = self.team.broadcast(pose, twist, self.slot, self.gains.speed_mps, obs.t)
+        broadcast = self.team.broadcast(
+            pose, twist, self.slot, self.gains.speed_mps, obs.t, self.reform.assigned
+        )
         self._last_u = _point_velocity(pose, twist, p.law.d_m)
         command = twist_to_wheels(twist, self.context.geometry)
         stats = {"iterations": iterations} if iterations else {}

@@ -74,6 +74,11 @@ class HybridParams:
         unit="m",
         gt=0.0,
     )
+    reassign: bool = spec_field(
+        True,
+        doc="hybrid: a new leader re-forms the team about itself (takes the failed leader's "
+        "slot; the followers get the slots nearest it, by least squared distance)",
+    )
     stop_m: float = spec_field(
         0.02, doc="ring range ahead where the leader stops", unit="m", ge=0.0
     )

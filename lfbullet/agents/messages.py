@@ -37,8 +37,9 @@ class RankMessage:
 @dataclass(frozen=True, slots=True)
 class TeamMessage:
     """A hybrid-formation robot's state for the election, failure detection and the virtual
-    leader (docs/hybrid.md): pose, command, formation slot, cruise speed, the leader it follows
-    and the mates it counts as failed."""
+    leader (docs/hybrid.md): pose, command, formation slot, cruise speed, the leader it follows,
+    the mates it counts as failed and, from a leader that re-formed the team, each follower's
+    slot."""
 
     pose: Pose2D
     twist: Twist
@@ -46,6 +47,7 @@ class TeamMessage:
     cruise: float
     leader: str | None
     failed: tuple[str, ...]
+    slots: tuple[tuple[str, tuple[float, float]], ...] = ()  # a re-forming leader's assignment
 
 
 RadioMessage = StateMessage | RankMessage | TeamMessage

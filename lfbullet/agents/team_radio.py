@@ -91,6 +91,7 @@ class Mate:
     stalled: bool = False
     stall_xy: tuple[float, float] = (0.0, 0.0)
     claim: str | None = None  # whom its last heartbeat named leader
+    slots: tuple[tuple[str, tuple[float, float]], ...] = ()  # its assignment, if it re-formed
 
 
 @dataclass(frozen=True)
@@ -162,6 +163,7 @@ class TeamRadio:
         slot: tuple[float, float],
         cruise: float,
         t: float | None = None,
+        slots: tuple[tuple[str, tuple[float, float]], ...] = (),
     ) -> TeamMessage:
         """The message this robot sends (remembered: the election uses it for this robot).
         ``failed`` lists the mates it counts stalled (a silent one cannot hear it anyway), and
@@ -171,7 +173,8 @@ class TeamRadio:
             self._watch_self(pose, twist, t)
         stalled = [n for n, m in self.mates.items() if m.stalled]
         failed = tuple(sorted([*stalled, self.name] if self.own_stalled else stalled))
-        self._own = TeamMessage(pose, twist, (slot[0], slot[1]), cruise, self.leader, failed)
+        own = (slot[0], slot[1])
+        self._own = TeamMessage(pose, twist, own, cruise, self.leader, failed, slots)
         return self._own
 
     def _watch_self(self, pose: Pose2D, twist: Twist, t: float) -> None:
@@ -218,6 +221,7 @@ class TeamRadio:
                 self.mates[message.sender] = mate
             mate.pose, mate.twist, mate.heard_t = pose, twist, message.sent_t
             mate.slot, mate.cruise, mate.claim = payload.slot, payload.cruise, payload.leader
+            mate.slots = payload.slots
             if math.hypot(pose.x - mate.anchor[0], pose.y - mate.anchor[1]) > p.stall_m:
                 mate.anchor, mate.anchor_t = (pose.x, pose.y), message.sent_t
             if abs(twist.v) < p.stall_speed_mps:

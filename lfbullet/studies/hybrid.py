@@ -23,7 +23,7 @@ import numpy as np
 from lfbullet.metrics.mission import COLLISION_KINDS
 from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
-from lfbullet.studies.hybrid_metrics import recovery_time, seed_fitness, shape_error
+from lfbullet.studies.hybrid_metrics import recovery_time, seed_fitness, team_error
 from lfbullet.studies.statistics import interval95
 from lfbullet.studies.summary import StudySummary
 from lfbullet.system.parallel import evaluate
@@ -69,6 +69,7 @@ def variant_world(world: WorldSpec, variant: str, seed: int) -> WorldSpec:
                     wait_gain=0.0,
                     detour=False,
                     reform_s=0.0,
+                    reassign=False,
                 )
         agents[role] = dataclasses.replace(spec, params=params)
     return dataclasses.replace(world, agents=agents, seed=seed)
@@ -91,12 +92,13 @@ def run_task(task: Task) -> dict[str, Any]:
     disturbed = min([fault, *(f.start_s for f in blackouts)])
     failed = {f.robot for f in world.faults if f.kind in FAILING}
     working = np.ones((len(traj.t), len(names)), dtype=bool)
-    for i, name in enumerate(names):
-        if name in failed or None in failed:
-            working[traj.t >= fault, i] = False
+    for f in world.faults:
+        if f.kind in FAILING:
+            hit = [i for i, n in enumerate(names) if f.robot in (None, n)]
+            working[np.ix_(traj.t >= f.start_s - 1e-9, hit)] = False
     offsets = world.formation.offsets if world.formation else {}
     slots = np.array([offsets.get(n, (0.0, 0.0)) for n in names], dtype=float)
-    error = shape_error(traj.pose[:, :, :2], slots, working)
+    error = team_error(traj.pose[:, :, :2], slots, working, _tip(world, traj.modes, traj.t, fault))
     team = doc["team"]
     success = bool(team.get("success"))
     time_s = team.get("time_to_goal_s", result.sim_time_s)
@@ -142,6 +144,21 @@ def run_task(task: Task) -> dict[str, Any]:
         leaders = (np.isin(modes, LEADS) & alive).sum(axis=1)
         row["leader_settle_s"] = round(settle_time(traj.t[: len(modes)], leaders, back), 3)
     return row
+
+
+def _tip(world: WorldSpec, modes: Any, t: np.ndarray, fault: float) -> int | None:
+    """The robot whose slot a re-forming team takes as its tip — the one leading just before
+    the first failure — or None if the team does not re-form (no failure, or ``reassign``
+    off: the study's error is then against the robots' own slots)."""
+    reform = any(
+        a.stack == "hybrid_formation" and a.params.strategy == "hybrid" and a.params.reassign
+        for a in world.agents.values()
+    )
+    if not (reform and math.isfinite(fault)):
+        return None
+    k = max(0, int(np.searchsorted(t, fault - 1e-9)) - 1)
+    leading = [i for i, m in enumerate(modes[k]) if m == "lead"]
+    return leading[0] if leading else None
 
 
 def settle_time(t: np.ndarray, leaders: np.ndarray, back_s: float) -> float:

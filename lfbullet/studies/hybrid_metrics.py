@@ -18,6 +18,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -43,6 +44,58 @@ def shape_error(xy: np.ndarray, slots: np.ndarray, working: np.ndarray) -> np.nd
     fitted = np.stack([c * q[..., 0] - s * q[..., 1], s * q[..., 0] + c * q[..., 1]], axis=-1)
     residual = np.sum(((p - fitted) * w) ** 2, axis=(1, 2)) / count[:, 0]
     return np.sqrt(residual)
+
+
+PERMUTED_MAX = 7  # up to this many robots every assignment of robots to slots is tried
+
+
+def pattern_error(xy: np.ndarray, pattern: np.ndarray) -> np.ndarray:
+    """(T,) RMS distance (m) of ``xy`` (T, k, 2) from ``pattern`` (k, 2) placed by the best
+    rotation and translation *and* the best assignment of robots to its slots — the shape of a
+    team that may re-form (a new leader takes the tip and hands out the slots by distance), where
+    who stands on which slot is the team's choice. Every assignment is tried up to
+    :data:`PERMUTED_MAX` robots (beyond, robot i on slot i)."""
+    k = xy.shape[1]
+    if k == 0:
+        return np.zeros(xy.shape[0])
+    orders = (
+        np.array(list(itertools.permutations(range(k))))
+        if k <= PERMUTED_MAX
+        else np.arange(k)[None]
+    )
+    p = xy - xy.mean(axis=1, keepdims=True)  # (T, k, 2)
+    q = pattern[orders] - pattern.mean(axis=0)  # (M, k, 2)
+    dot = np.einsum("tkd,mkd->tm", p, q)
+    cross = np.einsum("tk,mk->tm", p[..., 1], q[..., 0]) - np.einsum(
+        "tk,mk->tm", p[..., 0], q[..., 1]
+    )
+    # min over the rotation of |p - R q|^2 = |p|^2 + |q|^2 - 2 sqrt(dot^2 + cross^2)
+    norms = np.sum(p**2, axis=(1, 2))[:, None] + np.sum(q**2, axis=(1, 2))[None, :]
+    residual = np.maximum(norms - 2.0 * np.hypot(dot, cross), 0.0).min(axis=1) / k
+    return np.sqrt(residual)
+
+
+def team_error(
+    xy: np.ndarray, slots: np.ndarray, working: np.ndarray, tip: int | None
+) -> np.ndarray:
+    """(T,) formation error of the working robots (``working`` (T, N)), tick by tick, against
+    the pattern they hold: with ``tip`` None (a team that keeps its slots) their own
+    ``slots``; else the pattern a re-forming team of that many takes about the slot of robot
+    ``tip`` (the robot that led when the first robot failed;
+    :func:`lfbullet.agents.reform.reformed_pattern`). Either way robots may stand on any slot
+    of the pattern (:func:`pattern_error`)."""
+    from lfbullet.agents.reform import reformed_pattern
+
+    error = np.zeros(xy.shape[0])
+    everyone = [(float(x), float(y)) for x, y in slots]
+    for row in np.unique(working, axis=0):
+        ticks = np.all(working == row, axis=1)
+        if tip is None or bool(row.all()):
+            pattern = slots[row]
+        else:
+            pattern = np.array(reformed_pattern(everyone, everyone[tip], int(row.sum())))
+        error[ticks] = pattern_error(xy[ticks][:, row], pattern.reshape(-1, 2))
+    return error
 
 
 def moving_mean(values: np.ndarray, window: int) -> np.ndarray:

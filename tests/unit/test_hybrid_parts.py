@@ -18,6 +18,7 @@ from lfbullet.planning.potential import (
     saturated_magnitude,
     with_vortex,
 )
+from tests.hybrid_agent import hybrid_agent
 
 
 def test_offset_point_error_decays_exponentially_at_the_gains():
@@ -340,20 +341,7 @@ def test_silence_is_not_taken_for_a_stall_and_a_heard_mate_counts_again():
 
 
 def _follower():
-    from lfbullet.agents.base import AgentContext
-    from lfbullet.agents.hybrid import HybridFormation
-    from lfbullet.agents.hybrid_params import HybridParams
-
-    context = AgentContext(
-        "r3",
-        "member",
-        0.05,
-        Pose2D(0.0, 0.0, 0.0),
-        np.random.default_rng(0),
-        goal=(2.0, 0.0),
-        formation_offset=(-0.2, 0.0),
-    )
-    return HybridFormation(context, HybridParams())
+    return hybrid_agent()
 
 
 def test_a_slot_on_a_stalled_mates_body_is_shifted_off_it_and_a_held_follower_goes_round():
