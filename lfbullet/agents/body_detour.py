@@ -46,14 +46,24 @@ class BodyDetour:
         return self._detour is not None
 
     def leader_target(
-        self, pose: Pose2D, t: float, goal: tuple[float, float], goal_tolerance: float
+        self,
+        pose: Pose2D,
+        t: float,
+        goal: tuple[float, float],
+        goal_tolerance: float,
+        waiting: bool = False,
     ) -> tuple[float, float]:
         """The leader's way round a stalled mate's body: held still for ``stuck_s`` beside one
-        (a leader elected behind the old one, which stopped against an obstacle), it orbits
-        the body as a held follower does (:meth:`_start_orbit`), then heads for the goal."""
+        (a leader elected behind the old one, which stopped against an obstacle), it leaves
+        the pocket along an obstacle face away from the body (:meth:`_escape`) or orbits the
+        body as a held follower does (:meth:`_start_orbit`), then heads for the goal. A leader
+        ``waiting`` (standing for its followers of its own accord) is not held."""
         p = self.params
         d, r = p.law.d_m, self.body_radius_m
         point = pose.xy + d * heading(np.array(pose.yaw))
+        if waiting and self._detour is None:
+            self._track = [(t, float(pose.x), float(pose.y))]
+            return goal
         self._note_track(t, pose)
         way, ended = self._carry_on(point, pose.xy, 0.06, t)  # 0.06: before _field stops at it
         if way is not None:

@@ -54,6 +54,8 @@ from lfbullet.planning.potential import (
     with_vortex,
 )
 
+STANDING = 0.25  # a leader slowed below this share of its speed (waiting) is not held
+
 
 @register_stack(
     "hybrid_formation",
@@ -233,7 +235,8 @@ class HybridFormation(Agent):
             wait = min(wait, max(0.0, 1.0 - worst / self.params.reform_m))
         target = goal
         if self.params.detour and not self.team.counted_failed():
-            target = self.detour.leader_target(pose, t, goal, self.context.goal_tolerance)
+            standing = wait < STANDING
+            target = self.detour.leader_target(pose, t, goal, self.context.goal_tolerance, standing)
         twist = self._field(pose, target, wait)
         return self._safe(pose, twist.v, twist.omega, self.gains.speed_mps, t)
 
