@@ -74,12 +74,62 @@ class BatchObservation:
 
 
 @dataclass(frozen=True)
+class ModeRows:
+    """Mode names of rows as codes: row k is in mode ``names[index[k]]`` (a batch's few modes
+    for many rows, without one string per row)."""
+
+    names: np.ndarray  # (K,) object: mode names (repeats allowed)
+    index: np.ndarray  # (G,) integer: each row's entry of ``names``
+
+    @classmethod
+    def of(cls, modes: Sequence[str] | ModeRows) -> ModeRows:
+        """``modes`` as codes (a list of names: one code per distinct name)."""
+        if isinstance(modes, ModeRows):
+            return modes
+        codes: dict[str, int] = {}
+        index = np.array([codes.setdefault(m, len(codes)) for m in modes], dtype=np.intp)
+        return cls(np.array(list(codes), dtype=object), index)
+
+    @classmethod
+    def join(cls, parts: Sequence[tuple[np.ndarray, ModeRows]], n: int) -> ModeRows:
+        """The modes of ``n`` rows put together from parts (rows, their modes)."""
+        if len(parts) == 1 and len(parts[0][0]) == n:  # one batch of every row, in order
+            return parts[0][1]
+        index, offset = np.zeros(n, dtype=np.intp), 0
+        for rows, modes in parts:
+            index[rows] = modes.index + offset
+            offset += len(modes.names)
+        names = [modes.names for _, modes in parts]
+        return cls(np.concatenate(names) if names else np.zeros(0, dtype=object), index)
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def tolist(self) -> list[str]:
+        """One name per row."""
+        return list(self.names[self.index])
+
+    def first_seen(self) -> list[str]:
+        """The distinct names in the order of the first row in each (as a scan of the rows
+        meets them)."""
+        entries, first = np.unique(self.index, return_index=True)
+        seen: dict[str, None] = {}
+        for entry in entries[np.argsort(first, kind="stable")]:
+            seen.setdefault(str(self.names[entry]))
+        return list(seen)
+
+
+@dataclass(frozen=True)
 class BatchOutput:
     """What a batch's firmware returns for one tick, one row per robot."""
 
     wheels: np.ndarray  # (G, 2) commanded [left, right] wheel speeds, rad/s
-    modes: list[str]
+    modes: list[str] | ModeRows
     estimates: np.ndarray  # (G, 3) pose beliefs (NaN rows: none)
+
+    def mode_names(self) -> list[str]:
+        """Each row's mode name."""
+        return self.modes.tolist() if isinstance(self.modes, ModeRows) else list(self.modes)
 
     def rows(self) -> list[AgentOutput]:
         """Every robot's output in the per-robot form (row order)."""
@@ -90,7 +140,7 @@ class BatchOutput:
                 estimate=None if x != x else Pose2D(x, y, yaw),  # NaN: no belief
             )
             for (left, right), mode, (x, y, yaw) in zip(
-                self.wheels.tolist(), self.modes, self.estimates.tolist(), strict=True
+                self.wheels.tolist(), self.mode_names(), self.estimates.tolist(), strict=True
             )
         ]
 

@@ -23,6 +23,7 @@ from lfbullet.agents.batched import (
     BatchObservation,
     BatchOutput,
     BatchStack,
+    ModeRows,
     register_batch,
 )
 from lfbullet.control.wheels import twists_to_wheels
@@ -99,7 +100,7 @@ class GoToGoalBatch(BatchStack):
         wheels = twists_to_wheels(speed, p.heading_gain * heading_error, self.geometry)
         wheels[at_goal] = 0.0
         avoiding = np.hypot(self._avoid[:, 0], self._avoid[:, 1]) > 0.05
-        modes = _MODES[np.where(at_goal, 2, avoiding.astype(np.intp))].tolist()
+        modes = ModeRows(_MODES, np.where(at_goal, 2, avoiding.astype(np.intp)))
         return BatchOutput(wheels, modes, pose)
 
 

@@ -70,19 +70,25 @@ class NormalBlocks:
         if self._skipped:
             self._pass_skipped()
         if self._row == len(self._buffer):
-            blocks = [
-                g.standard_normal((self.block, w))
-                for g, w in zip(self.generators, self.widths, strict=True)
-            ]
-            if len(blocks) >= _STACKED and len(set(self.widths)) == 1:
-                # Many equal members: stacked member by member (one copy), each tick's row
-                # gathered when drawn, instead of interleaving the whole block up front.
-                self._buffer = np.array(blocks).transpose(1, 0, 2)
-            elif blocks:
-                self._buffer = np.concatenate(blocks, axis=1)
-            else:
-                self._buffer = np.zeros((self.block, 0))
+            self._buffer = self._draw_block()
             self._row = 0
         self._row += 1
         row = self._buffer[self._row - 1]
         return row.reshape(-1) if row.ndim > 1 else row
+
+    def _draw_block(self) -> np.ndarray:
+        """The next ``block`` ticks' draws, (block, sum(widths)) or (block, members, width)."""
+        members = len(self.generators)
+        if members >= _STACKED and len(set(self.widths)) == 1:
+            # Many equal members: each draws straight into its slot of one stacked array (no
+            # copies), each tick's row gathered when drawn, instead of interleaving the whole
+            # block up front.
+            stacked = np.empty((members, self.block, self.widths[0]))
+            for g, slot in zip(self.generators, stacked, strict=True):
+                g.standard_normal(out=slot)
+            return stacked.transpose(1, 0, 2)
+        blocks = [
+            g.standard_normal((self.block, w))
+            for g, w in zip(self.generators, self.widths, strict=True)
+        ]
+        return np.concatenate(blocks, axis=1) if blocks else np.zeros((self.block, 0))

@@ -263,8 +263,8 @@ class KinematicEngine(PlanViewSensing):
             hits = zip(i[on], k[on], strict=True)
             touching |= {(int(a), str(kinds[s]), int(ids[s])) for a, s in hits}
         if len(xy) > 1:
-            pairs = self._trees.of(xy).query_pairs(2.0 * BODY_RADIUS_M + CONTACT_GAP_M)
-            touching |= {(a, KIND_ROBOT, b) for a, b in pairs}  # query_pairs gives a < b
+            a, b = self._trees.pairs(xy, 2.0 * BODY_RADIUS_M + CONTACT_GAP_M)
+            touching |= {(a, KIND_ROBOT, b) for a, b in zip(a.tolist(), b.tolist(), strict=True)}
         gone = self._removed
         touching = {k for k in touching if not (gone[k[0]] or (k[1] == KIND_ROBOT and gone[k[2]]))}
         events = [ContactEvent(*key) for key in sorted(touching - self._touching)]

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from lfbullet.sim.ray_fans import TURN, fan_of
+
 _NO_HIT = np.inf
 _DENSE_PAIRS = 20_000  # up to this many (robot, shape) pairs a dense test is faster
 _ALL_PAIRS = 4096  # up to this many (ray, shape) pairs every ray is tested on every shape
@@ -144,19 +146,48 @@ def _ray_pairs(
 
 
 class PointTree:
-    """A k-d tree of a set of points, rebuilt only when the points change: the sensors, the
-    kinematic engine's sweep and its contact test all ask about the same robot positions."""
+    """The k-d tree of a set of points and their close pairs, kept while the points stay put:
+    the sensors, the kinematic engine's sweep and its contact test all ask about the same
+    robot positions, each for pairs within its own distance.
+
+    The first ask at new positions queries the tree for the largest distance asked at the last
+    ones (or its own, if larger); every smaller ask filters those pairs by distance, as the
+    tree does (squared distance at most the squared cutoff), so each ask gets what a query of
+    its own would give, in another order.
+    """
 
     def __init__(self) -> None:
         self._xy: np.ndarray | None = None
         self._tree: cKDTree | None = None
+        self._pairs: np.ndarray = np.zeros((0, 2), dtype=np.intp)
+        self._gap2: np.ndarray = np.zeros(0)
+        self._cutoff = -1.0  # distance of the kept pairs (-1: none kept at these positions)
+        self._widest = 0.0  # largest distance asked at these positions or the last ones
 
     def of(self, xy: np.ndarray) -> cKDTree:
         """The tree of ``xy`` (built now unless these are the points of the last call)."""
         if self._tree is None or self._xy is None or not np.array_equal(self._xy, xy):
             self._xy = np.array(xy, dtype=float)
-            self._tree = cKDTree(self._xy)
+            # Unbalanced, not compacted: about half the build time; the same pairs.
+            self._tree = cKDTree(self._xy, balanced_tree=False, compact_nodes=False)
+            self._cutoff = -1.0
         return self._tree
+
+    def pairs(self, xy: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
+        """Index pairs (i < j) of points of ``xy`` at most ``cutoff`` apart (any order)."""
+        tree = self.of(xy)
+        self._widest = max(self._widest, cutoff)
+        if cutoff > self._cutoff:
+            self._cutoff = self._widest
+            self._pairs = tree.query_pairs(self._cutoff, output_type="ndarray")
+            points = tree.data
+            gap = rows_of(points, self._pairs[:, 0]) - rows_of(points, self._pairs[:, 1])
+            self._gap2 = gap[:, 0] * gap[:, 0] + gap[:, 1] * gap[:, 1]
+        if cutoff == self._cutoff:
+            return self._pairs[:, 0], self._pairs[:, 1]
+        keep = np.flatnonzero(self._gap2 <= cutoff * cutoff)
+        picked = rows_of(self._pairs, keep)
+        return picked[:, 0], picked[:, 1]
 
 
 def close_pairs(
@@ -171,75 +202,13 @@ def close_pairs(
         gap = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
         i, j = np.nonzero(np.triu(gap <= cutoff, 1))
         return i, j
-    tree = trees.of(xy) if trees is not None else cKDTree(xy)
-    pairs = tree.query_pairs(cutoff, output_type="ndarray")
+    if trees is not None:
+        return trees.pairs(xy, cutoff)
+    pairs = cKDTree(xy).query_pairs(cutoff, output_type="ndarray")
     return pairs[:, 0], pairs[:, 1]
 
 
-_TURN = 2.0 * np.pi
-_SECTORS = 32  # heading bins per robot in which the rays aimed at a shape are looked up
 _AIM_SLACK = 1e-7  # rad added to every aiming window (rounding of headings and bins)
-
-
-class _Fan:
-    """Every robot's rays binned by heading into :data:`_SECTORS` sectors and sorted by
-    (robot, sector), so the rays of one robot that may point into an interval of headings are
-    one contiguous run (those of the sectors the interval overlaps: a superset)."""
-
-    def __init__(self, headings: np.ndarray, owners: np.ndarray, n_robots: int) -> None:
-        key = owners * _SECTORS + _sector(headings)
-        counts = np.bincount(key, minlength=n_robots * _SECTORS)
-        self.first = np.zeros(n_robots * _SECTORS + 1, dtype=np.intp)
-        np.cumsum(counts, out=self.first[1:])
-        if counts.max(initial=0) <= 1:  # one ray per sector (even rings): place, no sort
-            self.order = np.empty(len(key), dtype=np.intp)
-            self.order[self.first[key]] = np.arange(len(key))
-        else:  # rays come robot by robot: a stable (merge) sort is quick on such runs
-            self.order = np.argsort(key, kind="stable")
-
-    def per_robot_max(self, values: np.ndarray) -> np.ndarray:
-        """The largest of each robot's ray ``values`` (0 for a robot without rays)."""
-        starts = self.first[:-1:_SECTORS]
-        has = self.first[_SECTORS::_SECTORS] > starts
-        out = np.zeros(len(starts))
-        if has.any():
-            out[has] = np.maximum.reduceat(values[self.order], starts[has])
-        return out
-
-    def aimed(
-        self, robot: np.ndarray, bearing: np.ndarray, window: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """(ray, pair) for every ray of ``robot[p]`` whose heading may be within ``window[p]``
-        of ``bearing[p]`` (angles in [-pi, pi]; a window of pi or more takes all its rays)."""
-        lo, hi = bearing - window, bearing + window
-        full = window >= np.pi
-        base = robot * _SECTORS
-        # The interval wraps at most once (window < pi): a main part inside [-pi, pi], and for
-        # the few pairs whose interval wrapped round, the part beyond.
-        first_sector = np.where(full, 0, _sector(np.maximum(lo, -np.pi)))
-        last_sector = np.where(full, _SECTORS - 1, _sector(np.minimum(hi, np.pi)))
-        start = [self.first[base + first_sector]]
-        end = [self.first[base + last_sector + 1]]
-        owner = [np.arange(len(robot))]
-        wrapped = np.flatnonzero(~full & ((lo < -np.pi) | (hi > np.pi)))
-        if len(wrapped):
-            below = lo[wrapped] < -np.pi
-            first_sector = np.where(below, _sector(lo[wrapped] + _TURN), 0)
-            last_sector = np.where(below, _SECTORS - 1, _sector(hi[wrapped] - _TURN))
-            start.append(self.first[base[wrapped] + first_sector])
-            end.append(self.first[base[wrapped] + last_sector + 1])
-            owner.append(wrapped)
-        starts = np.concatenate(start)
-        count = np.concatenate(end) - starts
-        pair = np.repeat(np.concatenate(owner), count)
-        within = np.arange(len(pair)) - np.repeat(np.cumsum(count) - count, count)
-        return self.order[np.repeat(starts, count) + within], pair
-
-
-def _sector(heading: np.ndarray) -> np.ndarray:
-    """Sector index (0 .. _SECTORS - 1) of headings in [-pi, pi]."""
-    sector = ((heading + np.pi) * (_SECTORS / _TURN)).astype(np.intp)
-    return np.minimum(sector, _SECTORS - 1)
 
 
 def _aim_windows(rel: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -279,9 +248,9 @@ def cast(
     pybullet's ray test).
 
     Candidate (ray, shape) pairs are only the rays of a robot within reach of the shape, and for
-    circles only those aimed at it (:func:`_aim_windows`, from the rays binned by heading,
-    :class:`_Fan`); every other pair cannot hit, so the result is that of testing every ray
-    against every shape.
+    circles only those aimed at it (:func:`_aim_windows`, the rays found by heading in
+    :mod:`lfbullet.sim.ray_fans`); every other pair cannot hit, so the result is that of testing
+    every ray against every shape.
     """
     n = len(owner_xy)
     if not len(owners):
@@ -298,8 +267,8 @@ def cast(
     if headings is None:
         headings = np.arctan2(directions[:, 1], directions[:, 0])
     else:
-        headings = headings - _TURN * np.floor((headings + np.pi) / _TURN)  # [-pi, pi)
-    fan = _Fan(headings, owners, n)
+        headings = headings - TURN * np.floor((headings + np.pi) / TURN)  # [-pi, pi)
+    fan = fan_of(headings, owners, n)
     reach = fan.per_robot_max(lengths) + 0.05  # rays start a little outside the centre
     robot_parts, centre_parts, radius_parts, bearing_parts, window_parts = [], [], [], [], []
     if len(circles.radii):

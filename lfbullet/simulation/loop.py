@@ -20,7 +20,7 @@ from types import TracebackType
 import numpy as np
 
 from lfbullet.agents.base import Agent
-from lfbullet.agents.batched import BatchObservation
+from lfbullet.agents.batched import BatchObservation, ModeRows
 from lfbullet.agents.budget import Budget
 from lfbullet.core.rng import RngBank
 from lfbullet.core.types import AgentOutput, Observation, RangeBearing, WheelCommand
@@ -241,7 +241,7 @@ class Simulation:
             self.radio.deliver(self.tick)
         n = len(self.names)
         wheels, estimates = np.zeros((n, 2)), np.full((n, 3), np.nan)
-        modes = np.empty(n, dtype=object)
+        parts: list[tuple[np.ndarray, ModeRows]] = []
         goal = self.world.goal.position if self.world.goal else None
         for batch in self.batches:
             rows = batch.rows_index
@@ -260,11 +260,12 @@ class Simulation:
                 goal=goal,
             )
             out = self.budget.measure_batch(batch.rows_index, partial(batch.stack.tick, obs))
+            parts.append((rows, ModeRows.of(out.modes)))
             if len(rows) == n:
                 wheels, estimates = np.array(out.wheels, float), np.array(out.estimates, float)
-                modes[:] = out.modes
             else:
-                wheels[rows], estimates[rows], modes[rows] = out.wheels, out.estimates, out.modes
+                wheels[rows], estimates[rows] = out.wheels, out.estimates
+        modes = ModeRows.join(parts, n)
         left, right = self.faults.wheels(wheels[:, 0], wheels[:, 1])
         engine.set_wheel_speeds(left, right)  # type: ignore[attr-defined]
         moving = engine.moving_obstacle_positions()
@@ -274,7 +275,7 @@ class Simulation:
         self.t = self.tick * self.control_dt
         self._truth = engine.truth()
         self.recorder.contacts(self.t, engine.new_contacts(), self._truth)
-        return BatchTick(wheels, estimates, modes)
+        return BatchTick(wheels, estimates, modes.names[modes.index])
 
     def step(self) -> list[AgentOutput]:
         """One control tick: observe all robots, let all agents think, act (step physics)."""

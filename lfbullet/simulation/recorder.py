@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from lfbullet.agents.batched import ModeRows
 from lfbullet.core.types import AgentOutput, RangeScan
 from lfbullet.sim.interface import ContactEvent, TruthState
 
@@ -154,14 +155,17 @@ class Recorder:
         truth: TruthState,
         estimates: np.ndarray,
         wheels: np.ndarray,
-        modes: np.ndarray,
+        modes: ModeRows,
         moving: np.ndarray,
     ) -> None:
         """:meth:`record` from arrays over robots: ``estimates`` (N, 3) with NaN rows for no
-        belief, commanded ``wheels`` (N, 2), ``modes`` (N,) names. Mode codes are given in the
+        belief, commanded ``wheels`` (N, 2), every robot's mode. Mode codes are given in the
         order the names first appear, as :meth:`record` gives them."""
         codes = self._mode_codes
-        row = np.array([codes.setdefault(str(m), len(codes)) for m in modes.tolist()], np.int32)
+        for name in modes.first_seen():
+            codes.setdefault(name, len(codes))
+        lut = np.array([codes.get(str(m), -1) for m in modes.names.tolist()], np.int32)
+        row = np.take(lut, modes.index)
         pose = np.column_stack([truth.xy, truth.yaw])
         self._rows.append((t, pose, estimates, wheels, row, moving))
         self._m = moving.shape[0]
@@ -275,7 +279,7 @@ class ContactLog:
         truth: TruthState,
         estimates: np.ndarray,
         wheels: np.ndarray,
-        modes: np.ndarray,
+        modes: ModeRows,
         moving: np.ndarray,
     ) -> None:
         pass

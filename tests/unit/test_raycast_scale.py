@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lfbullet.sim import raycast
+from lfbullet.sim import ray_fans, raycast
 
 
 def test_tree_candidates_cast_the_same_rays_as_the_dense_test(monkeypatch):
@@ -88,16 +88,28 @@ def _brute_force(origins, directions, lengths, circles, boxes):
     return np.minimum(best / lengths, 1.0)
 
 
-@pytest.mark.parametrize("search", ["tree", "dense", "every pair"])
+@pytest.mark.parametrize(
+    "search", ["tree", "dense", "every pair", "binned", "headings given", "binned, given"]
+)
 def test_robots_as_near_pairs_see_what_every_ray_against_every_robot_sees(search, monkeypatch):
     """Robots given as ``robot_radius`` (near pairs, rays picked by heading; or for few rays
     every pair) see exactly what they see as one more set of circles tested against every
     ray, on crowded 16-ray rings (touching robots, a robot inside an obstacle, two robots on
-    the same spot, rays whose window wraps round +-pi)."""
+    the same spot, rays whose window wraps round +-pi); the rings' rays found by arithmetic
+    (an even fan) or binned by heading, from headings the cast works out or is given."""
     if search == "dense":
         monkeypatch.setattr(raycast, "_DENSE_PAIRS", 10**9)
     if search == "every pair":
         monkeypatch.setattr(raycast, "_ALL_PAIRS", 10**9)
+    fans = []
+
+    def fan_of(headings, owners, n):
+        fans.append(ray_fans.fan_of(headings, owners, n))
+        if "binned" in search:
+            fans[-1] = ray_fans.HeadingFan(headings, owners, n)
+        return fans[-1]
+
+    monkeypatch.setattr(raycast, "fan_of", fan_of)
     rng = np.random.default_rng(3)
     robots = rng.uniform(-1.2, 1.2, (150, 2))
     robots[1] = robots[0] + [0.074, 0.0]  # touching
@@ -112,11 +124,17 @@ def test_robots_as_near_pairs_see_what_every_ray_against_every_robot_sees(search
     )
     owners = np.repeat(np.arange(150), 16)
     yaw = rng.uniform(-np.pi, np.pi, 150)
-    heading = yaw[owners] + np.tile(np.linspace(-np.pi, np.pi, 16, endpoint=False), 150)
+    ring = np.linspace(-np.pi, np.pi, 16, endpoint=False)
+    heading = yaw[owners] + np.tile(ring, 150)
     directions = np.column_stack([np.cos(heading), np.sin(heading)])
     origins = robots[owners] + 0.038 * directions
     lengths = np.repeat(rng.uniform(0.1, 0.7, 150), 16)
-    ours = raycast.cast(origins, directions, lengths, owners, robots, obstacles, boxes, 0.037)
+    given = {"headings": yaw[owners] + np.tile(ring, 150)} if "given" in search else {}
+    ours = raycast.cast(
+        origins, directions, lengths, owners, robots, obstacles, boxes, 0.037, **given
+    )
+    if search in ("tree", "dense", "headings given"):
+        assert isinstance(fans[0], ray_fans.EvenFan)
     every = raycast.Circles(
         np.vstack([obstacles.centres, robots]),
         np.concatenate([obstacles.radii, np.full(150, 0.037)]),
@@ -125,3 +143,36 @@ def test_robots_as_near_pairs_see_what_every_ray_against_every_robot_sees(search
     assert 300 < (expected < 1.0).sum() < 2000  # both outcomes occur
     assert (expected[owners == 0] < 1.0).any()  # robot 0 sees the robot touching it
     assert np.array_equal(ours, expected)
+
+
+def test_kept_close_pairs_are_the_pairs_a_query_of_their_own_gives():
+    """The tree of the robots keeps the widest ask's pairs and filters them for smaller ones:
+    each ask (in any order, points on a grid so many pairs sit at exactly the cutoff) gets
+    the set of pairs a k-d tree query of that distance gives; new points are queried anew."""
+    from scipy.spatial import cKDTree
+
+    rng = np.random.default_rng(5)
+    trees = raycast.PointTree()
+    for _ in range(30):
+        xy = np.round(rng.uniform(0.0, 3.0, (300, 2)) * 20.0) / 20.0
+        for cutoff in rng.choice([0.05, 0.1, 0.15, 0.3, float(np.hypot(0.05, 0.1))], 4):
+            a, b = trees.pairs(xy, float(cutoff))
+            assert (a < b).all()
+            got = set(zip(a.tolist(), b.tolist(), strict=True))
+            assert got == cKDTree(xy).query_pairs(float(cutoff))
+
+
+def test_only_every_robots_even_ring_is_an_even_fan():
+    ring = np.linspace(-np.pi, np.pi, 8, endpoint=False)
+    yaw = np.random.default_rng(2).uniform(-np.pi, np.pi, 5)
+    owners = np.repeat(np.arange(5), 8)
+    headings = (yaw[:, None] + ring).ravel()
+    wrapped = headings - ray_fans.TURN * np.floor((headings + np.pi) / ray_fans.TURN)
+    assert isinstance(ray_fans.fan_of(wrapped, owners, 5), ray_fans.EvenFan)
+    uneven = wrapped.copy()
+    uneven[11] += 1e-6  # one ray off its place
+    assert isinstance(ray_fans.fan_of(uneven, owners, 5), ray_fans.HeadingFan)
+    swapped = owners.copy()
+    swapped[[7, 8]] = swapped[[8, 7]]  # not robot by robot
+    assert isinstance(ray_fans.fan_of(wrapped, swapped, 5), ray_fans.HeadingFan)
+    assert isinstance(ray_fans.fan_of(wrapped[:32], owners[:32], 5), ray_fans.HeadingFan)

@@ -75,3 +75,29 @@ def test_an_interrupt_mid_record_leaves_no_half_recorded_tick():
         recorder.record(0.3, truth, [_Interrupted()] * 3, np.zeros((1, 2)))
     trajectory = recorder.trajectory()  # what an interrupted run writes
     assert len(trajectory.t) == 6 and trajectory.estimate.shape == (6, 3, 3)
+
+
+def test_array_records_give_the_mode_codes_and_log_of_per_robot_records():
+    """Modes passed as codes (two batches joined, names repeated across them, an entry no row
+    uses) are coded in the order the names first appear, as record() codes them."""
+    from lfbullet.agents.batched import ModeRows
+
+    rng = np.random.default_rng(3)
+    per_robot, arrays = Recorder(4), Recorder(4)
+    first = ModeRows(np.array(["b", "a", "unused"], dtype=object), np.zeros(2, dtype=np.intp))
+    second = ModeRows.of(["c", "b"])
+    for k in range(6):
+        first = ModeRows(first.names, np.array([k % 2, 1 - k % 2]))
+        modes = ModeRows.join([(np.array([0, 2]), first), (np.array([1, 3]), second)], 4)
+        names = modes.tolist()
+        xy, yaw = rng.normal(size=(4, 2)), rng.normal(size=4)
+        truth = TruthState(xy, yaw, np.zeros((4, 2)), np.zeros(4), np.zeros((4, 2)))
+        outputs = [AgentOutput(WheelCommand(0.0, 0.0), mode=m) for m in names]
+        per_robot.record(0.05 * k, truth, outputs, np.zeros((0, 2)))
+        arrays.record_arrays(
+            0.05 * k, truth, np.full((4, 3), np.nan), np.zeros((4, 2)), modes, np.zeros((0, 2))
+        )
+    a, b = per_robot.trajectory(), arrays.trajectory()
+    assert list(a.modes) == list(b.modes) and a.modes[0] == ["b", "c", "a", "b"]
+    assert a.modes._names == b.modes._names == ["b", "c", "a"]  # noqa: SLF001 - the coding
+    assert np.array_equal(a.modes._codes, b.modes._codes)  # noqa: SLF001
