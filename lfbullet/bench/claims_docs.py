@@ -109,15 +109,18 @@ def compare_tables(
     by_key = {row[0]: row for row in study_rows}
     compared, bad = 0, []
     for row in doc_rows:
-        for column, value in zip(doc_header[1:], row[1:], strict=False):
-            if not numbers(value):
+        for index, (column, value) in enumerate(zip(doc_header, row, strict=False)):
+            if index == 0 or not numbers(value):
                 continue
             compared += 1
             other = by_key.get(row[0])
-            if other is None or column not in study_header:
+            # a header that recurs ("mean abs" twice) is matched by its occurrence
+            nth = doc_header[:index].count(column)
+            where = [i for i, h in enumerate(study_header) if h == column]
+            if other is None or len(where) <= nth:
                 bad.append(Mismatch(row[0], column, value, "(not in the study's table)"))
                 continue
-            theirs = other[study_header.index(column)]
+            theirs = other[where[nth]]
             a, b = numbers(value), numbers(theirs)
             if len(a) != len(b) or any(abs(x - y) > tolerance for x, y in zip(a, b, strict=True)):
                 bad.append(Mismatch(row[0], column, value, theirs))

@@ -230,3 +230,14 @@ def test_the_calm_seeds_are_those_where_all_three_leaders_reach_the_goal(tmp_pat
     assert calm_seeds("seeds") == 1.0
     assert calm_seeds("kin_abs") == 3.0 and calm_seeds("kin_bias") == -1.0
     assert calm_seeds("nudged_abs") == 2.0 and calm_seeds("nudged_bias") == 1.0
+
+
+def test_a_recurring_column_header_is_compared_by_its_occurrence():
+    from lfbullet.bench.claims_docs import compare_tables
+
+    doc = "## T\n\n| world | mean abs | mean abs |\n|---|---:|---:|\n| a | 0.1 % | 0.5 % |\n"
+    same = doc.replace("## T\n\n", "")
+    assert compare_tables(doc, "## T", same, None) == (2, [])
+    swapped = same.replace("0.1 % | 0.5 %", "0.5 % | 0.1 %")
+    compared, bad = compare_tables(doc, "## T", swapped, None)
+    assert compared == 2 and len(bad) == 2
