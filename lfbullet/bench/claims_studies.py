@@ -177,8 +177,14 @@ def calm_seeds(which: str, world: str = "dense_clutter") -> float:
 
     from lfbullet.bench.claims_docs import study_outputs
 
-    text = study_outputs(ENGINES_10.command, ENGINES_10.out_name, ENGINES_10.out_name)[0]
-    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["world"] == world]
+    texts = study_outputs(ENGINES_10.command, ENGINES_10.out_name, ENGINES_10.out_name)
+    rows = next(  # --from: the first folder whose run has the world
+        (found for t in texts if (found := [r for r in csv.DictReader(io.StringIO(t))
+                                            if r["world"] == world])),
+        None,
+    )  # fmt: skip
+    if rows is None:
+        raise ValueError(f"engines.csv: no {world} rows")
     calm = {
         r["seed"]
         for r in rows
