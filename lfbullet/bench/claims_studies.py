@@ -178,13 +178,11 @@ def calm_seeds(which: str, world: str = "dense_clutter") -> float:
     from lfbullet.bench.claims_docs import study_outputs
 
     texts = study_outputs(ENGINES_10.command, ENGINES_10.out_name, ENGINES_10.out_name)
-    rows = next(  # --from: the first folder whose run has the world
-        (found for t in texts if (found := [r for r in csv.DictReader(io.StringIO(t))
-                                            if r["world"] == world])),
-        None,
-    )  # fmt: skip
+    runs = [[r for r in csv.DictReader(io.StringIO(t)) if r["world"] == world] for t in texts]
+    # --from: the first folder whose run has the world at 10 seeds
+    rows = next((run for run in runs if len({r["seed"] for r in run}) == 10), None)
     if rows is None:
-        raise ValueError(f"engines.csv: no {world} rows")
+        raise ValueError(f"engines.csv: no {world} rows at 10 seeds")
     calm = {
         r["seed"]
         for r in rows

@@ -223,10 +223,14 @@ def test_the_calm_seeds_are_those_where_all_three_leaders_reach_the_goal(tmp_pat
         "dense_clutter,0,1,False,True,True,True,-4.0,3.0",
         "dense_clutter,1,0,True,True,False,True,50.0,50.0",  # kinematic leader failed
         "dense_clutter,1,1,False,True,True,True,50.0,50.0",
+        *(f"dense_clutter,{s},0,True,False,False,False,0,0" for s in range(2, 10)),
         "moving_2,0,0,True,True,True,True,9.0,9.0",
     ]
+    short = tmp_path / "three_seeds"  # a 3-seed run's dense_clutter is not the 10-seed table's
+    short.mkdir()
+    (short / "engines.csv").write_text("\n".join([header, *rows[:4]]) + "\n", encoding="utf-8")
     (tmp_path / "engines.csv").write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
-    monkeypatch.setattr(claims_docs, "FROM", [tmp_path])
+    monkeypatch.setattr(claims_docs, "FROM", [short, tmp_path])
     assert calm_seeds("seeds") == 1.0
     assert calm_seeds("kin_abs") == 3.0 and calm_seeds("kin_bias") == -1.0
     assert calm_seeds("nudged_abs") == 2.0 and calm_seeds("nudged_bias") == 1.0
