@@ -3,7 +3,8 @@
 
 nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process|ray]
                                    [--only fig4a fig4b table1 table1_code table1_speed
-                                          table1_corridor compare acceptance] [--out DIR]
+                                          table1_corridor compare crossings acceptance]
+                                   [--out DIR]
                                    [--quick]
 """
 
@@ -31,6 +32,7 @@ EXPERIMENTS = (
     "table1_speed",
     "table1_corridor",
     "compare",
+    "crossings",
     "acceptance",
 )
 QUICK_DURATION_S = 2.0

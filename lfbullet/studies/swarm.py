@@ -13,12 +13,15 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
   group's code as a whole (its avoidance and its PI on the integrated bearing error);
 - Mataric against Laplacian on the crossing, the corridor and the scene (each world's own stop
   rule);
+- crossings: two wedges meeting at courses −150° … 180° apart in generated scenes
+  (:mod:`lfbullet.studies.swarm_crossings`), the rule of the road against the old detour, in
+  the acceptance table's columns;
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
   goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
 
 Every run goes through :func:`lfbullet.system.parallel.evaluate` (``backend``, ``workers``, a
 progress line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
-``table1.csv`` / ``compare.csv`` / ``acceptance.csv`` (summaries), ``fig4a.png`` / ``fig4b.png``
+``table1.csv`` / ``compare.csv`` / ``crossings.csv`` / ``acceptance.csv`` (summaries), ``fig4a.png`` / ``fig4b.png``
 (metric over time, mean over seeds), ``table1.png`` and ``summary.md`` (the tables).
 """
 
@@ -34,6 +37,7 @@ from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
 from lfbullet.simulation.recorder import Trajectory
 from lfbullet.studies.summary import StudySummary
+from lfbullet.studies.swarm_crossings import COURSES_DEG, RULES, crossing_name
 from lfbullet.studies.swarm_setup import (  # noqa: F401  (re-exported: the study's API)
     AVOIDANCE_VARIANTS,
     COURSE_AVOID_ENTER,
@@ -196,6 +200,9 @@ def experiments(
                                       (five, None, None), (five, lap, None),
                                       (five, lap, "course"))
                     for k in s],
+        # generated crossings at any angle, the rule of the road against the old detour
+        "crossings": [SwarmRun(crossing_name(c, rule), k, duration_s=own_duration_s)
+                      for c in COURSES_DEG for rule in RULES for k in s],
         "acceptance": [SwarmRun(w, k, duration_s=own_duration_s,
                                 until_goal_s=UNTIL_GOAL_S if w in scene and not own_duration_s
                                 else None)
@@ -299,7 +306,10 @@ def run(
     files = [out / "runs.csv"]
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
-        if name == "acceptance":
+        if name == "crossings":
+            table = acceptance(runs, rows)
+            columns = ACCEPT_COLUMNS
+        elif name == "acceptance":
             listed = set(runs)  # the scene's run to the leader's goal; others: any own run
             own = [t for t in unique
                    if t in listed or (t == SwarmRun(t.world, t.seed, duration_s=own_duration_s)

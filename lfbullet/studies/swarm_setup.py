@@ -18,6 +18,7 @@ from lfbullet.agents.swarm_leader import SwarmLeaderParams
 from lfbullet.control.arbitration import FRONT_IR
 from lfbullet.control.formation_feedback import FeedbackParams
 from lfbullet.control.mataric import COURSE_K_I
+from lfbullet.studies.swarm_crossings import GENERATED, generated_world
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, WorldSpec
 
@@ -73,7 +74,10 @@ class SwarmRun:
 
 def configured(task: SwarmRun) -> WorldSpec:
     """The task's world with its follower stack, controller and duration applied."""
-    world = load_world(WORLDS / f"{task.world}.yaml", seed_override=task.seed)
+    if task.world.startswith(GENERATED):
+        world = generated_world(task.world, task.seed)
+    else:
+        world = load_world(WORLDS / f"{task.world}.yaml", seed_override=task.seed)
     agents = dict(world.agents)
     follower = agents.get("follower")
     if follower is not None and task.follower and task.follower != follower.stack:

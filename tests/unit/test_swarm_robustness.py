@@ -113,3 +113,20 @@ def test_a_velocity_into_a_post_dead_ahead_slides_round_it_on_the_preferred_side
     assert tangent_side(np.array([0.05, 0.03]), normal, prefer=-1.0) == 1.0
     # a velocity away from the obstacle is left alone
     np.testing.assert_array_equal(slide(np.array([-0.05, 0.0]), normal, 1.0), [-0.05, 0.0])
+
+
+def test_a_generated_crossing_puts_blue_on_its_course_with_its_wedge_turned() -> None:
+    from lfbullet.studies.swarm_crossings import crossing_name, generated_world
+
+    spec = generated_world(crossing_name(-90, "away"), seed=2)
+    assert spec.seed == 2
+    poses = {r.name: r.pose for r in spec.robots}
+    b0 = poses["b0"]
+    assert b0.yaw == pytest.approx(-math.pi / 2, abs=1e-4)
+    assert (b0.x, b0.y) == pytest.approx((0.1, 1.4), abs=1e-4)  # 1.4 m before (0.1, 0)
+    blue = next(t for t in spec.formation.teams if t.leader == "b0")
+    assert blue.slots["b1"] == pytest.approx((-0.1, 0.1), abs=1e-4)  # behind-right, turned
+    assert blue.goal == pytest.approx((0.1, -1.5), abs=1e-4)
+    assert spec.agents["leader"].params.detour_to == "away"
+    with pytest.raises(ValueError, match="rule"):
+        generated_world("generated/crossing_+090_sideways", seed=0)
