@@ -71,7 +71,7 @@ def crossing_text(course_deg: float, rule: str = "give_way") -> str:
         f"{{stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: {rule}{feedback}}}"
     )
     lines = [
-        f"name: crossing_{course_deg:+04.0f}_{rule}",
+        f"name: crossing_{course_deg:04.0f}_{rule}",
         f"description: two Mataric PI wedges cross, blue on course {course_deg:g} deg",
         "sim: {duration_s: 120, stop: leader_at_goal, engine: kinematic}",
         "arena: {size: [4.4, 4.4], walls: true}",
