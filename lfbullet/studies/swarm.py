@@ -22,7 +22,8 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 Every run goes through :func:`lfbullet.system.parallel.evaluate` (``backend``, ``workers``, a
 progress line). Writes ``runs.csv`` (one row per run and team), ``fig4a.csv`` / ``fig4b.csv`` /
 ``table1.csv`` / ``compare.csv`` / ``crossings.csv`` / ``acceptance.csv`` (summaries),
-``fig4a.png`` / ``fig4b.png`` (metric over time, mean over seeds), ``table1.png`` and ``summary.md`` (the tables).
+``fig4a.png`` / ``fig4b.png`` (metric over time, mean over seeds), ``table1.png`` and
+``summary.md`` (the tables).
 """
 
 from __future__ import annotations
