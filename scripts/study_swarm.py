@@ -4,7 +4,7 @@
 nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process|ray]
                                    [--only fig4a fig4b table1 table1_code table1_speed
                                           table1_corridor compare crossings acceptance]
-                                   [--out DIR]
+                                   [--worlds W ...] [--out DIR]
                                    [--quick]
 """
 
@@ -49,6 +49,9 @@ def main(argv: list[str] | None = None) -> int:
         help="seeds of the worlds no figure uses (default --seeds)",
     )
     p.add_argument(
+        "--worlds", nargs="+", default=(), help="acceptance of these bundled worlds only"
+    )
+    p.add_argument(
         "--duration", type=seconds(), help="run the figure and table runs exactly this long (s)"
     )
     p.add_argument("--out", type=output_dir, default=Path("runs/study_swarm"))
@@ -61,6 +64,10 @@ def main(argv: list[str] | None = None) -> int:
     if a.quick:
         a.seeds, a.acceptance_seeds = 1, 1
         a.duration = own_duration = QUICK_DURATION_S
+    try:
+        swarm.experiments(1, worlds=tuple(a.worlds))
+    except ValueError as error:
+        p.error(f"--{error}")
     summary = swarm.run(
         a.out,
         a.seeds,
@@ -70,6 +77,7 @@ def main(argv: list[str] | None = None) -> int:
         duration_s=a.duration,
         acceptance_seeds=a.acceptance_seeds,
         own_duration_s=own_duration,
+        worlds=tuple(a.worlds),
     )
     print(summary)
     return 0

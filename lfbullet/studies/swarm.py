@@ -153,15 +153,17 @@ def experiments(
     duration_s: float | None = None,
     acceptance_seeds: int | None = None,
     own_duration_s: float | None = None,
+    worlds: tuple[str, ...] = (),
 ) -> dict[str, list[SwarmRun]]:
     """Every experiment's runs; a run shared by two experiments is listed in both (and run once).
 
-    The figure and table runs last until the leader is at its goal (about 48 s here; the paper
-    averages over 45 s), so they are the acceptance runs of their worlds too; ``duration_s``
-    runs them for exactly that long instead. ``acceptance_seeds`` (default ``seeds``) is the
+    The figure and table runs of the corridor last until the leader is at its goal, so they are
+    the acceptance runs of their worlds too; ``duration_s`` runs them for exactly that long
+    instead. ``acceptance_seeds`` (default ``seeds``) is the
     number of seeds of the worlds no figure uses. ``own_duration_s`` runs the rest, which keep
     their world's stop rule (the comparison and the acceptance runs), exactly that long instead
-    (a smoke run: no leader gets to its goal in a few seconds).
+    (a smoke run: no leader gets to its goal in a few seconds). ``worlds`` (default: all)
+    limits the acceptance to those bundled worlds.
     """
     s = range(seeds)
     d = duration_s
@@ -169,6 +171,9 @@ def experiments(
         [p.stem for p in WORLDS.glob("swarm_*.yaml")]
         + [f"swarm/{p.stem}" for p in (WORLDS / "swarm").glob("*.yaml")]
     )
+    unknown = set(worlds) - set(bundled)
+    if unknown:
+        raise ValueError(f"worlds: not a bundled swarm world: {', '.join(sorted(unknown))}")
     scene = [w for w in bundled if w.startswith(SCENE)]
     five = f"{SCENE}5"
     lap = "laplacian_follower"
@@ -207,7 +212,8 @@ def experiments(
         "acceptance": [SwarmRun(w, k, duration_s=own_duration_s,
                                 until_goal_s=UNTIL_GOAL_S if w in scene and not own_duration_s
                                 else None)
-                       for w in bundled for k in range(acceptance_seeds or seeds)],
+                       for w in bundled if not worlds or w in worlds
+                       for k in range(acceptance_seeds or seeds)],
     }  # fmt: skip
 
 
@@ -288,6 +294,7 @@ def run(
     duration_s: float | None = None,
     acceptance_seeds: int | None = None,
     own_duration_s: float | None = None,
+    worlds: tuple[str, ...] = (),
 ) -> StudySummary:
     """Run the study (``only``: a subset of the experiments), write its files under ``out`` and
     return its tables (summary.md's text).
@@ -296,7 +303,7 @@ def run(
     controller changed, run to its stop rule or for ``own_duration_s``): the figure runs of a
     world are acceptance runs too.
     """
-    every = experiments(seeds, duration_s, acceptance_seeds, own_duration_s)
+    every = experiments(seeds, duration_s, acceptance_seeds, own_duration_s, worlds)
     plan = {k: v for k, v in every.items() if not only or k in only}
     unique = list(dict.fromkeys(task for runs in plan.values() for task in runs))
     results = evaluate(run_one, unique, backend=backend, workers=workers, progress="swarm study")

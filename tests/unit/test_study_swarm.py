@@ -89,3 +89,11 @@ def test_a_flocker_left_behind_fails_a_flock_world() -> None:
     assert entry["left_behind"] == 1
     assert entry["flock_far"] == 0
     assert entry["passed"] is False
+
+
+def test_acceptance_can_be_limited_to_named_worlds() -> None:
+    plan = swarm.experiments(2, worlds=("swarm_flocking", "swarm/flock_gap"))
+    assert {t.world for t in plan["acceptance"]} == {"swarm_flocking", "swarm/flock_gap"}
+    assert len(plan["acceptance"]) == 4
+    with pytest.raises(ValueError, match="not a bundled swarm world: nope"):
+        swarm.experiments(1, worlds=("nope",))

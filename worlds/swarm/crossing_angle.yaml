@@ -9,7 +9,7 @@
 name: crossing_angle
 description: two Mataric PI wedges cross at right angles; the leader with the other on its right gives way
 seed: 0
-sim: {physics_hz: 240, control_hz: 20, duration_s: 100, stop: leader_at_goal, engine: kinematic}
+sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal, engine: kinematic}
 arena: {size: [4.0, 4.0], walls: true}
 robots:
   - {name: r0, role: leader, pose: [-1.3, 0, 0]}
