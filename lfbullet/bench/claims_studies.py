@@ -226,12 +226,12 @@ def _calm_claims() -> list[Claim]:
 
 HYBRID = "docs/hybrid.md"
 SWEEP = DocTable(
-    "hybrid sweep: 4 seeds",
+    "hybrid sweep: 10 seeds",
     HYBRID,
-    "## The fault sweep (issue 26): 4 seeds, kinematic engine",
+    "## The fault sweep (issue 26): 10 seeds (paper_only 3), kinematic engine",
     (),
-    ("scripts/study_hybrid.py", "--sweep", "--seeds", "4", "--engine", "kinematic")
-    + ("--workers", "2"),
+    ("scripts/study_hybrid.py", "--sweep", "--seeds", "10", "--ablation-seeds", "3")
+    + ("--engine", "kinematic", "--workers", "2"),
     "sweep_table.md",
     None,
     tolerance=0.05,
