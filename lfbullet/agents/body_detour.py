@@ -96,13 +96,11 @@ class BodyDetour:
         "Path-planning strategies for a point mobile automaton moving amidst unknown obstacles
         of arbitrary shape", Algorithmica 2). None when no stalled body is within ``clearance``
         + 10 cm or the ring sees nothing else (then the body alone holds it: the orbit)."""
-        if not len(self.bodies) or not len(self.points):
+        if not len(self.points):
             return None
-        gaps = np.hypot(*(self.bodies - point).T)
-        k = int(np.argmin(gaps))
-        if gaps[k] > clearance + 0.1:
+        body = self._body_within(point, clearance + 0.1)
+        if body is None:
             return None
-        body = self.bodies[k]
         off = np.hypot(*(self.points - body).T) > self.body_radius_m + 0.03
         if not np.any(off):
             return None
@@ -245,6 +243,14 @@ class BodyDetour:
         while self._track and self._track[0][0] < t - self.params.stuck_s - 1e-9:
             self._track.pop(0)
 
+    def _body_within(self, point: np.ndarray, reach: float) -> np.ndarray | None:
+        """The stalled body nearest ``point`` if it is within ``reach`` of it, else None."""
+        if not len(self.bodies):
+            return None
+        gaps = np.hypot(*(self.bodies - point).T)
+        k = int(np.argmin(gaps))
+        return None if gaps[k] > reach else self.bodies[k]
+
     def _start_orbit(
         self, point: np.ndarray, clearance: float, until: float, target: np.ndarray
     ) -> np.ndarray | None:
@@ -254,13 +260,9 @@ class BodyDetour:
         the gap between the body and an obstacle beside it may be too narrow for the barrier,
         whose clearances hold on both sides; a working mate may stand in it). None if no
         stalled body is that near."""
-        if not len(self.bodies):
+        body = self._body_within(point, clearance + 0.05)
+        if body is None:
             return None
-        gaps = np.hypot(*(self.bodies - point).T)
-        k = int(np.argmin(gaps))
-        if gaps[k] > clearance + 0.05:
-            return None
-        body = self.bodies[k]
         bearing = math.atan2(point[1] - body[1], point[0] - body[0])
         if self._round is not None and float(np.hypot(*(self._round[0] - body))) < 0.02:
             way = self._round[1]  # the way it was going round when held
