@@ -281,3 +281,23 @@ if __name__ == "__main__":
         per_step = _stepping_cost(count)
         rtf = 1.0 / (per_step * PHYSICS_HZ)
         print(f"{count:4d} robots: {per_step * 1e3:.3f} ms/step ({rtf:.1f}x real time at 240 Hz)")
+
+
+def test_the_wheel_ramps_at_the_acceleration_the_kinematic_engine_slews_at(
+    bare_world: BareWorld,
+) -> None:
+    """From rest to full speed, the torque-limited wheel gains a steady step per 1/240 s physics
+    step: its median rise, times 240, is the kinematic engine's MAX_WHEEL_ACCEL (150 rad/s^2,
+    docs/kinematic.md) within 10 %, and it is at full speed within 50 ms."""
+    h = robot.spawn_robot(bare_world.client, 0.0, 0.0, 0.0)
+    full = np.array([epuck.MAX_WHEEL_SPEED])
+    robot.set_wheel_speeds(bare_world.client, [h], full, full)
+    speeds = [0.0]
+    for _ in range(round(0.05 * PHYSICS_HZ)):
+        bare_world.step(1)
+        speeds.append(
+            pb.getJointState(h.body_id, h.left_wheel_joint, physicsClientId=bare_world.client)[1]
+        )
+    rising = np.diff(speeds)[np.asarray(speeds[1:]) < 0.9 * epuck.MAX_WHEEL_SPEED]
+    assert float(np.median(rising)) * PHYSICS_HZ == pytest.approx(epuck.MAX_WHEEL_ACCEL, rel=0.1)
+    assert speeds[-1] == pytest.approx(epuck.MAX_WHEEL_SPEED, rel=0.02)
