@@ -3,8 +3,9 @@
 Same swarm size, same number of swarm evaluations, clip-to-bounds on both sides; pyswarms runs
 with the constriction-equivalent inertia coefficients (w = 0.7298, c1 = c2 = 1.4962) and no
 velocity clamp, like our ``constriction`` variant. pyswarms draws from numpy's global generator
-internally (it takes no Generator): each run seeds that generator with the run's seed and puts
-its state back afterwards, so pyswarms' medians are deterministic per seed too. pyswarms also
+internally (it takes no Generator): each run hands its drawing modules a numpy whose ``random``
+is a local ``RandomState`` seeded with the run's seed, so pyswarms' medians are deterministic per
+seed and numpy's global state is never touched. pyswarms also
 configures the root logger when it is imported and each time it builds an optimiser, with a
 file handler writing ``report.log`` into the current directory; it runs in a temporary
 directory and the root logger's handlers are put back (:func:`_pyswarms_sandbox`).
@@ -51,28 +52,49 @@ def _ours(name: str, fn, half: float, d: int, iters: int, seed: int) -> tuple[fl
     return stats.best_value, (time.process_time() - t0) / iters
 
 
+class _NumpyWithOwnRandom:
+    """numpy as a pyswarms module sees it, except that ``np.random`` is a seeded local
+    ``RandomState``: pyswarms draws reproducibly and numpy's global state is never touched.
+    ``RandomState(seed)`` gives the stream ``np.random.seed(seed)`` would."""
+
+    def __init__(self, seed: int) -> None:
+        self.random = np.random.RandomState(seed)
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(np, name)
+
+
 @contextlib.contextmanager
 def _pyswarms_sandbox(seed: int) -> Iterator[None]:
     """Run pyswarms without side effects: in a temporary working directory (its logging
-    configuration opens ``report.log`` in the current directory), numpy's global generator
-    seeded with ``seed`` (pyswarms draws from it) and restored after, the root logger's
-    handlers and level put back (pyswarms replaces them with its own)."""
+    configuration opens ``report.log`` in the current directory), its drawing modules given a
+    numpy whose ``random`` is a local generator seeded with ``seed`` (put back after), the root
+    logger's handlers and level put back (pyswarms replaces them with its own)."""
     root = logging.getLogger()
     handlers, level = root.handlers[:], root.level
-    state = np.random.get_state()  # noqa: NPY002  (pyswarms draws from the legacy global one)
     cwd = os.getcwd()
     with tempfile.TemporaryDirectory() as tmp:
         os.chdir(tmp)
-        np.random.seed(seed)  # noqa: NPY002
         try:
-            yield
+            # pyswarms' modules that draw random numbers, all from ``np.random``:
+            from pyswarms.backend import generators, operators
+            from pyswarms.backend import handlers as bound_handlers
+
+            modules = (generators, bound_handlers, operators)
+            own = _NumpyWithOwnRandom(seed)
+            for module in modules:
+                module.np = own  # type: ignore[attr-defined]
+            try:
+                yield
+            finally:
+                for module in modules:
+                    module.np = np  # type: ignore[attr-defined]
         finally:
             for handler in root.handlers:
                 if handler not in handlers:
                     handler.close()
             root.handlers[:] = handlers
             root.setLevel(level)
-            np.random.set_state(state)  # noqa: NPY002
             os.chdir(cwd)
 
 

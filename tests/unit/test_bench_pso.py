@@ -1,12 +1,14 @@
 """The pyswarms peer of the PSO bench runs without side effects: no report.log in the working
-directory, the root logger's handlers and numpy's global generator as they were, and the same
-best value for the same seed (pyswarms draws from numpy's global generator)."""
+directory, the root logger's handlers as they were, numpy's global generator untouched, and the
+same best value for the same seed (pyswarms' drawing modules get a seeded local generator)."""
 
 from __future__ import annotations
 
 import logging
 import logging.config
 import os
+import sys
+import types
 
 import numpy as np
 import pytest
@@ -33,22 +35,31 @@ def _configure_like_pyswarms() -> None:
 
 
 def test_the_sandbox_leaves_no_file_and_restores_logging_and_numpy(tmp_path, monkeypatch):
+    """pyswarms' drawing modules (stand-ins here, so the test runs without the bench extra) see a
+    local generator seeded with the run's seed; numpy's global state is never touched."""
+    names = ("generators", "handlers", "operators")
+    drawing = {name: types.ModuleType(f"pyswarms.backend.{name}") for name in names}
+    for package in ("pyswarms", "pyswarms.backend"):
+        monkeypatch.setitem(sys.modules, package, types.ModuleType(package))
+    for name, module in drawing.items():
+        module.np = np  # type: ignore[attr-defined]
+        monkeypatch.setitem(sys.modules, module.__name__, module)
+        setattr(sys.modules["pyswarms.backend"], name, module)
     monkeypatch.chdir(tmp_path)
     root = logging.getLogger()
     handlers, level = root.handlers[:], root.level
-    np.random.seed(123)  # noqa: NPY002
-    expected = np.random.random()  # noqa: NPY002
-    np.random.seed(123)  # noqa: NPY002
+    before = np.random.get_state()  # noqa: NPY002
     with _pyswarms_sandbox(7):
         _configure_like_pyswarms()
-        drawn = np.random.random()  # noqa: NPY002
+        drawn = [module.np.random.random() for module in drawing.values()]
+        assert all(module.np.zeros(2).shape == (2,) for module in drawing.values())
     assert list(tmp_path.iterdir()) == []
     assert root.handlers == handlers and root.level == level
-    # the global generator's state was put back:
-    assert np.random.random() == expected  # noqa: NPY002
-    np.random.seed(7)  # noqa: NPY002
-    # inside, seeded with the run's seed:
-    assert drawn == np.random.random()  # noqa: NPY002
+    after = np.random.get_state()  # noqa: NPY002
+    assert before[0] == after[0] and np.array_equal(before[1], after[1]) and before[2:] == after[2:]
+    assert all(module.np is np for module in drawing.values())
+    # one stream seeded with 7, shared by the modules in turn:
+    assert drawn == list(np.random.RandomState(7).random(3))
 
 
 def test_pyswarms_is_deterministic_per_seed_and_writes_nothing(tmp_path, monkeypatch):

@@ -50,9 +50,10 @@ WRITES_STREAMS = ("lfbullet.cli", "lfbullet.system.progress")
 MAX_ROOT_MODULES = 6
 # numpy.random names that hold no global state (a Generator must still be given a seed).
 SEEDED_NP_RANDOM = {"Generator", "SeedSequence", "BitGenerator", "PCG64", "default_rng"}
-# The one use of numpy's global state allowed: pyswarms (the PSO bench's peer) draws only from
-# it, so the bench seeds it per run and puts its state back (lfbullet/bench/pso.py).
-GLOBAL_NP_RANDOM_IN = {"lfbullet.bench.pso": {"get_state", "seed", "set_state"}}
+# The one legacy numpy generator allowed, and never numpy's global state: pyswarms (the PSO bench's
+# peer) draws through ``np.random``, so the bench hands its modules a seeded local RandomState
+# (lfbullet/bench/pso.py).
+LEGACY_NP_RANDOM_IN = {"lfbullet.bench.pso": {"RandomState"}}
 
 
 @dataclass(frozen=True)
@@ -239,7 +240,7 @@ def random_state(root: Path) -> list[str]:
             elif isinstance(node, ast.Attribute) and _is_np_random(
                 node.value, numpy_names, np_random
             ):
-                allowed = SEEDED_NP_RANDOM | GLOBAL_NP_RANDOM_IN.get(module, set())
+                allowed = SEEDED_NP_RANDOM | LEGACY_NP_RANDOM_IN.get(module, set())
                 if node.attr not in allowed:
                     bad.append(f"{where}: global numpy.random.{node.attr}")
             elif isinstance(node, ast.Call) and _names_default_rng(node.func):
