@@ -107,13 +107,20 @@ class BodyDetour:
         return self._way_round(point, goal, clearance, self.points[off], body)
 
     def follower_target(
-        self, pose: Pose2D, target: np.ndarray, velocity: np.ndarray, t: float
+        self,
+        pose: Pose2D,
+        target: np.ndarray,
+        velocity: np.ndarray,
+        t: float,
+        waiting: bool = False,
     ) -> tuple[np.ndarray, np.ndarray]:
         """The slot's point moved off any stalled mate's body (radially out to a clearance);
         while a detour runs, its waypoint instead. A follower held still for ``stuck_s`` while
         short of its slot starts a detour: a waypoint beside what holds it (the nearest stalled
         body, else the nearest ring hit), on its own side of the line to the slot, kept for
-        ``detour_s`` or until reached."""
+        ``detour_s`` or until reached. A follower ``waiting`` (its reference stands, the team
+        holding for a silent mate) is not held: short of a slot it cannot reach while the team
+        stands, it would leave for a detour and come back off its slot."""
         p = self.params
         d, r = p.law.d_m, self.body_radius_m
         clearance = 2.0 * r + d + p.barrier.margin_m + 0.03
@@ -128,6 +135,8 @@ class BodyDetour:
                 target = self.bodies[k] + clearance * away
         point = pose.xy + d * heading(np.array(pose.yaw))
         self._note_track(t, pose)
+        if waiting:
+            self._track = [(t, float(pose.x), float(pose.y))]
         way, _ = self._carry_on(point, point, 0.04, t)
         if way is not None:
             return way, np.zeros(2)

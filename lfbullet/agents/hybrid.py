@@ -233,6 +233,8 @@ class HybridFormation(Agent):
             # that drives on run away from a follower held up.
             worst = float(np.max(np.hypot(*offs.T)))
             wait = min(wait, max(0.0, 1.0 - worst / self.params.reform_m))
+        if self.team.holding(t):  # a follower gone silent: stand until it is heard (hold_s)
+            wait = 0.0
         target = goal
         if self.params.detour and not self.team.counted_failed():
             standing = wait < STANDING
@@ -251,7 +253,8 @@ class HybridFormation(Agent):
         extra = None
         limit = p.follower_speed_mps
         if p.strategy == "hybrid" and p.detour and not self.team.counted_failed():
-            target, velocity = self.detour.follower_target(pose, target, velocity, t)
+            waiting = self.team.holding(t)
+            target, velocity = self.detour.follower_target(pose, target, velocity, t, waiting)
         if p.strategy == "hybrid":
             push = self._world(pose, self._repulse) + self._mates_push(pose)
             point = pose.xy + d * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])

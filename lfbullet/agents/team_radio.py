@@ -73,6 +73,14 @@ class TeamParams:
         unit="s",
         gt=0.0,
     )
+    hold_s: float = spec_field(
+        8.0,
+        doc="a mate gone silent (not stalled) holds the formation's reference still this long: "
+        "the virtual leader of a silent leader, or of a robot hearing nobody, stands; a leader "
+        "missing a follower stands (0: the paper's virtual leader carries on at once)",
+        unit="s",
+        ge=0.0,
+    )
 
 
 @dataclass
@@ -153,6 +161,8 @@ class TeamRadio:
         self._elected_t = -math.inf
         self._heard_since = -math.inf  # since when it hears at least one mate (after silence)
         self._started = False  # the first election is done
+        self._quiet_t: float | None = None  # since when it hears no mate at all
+        self._silent_t: float | None = None  # since when its virtual leader's leader is silent
         self.events: list[tuple[float, str]] = []
 
     # -- radio ---------------------------------------------------------------------------
@@ -257,10 +267,13 @@ class TeamRadio:
                 self._watch(mate, t)
         heard = [n for n, m in self.mates.items() if not self._silent(m, t)]
         if not heard:
+            self._quiet_t = t if self._quiet_t is None else self._quiet_t
             self._heard_since = math.inf
             self._deaf = self._deaf or self.virtual is not None
         elif self._heard_since == math.inf or self._heard_since == -math.inf:
             self._heard_since = t
+        if heard:
+            self._quiet_t = None
         if not self._started:
             if t + 1e-9 >= self.params.election_s and self._own is not None:
                 self._elect(t, first=True)
@@ -282,7 +295,7 @@ class TeamRadio:
                 self._follow(t, claimants[0])
             return
         if self.virtual is not None:
-            self._advance_virtual()
+            self._advance_virtual(t)
             self._virtual_decision(t, heard)
             return
         leader = self.mates.get(self.leader) if self.leader is not None else None
@@ -382,6 +395,7 @@ class TeamRadio:
                 carried(leader.pose, leader.twist, t - leader.heard_t) if silent else leader.pose
             )
             cruise, slot = leader.cruise, leader.slot
+        self._silent_t = t if leader is not None and silent and not leader.stalled else None
         if self.leader is not None and self.leader != self.name:
             self.failed_leader = self.leader
         self.leader, self._elected = None, None
@@ -390,12 +404,31 @@ class TeamRadio:
         self.virtual_cruise, self.virtual_slot = cruise, slot
         self.events.append((t, f"virtual leader for {self.failed_leader}"))
 
-    def _advance_virtual(self) -> None:
-        """One tick of the virtual leader: the leader's plan (to the goal) without its eyes."""
+    def holding(self, t: float) -> bool:
+        """A mate heard before has gone silent (not stalled) less than ``hold_s`` ago: the
+        formation cannot be checked, so its reference stands (Egerstedt & Hu 2001, "Formation
+        constrained multi-agent control": the virtual leader moves on only while the
+        formation error is small; silence is taken for an unknown, large error). A leader
+        stands for a silent follower (not for a silent rival claimant: a new leader does not
+        wait for the old one); a virtual leader stands while it stands for a silent leader or
+        while this robot hears nobody (an outage of everyone: the leader and the followers
+        stop on the same tick and take up the plan where they left it)."""
+        p = self.params
+        if self.virtual is not None:
+            since = [x for x in (self._silent_t, self._quiet_t) if x is not None]
+            return bool(since) and t + 1e-9 < min(since) + p.hold_s
+        return any(
+            m.silent and not m.stalled and m.claim != n and t - m.heard_t < p.timeout_s + p.hold_s
+            for n, m in self.mates.items()
+        )
+
+    def _advance_virtual(self, t: float) -> None:
+        """One tick of the virtual leader: the leader's plan (to the goal) without its eyes;
+        it stands while :meth:`holding`."""
         v = self.virtual
         assert v is not None
         dx, dy = self.goal[0] - v.x, self.goal[1] - v.y
-        if math.hypot(dx, dy) <= 0.5 * self.goal_tolerance:
+        if math.hypot(dx, dy) <= 0.5 * self.goal_tolerance or self.holding(t):
             self._virtual_twist = Twist(0.0, 0.0)
             return
         error = wrap_angle(math.atan2(dy, dx) - v.yaw)

@@ -50,8 +50,9 @@ class Task:
 
 def variant_world(world: WorldSpec, variant: str, seed: int) -> WorldSpec:
     """``world`` with every hybrid_formation role set to ``variant`` and root seed ``seed``.
-    ``paper_only``: the hybrid with the safety barrier off, no vortex, no wait_gain and no
-    detours (the paper's leader-following + saturated field + speed-up + virtual leader)."""
+    ``paper_only``: the hybrid with the safety barrier off, no vortex, no wait_gain, no
+    detours and no standing for a silent mate (``hold_s`` 0) — the paper's leader-following +
+    saturated field + speed-up + virtual leader."""
     agents = {}
     for role, spec in world.agents.items():
         params = spec.params
@@ -62,9 +63,11 @@ def variant_world(world: WorldSpec, variant: str, seed: int) -> WorldSpec:
             params = dataclasses.replace(params, strategy=strategy, pso=pso)
             if paper:  # the paper's components alone: none of the product's additions
                 barrier = dataclasses.replace(params.barrier, enabled=False)
+                team = dataclasses.replace(params.team, hold_s=0.0)
                 params = dataclasses.replace(
                     params,
                     barrier=barrier,
+                    team=team,
                     vortex_share=0.0,
                     wait_gain=0.0,
                     detour=False,

@@ -520,3 +520,42 @@ def test_a_new_leader_waits_for_a_follower_off_its_slot():
     assert agent._lead(Pose2D(0.0, 0.0, 0.0), 1.0).v == 0.0
     agent.team.took_over_t = 1.0 - agent.params.reform_s - 0.1
     assert agent._lead(Pose2D(0.0, 0.0, 0.0), 1.0).v > 0.0
+
+
+@pytest.mark.parametrize("hold_s", [8.0, 0.0])
+def test_in_an_outage_of_everyone_the_reference_stands_until_the_radio_is_back(hold_s):
+    """Everyone deaf 2–5 s: the followers' virtual leader stands where the leader was when it
+    went silent and the leader counts itself held, so the team takes up the plan in shape
+    (before, and with hold_s 0 as in the paper, the virtual leader drove the leader's plan
+    blind while the real leader went round obstacles: 10 of 140 sweep runs not back in 10 s)."""
+    views = _team_views(hold_s=hold_s)
+    poses = {"a": (1.0, 0.0), "b": (0.8, 0.2), "c": (0.8, -0.2)}
+    t, dt = 0.0, 0.05
+    virtual_x: list[float] = []
+    held: list[bool] = []
+    while t < 6.0:
+        _tick(views, poses, t, dt, radio=not 2.0 <= t < 5.0)
+        t = round(t + dt, 10)
+        if views["b"].virtual is not None:
+            virtual_x.append(views["b"].virtual.x)
+        held.append(views["a"].holding(t))
+        poses = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+    assert len(virtual_x) > 40  # on the virtual leader through the outage
+    moved = virtual_x[-1] - virtual_x[0]
+    if hold_s:
+        assert moved == 0.0 and all(held[int(2.6 / dt) : int(4.9 / dt)])
+    else:
+        assert moved > 0.1 and not any(held)
+    assert not held[-1] and [v.leader for v in views.values()] == ["a", "a", "a"]
+
+
+def test_a_leader_stands_for_a_silent_follower_but_not_for_a_silent_old_leader():
+    view = _view("b", hold_s=2.0)
+    view.broadcast(Pose2D(1.0, 0.0, 0.0), Twist(0.07, 0.0), (0.0, 0.0), 0.07)
+    view.leader = "b"
+    view._started = True
+    view.hear((_message("a", 0.0, (0.5, 0.0), leader="a"),), 0.05)
+    view.hear((_message("c", 0.0, (0.5, 0.2), leader="b"),), 0.05)
+    for t in (1.0, 2.4, 2.6):
+        view.update(t)
+        assert view.holding(t) == (0.5 < t < 2.5)  # c silent from 0.5 s, for hold_s
