@@ -211,11 +211,11 @@ class BodyDetour:
         need = self.body_radius_m + self.params.law.d_m
         need += self.params.barrier.margin_m
         fixed = self._arc_room(body, start, clearance, mates=False)
-        for other, bearing, way in self._held_at:  # held going this way before (a pocket
-            if way == side and float(np.hypot(*(other - body))) < 0.02:  # it may not see)
-                ahead = float(np.angle(np.exp(1j * side * (bearing - start))))
+        for other, bearing, way in self._held_at:  # held going either way before (a pocket
+            if float(np.hypot(*(other - body))) < 0.02:  # it may not see)
+                ahead = float(np.angle(np.exp(1j * way * (bearing - start))))
                 if -math.pi / 4.0 <= ahead <= math.pi / 2.0:
-                    fixed[side] = min(fixed[side], 0.0)
+                    fixed[way] = min(fixed[way], 0.0)
         if fixed[side] < need:  # an obstacle: go the other way if it has more room
             return -side if fixed[-side] > fixed[side] else side
         room = self._arc_room(body, start, clearance)  # a working mate in the way
@@ -345,6 +345,16 @@ class BodyDetour:
         if t > until:
             self._detour, self._orbit, self._track = None, None, [self._track[-1]]
             return None, False
+        if self._held_on_detour(t, until):
+            # Held still on the way (the barrier keeps it from a waypoint between a body and
+            # an obstacle): give the detour up now rather than at ``detour_s``; an orbit's way
+            # is noted as held, so the next one goes round the other way. The track is kept:
+            # the held test starts the next detour on this tick.
+            if self._orbit is not None:
+                body, side, _ = self._orbit
+                self._held_at.append((body, math.atan2(here[1] - body[1], here[0] - body[0]), side))
+            self._detour, self._orbit = None, None
+            return None, False
         if float(np.hypot(*(waypoint - here))) >= reach_m:
             return waypoint, False
         way = self._orbit_step(point, t + self.params.detour_s)
@@ -352,3 +362,14 @@ class BodyDetour:
             self._detour, self._track = None, [self._track[-1]]
             return None, True
         return way, False
+
+    def _held_on_detour(self, t: float, until: float) -> bool:
+        """On a detour for ``stuck_s`` at least (it started ``detour_s`` before ``until``) and
+        moved less than ``stuck_m`` over the last ``stuck_s``."""
+        p = self.params
+        first, last = self._track[0], self._track[-1]
+        return (
+            t - (until - p.detour_s) >= p.stuck_s - 1e-6
+            and last[0] - first[0] >= p.stuck_s - 1e-6
+            and math.hypot(last[1] - first[1], last[2] - first[2]) < p.stuck_m
+        )

@@ -559,3 +559,29 @@ def test_a_leader_stands_for_a_silent_follower_but_not_for_a_silent_old_leader()
     for t in (1.0, 2.4, 2.6):
         view.update(t)
         assert view.holding(t) == (0.5 < t < 2.5)  # c silent from 0.5 s, for hold_s
+
+
+def test_a_follower_held_on_its_orbit_gives_it_up_and_goes_round_the_other_way():
+    """Held still beside a stalled body for stuck_s going the short way to its slot, the
+    follower orbits the body the other way; held still on that orbit for stuck_s more (the
+    barrier keeps it out of a gap between the body and a box), it gives the orbit up and goes
+    round the short way after all (before: it stood on the blocked orbit for detour_s, 6 s,
+    and took the same way again — leader stopping at 30 s, 4 of 10 seeds not back in 10 s)."""
+    agent = _follower()
+    p = agent.params
+    d, r = p.law.d_m, agent.context.geometry.body_radius_m
+    body = np.array([0.3, 0.0])
+    agent.detour.bodies = body[None]
+    point = body + [0.0, 2.0 * r + d + p.barrier.margin_m + 0.03]
+    pose = Pose2D(point[0] - d, point[1], 0.0)  # offset point north of the body, never moving
+    sides = []
+    t = 0.0
+    while t < 2.0 * p.stuck_s + 0.5:
+        t = round(t + 0.05, 10)
+        agent.detour.follower_target(pose, np.array([0.8, 0.0]), np.zeros(2), t)
+        orbit = agent.detour._orbit
+        sides.append((t, orbit[1] if orbit is not None else 0.0))
+    first = [s for t_, s in sides if p.stuck_s < t_ < 2.0 * p.stuck_s - 0.1]
+    last = [s for t_, s in sides if t_ > 2.0 * p.stuck_s + 0.2]
+    assert set(first) == {1.0}  # counter-clockwise: away from the short way (east) it was held
+    assert set(last) == {-1.0}
