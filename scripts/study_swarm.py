@@ -3,7 +3,7 @@
 
 nice python scripts/study_swarm.py [--seeds 10] [--workers 2] [--backend process|ray]
                                    [--only fig4a fig4b table1 table1_code table1_speed
-                                          table1_corridor compare crossings acceptance]
+                                          table1_corridor compare crossings unseen acceptance]
                                    [--worlds W ...] [--out DIR]
                                    [--quick]
 """
@@ -33,6 +33,7 @@ EXPERIMENTS = (
     "table1_corridor",
     "compare",
     "crossings",
+    "unseen",
     "acceptance",
 )
 QUICK_DURATION_S = 2.0

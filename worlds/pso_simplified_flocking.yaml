@@ -19,6 +19,7 @@ formation:
   teams:
     - {name: flock, members: [f0, f1, f2, f3, f4], flock_spacing_m: 0.2}
 agents:
-  flocker: {stack: flocking, migration_weight: 0.03, boost_radius_m: 2.0}
+  # the paper's plain laws (our robustness rules, on by default, switched off: docs/swarm.md)
+  flocker: {stack: flocking, migration_weight: 0.03, boost_radius_m: 2.0, escape_intensity: 0}
 sensors:
   flocker: {ring: null, range_bearing: {}}

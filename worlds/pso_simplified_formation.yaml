@@ -35,7 +35,8 @@ formation:
         r3: {friend: r1, range_m: 0.1414, bearing: 0.785398}
         r4: {friend: r2, range_m: 0.1414, bearing: -0.785398}
 agents:
-  leader: {stack: swarm_leader}
+  # the paper's plain laws (our robustness rules, on by default, switched off: docs/swarm.md)
+  leader: {stack: swarm_leader, feedback: {slack_m: 0}}
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
     {stack: laplacian_follower, avoid_enter: 400, avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
 sensors:

@@ -54,10 +54,12 @@ formation:
         b3: {friend: b1, range_m: 0.1414, bearing: -0.785398}
         b4: {friend: b2, range_m: 0.1414, bearing: 0.785398}
 agents:
-  leader: {stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0}
-  leader_b: {stack: swarm_leader}
+  # the paper's plain laws (our robustness rules, on by default, switched off: docs/swarm.md)
+  leader: {stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: away,
+           feedback: {slack_m: 0}}
+  leader_b: {stack: swarm_leader, detour_m: 0, feedback: {slack_m: 0}}
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
-    {stack: mataric_follower, gains: {controller: PI}, avoid_enter: 400,
+    {stack: mataric_follower, gains: {controller: PI, hold_margin_m: 0}, avoid_enter: 400,
      avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
 sensors:
   leader: {ring: null, range_bearing: {}}

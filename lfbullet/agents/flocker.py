@@ -8,6 +8,9 @@ group's controller the behaviours are combined by Arkin's motor schema
 ``flock_weight`` × (flocking wheels) + ``avoid_weight`` × (the sensed Braitenberg response),
 saturated at the motors with the turn kept. Alignment needs the mates' relative velocities; they
 are differenced from successive pings in the world frame of the robot's own heading estimate.
+By default a desired velocity that would push into a sensed obstacle slides along it (tangent
+escape, :mod:`lfbullet.control.tangent_escape`), so a flocker does not pin itself on a post on
+its line to the goal; ``escape_intensity: 0`` is the course's plain flocking.
 """
 
 from __future__ import annotations
@@ -54,9 +57,9 @@ class FlockerParams(FlockingParams):
         factory=BraitenbergParams, doc="Braitenberg obstacle avoidance (the course weights)"
     )
     escape_intensity: float = spec_field(
-        0.0,
+        200.0,
         doc="tangent escape: above this total IR reading a desired velocity into the obstacle "
-        "is turned along it (0: off)",
+        "is turned along it (about 3.5 cm; 0: off, the course's plain flocking)",
         ge=0.0,
     )
 

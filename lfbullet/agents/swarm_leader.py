@@ -7,18 +7,20 @@ weight grows near the goal so the leader does not crawl in (course: w doubles wi
 again within 1 m), capped at ``max_speed_mps`` so the followers can keep up. It stops within
 half the goal tolerance of the goal on its estimate (a margin for the estimate's error).
 
-Crossing rule (teams meeting head-on, offset or at an angle): while another team's leader is
-heard ahead (|bearing| < π/2) closer than ``detour_range_m``, the goal is moved ``detour_m``
-sideways of the line to it, away from that leader (right when it is dead ahead:
-:func:`~lfbullet.control.flocking.detour_side`); the side is chosen when the leader is first
-heard close ahead (the temporary goal is fixed then) and kept until it is behind or far, then
-the goal is restored.
+Crossing rule (teams meeting head-on, offset or at an angle; on by default, ``detour_m: 0``
+turns it off): by default the rule of the road (``detour_to: give_way``,
+:mod:`lfbullet.control.give_way`): head-on, the sideways detour below; crossing, the leader with
+the other on its right waits for it. The sideways detour (``detour_to: away``, the old rule):
+while another team's leader is heard ahead (|bearing| < π/2) closer than ``detour_range_m``, the
+goal is moved ``detour_m`` sideways of the line to it, away from that leader (right when it is
+dead ahead: :func:`~lfbullet.control.flocking.detour_side`); the side is chosen when the leader
+is first heard close ahead (the temporary goal is fixed then) and kept until it is behind or
+far, then the goal is restored. ``detour_to: left`` always detours to the left of the line (+y
+for a leader heading east).
 Formation feedback (``feedback``, :mod:`lfbullet.control.formation_feedback`; Ögren, Egerstedt
 & Hu 2002): the speed limit is scaled down while a team mate is heard far from its slot, so the
-leader waits for a mate held up by a rock or a crossing instead of leaving it behind (off by
-default, ``feedback.slack_m`` > 0 turns it on).
-``detour_side: left`` is the old rule (always to the left of the line, +y for a leader heading
-east).
+leader waits for a mate held up by a rock or a crossing instead of leaving it behind (on by
+default; ``feedback: {slack_m: 0}`` is the paper's plain leader).
 The paper's MW = 0.03 through the course's leader mapping (u = 0.2 · 6.28 · ||v*||) is
 w = 0.0377 1/s.
 """
@@ -70,14 +72,14 @@ class SwarmLeaderParams(SubsumedParams):
     )
     max_speed_mps: float = spec_field(0.06, doc="forward speed limit", unit="m/s", gt=0.0)
     detour_m: float = spec_field(
-        0.0,
+        0.8,
         doc="crossing rule: the goal moves this far sideways while another leader is close "
         "ahead (0: off)",
         unit="m",
         ge=0.0,
     )
     detour_to: Literal["away", "left", "give_way"] = spec_field(
-        "away",
+        "give_way",
         doc="crossing rule side: away from the other leader (right when it is dead ahead), "
         "always left of the line to the goal, or give_way: the rule of the road (head-on: "
         "away; crossing: the leader with the other on its right waits, the other keeps on)",
@@ -95,7 +97,7 @@ class SwarmLeaderParams(SubsumedParams):
         ge=0.0,
     )
     detour_range_m: float = spec_field(
-        0.6, doc="crossing rule: another leader closer than this is close", unit="m", ge=0.0
+        2.0, doc="crossing rule: another leader closer than this is close", unit="m", ge=0.0
     )
     feedback: FeedbackParams = spec_field(
         factory=FeedbackParams, doc="formation feedback: slow down while a mate is off its slot"

@@ -31,8 +31,9 @@ from lfbullet.core.schema import spec_field
 @dataclass(frozen=True)
 class FeedbackParams:
     slack_m: float = spec_field(
-        0.0,
-        doc="formation feedback: full speed while every mate is within this of its slot (0: off)",
+        0.15,
+        doc="formation feedback: full speed while every mate is within this of its slot (0: off, "
+        "the paper's plain leader)",
         unit="m",
         ge=0.0,
     )
@@ -43,7 +44,7 @@ class FeedbackParams:
         gt=0.0,
     )
     floor: float = spec_field(
-        0.0, doc="formation feedback: the least share of the speed limit kept", ge=0.0, le=1.0
+        0.3, doc="formation feedback: the least share of the speed limit kept", ge=0.0, le=1.0
     )
     smoothing_s: float = spec_field(
         1.0, doc="formation feedback: time constant of each mate's error filter", unit="s", ge=0.0

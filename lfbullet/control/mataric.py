@@ -21,9 +21,10 @@ signed Δθ); integrating Δr as the paper writes needs a larger K_I to matter w
 K_I = 0.001 × 7.84 = 0.00784 m/s per rad·s through its wheel mapping (``COURSE_K_I``); the
 integral then adds forward speed while the friend is off its bearing on the left.
 
-``hold_margin_m`` (off by default) is a stop rule for a friend that stops: the integral has
-learned the friend's cruising speed and would carry the follower past it, so a follower more
-than the margin inside its target range keeps only a backing-off P command and drops its integral
+``hold_margin_m`` (0.03 m by default; 0 is the paper's plain law) is a stop rule for a friend
+that stops: the integral has learned the friend's cruising speed and would carry the follower
+past it, so a follower more than the margin inside its target range keeps only a backing-off P
+command and drops its integral
 (conditional integration, an anti-windup; Åström & Hägglund, "Advanced PID control", 2006).
 """
 
@@ -61,9 +62,9 @@ class MataricGains:
         math.pi / 4, doc="NPI: bearing error where the integrand changes sign", unit="rad", gt=0.0
     )
     hold_margin_m: float = spec_field(
-        0.0,
+        0.03,
         doc="closer than the target range by more than this, the follower does not drive "
-        "forward and its integral is dropped (its friend stopped; 0: off)",
+        "forward and its integral is dropped (its friend stopped; 0: off, the paper's plain law)",
         unit="m",
         ge=0.0,
     )

@@ -16,6 +16,9 @@ Experiments, each over ``seeds`` seeds (mean and 95 % Student-t interval):
 - crossings: two wedges meeting at courses −150° … 180° apart in generated scenes
   (:mod:`lfbullet.studies.swarm_crossings`), the rule of the road against the old detour, in
   the acceptance table's columns;
+- unseen: generated post fields, wall gaps, rock fields with N = 4 / 5 / 6 and crossings at
+  new courses, written without any robustness key (:mod:`lfbullet.studies.swarm_scenes`), in
+  the acceptance table's columns;
 - acceptance: every bundled swarm world and seed — no robot–robot contact, each leader at its
   goal, no follower left behind (flocks: no contact, flock centroid within 0.3 m of the goal).
 
@@ -38,7 +41,8 @@ from lfbullet.results.document import build_results, write_csv
 from lfbullet.simulation.loop import Simulation
 from lfbullet.simulation.recorder import Trajectory
 from lfbullet.studies.summary import StudySummary
-from lfbullet.studies.swarm_crossings import COURSES_DEG, RULES, crossing_name
+from lfbullet.studies.swarm_crossings import COURSES_DEG, DEFAULTS, RULES, crossing_name
+from lfbullet.studies.swarm_scenes import UNSEEN, UNSEEN_COURSES_DEG
 from lfbullet.studies.swarm_setup import (  # noqa: F401  (re-exported: the study's API)
     AVOIDANCE_VARIANTS,
     COURSE_AVOID_ENTER,
@@ -209,6 +213,10 @@ def experiments(
         # generated crossings at any angle, the rule of the road against the old detour
         "crossings": [SwarmRun(crossing_name(c, rule), k, duration_s=own_duration_s)
                       for c in COURSES_DEG for rule in RULES for k in s],
+        # scenes no bundled world has, written without rule keys (the stacks' defaults)
+        "unseen": [SwarmRun(w, k, duration_s=own_duration_s)
+                   for w in (*UNSEEN, *(crossing_name(c, DEFAULTS) for c in UNSEEN_COURSES_DEG))
+                   for k in s],
         "acceptance": [SwarmRun(w, k, duration_s=own_duration_s,
                                 until_goal_s=UNTIL_GOAL_S if w in scene and not own_duration_s
                                 else None)
@@ -314,7 +322,7 @@ def run(
     files = [out / "runs.csv"]
     text = [f"# e-puck swarm study: {seeds} seeds per variant (mean ± 95 % interval)", ""]
     for name, runs in plan.items():
-        if name == "crossings":
+        if name in ("crossings", "unseen"):
             table = acceptance(runs, rows)
             columns = ACCEPT_COLUMNS
         elif name == "acceptance":

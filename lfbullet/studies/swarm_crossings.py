@@ -7,7 +7,8 @@ heading north, ±180: head-on) and migrates 1.5 m past it, so both reach the cro
 about the same time. Both wedges hold the slots of ``crossing_angle`` turned with their course,
 both leaders apply the crossing rule ``rule`` (``give_way``: the rule of the road, with formation
 feedback; ``away``: the old sideways detour away from the other leader) and the followers the
-hold rule. :func:`generated_world` turns a study world name (``generated/crossing_<deg>_<rule>``)
+hold rule; ``default`` writes no rule key at all, so the stacks' defaults apply.
+:func:`generated_world` turns a study world name (``generated/crossing_<deg>_<rule>``)
 into the world.
 """
 
@@ -21,6 +22,7 @@ from lfbullet.world.spec import WorldSpec
 GENERATED = "generated/crossing_"
 COURSES_DEG = (-150, -120, -90, -60, -30, 30, 60, 90, 120, 150, 180)
 RULES = ("give_way", "away")
+DEFAULTS = "default"  # a crossing written without any rule key (the stacks' defaults)
 _SLOTS = {1: (-0.1, -0.1), 2: (-0.1, 0.1), 3: (-0.2, -0.2), 4: (-0.2, 0.2)}
 _FRIENDS = {1: (0, 0.785398), 2: (0, -0.785398), 3: (1, 0.785398), 4: (2, -0.785398)}
 
@@ -37,8 +39,8 @@ def _turned(p: tuple[float, float], yaw: float) -> tuple[float, float]:
 
 def crossing_text(course_deg: float, rule: str = "give_way") -> str:
     """The world file of a crossing with blue on course ``course_deg`` (see the module doc)."""
-    if rule not in RULES:
-        raise ValueError(f"rule: one of {', '.join(RULES)}, got {rule!r}")
+    if rule not in (*RULES, DEFAULTS):
+        raise ValueError(f"rule: one of {', '.join((*RULES, DEFAULTS))}, got {rule!r}")
     a = math.radians(course_deg)
     d = (math.cos(a), math.sin(a))
     start, goal = (0.1 - 1.4 * d[0], -1.4 * d[1]), (0.1 + 1.5 * d[0], 1.5 * d[1])
@@ -66,10 +68,18 @@ def crossing_text(course_deg: float, rule: str = "give_way") -> str:
             f"    - {{name: {t}team, leader: {t}0, goal: [{g[0]:.4f}, {g[1]:.4f}], "
             f"tolerance: 0.1, slots: {{{slots}}}, friends: {{{friends}}}}}"
         )
-    feedback = ", feedback: {slack_m: 0.15, floor: 0.3}" if rule == "give_way" else ""
+    # the old rule as it was: no formation feedback (on by default since)
+    feedback = (
+        ", feedback: {slack_m: 0.15, floor: 0.3}"
+        if rule == "give_way"
+        else (", feedback: {slack_m: 0}")
+    )
     lead = (
         f"{{stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: {rule}{feedback}}}"
     )
+    hold = ", hold_margin_m: 0.03"
+    if rule == DEFAULTS:  # no rule key at all: the stacks' defaults
+        lead, hold = "{stack: swarm_leader}", ""
     lines = [
         f"name: crossing_{course_deg:04.0f}_{rule}",
         f"description: two Mataric PI wedges cross, blue on course {course_deg:g} deg",
@@ -83,7 +93,7 @@ def crossing_text(course_deg: float, rule: str = "give_way") -> str:
         "agents:",
         f"  leader: {lead}",
         f"  leader_b: {lead}",
-        "  follower: {stack: mataric_follower, gains: {controller: PI, hold_margin_m: 0.03},"
+        f"  follower: {{stack: mataric_follower, gains: {{controller: PI{hold}}},"
         " avoid_enter: 400, avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}",
         "sensors:",
         "  leader: {ring: null, range_bearing: {}}",

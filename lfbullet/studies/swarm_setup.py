@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from lfbullet.agents.flocker import FlockerParams
 from lfbullet.agents.swarm_base import SubsumedParams
 from lfbullet.agents.swarm_followers import LaplacianFollowerParams, MataricFollowerParams
 from lfbullet.agents.swarm_leader import SwarmLeaderParams
@@ -19,6 +20,7 @@ from lfbullet.control.arbitration import FRONT_IR
 from lfbullet.control.formation_feedback import FeedbackParams
 from lfbullet.control.mataric import COURSE_K_I
 from lfbullet.studies.swarm_crossings import GENERATED, generated_world
+from lfbullet.studies.swarm_scenes import is_scene, scene_world
 from lfbullet.world import load_world
 from lfbullet.world.spec import AgentSpec, WorldSpec
 
@@ -76,6 +78,8 @@ def configured(task: SwarmRun) -> WorldSpec:
     """The task's world with its follower stack, controller and duration applied."""
     if task.world.startswith(GENERATED):
         world = generated_world(task.world, task.seed)
+    elif is_scene(task.world):
+        world = scene_world(task.world, task.seed)
     else:
         world = load_world(WORLDS / f"{task.world}.yaml", seed_override=task.seed)
     agents = dict(world.agents)
@@ -124,16 +128,19 @@ def configured(task: SwarmRun) -> WorldSpec:
 
 
 def _paper_laws(agents: dict[str, AgentSpec]) -> dict[str, AgentSpec]:
-    """The agents without our robustness rules: no formation feedback, no hold rule."""
+    """The agents without our robustness rules (on by default in the stacks): no formation
+    feedback, no hold rule, no tangent escape; the crossing rule is left as the world has it."""
     out = dict(agents)
     for role, spec in agents.items():
         params = spec.params
         if isinstance(params, SwarmLeaderParams):
-            params = dataclasses.replace(params, feedback=FeedbackParams())
+            params = dataclasses.replace(params, feedback=FeedbackParams(slack_m=0.0))
         elif isinstance(params, MataricFollowerParams):
             params = dataclasses.replace(
                 params, gains=dataclasses.replace(params.gains, hold_margin_m=0.0)
             )
+        elif isinstance(params, FlockerParams):
+            params = dataclasses.replace(params, escape_intensity=0.0)
         out[role] = dataclasses.replace(spec, params=params)
     return out
 

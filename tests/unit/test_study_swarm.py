@@ -5,8 +5,13 @@ from __future__ import annotations
 
 import pytest
 
+from lfbullet.agents.flocker import FlockerParams
+from lfbullet.agents.swarm_followers import MataricFollowerParams
+from lfbullet.agents.swarm_leader import SwarmLeaderParams
 from lfbullet.control.arbitration import FRONT_IR
-from lfbullet.studies import swarm
+from lfbullet.control.formation_feedback import speed_share
+from lfbullet.studies import swarm, swarm_scenes, swarm_setup
+from lfbullet.world.spec import AgentSpec
 
 
 def test_course_avoidance_sets_the_groups_thresholds_sensors_and_speed_units() -> None:
@@ -97,3 +102,70 @@ def test_acceptance_can_be_limited_to_named_worlds() -> None:
     assert len(plan["acceptance"]) == 4
     with pytest.raises(ValueError, match="not a bundled swarm world: nope"):
         swarm.experiments(1, worlds=("nope",))
+
+
+def test_the_robustness_rules_are_the_stacks_defaults() -> None:
+    # a world written without the rule keys gets them (issue 31: scenes not seen)
+    leader = SwarmLeaderParams()
+    assert speed_share(1.0, leader.feedback) < 1.0  # a mate 1 m off its slot slows the leader
+    assert leader.detour_m > 0.0 and leader.detour_to == "give_way"
+    assert MataricFollowerParams().gains.hold_margin_m > 0.0
+    assert FlockerParams().escape_intensity > 0.0
+
+
+def test_paper_laws_switch_every_default_rule_off() -> None:
+    agents = {
+        "leader": AgentSpec("swarm_leader", SwarmLeaderParams()),
+        "follower": AgentSpec("mataric_follower", MataricFollowerParams()),
+        "flocker": AgentSpec("flocking", FlockerParams()),
+    }
+    plain = swarm_setup._paper_laws(agents)
+    assert speed_share(1.0, plain["leader"].params.feedback) == 1.0
+    assert plain["follower"].params.gains.hold_margin_m == 0.0
+    assert plain["flocker"].params.escape_intensity == 0.0
+    scene = swarm.configured(swarm.SwarmRun(f"{swarm.SCENE}5", 0, laws="paper")).agents
+    assert speed_share(1.0, scene["leader"].params.feedback) == 1.0
+    assert scene["follower"].params.gains.hold_margin_m == 0.0
+
+
+@pytest.mark.parametrize(
+    "world", ["swarm_crossing", "swarm_obstacles", "swarm_flocking", "pso_simplified_flocking"]
+)
+def test_the_paper_reproduction_worlds_pin_the_plain_laws(world: str) -> None:
+    agents = swarm.configured(swarm.SwarmRun(world, 0)).agents
+    for spec in agents.values():
+        params = spec.params
+        if isinstance(params, SwarmLeaderParams):
+            assert speed_share(1.0, params.feedback) == 1.0
+        if isinstance(params, MataricFollowerParams):
+            assert params.gains.hold_margin_m == 0.0
+        if isinstance(params, FlockerParams):
+            assert params.escape_intensity == 0.0
+
+
+def test_unseen_scenes_are_written_without_rule_keys() -> None:
+    plan = swarm.experiments(1)["unseen"]
+    assert {t.world for t in plan} >= set(swarm_scenes.UNSEEN)
+    for task in plan:
+        world = swarm.configured(task)
+        for spec in world.agents.values():
+            params = spec.params
+            if isinstance(params, SwarmLeaderParams):
+                assert params.feedback == SwarmLeaderParams().feedback
+                assert params.detour_to == "give_way" and params.detour_m > 0.0
+            if isinstance(params, MataricFollowerParams):
+                assert params.gains.hold_margin_m == MataricFollowerParams().gains.hold_margin_m
+            if isinstance(params, FlockerParams):
+                assert params.escape_intensity == FlockerParams().escape_intensity
+
+
+def test_a_generated_rock_field_keeps_its_rocks_clear_of_start_and_goal() -> None:
+    world = swarm.configured(swarm.SwarmRun("generated/rocks_n6_2", 0))
+    assert len(world.robots) == 6
+    for rock in world.obstacles:
+        for x in (-1.8, 1.8):
+            assert ((rock.center[0] - x) ** 2 + rock.center[1] ** 2) ** 0.5 >= 0.35
+    with pytest.raises(ValueError, match="N must be 2 to 7"):
+        swarm_scenes.rocks_text(9, 0)
+    with pytest.raises(ValueError, match="not a generated scene"):
+        swarm_scenes.scene_text("generated/lake_3")

@@ -30,11 +30,13 @@ def test_speed_share_is_full_within_the_slack_and_falls_to_the_floor() -> None:
     assert speed_share(0.05, params) == 1.0
     assert speed_share(0.2, params) == pytest.approx(0.5)
     assert speed_share(5.0, params) == pytest.approx(0.1)
-    assert speed_share(5.0, FeedbackParams()) == 1.0  # off by default
+    assert speed_share(5.0, FeedbackParams(slack_m=0.0)) == 1.0  # slack 0: the paper's leader
 
 
 def test_a_mate_not_heard_keeps_its_last_error_so_the_leader_keeps_waiting() -> None:
-    lag = MateLag(FeedbackParams(slack_m=0.1, band_m=0.1, smoothing_s=0.0), {"r1": (-0.1, 0.0)})
+    lag = MateLag(
+        FeedbackParams(slack_m=0.1, band_m=0.1, floor=0.0, smoothing_s=0.0), {"r1": (-0.1, 0.0)}
+    )
     assert lag.update(["r1"], np.array([0.6]), np.array([math.pi]), 0.0, 0.05) == 0.0
     assert lag.update([], np.array([]), np.array([]), 0.0, 0.05) == 0.0  # not heard: still far
     assert lag.update(["r1"], np.array([0.1]), np.array([math.pi]), 0.0, 0.05) == 1.0

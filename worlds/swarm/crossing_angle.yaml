@@ -1,10 +1,11 @@
 # swarm/crossing_angle: two Mataric PI wedges of five cross at right angles: red migrates east
 # along y = 0, blue comes from the north heading south (its slots turned with it) and reaches the
-# crossing point at about the same time. Both leaders apply the rule of the road (detour_to:
-# give_way, lfbullet/control/give_way.py): blue, which has red on its right, waits until red's
-# leader is 0.6 m past its line; red stands on. The followers' hold rule (hold_margin_m) stops a
-# follower whose friend stopped instead of its PI integral carrying it on into the other team;
-# formation feedback slows a leader to 0.3 of its speed while a mate is 0.15 m off its slot.
+# crossing point at about the same time. The stacks' defaults do the rest (no rule key is set):
+# both leaders apply the rule of the road (detour_to: give_way, lfbullet/control/give_way.py):
+# blue, which has red on its right, waits until red's leader is 0.6 m past its line; red stands
+# on. The followers' hold rule (hold_margin_m) stops a follower whose friend stopped instead of
+# its PI integral carrying it on into the other team; formation feedback slows a leader to 0.3
+# of its speed while a mate is 0.15 m off its slot.
 # A robustness world of issue 31 (teams meeting at an angle; docs/swarm.md).
 name: crossing_angle
 description: two Mataric PI wedges cross at right angles; the leader with the other on its right gives way
@@ -55,12 +56,10 @@ formation:
         b3: {friend: b1, range_m: 0.1414, bearing: 0.785398}
         b4: {friend: b2, range_m: 0.1414, bearing: -0.785398}
 agents:
-  leader: {stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: give_way,
-            feedback: {slack_m: 0.15, floor: 0.3}}
-  leader_b: {stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: give_way,
-            feedback: {slack_m: 0.15, floor: 0.3}}
+  leader: {stack: swarm_leader}
+  leader_b: {stack: swarm_leader}
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
-    {stack: mataric_follower, gains: {controller: PI, hold_margin_m: 0.03}, avoid_enter: 400,
+    {stack: mataric_follower, gains: {controller: PI}, avoid_enter: 400,
      avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
 sensors:
   leader: {ring: null, range_bearing: {}}

@@ -30,8 +30,8 @@ formation:
   teams:
     - {name: flock, members: [f0, f1, f2, f3, f4], flock_spacing_m: 0.2}
 agents:
-  # escape_intensity: a flocker pressing on an obstacle (IR sum above 200, about 3.5 cm) turns
-  # its desired velocity along it (tangent escape, lfbullet/control/tangent_escape.py)
-  flocker: {stack: flocking, migration_weight: 0.03, boost_radius_m: 2.0, escape_intensity: 200}
+  # the stack's default tangent escape: a flocker pressing on an obstacle (IR sum above 200,
+  # about 3.5 cm) turns its desired velocity along it (lfbullet/control/tangent_escape.py)
+  flocker: {stack: flocking, migration_weight: 0.03, boost_radius_m: 2.0}
 sensors:
   flocker: {ring: null, range_bearing: {}}

@@ -63,12 +63,13 @@ agents:
     # (obstacle_leader.c saturates at 800/1000 x 6.28 rad/s x 0.0205 m = 0.103 m/s); at 0.06
     # the 4.39 m to the goal take 73 s, more than the 45 s of the run
     {stack: swarm_leader, avoid_enter: 400, avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7],
-     max_speed_mps: 0.103, feedback: {slack_m: 0.15, floor: 0.3}}
-  # Robustness rules of ours (the course code has neither; the study's figure and Table I runs
-  # switch them off, laws: paper): formation feedback (the leader slows to 0.3 of its speed
-  # while a mate is heard more than 0.15 m off its slot) and the followers' hold rule
+     max_speed_mps: 0.103}
+  # The stacks' default robustness rules of ours apply (the course code has neither; the
+  # study's figure and Table I runs switch them off, laws: paper): formation feedback (the
+  # leader slows to 0.3 of its speed while a mate is heard more than 0.15 m off its slot) and
+  # the followers' hold rule
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
-    {stack: mataric_follower, gains: {controller: PI, hold_margin_m: 0.03}, avoid_enter: 400,
+    {stack: mataric_follower, gains: {controller: PI}, avoid_enter: 400,
      avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
 sensors:
   leader: {ring: null, range_bearing: {}}
