@@ -98,7 +98,8 @@ class GoToGoalBatch(BatchStack):
         heading_error = wrap_angles(np.arctan2(force[:, 1], force[:, 0]))
         speed = p.speed_mps * np.maximum(0.0, np.cos(heading_error))
         wheels = twists_to_wheels(speed, p.heading_gain * heading_error, self.geometry)
-        wheels[at_goal] = 0.0
+        if at_goal.any():
+            wheels[at_goal] = 0.0
         avoiding = np.hypot(self._avoid[:, 0], self._avoid[:, 1]) > 0.05
         modes = ModeRows(_MODES, np.where(at_goal, 2, avoiding.astype(np.intp)))
         return BatchOutput(wheels, modes, pose)

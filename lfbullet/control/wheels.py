@@ -48,5 +48,6 @@ def twists_to_wheels(
     )
     peak = np.abs(wheels).max(axis=1)
     over = peak > geometry.max_wheel_speed
-    wheels[over] *= (geometry.max_wheel_speed / peak[over])[:, None]
+    if over.any():
+        wheels[over] *= (geometry.max_wheel_speed / peak[over])[:, None]
     return wheels

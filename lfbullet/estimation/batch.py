@@ -46,10 +46,18 @@ def _arc_step(
     ds = 0.5 * (ds_r + ds_l)
     dyaw = (ds_r - ds_l) / axle_m
     phi = pose[:, 2] + 0.5 * dyaw
-    out = np.column_stack(
-        [pose[:, 0] + ds * np.cos(phi), pose[:, 1] + ds * np.sin(phi), pose[:, 2] + dyaw]
-    )
+    out = np.empty((len(pose), 3))
+    out[:, 0] = pose[:, 0] + ds * np.cos(phi)
+    out[:, 1] = pose[:, 1] + ds * np.sin(phi)
+    out[:, 2] = pose[:, 2] + dyaw
     return out, phi
+
+
+def _wrapped(pose: np.ndarray) -> np.ndarray:
+    """A copy of rows of (x, y, yaw) with the yaws wrapped into (-pi, pi]."""
+    out = pose.copy()
+    out[:, 2] = wrap_angles(pose[:, 2])
+    return out
 
 
 class BatchOdometry:
@@ -66,7 +74,7 @@ class BatchOdometry:
         """(G, 3) poses after this tick's encoder counts (``gps`` is not used)."""
         ds_r, ds_l = self._arcs.step(ticks, ticks_per_rev)
         self._pose, _ = _arc_step(self._pose, ds_r, ds_l, self.axle_m)
-        return np.column_stack([self._pose[:, :2], wrap_angles(self._pose[:, 2])])
+        return _wrapped(self._pose)
 
     def reset_rows(self, rows: np.ndarray, start: np.ndarray) -> None:
         """Restart ``rows`` at poses ``start`` (len(rows), 3), their ticks counting from zero."""
@@ -90,33 +98,39 @@ class BatchEkf:
         self.x = np.array(start, dtype=float)
         self.P = np.repeat(np.diag(params.initial_var)[None], n, axis=0)
         self._p0 = self.P[0].copy() if n else np.zeros((3, 3))
+        # The Jacobians' and the noise's constant entries, kept between ticks (each tick
+        # writes the entries that change).
+        self._f_x = np.repeat(np.eye(3)[None], n, axis=0)
+        self._f_u = np.zeros((n, 3, 2))
+        self._f_u[:, 2, 0], self._f_u[:, 2, 1] = 1.0 / self.axle_m, -1.0 / self.axle_m
+        self._r_t = np.zeros((n, 2, 2))
+        self._gps_cov = self._gps_var * np.eye(2)
+        self._eye3 = np.eye(3)
 
     def update(self, ticks: np.ndarray, ticks_per_rev: np.ndarray, gps: np.ndarray) -> np.ndarray:
         """(G, 3) poses: predict with the encoders, correct x, y where ``gps`` is not NaN."""
         ds_r, ds_l = self._arcs.step(ticks, ticks_per_rev)
-        n = len(ds_r)
         b = self.axle_m
         x, phi = _arc_step(self.x, ds_r, ds_l, b)
         ds = 0.5 * (ds_r + ds_l)
         c, s = np.cos(phi), np.sin(phi)
-        f_x = np.repeat(np.eye(3)[None], n, axis=0)
+        f_x, f_u, r_t = self._f_x, self._f_u, self._r_t
         f_x[:, 0, 2] = -ds * s
         f_x[:, 1, 2] = ds * c
         g = ds / (2.0 * b)
-        f_u = np.empty((n, 3, 2))
         f_u[:, 0, 0], f_u[:, 0, 1] = 0.5 * c - g * s, 0.5 * c + g * s
         f_u[:, 1, 0], f_u[:, 1, 1] = 0.5 * s + g * c, 0.5 * s - g * c
-        f_u[:, 2, 0], f_u[:, 2, 1] = 1.0 / b, -1.0 / b
-        r_t = np.zeros((n, 2, 2))
         r_t[:, 0, 0], r_t[:, 1, 1] = self.k * np.abs(ds_r), self.k * np.abs(ds_l)
         q = f_u @ r_t @ f_u.transpose(0, 2, 1)
         self.P = f_x @ self.P @ f_x.transpose(0, 2, 1) + q
         x[:, 2] = wrap_angles(x[:, 2])
         self.x = x
         fix = ~np.isnan(gps[:, 0])
-        if fix.any():
+        if fix.all():
+            self._correct(slice(None), gps)
+        elif fix.any():
             self._correct(np.flatnonzero(fix), gps[fix])
-        return np.column_stack([self.x[:, :2], wrap_angles(self.x[:, 2])])
+        return _wrapped(self.x)
 
     def reset_rows(self, rows: np.ndarray, start: np.ndarray) -> None:
         """Restart ``rows`` at poses ``start`` with the initial covariance, ticks from zero."""
@@ -124,14 +138,15 @@ class BatchEkf:
         self.x[rows] = start
         self.P[rows] = self._p0
 
-    def _correct(self, rows: np.ndarray, z: np.ndarray) -> None:
-        """Joseph-form update of ``rows`` with fixes ``z`` (H picks x, y; R = σ² I)."""
+    def _correct(self, rows: np.ndarray | slice, z: np.ndarray) -> None:
+        """Joseph-form update of ``rows`` (indices, or every row) with fixes ``z`` (H picks
+        x, y; R = σ² I)."""
         p = self.P[rows]
-        s = p[:, :2, :2] + self._gps_var * np.eye(2)
+        s = p[:, :2, :2] + self._gps_cov
         gain = p[:, :, :2] @ np.linalg.inv(s)  # K = P Hᵀ S⁻¹, (G, 3, 2)
         residual = z - self.x[rows, :2]
         self.x[rows] += np.einsum("gij,gj->gi", gain, residual)
-        i_kh = np.repeat(np.eye(3)[None], len(rows), axis=0)
+        i_kh = np.repeat(self._eye3[None], len(p), axis=0)
         i_kh[:, :, :2] -= gain
         joseph = i_kh @ p @ i_kh.transpose(0, 2, 1)
         self.P[rows] = joseph + self._gps_var * gain @ gain.transpose(0, 2, 1)

@@ -104,9 +104,11 @@ def with_vortex(repulse: np.ndarray, toward: np.ndarray, share: float) -> np.nda
     Broadcasts over leading axes (..., 2), e.g. one row per candidate of a predictor.
     """
     repulse = np.asarray(repulse, dtype=float)
-    tangent = np.stack([-repulse[..., 1], repulse[..., 0]], axis=-1)
-    flip = np.sum(tangent * toward, axis=-1, keepdims=True) < 0.0
-    return (1.0 - share) * repulse + share * np.where(flip, -tangent, tangent)
+    tangent = np.empty_like(repulse)
+    tangent[..., 0], tangent[..., 1] = -repulse[..., 1], repulse[..., 0]
+    # The two-term sum of tangent * toward, written out (the same rounding as np.sum's).
+    flip = tangent[..., 0] * toward[..., 0] + tangent[..., 1] * toward[..., 1] < 0.0
+    return (1.0 - share) * repulse + share * np.where(flip[..., None], -tangent, tangent)
 
 
 def attraction_rows(to_goal: np.ndarray, params: PotentialParams) -> np.ndarray:

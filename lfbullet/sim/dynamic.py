@@ -6,8 +6,6 @@ the ``kinematic`` engine (:mod:`lfbullet.sim.kinematic`) is the other implementa
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from lfbullet.core.rng import RngBank
@@ -77,28 +75,28 @@ class PhysicsEngine(PlanViewSensing):
 
         A removed robot keeps the pose it was removed at, at rest (see :meth:`remove_robot`).
         """
-        n = self.n_robots
-        xy = np.empty((n, 2))
-        yaw = np.empty(n)
-        vel = np.zeros((n, 2))
-        rate = np.zeros(n)
-        c = self.client
         last = self._last_truth
-        wheels = np.zeros((n, 2))
-        present = np.flatnonzero(~self._removed)
-        wheels[present] = robot.wheel_angles(c, [self.robots[i] for i in present])
-        for i, body in enumerate(self._robot_ids):
-            if self._removed[i]:
-                assert last is not None
-                xy[i], yaw[i], wheels[i] = last.xy[i], last.yaw[i], last.wheel_angles[i]
-                continue
-            pos, quat = pb.getBasePositionAndOrientation(body, physicsClientId=c)
-            lin, ang = pb.getBaseVelocity(body, physicsClientId=c)
-            xy[i] = pos[0], pos[1]
-            x, y, z, w = quat
-            yaw[i] = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-            vel[i] = lin[0], lin[1]
-            rate[i] = ang[2]
+        if not self._removed.any():
+            states = robot.plan_states(self.client, self.robots)
+            xy, yaw, vel, rate, wheels = (
+                states[:, 0:2].copy(),
+                states[:, 2].copy(),
+                states[:, 3:5].copy(),
+                states[:, 5].copy(),
+                states[:, 6:8].copy(),
+            )
+        else:
+            assert last is not None
+            present = np.flatnonzero(~self._removed)
+            states = robot.plan_states(self.client, [self.robots[i] for i in present])
+            xy, yaw, wheels = last.xy.copy(), last.yaw.copy(), last.wheel_angles.copy()
+            vel, rate = np.zeros((self.n_robots, 2)), np.zeros(self.n_robots)
+            xy[present], yaw[present], wheels[present] = (
+                states[:, 0:2],
+                states[:, 2],
+                states[:, 6:8],
+            )
+            vel[present], rate[present] = states[:, 3:5], states[:, 5]
         self._last_truth = TruthState(xy, yaw, vel, rate, wheels)
         return self._last_truth
 

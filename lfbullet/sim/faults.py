@@ -64,6 +64,8 @@ class FaultLayer:
 
     def begin_tick(self, t: float) -> None:
         """Evaluate which faults are active during the control tick starting at ``t``."""
+        if not self.faults:  # nothing is ever active: the masks stay all-clear
+            return
         self._now = (self._start - _EPS <= t) & (t < self._end - _EPS)
         self._masks = {}
 
@@ -125,8 +127,10 @@ class FaultLayer:
         """The wheel speeds (rad/s, all robots) the motors deliver for the commanded ones — or,
         for torque-driven robots, the torques (N m). ``wheel_angles`` (N, 2) at sim time ``t``
         (the tick's truth) give the torque-driven wheels' speeds."""
+        if not self.faults:  # the motors deliver what was commanded
+            return np.array(left, dtype=float), np.array(right, dtype=float)
         torque = self._torque
-        if torque.any() and self.faults:
+        if torque.any():
             speeds = self._wheel_speeds(wheel_angles, t)
             if (self._now & self._motor_kinds).any():
                 return self._torques(left, right, speeds)

@@ -48,10 +48,14 @@ class Boxes:
 def ray_circles(
     origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, radius: np.ndarray
 ) -> np.ndarray:
-    """Distance along each (ray, circle) pair to the first crossing into the circle."""
-    rel = origin - centre
-    b = np.einsum("ij,ij->i", rel, direction)
-    c = np.einsum("ij,ij->i", rel, rel) - radius * radius
+    """Distance along each (ray, circle) pair to the first crossing into the circle.
+
+    Points are (..., 2) and radii (...): pair by pair, or broadcast (rays (M, 1, 2) against
+    circles (1, K, 2) give (M, K))."""
+    rx, ry = origin[..., 0] - centre[..., 0], origin[..., 1] - centre[..., 1]
+    dx, dy = direction[..., 0], direction[..., 1]
+    b = rx * dx + ry * dy
+    c = (rx * rx + ry * ry) - radius * radius
     disc = b * b - c
     root = np.sqrt(np.maximum(disc, 0.0))
     t = -b - root
@@ -61,25 +65,41 @@ def ray_circles(
 def ray_boxes(
     origin: np.ndarray, direction: np.ndarray, centre: np.ndarray, half: np.ndarray, yaw: np.ndarray
 ) -> np.ndarray:
-    """Distance along each (ray, box) pair to the box (slab method in the box's frame)."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    rel = origin - centre
-    local_o = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
-    local_d = np.column_stack(
-        [c * direction[:, 0] + s * direction[:, 1], -s * direction[:, 0] + c * direction[:, 1]]
-    )
+    """Distance along each (ray, box) pair to the box (slab method in the box's frame).
+
+    Points and half extents are (..., 2), yaws (...): pair by pair, or broadcast as in
+    :func:`ray_circles`."""
+    rx, ry = origin[..., 0] - centre[..., 0], origin[..., 1] - centre[..., 1]
+    ux, uy = direction[..., 0], direction[..., 1]
+    if yaw.any():
+        c, s = np.cos(yaw), np.sin(yaw)
+        rx, ry = c * rx + s * ry, -s * rx + c * ry
+        ux, uy = c * ux + s * uy, -s * ux + c * uy
+    # else every box is axis-aligned (the arena's walls): the rotation by 0 changes at most
+    # the sign of a zero, which no slab test below tells apart.
+    near_x, far_x = _slab(rx, ux, half[..., 0])
+    near_y, far_y = _slab(ry, uy, half[..., 1])
+    t_near = np.maximum(near_x, near_y)
+    t_far = np.minimum(far_x, far_y)
+    return np.where((t_near <= t_far) & (t_near >= 0.0), t_near, _NO_HIT)
+
+
+def _slab(
+    local_o: np.ndarray, local_d: np.ndarray, half: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Entry and exit distances of rays through one slab |x| <= half of a box's frame."""
     with np.errstate(divide="ignore", invalid="ignore"):
         inv = 1.0 / local_d
         t1 = (-half - local_o) * inv
         t2 = (half - local_o) * inv
     # A ray parallel to a slab is inside it for all t or for none.
     parallel = local_d == 0.0
+    if not parallel.any():
+        return np.minimum(t1, t2), np.maximum(t1, t2)
     inside_slab = np.abs(local_o) <= half
     near = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), np.minimum(t1, t2))
     far = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), np.maximum(t1, t2))
-    t_near = near.max(axis=1)
-    t_far = far.min(axis=1)
-    return np.where((t_near <= t_far) & (t_near >= 0.0), t_near, _NO_HIT)
+    return near, far
 
 
 def box_distances(
@@ -354,24 +374,13 @@ def _every_pair(
     boxes: Boxes,
 ) -> np.ndarray:
     """:func:`cast` by testing every ray on every shape (few rays and shapes: the fewest
-    steps)."""
+    steps), as (rays, shapes) arrays broadcast from the rays and the shapes."""
     best = np.full(len(origins), _NO_HIT)
-    rays = np.arange(len(origins))
-    for count, solve in (
-        (
-            len(circles.radii),
-            lambda r, k: ray_circles(
-                origins[r], directions[r], circles.centres[k], circles.radii[k]
-            ),
-        ),
-        (
-            len(boxes.yaw),
-            lambda r, k: ray_boxes(
-                origins[r], directions[r], boxes.centres[k], boxes.half[k], boxes.yaw[k]
-            ),
-        ),
-    ):
-        if count:
-            ray, shape = np.repeat(rays, count), np.tile(np.arange(count), len(rays))
-            best = np.minimum(best, solve(ray, shape).reshape(len(rays), count).min(axis=1))
+    o, d = origins[:, None, :], directions[:, None, :]
+    if len(circles.radii):
+        t = ray_circles(o, d, circles.centres[None], circles.radii[None])
+        best = np.minimum(best, t.min(axis=1))
+    if len(boxes.yaw):
+        t = ray_boxes(o, d, boxes.centres[None], boxes.half[None], boxes.yaw[None])
+        best = np.minimum(best, t.min(axis=1))
     return np.minimum(best / lengths, 1.0)

@@ -17,6 +17,7 @@ those frames.
 from __future__ import annotations
 
 import hashlib
+import math
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
@@ -306,15 +307,18 @@ def add_payload(client_id: int, handle: RobotHandle, mass_kg: float, inertia_kgm
     )
 
 
-def wheel_angles(client_id: int, robots: Sequence[RobotHandle]) -> np.ndarray:
-    """(N, 2) cumulative [left, right] wheel joint angles (rad); forward rolling is positive."""
-    out = np.empty((len(robots), 2))
-    for i, robot in enumerate(robots):
-        states = pb.getJointStates(
-            robot.body_id,
-            [robot.left_wheel_joint, robot.right_wheel_joint],
-            physicsClientId=client_id,
+def plan_states(client_id: int, robots: Sequence[RobotHandle]) -> np.ndarray:
+    """(N, 8) rows [x, y, yaw, vx, vy, yaw rate, left wheel angle, right wheel angle]: every
+    robot's plan-view state, read in one pass (one array built, no per-element stores)."""
+    rows = []
+    for robot in robots:
+        body = robot.body_id
+        pos, quat = pb.getBasePositionAndOrientation(body, physicsClientId=client_id)
+        lin, ang = pb.getBaseVelocity(body, physicsClientId=client_id)
+        left, right = pb.getJointStates(
+            body, [robot.left_wheel_joint, robot.right_wheel_joint], physicsClientId=client_id
         )
-        out[i, 0] = states[0][0]
-        out[i, 1] = states[1][0]
-    return out
+        x, y, z, w = quat
+        yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        rows.append((pos[0], pos[1], yaw, lin[0], lin[1], ang[2], left[0], right[0]))
+    return np.array(rows, dtype=float).reshape(-1, 8)

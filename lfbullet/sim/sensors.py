@@ -93,7 +93,8 @@ class _RayGroup:
         """Plan-view starts (on the rim), unit directions and headings (rad, unwrapped) of
         every ray of the group."""
         heading = truth.yaw[self.owner] + self.ray_yaw
-        direction = np.column_stack([np.cos(heading), np.sin(heading)])
+        direction = np.empty((len(heading), 2))
+        direction[:, 0], direction[:, 1] = np.cos(heading), np.sin(heading)
         return np.take(truth.xy, self.owner, axis=0) + RAY_ORIGIN_M * direction, direction, heading
 
 
@@ -209,27 +210,37 @@ class Sensors:
         hit, flat in the group's ray order (rays of robots not due: meaningless)."""
         groups = ((self.ring, self._noise_ring), (self.ir, self._noise_ir))
         due = [g.due_robots(self._tick) for g, _ in groups]
-        ray_due = [np.repeat(d, g.counts) for (g, _), d in zip(groups, due, strict=True)]
-        geometry = [g.geometry(truth) if g.robots else _NO_RAYS for g, _ in groups]
-        pairs = list(zip(groups, geometry, ray_due, strict=True))
+        # Per group with rays: None when all its robots scan (its arrays as they are), else
+        # which of its rays are due.
+        masks = [
+            None if d.all() else np.repeat(d, g.counts)
+            for (g, _), d in zip(groups, due, strict=True)
+        ]
+        parts = []
+        for (group, _), mask in zip(groups, masks, strict=True):
+            if group.robots:
+                columns = (*group.geometry(truth), group.length, group.owner)
+                parts.append(columns if mask is None else tuple(c[mask] for c in columns))
+        if len(parts) == 1:  # one kind of ray sensor (the common case): no copies
+            origins, directions, headings, lengths, owners = parts[0]
+        else:
+            origins, directions, headings, lengths, owners = (
+                np.concatenate(c) for c in zip(*(parts or [_NO_RAYS]), strict=True)
+            )
         fractions = self.engine.cast_rays(
-            _joined([geo[0] for _, geo, _ in pairs], ray_due),
-            _joined([geo[1] for _, geo, _ in pairs], ray_due),
-            _joined([g.length for (g, _), _, _ in pairs], ray_due),
-            _joined([g.owner for (g, _), _, _ in pairs], ray_due),
-            truth.xy,
-            headings=_joined([geo[2] for _, geo, _ in pairs], ray_due),
+            origins, directions, lengths, owners, truth.xy, headings=headings
         )
         out = []
         offset = 0
-        for (group, noise), robot_due, mask in zip(groups, due, ray_due, strict=True):
+        for (group, noise), robot_due, mask in zip(groups, due, masks, strict=True):
             if not group.robots:
                 out.append((robot_due, np.zeros(0), np.zeros(0, dtype=bool)))
                 continue
-            count = int(mask.sum())
-            if count == len(mask):
+            if mask is None:
+                count = len(group.owner)
                 frac = fractions[offset : offset + count]
             else:
+                count = int(mask.sum())
                 frac = np.ones(len(mask))
                 frac[mask] = fractions[offset : offset + count]
             offset += count
@@ -329,11 +340,16 @@ class Sensors:
         noise = self._noise_gps.next().reshape(-1, 2)
         fitted, period, std, outages = self._gps_specs
         due = fitted & ~(t + 1e-9 < self._gps_next_t)
-        self._gps_next_t[due] += period[due]
         robot, start, end = outages
-        out = np.zeros(len(due), dtype=bool)
-        out[robot[(start - 1e-9 <= t) & (t < end - 1e-9)]] = True
-        fix = due & ~out
+        fix = due
+        if len(robot):
+            out = np.zeros(len(due), dtype=bool)
+            out[robot[(start - 1e-9 <= t) & (t < end - 1e-9)]] = True
+            fix = due & ~out
+        if fix.all():  # every robot fixes (row by row the same sums, without the masks)
+            self._gps_next_t += period
+            return truth.xy + std[:, None] * noise
+        self._gps_next_t[due] += period[due]
         rows = np.full((len(due), 2), np.nan)
         rows[fix] = truth.xy[fix] + std[fix, None] * noise[fix]
         return rows
@@ -347,16 +363,8 @@ class Sensors:
         ]
 
 
-_NO_RAYS = (np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))  # geometry of a group without rays
-
-
-def _joined(parts: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarray:
-    """The rows of ``parts`` that their ``masks`` keep, end to end (no copy when only one part
-    has rows and all of them are kept)."""
-    kept = [(p, m) for p, m in zip(parts, masks, strict=True) if len(m)]
-    if len(kept) == 1 and kept[0][1].all():
-        return kept[0][0]
-    return np.concatenate([p[m] for p, m in zip(parts, masks, strict=True)])
+# The columns of a group without rays: origins, directions, headings, lengths, owners.
+_NO_RAYS = (np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0, dtype=int))
 
 
 class _SlipTable:

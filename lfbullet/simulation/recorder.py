@@ -122,6 +122,7 @@ class Recorder:
         fields = ("t", "pose", "estimate", "wheels", "modes", "moving", "ring")
         self._spool = _Spool(fields if self._ring_width else fields[:-1])
         self._mode_codes: dict[str, int] = {}
+        self._luts: dict[tuple[Any, ...], np.ndarray] = {}  # mode names -> their codes
         self._contacts: list[Contact] = []
         self._clear()
 
@@ -161,10 +162,15 @@ class Recorder:
         """:meth:`record` from arrays over robots: ``estimates`` (N, 3) with NaN rows for no
         belief, commanded ``wheels`` (N, 2), every robot's mode. Mode codes are given in the
         order the names first appear, as :meth:`record` gives them."""
-        codes = self._mode_codes
-        for name in modes.first_seen():
-            codes.setdefault(name, len(codes))
-        lut = np.array([codes.get(str(m), -1) for m in modes.names.tolist()], np.int32)
+        names = tuple(modes.names.tolist())
+        lut = self._luts.get(names)
+        if lut is None:
+            codes = self._mode_codes
+            for name in modes.first_seen():
+                codes.setdefault(name, len(codes))
+            lut = np.array([codes.get(str(m), -1) for m in names], np.int32)
+            if (lut >= 0).all():  # every name has its code for good: the same lookup next time
+                self._luts[names] = lut
         row = np.take(lut, modes.index)
         pose = np.column_stack([truth.xy, truth.yaw])
         self._rows.append((t, pose, estimates, wheels, row, moving))
