@@ -85,13 +85,15 @@ def quick_cpu_s() -> float:
 
 
 @cache
-def tuning_figures() -> dict[str, tuple[float, float, float, float, float]]:
+def tuning_figures() -> dict[str, tuple[float, float, float, float, float, float]]:
     """Per row label: (evaluations, simulations, evaluations/s, speed-up vs serial, evaluations
-    per CPU second (NaN for Ray's rows: its workers' CPU is not measurable))."""
-    from lfbullet.bench.tuning import measure
+    per CPU second, the share of the speed-up its cores allow (NaN for Ray's rows: its
+    workers' CPU is not measurable))."""
+    from lfbullet.bench.tuning import cpu_efficiency, measure
 
     rows = measure(False).rows
-    base = rows[0][1].evaluations / rows[0][1].wall
+    serial = rows[0][1]
+    base = serial.evaluations / serial.wall
     return {
         label: (
             t.evaluations,
@@ -99,6 +101,7 @@ def tuning_figures() -> dict[str, tuple[float, float, float, float, float]]:
             t.evaluations / t.wall,
             t.evaluations / t.wall / base,
             float("nan") if t.cpu is None else t.evaluations / t.cpu,
+            float("nan") if t.cpu is None else cpu_efficiency(serial, t),
         )
         for label, t in rows
     }
@@ -215,8 +218,9 @@ def suite_claims() -> list[Claim]:
             (4, 2, "evaluations/s", 5.0),
             (5, 3, "speed-up vs serial", 1.6),
             (7, 4, "evaluations per CPU s", 1.5),
+            (8, 5, "of the speed-up its cores allow", 1.25),
         ):
-            if (label == "serial" and index == 3) or (label.startswith("Ray") and index == 4):
+            if (label == "serial" and index in (3, 5)) or (label.startswith("Ray") and index >= 4):
                 continue
             claims.append(
                 Claim(

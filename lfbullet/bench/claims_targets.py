@@ -194,8 +194,11 @@ TARGET_ROWS: tuple[tuple[str, tuple[Source | TextSource | Several, ...]], ...] =
              pick="max"),
       _leaders("geodesic", "min"), _leaders("geodesic", "max"),
       _leaders("paper", "min"), _leaders("paper", "max"))),
-    ("tuning: process pool (2 workers) ≥ 1.7× serial evaluations/s on 2 cores",
-     (Source(TUNING_CMD, TUNING, "speed-up vs serial", (("process pool, 2 workers",),)),)),
+    ("tuning: process pool (2 workers) reaches ≥ 0.85 of the speed-up its cores allow (CPU "
+     "time; on 2 free cores, ≥ 1.7× serial evaluations/s)",
+     tuple(Source(TUNING_CMD, TUNING, column, (("process pool, 2 workers",),))
+           for column in ("of the speed-up its cores allow", "speed-up vs serial",
+                          "CPU cores obtained"))),
 )  # fmt: skip
 """Each row of the targets table (its first cell) and the sources of the numbers its second
 cell opens with, in order; the cell's words after them may hold other numbers (N = 5, ...)."""

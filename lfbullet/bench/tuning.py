@@ -122,6 +122,17 @@ def measure(quick: bool) -> Throughput:
     return Throughput(tuning, rows, identical, (load_before[0], load_after[0]))
 
 
+def cpu_efficiency(serial: Timing, other: Timing) -> float:
+    """The share of the speed-up its CPU allows that a run reaches: its speed-up over serial
+    divided by (its cores obtained / serial's). That is serial's CPU seconds per evaluation over
+    its own (1.0: the pool spends no CPU on top of the work), which the machine's load moves far
+    less than the wall clock; times the cores a run obtains it gives the wall speed-up (on 2 free
+    cores, 0.85 or more gives 1.7×). ``other.cpu`` must be measured (not Ray's)."""
+    if serial.cpu is None or other.cpu is None:
+        raise ValueError("cpu_efficiency: a run without its CPU time (Ray's workers)")
+    return (other.evaluations / other.cpu) / (serial.evaluations / serial.cpu)
+
+
 def run(quick: bool) -> str:
     figures = measure(quick)
     tuning, rows = figures.tuning, figures.rows
@@ -141,16 +152,17 @@ def run(quick: bool) -> str:
         "measurable for Ray's workers).",
         "",
         "| backend | wall [s] | evaluations | simulations | evaluations/s | speed-up vs serial "
-        "| CPU cores obtained | evaluations per CPU s |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| CPU cores obtained | evaluations per CPU s | of the speed-up its cores allow |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for label, t in rows:
         rate = t.evaluations / t.wall
         cores = "–" if t.cpu is None else f"{t.cpu / t.wall:.2f}"
         per_cpu = "–" if t.cpu is None else f"{t.evaluations / t.cpu:.2f}"
+        reached = "–" if t.cpu is None else f"{cpu_efficiency(rows[0][1], t):.2f}"
         lines.append(
             f"| {label} | {t.wall:.1f} | {t.evaluations} | {t.simulations} | {rate:.2f} | "
-            f"{rate / base:.2f}× | {cores} | {per_cpu} |"
+            f"{rate / base:.2f}× | {cores} | {per_cpu} | {reached} |"
         )
     lines += [
         "",
