@@ -1,7 +1,7 @@
 """docs/envs.md's measured figures as claims (lfbullet/bench/claims.py): the vector env's
 throughput (``scripts/bench_vector_env.py``, parsed from what it prints) and the two PPO runs
 (``scripts/train_ppo.py``, read from the ``summary.json`` it writes). PPO needs the ``rl-train``
-extra (torch, stable-baselines3) and 5–15 minutes of CPU per run; without the extra the claims
+extra (torch, stable-baselines3) and 2–13 minutes of CPU per run; without the extra the claims
 are skipped, not failed (``scripts/check_doc_numbers.py --only ppo:``).
 
 Spreads: training is seeded (seed 0, torch on one thread, CPU), so a re-run on the same code and
@@ -146,7 +146,7 @@ def envs_claims() -> tuple[Claim, ...]:
             ("ppo", "mean_length"): r"\(mean episode (\d+) steps\),",
             ("stand_still", "mean_return"): r"against ([−-]?[0-9.]+) standing still and",
             ("random", "mean_return"): r"standing still and ([−-]?[0-9.]+) random \(both 0 of 20\)",
-            ("train", "train_cpu_s"): r"Training took 509 s wall and (\d+) s CPU",
+            ("train", "train_cpu_s"): r"Training took \d+ s wall and (\d+) s CPU at load average",
         },
     )
     return (*vector, *fixed, *random)
