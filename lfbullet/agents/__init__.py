@@ -5,6 +5,7 @@ module registers itself with ``@register_stack``); add a new stack module to the
 """
 
 from lfbullet.agents import (
+    batched_braitenberg,
     braitenberg,
     flocker,
     formation_follower,
@@ -20,6 +21,7 @@ from lfbullet.agents import (
 )
 
 __all__ = [
+    "batched_braitenberg",
     "braitenberg",
     "flocker",
     "formation_follower",

@@ -47,6 +47,9 @@ class BatchObservation:
     ring_angles: np.ndarray  # (R,) rad, robot frame
     goal: tuple[float, float] | None
     observations: tuple[Observation, ...] | None = None
+    ir_due: np.ndarray | None = None  # (G,) bool: rows with an IR scan this tick
+    ir_ranges: np.ndarray | None = None  # (G, 8) m (meaningless where not due)
+    ir_hits: np.ndarray | None = None  # (G, 8) bool
 
     @classmethod
     def of(cls, observations: Sequence[Observation], rays: int) -> BatchObservation:
@@ -58,6 +61,12 @@ class BatchObservation:
         for k, o in enumerate(observations):
             if o.ring is not None:
                 ranges[k], hits[k], angles = o.ring.ranges, o.ring.hits, o.ring.angles
+        ir_due = np.array([o.ir is not None for o in observations], dtype=bool)
+        ir_rays = max((len(o.ir.ranges) for o in observations if o.ir is not None), default=0)
+        ir_ranges, ir_hits = np.zeros((n, ir_rays)), np.zeros((n, ir_rays), dtype=bool)
+        for k, o in enumerate(observations):
+            if o.ir is not None:
+                ir_ranges[k], ir_hits[k] = o.ir.ranges, o.ir.hits
         return cls(
             t=first.t,
             dt=first.dt,
@@ -70,6 +79,9 @@ class BatchObservation:
             ring_angles=angles,
             goal=first.goal,
             observations=tuple(observations),
+            ir_due=ir_due,
+            ir_ranges=ir_ranges,
+            ir_hits=ir_hits,
         )
 
 

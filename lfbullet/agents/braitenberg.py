@@ -15,8 +15,10 @@ from lfbullet.core.types import AgentOutput, Observation, WheelCommand
     "braitenberg", BraitenbergParams, doc="wander with Braitenberg IR avoidance", needs=("ir",)
 )  # needs: steers by its IR ring alone
 class Braitenberg(Agent):
+    NO_IR, WANDER = "no_ir", "wander"  # its modes (the batched form's too)
+
     def tick(self, obs: Observation) -> AgentOutput:
         if obs.ir is None:
-            return AgentOutput(WheelCommand(0.0, 0.0), mode="no_ir")
+            return AgentOutput(WheelCommand(0.0, 0.0), mode=self.NO_IR)
         command = braitenberg_wheels(obs.ir, self.params, self.context.geometry.max_wheel_speed)
-        return AgentOutput(command, mode="wander")
+        return AgentOutput(command, mode=self.WANDER)

@@ -46,28 +46,46 @@ class BraitenbergParams:
             )
 
 
-def ir_intensity(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
+@dataclass(frozen=True)
+class IrRows:
+    """The IR scans of G robots as rows: ``ranges`` (G, 8) m and ``hits`` (G, 8) bool (what
+    the law reads of a :class:`~lfbullet.core.types.RangeScan`, one robot a row)."""
+
+    ranges: np.ndarray
+    hits: np.ndarray
+
+
+def ir_intensity(scan: RangeScan | IrRows, params: BraitenbergParams) -> np.ndarray:
     """e-puck-like IR readings from ranges: max at contact, ~0 beyond the sensor's range."""
     intensity = params.max_intensity * np.exp(-scan.ranges / params.falloff_m)
     return np.where(scan.hits, intensity, 0.0)
 
 
-def braitenberg_response(scan: RangeScan, params: BraitenbergParams) -> np.ndarray:
+def braitenberg_response(scan: RangeScan | IrRows, params: BraitenbergParams) -> np.ndarray:
     """The sensed part of the Braitenberg command, (left, right) in rad/s, without the bias:
-    zero with nothing in range (the obstacle-avoidance schema of a motor-schema sum)."""
+    zero with nothing in range (the obstacle-avoidance schema of a motor-schema sum).
+
+    A scan gives (2,); :class:`IrRows` of G robots give (G, 2), each row from its own scan
+    (``np.vecdot`` takes one dot product per row: the sums ``w @ s`` makes for one scan)."""
     s = ir_intensity(scan, params)
     w = np.asarray(params.weights, dtype=float)
-    return np.array([w[8:] @ s, w[:8] @ s]) * (params.unit_rad_s / params.divisor)
+    sensed = np.stack([np.vecdot(s, w[8:]), np.vecdot(s, w[:8])], axis=-1)
+    return sensed * (params.unit_rad_s / params.divisor)
+
+
+def braitenberg_speeds(
+    scan: RangeScan | IrRows, params: BraitenbergParams, max_wheel_speed: float
+) -> np.ndarray:
+    """[left, right] wheel speeds (rad/s) directly from the eight IR sensors, clipped to the
+    motor limit: (2,) for a scan, (G, 2) for :class:`IrRows`."""
+    scale = params.unit_rad_s
+    wheels = braitenberg_response(scan, params) / scale + np.asarray(params.bias)
+    return np.clip(wheels * scale, -max_wheel_speed, max_wheel_speed)
 
 
 def braitenberg_wheels(
     scan: RangeScan, params: BraitenbergParams, max_wheel_speed: float
 ) -> WheelCommand:
-    """Wheel speeds (rad/s) directly from the eight IR sensors, clipped to the motor limit."""
-    scale = params.unit_rad_s
-    left, right = braitenberg_response(scan, params) / scale + np.asarray(params.bias)
-    clip = max_wheel_speed
-    return WheelCommand(
-        left=float(np.clip(left * scale, -clip, clip)),
-        right=float(np.clip(right * scale, -clip, clip)),
-    )
+    """:func:`braitenberg_speeds` of one scan as a wheel command."""
+    left, right = braitenberg_speeds(scan, params, max_wheel_speed).tolist()
+    return WheelCommand(left=left, right=right)

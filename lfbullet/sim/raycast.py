@@ -68,38 +68,35 @@ def ray_boxes(
     """Distance along each (ray, box) pair to the box (slab method in the box's frame).
 
     Points and half extents are (..., 2), yaws (...): pair by pair, or broadcast as in
-    :func:`ray_circles`."""
-    rx, ry = origin[..., 0] - centre[..., 0], origin[..., 1] - centre[..., 1]
-    ux, uy = direction[..., 0], direction[..., 1]
-    if yaw.any():
+    :func:`ray_circles`. Both slabs are solved at once, on (2, ...) arrays of the x and y
+    parts."""
+    rel = _axis_first(origin) - _axis_first(centre)
+    u = _axis_first(direction)
+    if yaw.any():  # into each box's frame (else every box is axis-aligned: the arena's walls)
         c, s = np.cos(yaw), np.sin(yaw)
-        rx, ry = c * rx + s * ry, -s * rx + c * ry
-        ux, uy = c * ux + s * uy, -s * ux + c * uy
-    # else every box is axis-aligned (the arena's walls): the rotation by 0 changes at most
-    # the sign of a zero, which no slab test below tells apart.
-    near_x, far_x = _slab(rx, ux, half[..., 0])
-    near_y, far_y = _slab(ry, uy, half[..., 1])
-    t_near = np.maximum(near_x, near_y)
-    t_far = np.minimum(far_x, far_y)
+        rel = np.stack([c * rel[0] + s * rel[1], -s * rel[0] + c * rel[1]])
+        u = np.stack([c * u[0] + s * u[1], -s * u[0] + c * u[1]])
+    h = _axis_first(half)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / u
+        t1 = (-h - rel) * inv
+        t2 = (h - rel) * inv
+    near, far = np.minimum(t1, t2), np.maximum(t1, t2)
+    # A ray parallel to a slab is inside it for all t or for none.
+    parallel = u == 0.0
+    if parallel.any():
+        parallel = np.broadcast_to(parallel, near.shape)
+        inside_slab = np.abs(rel) <= h
+        near = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), near)
+        far = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), far)
+    t_near = np.maximum(near[0], near[1])
+    t_far = np.minimum(far[0], far[1])
     return np.where((t_near <= t_far) & (t_near >= 0.0), t_near, _NO_HIT)
 
 
-def _slab(
-    local_o: np.ndarray, local_d: np.ndarray, half: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Entry and exit distances of rays through one slab |x| <= half of a box's frame."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = 1.0 / local_d
-        t1 = (-half - local_o) * inv
-        t2 = (half - local_o) * inv
-    # A ray parallel to a slab is inside it for all t or for none.
-    parallel = local_d == 0.0
-    if not parallel.any():
-        return np.minimum(t1, t2), np.maximum(t1, t2)
-    inside_slab = np.abs(local_o) <= half
-    near = np.where(parallel, np.where(inside_slab, -np.inf, np.inf), np.minimum(t1, t2))
-    far = np.where(parallel, np.where(inside_slab, np.inf, -np.inf), np.maximum(t1, t2))
-    return near, far
+def _axis_first(points: np.ndarray) -> np.ndarray:
+    """A view of (..., 2) points as (2, ...): the x parts, then the y parts."""
+    return points.transpose((points.ndim - 1, *range(points.ndim - 1)))
 
 
 def box_distances(

@@ -54,6 +54,9 @@ class ArrayFrame:
     ring_ranges: np.ndarray  # (N, R) m (0 where no scan)
     ring_hits: np.ndarray  # (N, R) bool
     ring_angles: np.ndarray  # (R,) rad, robot frame (every ring alike)
+    ir_due: np.ndarray  # (N,) bool: an IR scan this tick (robots with IR sensors)
+    ir_ranges: np.ndarray  # (N, 8) m (0 where no scan)
+    ir_hits: np.ndarray  # (N, 8) bool
 
 
 class _RayGroup:
@@ -84,6 +87,24 @@ class _RayGroup:
         if len(self.counts) and (self.counts == self.counts[0]).all():
             return list(values.reshape(len(self.counts), -1))  # equal rings: rows, no copies
         return np.split(values, self.split)
+
+    def rows(
+        self, n: int, due: np.ndarray, ranges: np.ndarray, hits: np.ndarray, rays: int = 0
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(N,) scanned, (N, R) ranges and hits over all ``n`` robots from the group's flat
+        scan (robots without the sensor or not due: not scanned, zeros). Every robot of the
+        group must have ``R`` rays (``rays``, or the first robot's count)."""
+        rays = int(self.counts[0]) if len(self.counts) else rays
+        if self.robots and len(self.robots) == n and due.all():  # every robot scanned
+            return np.ones(n, dtype=bool), ranges.reshape(n, rays), hits.reshape(n, rays)
+        all_due = np.zeros(n, dtype=bool)
+        all_ranges, all_hits = np.zeros((n, rays)), np.zeros((n, rays), dtype=bool)
+        if self.robots:
+            rows = np.asarray(self.robots)
+            all_due[rows] = due
+            all_ranges[rows] = np.where(due[:, None], ranges.reshape(len(rows), rays), 0.0)
+            all_hits[rows] = hits.reshape(len(rows), rays) & due[:, None]
+        return all_due, all_ranges, all_hits
 
     def due_robots(self, tick: int) -> np.ndarray:
         """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
@@ -256,7 +277,7 @@ class Sensors:
 
         Only for worlds whose ranging rings all have the same number of rays and whose robots
         have no range-and-bearing sensor (:meth:`arrays_supported`)."""
-        (ring_due, ring_ranges, ring_hits), _ = self._scan_arrays(truth)
+        ring_scan, ir_scan = self._scan_arrays(truth)
         ticks = self._encoder_ticks(truth)
         # No batched stack reads the accelerometer: its noise is passed over (a later read()
         # draws what it would have), its velocity memory kept.
@@ -266,21 +287,9 @@ class Sensors:
         self._tick += 1
         self._prev_t = t
         n, ring = len(self.suites), self.ring
-        rays = int(ring.counts[0]) if len(ring.counts) else 0
-        due = np.zeros(n, dtype=bool)
-        ranges = np.zeros((n, rays))
-        hits = np.zeros((n, rays), dtype=bool)
-        if ring.robots and len(ring.robots) == n and ring_due.all():  # every robot scanned
-            due[:] = True
-            ranges = ring_ranges.reshape(n, rays)
-            hits = ring_hits.reshape(n, rays)
-        elif ring.robots:
-            rows = np.asarray(ring.robots)
-            due[rows] = ring_due
-            ranges[rows] = np.where(ring_due[:, None], ring_ranges.reshape(len(rows), rays), 0.0)
-            hits[rows] = ring_hits.reshape(len(rows), rays) & ring_due[:, None]
         angles = ring.yaws[0] if ring.robots else np.zeros(0)
-        return ArrayFrame(ticks, self.ticks_per_rev, gps, due, ranges, hits, angles)
+        ir = self.ir.rows(n, *ir_scan, rays=len(IR_YAWS_RAD))
+        return ArrayFrame(ticks, self.ticks_per_rev, gps, *ring.rows(n, *ring_scan), angles, *ir)
 
     def arrays_supported(self) -> bool:
         """Whether :meth:`read_arrays` can stand for :meth:`read` in this world."""

@@ -258,6 +258,9 @@ class Simulation:
                 ring_hits=pick(frame.ring_hits),
                 ring_angles=frame.ring_angles,
                 goal=goal,
+                ir_due=pick(frame.ir_due),
+                ir_ranges=pick(frame.ir_ranges),
+                ir_hits=pick(frame.ir_hits),
             )
             out = self.budget.measure_batch(batch.rows_index, partial(batch.stack.tick, obs))
             parts.append((rows, ModeRows.of(out.modes)))
