@@ -75,6 +75,8 @@ class _RayGroup:
         self.yaws = yaws
         self.ranges = ranges
         self.every = np.array(every, dtype=int)
+        self._every_tick = np.ones(len(every), dtype=bool)  # what due_robots gives at rate 1
+        self._every_tick.flags.writeable = False
         self.counts = np.array(counts, dtype=int)
         self.owner = np.repeat(np.array(robots, dtype=int), counts)
         self.ray_yaw = np.concatenate(yaws) if yaws else np.zeros(0)
@@ -108,6 +110,8 @@ class _RayGroup:
 
     def due_robots(self, tick: int) -> np.ndarray:
         """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
+        if (self.every == 1).all():  # every robot scans every tick
+            return self._every_tick
         return tick % self.every == 0
 
     def geometry(self, truth: TruthState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -267,7 +271,7 @@ class Sensors:
             offset += count
             hits = frac < 1.0
             noisy = frac * group.length + noise.next() * group.noise
-            ranges = np.where(hits, np.clip(noisy, 0.0, group.length), group.length)
+            ranges = np.where(hits, np.minimum(np.maximum(noisy, 0.0), group.length), group.length)
             out.append((robot_due, ranges, hits))
         return out
 

@@ -172,7 +172,8 @@ class Recorder:
             if (lut >= 0).all():  # every name has its code for good: the same lookup next time
                 self._luts[names] = lut
         row = np.take(lut, modes.index)
-        pose = np.column_stack([truth.xy, truth.yaw])
+        pose = np.empty((len(truth.yaw), 3))
+        pose[:, :2], pose[:, 2] = truth.xy, truth.yaw
         self._rows.append((t, pose, estimates, wheels, row, moving))
         self._m = moving.shape[0]
         if len(self._rows) >= self.chunk_ticks:
@@ -183,7 +184,10 @@ class Recorder:
         if not self._ring_width:
             return
         row = np.full((self.n, self._ring_width), np.nan, np.float32)
-        row[due, : ranges.shape[1]] = ranges[due]
+        if due.all():
+            row[:, : ranges.shape[1]] = ranges
+        else:
+            row[due, : ranges.shape[1]] = ranges[due]
         self._ring.append(row)
 
     def _flush(self) -> None:
