@@ -50,7 +50,10 @@ def main(argv: list[str] | None = None) -> int:
         help="seeds of the worlds no figure uses (default --seeds)",
     )
     p.add_argument(
-        "--worlds", nargs="+", default=(), help="acceptance of these bundled worlds only"
+        "--worlds",
+        nargs="+",
+        default=(),
+        help="acceptance and comparison of these bundled worlds only",
     )
     p.add_argument(
         "--duration", type=seconds(), help="run the figure and table runs exactly this long (s)"

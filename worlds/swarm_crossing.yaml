@@ -2,13 +2,13 @@
 # Team red (r0..r4) starts west and migrates east, team blue (b0..b4) starts east and migrates
 # west with the mirrored wedge; each follower hears every robot's pings but uses only its own
 # team's (Mataric PI: the paper's best controller for this world). The paper's displacement
-# rule: while blue's leader is heard ahead within 2 m, red's leader shifts its goal's y by 0.8 m,
-# then restores it, so the wedges pass side by side. The edges let the study swap in the
+# rule had red's leader shift its goal by 0.8 m while blue's leader is heard ahead within 2 m;
+# here both leaders apply the stacks' default rule of the road (head-on: both detour away). The edges let the study swap in the
 # Laplacian follower (Mataric vs Laplacian on crossing).
 name: swarm_crossing
-description: two Mataric PI wedges of five cross head-on; red's leader shifts its goal to pass
+description: two Mataric PI wedges of five cross head-on; both leaders detour away (rule of the road)
 seed: 0
-sim: {physics_hz: 240, control_hz: 20, duration_s: 75, stop: leader_at_goal}
+sim: {physics_hz: 240, control_hz: 20, duration_s: 150, stop: leader_at_goal}
 arena: {size: [4.0, 2.0], walls: true}
 robots:
   - {name: r0, role: leader, pose: [-1.3, 0, 0]}
@@ -54,12 +54,15 @@ formation:
         b3: {friend: b1, range_m: 0.1414, bearing: -0.785398}
         b4: {friend: b2, range_m: 0.1414, bearing: 0.785398}
 agents:
-  # the paper's plain laws (our robustness rules, on by default, switched off: docs/swarm.md)
-  leader: {stack: swarm_leader, detour_m: 0.8, detour_range_m: 2.0, detour_to: away,
-           feedback: {slack_m: 0}}
-  leader_b: {stack: swarm_leader, detour_m: 0, feedback: {slack_m: 0}}
+  # the stacks' default rules (docs/swarm.md): both leaders the rule of the road (head-on:
+  # each detours 0.8 m away while the other is heard ahead within 2 m), formation feedback,
+  # the followers' hold rule. The paper's rule (red detours, blue keeps on, no feedback, no hold
+  # rule; leader: {detour_to: away, feedback: {slack_m: 0}}, leader_b: {detour_m: 0, feedback:
+  # {slack_m: 0}}, follower gains: {hold_margin_m: 0}) left followers behind on seed 7.
+  leader: {stack: swarm_leader}
+  leader_b: {stack: swarm_leader}
   follower:  # avoidance: any IR sensor, 2.8 cm (mates pass side by side)
-    {stack: mataric_follower, gains: {controller: PI, hold_margin_m: 0}, avoid_enter: 400,
+    {stack: mataric_follower, gains: {controller: PI}, avoid_enter: 400,
      avoid_sensors: [0, 1, 2, 3, 4, 5, 6, 7]}
 sensors:
   leader: {ring: null, range_bearing: {}}

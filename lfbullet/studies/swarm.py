@@ -167,7 +167,7 @@ def experiments(
     number of seeds of the worlds no figure uses. ``own_duration_s`` runs the rest, which keep
     their world's stop rule (the comparison and the acceptance runs), exactly that long instead
     (a smoke run: no leader gets to its goal in a few seconds). ``worlds`` (default: all)
-    limits the acceptance to those bundled worlds.
+    limits the acceptance and the comparison to those bundled worlds.
     """
     s = range(seeds)
     d = duration_s
@@ -209,6 +209,7 @@ def experiments(
                                       ("swarm_obstacles", "mataric_follower", None),
                                       (five, None, None), (five, lap, None),
                                       (five, lap, "course"))
+                    if not worlds or w in worlds
                     for k in s],
         # generated crossings at any angle, the rule of the road against the old detour
         "crossings": [SwarmRun(crossing_name(c, rule), k, duration_s=own_duration_s)

@@ -100,6 +100,9 @@ def test_acceptance_can_be_limited_to_named_worlds() -> None:
     plan = swarm.experiments(2, worlds=("swarm_flocking", "swarm/flock_gap"))
     assert {t.world for t in plan["acceptance"]} == {"swarm_flocking", "swarm/flock_gap"}
     assert len(plan["acceptance"]) == 4
+    assert plan["compare"] == []  # the comparison is limited to them too
+    crossing = swarm.experiments(2, worlds=("swarm_crossing",))["compare"]
+    assert {t.world for t in crossing} == {"swarm_crossing"} and len(crossing) == 4
     with pytest.raises(ValueError, match="not a bundled swarm world: nope"):
         swarm.experiments(1, worlds=("nope",))
 
@@ -128,9 +131,7 @@ def test_paper_laws_switch_every_default_rule_off() -> None:
     assert scene["follower"].params.gains.hold_margin_m == 0.0
 
 
-@pytest.mark.parametrize(
-    "world", ["swarm_crossing", "swarm_obstacles", "swarm_flocking", "pso_simplified_flocking"]
-)
+@pytest.mark.parametrize("world", ["swarm_obstacles", "swarm_flocking", "pso_simplified_flocking"])
 def test_the_paper_reproduction_worlds_pin_the_plain_laws(world: str) -> None:
     agents = swarm.configured(swarm.SwarmRun(world, 0)).agents
     for spec in agents.values():
