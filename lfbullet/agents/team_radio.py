@@ -156,6 +156,7 @@ class TeamRadio:
         self._own_anchor: tuple[float, float, float] | None = None  # (x, y, since t)
         self._own_stall_xy = (0.0, 0.0)
         self._deaf = False  # heard nobody while on the virtual leader (an outage)
+        self._rejoined_t = -math.inf  # when it last followed a claimant heard after an outage
         self.took_over_t = -math.inf  # when it last claimed the lead after a failure or outage
         self._elected: str | None = None  # whom this robot's election chose, until it claims
         self._elected_t = -math.inf
@@ -301,12 +302,16 @@ class TeamRadio:
         leader = self.mates.get(self.leader) if self.leader is not None else None
         if leader is None or (leader.failed and self.params.detect_failures):
             self._start_virtual(leader, t)
+            if self._deaf:  # found failed just after an outage: the election starts now
+                self._virtual_decision(t, heard)
 
     def _follow(self, t: float, leader: str) -> None:
         if self.virtual is not None:
             self.events.append((t, f"follows {leader}"))
         elif self.leader is not None and self.leader != leader:
             self.events.append((t, f"follows {leader} (was {self.leader})"))
+        if self._deaf:
+            self._rejoined_t = t
         self.leader, self.virtual, self._elected, self._deaf = leader, None, None, False
 
     def _stand_down(self, t: float, claimants: list[str], why: str) -> None:
@@ -400,7 +405,11 @@ class TeamRadio:
             self.failed_leader = self.leader
         self.leader, self._elected = None, None
         self.virtual, self.virtual_since = start, t
-        self._deaf = False
+        # A leader found stalled just after an outage (its motors stopped while it stood for
+        # the outage, which it finds only when it drives again): the virtual leader has stood
+        # through the outage already, so elect as after one (no virtual_s over again).
+        p = self.params
+        self._deaf = t - self._rejoined_t <= p.stall_s + 2.0 * p.timeout_s + 1e-9
         self.virtual_cruise, self.virtual_slot = cruise, slot
         self.events.append((t, f"virtual leader for {self.failed_leader}"))
 

@@ -585,3 +585,33 @@ def test_a_follower_held_on_its_orbit_gives_it_up_and_goes_round_the_other_way()
     last = [s for t_, s in sides if t_ > 2.0 * p.stuck_s + 0.2]
     assert set(first) == {1.0}  # counter-clockwise: away from the short way (east) it was held
     assert set(last) == {-1.0}
+
+
+def test_a_leader_stopping_while_it_stands_for_an_outage_is_replaced_within_a_second():
+    """Everyone deaf 1–3 s; the leader a stands for the outage (commands nothing) and its
+    motors stop at 1.5 s, which it can only find when it drives again after the radio is
+    back. The followers, back on a from the outage, find it stalled 0.75 s later and elect at
+    once, as after an outage, instead of a virtual_s on the virtual leader (3.85 s to one
+    working leader in the runs before; the issue asks 1 s)."""
+    views = _team_views()
+    poses = {"a": (1.0, 0.0), "b": (0.8, 0.2), "c": (0.8, -0.2)}
+    t, dt = 0.0, 0.05
+    leaders: list[tuple[str, ...]] = []
+    while t < 7.0:
+        radio = not 1.0 <= t < 3.0
+        sent = {}
+        for name, view in views.items():
+            still = view.holding(t) if view.leader == name else False
+            twist = Twist(0.0 if still else 0.07, 0.0)
+            sent[name] = view.broadcast(Pose2D(*poses[name], 0.0), twist, (0.0, 0.0), 0.07, t)
+        for name, view in views.items():
+            inbox = tuple(Message(n, t, m) for n, m in sent.items() if n != name) if radio else ()
+            view.hear(inbox, t + dt)
+            view.update(t + dt)
+        t = round(t + dt, 10)
+        leaders.append(tuple(n for n, v in views.items() if v.leader == n and v.virtual is None))
+        moving = {n: (x + 0.07 * dt, y) for n, (x, y) in poses.items()}
+        poses = moving if t < 1.5 else {**moving, "a": poses["a"]}
+    assert views["a"].own_stalled
+    working = [tuple(n for n in row if n != "a") for row in leaders[int(round(4.0 / dt)) - 1 :]]
+    assert all(len(row) == 1 for row in working) and len(set(working)) == 1
