@@ -228,9 +228,9 @@ HYBRID = "docs/hybrid.md"
 SWEEP = DocTable(
     "hybrid sweep: 10 seeds",
     HYBRID,
-    "## The fault sweep (issue 26): 10 seeds (paper_only 3), kinematic engine",
+    "## The fault sweep (issue 26): 10 seeds, kinematic engine",
     (),
-    ("scripts/study_hybrid.py", "--sweep", "--seeds", "10", "--ablation-seeds", "3")
+    ("scripts/study_hybrid.py", "--sweep", "--seeds", "10", "--ablation-seeds", "10")
     + ("--engine", "kinematic", "--workers", "2"),
     "sweep_table.md",
     None,
