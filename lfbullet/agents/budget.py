@@ -88,8 +88,13 @@ class Budget:
         time shared equally by its robots."""
         start = time.perf_counter()
         result = tick()
-        self._cpu_s[rows] += (time.perf_counter() - start) / len(rows)
-        self._ticks[rows] += 1
+        share = (time.perf_counter() - start) / len(rows)
+        if len(rows) == len(self._ticks):  # the batch is the whole team: no row indexing
+            self._cpu_s += share
+            self._ticks += 1
+        else:
+            self._cpu_s[rows] += share
+            self._ticks[rows] += 1
         return result
 
     def close(self) -> None:

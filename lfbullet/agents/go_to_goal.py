@@ -82,7 +82,9 @@ class GoToGoalBatch(BatchStack):
         dx, dy = obs.goal[0] - pose[:, 0], obs.goal[1] - pose[:, 1]
         at_goal = np.hypot(dx, dy) <= 0.5 * self.tolerance
         c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
-        force = attraction_rows(np.column_stack([c * dx + s * dy, -s * dx + c * dy]), p.potential)
+        goal_body = np.empty((n, 2))  # the goal in each robot's frame
+        goal_body[:, 0], goal_body[:, 1] = c * dx + s * dy, -s * dx + c * dy
+        force = attraction_rows(goal_body, p.potential)
         # A ring scan arrives at the ring's rate; hold the low-passed repulsion in between
         # (ray-by-ray changes would otherwise make the heading chatter).
         scanned = obs.ring_due & ~at_goal

@@ -106,6 +106,7 @@ class BatchEkf:
         self._r_t = np.zeros((n, 2, 2))
         self._gps_cov = self._gps_var * np.eye(2)
         self._eye3 = np.eye(3)
+        self._i_kh = np.repeat(self._eye3[None], n, axis=0)  # its third column stays (0, 0, 1)
 
     def update(self, ticks: np.ndarray, ticks_per_rev: np.ndarray, gps: np.ndarray) -> np.ndarray:
         """(G, 3) poses: predict with the encoders, correct x, y where ``gps`` is not NaN."""
@@ -146,8 +147,8 @@ class BatchEkf:
         gain = p[:, :, :2] @ np.linalg.inv(s)  # K = P Hᵀ S⁻¹, (G, 3, 2)
         residual = z - self.x[rows, :2]
         self.x[rows] += np.einsum("gij,gj->gi", gain, residual)
-        i_kh = np.repeat(self._eye3[None], len(p), axis=0)
-        i_kh[:, :, :2] -= gain
+        i_kh = self._i_kh[: len(p)]  # only its first two columns are written
+        np.subtract(self._eye3[:, :2], gain, out=i_kh[:, :, :2])  # I - K H (H picks x, y)
         joseph = i_kh @ p @ i_kh.transpose(0, 2, 1)
         self.P[rows] = joseph + self._gps_var * gain @ gain.transpose(0, 2, 1)
 

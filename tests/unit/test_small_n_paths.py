@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from lfbullet.agents.batched import ModeRows
+from lfbullet.agents.budget import Budget
 from lfbullet.bench.loop import bench_world
 from lfbullet.core.robot_model import EPUCK
 from lfbullet.core.types import AgentOutput, WheelCommand
@@ -139,3 +140,42 @@ def test_batch_ekf_rows_are_single_robot_filters_whatever_rows_have_a_fix():
                 rows[i], one.update(ticks[i : i + 1], per_rev[i : i + 1], gps[i : i + 1])[0]
             )
     assert np.array_equal(team.P[2], alone[2].P[0])
+
+
+def _textbook_correct(ekf: BatchEkf, rows: np.ndarray | slice, z: np.ndarray) -> None:
+    """The Joseph-form GPS update written out with fresh arrays (H picks x, y; R = σ² I)."""
+    h = np.eye(3)[:2]
+    p = ekf.P[rows]
+    gain = p @ h.T @ np.linalg.inv(p[:, :2, :2] + ekf._gps_var * np.eye(2))
+    ekf.x[rows] += np.einsum("gij,gj->gi", gain, z - ekf.x[rows, :2])
+    i_kh = np.eye(3) - gain @ h
+    joseph = i_kh @ p @ i_kh.transpose(0, 2, 1)
+    ekf.P[rows] = joseph + ekf._gps_var * gain @ gain.transpose(0, 2, 1)
+
+
+def test_batch_ekf_kept_i_kh_buffer_gives_the_textbook_update():
+    """The (I - K H) rows kept between ticks (whole team) or copied (some rows) give the
+    update written out with fresh arrays, bit for bit, over ticks of all, some and no fixes."""
+    rng = np.random.default_rng(11)
+    params = EkfEncoderGpsParams()
+    start = rng.normal(size=(4, 3))
+    fast, plain = BatchEkf(params, EPUCK, start), BatchEkf(params, EPUCK, start)
+    plain._correct = lambda rows, z: _textbook_correct(plain, rows, z)  # type: ignore[method-assign]
+    ticks = np.zeros((4, 2), dtype=np.int64)
+    per_rev = np.full(4, 1000)
+    for k in range(30):
+        ticks += rng.integers(0, 30, (4, 2))
+        gps = start[:, :2] + rng.normal(0.0, 0.05, (4, 2))
+        gps[rng.random(4) < (0.0 if k % 3 == 0 else 0.5)] = np.nan
+        assert np.array_equal(fast.update(ticks, per_rev, gps), plain.update(ticks, per_rev, gps))
+    assert np.array_equal(fast.P, plain.P)
+
+
+def test_a_whole_team_batch_is_accounted_as_its_rows_are():
+    """A batch of every robot counts a tick for each (no indexing); a batch of some robots
+    counts only those."""
+    budget = Budget([f"r{i}" for i in range(4)])
+    budget.measure_batch(np.arange(4), lambda: None)
+    budget.measure_batch(np.array([1, 3]), lambda: None)
+    ticks = [a.ticks for a in budget.per_agent.values()]
+    assert ticks == [1, 2, 1, 2]
