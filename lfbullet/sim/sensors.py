@@ -59,6 +59,14 @@ class ArrayFrame:
     ir_hits: np.ndarray  # (N, 8) bool
 
 
+def _read_only(*arrays: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``arrays`` (three) marked read-only, so that one kept copy can be handed out again."""
+    for a in arrays:
+        a.flags.writeable = False
+    due, ranges, hits = arrays
+    return due, ranges, hits
+
+
 class _RayGroup:
     """The rays of one kind (ring or IR) of all robots that carry that sensor, flattened."""
 
@@ -77,6 +85,8 @@ class _RayGroup:
         self.every = np.array(every, dtype=int)
         self._every_tick = np.ones(len(every), dtype=bool)  # what due_robots gives at rate 1
         self._every_tick.flags.writeable = False
+        self._rate_one = bool((self.every == 1).all())
+        self._unscanned: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self.counts = np.array(counts, dtype=int)
         self.owner = np.repeat(np.array(robots, dtype=int), counts)
         self.ray_yaw = np.concatenate(yaws) if yaws else np.zeros(0)
@@ -99,6 +109,12 @@ class _RayGroup:
         rays = int(self.counts[0]) if len(self.counts) else rays
         if self.robots and len(self.robots) == n and due.all():  # every robot scanned
             return np.ones(n, dtype=bool), ranges.reshape(n, rays), hits.reshape(n, rays)
+        if not self.robots:  # no robot has the sensor: the same zeros every tick (read-only)
+            if (n, rays) not in self._unscanned:
+                self._unscanned[n, rays] = _read_only(
+                    np.zeros(n, dtype=bool), np.zeros((n, rays)), np.zeros((n, rays), dtype=bool)
+                )
+            return self._unscanned[n, rays]
         all_due = np.zeros(n, dtype=bool)
         all_ranges, all_hits = np.zeros((n, rays)), np.zeros((n, rays), dtype=bool)
         if self.robots:
@@ -110,7 +126,7 @@ class _RayGroup:
 
     def due_robots(self, tick: int) -> np.ndarray:
         """Per robot of the group: does its sensor scan this tick (its rate divides the tick)?"""
-        if (self.every == 1).all():  # every robot scans every tick
+        if self._rate_one:  # every robot scans every tick
             return self._every_tick
         return tick % self.every == 0
 

@@ -319,7 +319,8 @@ class Simulation:
         goal = self.world.goal
         if goal is None or self.world.sim.stop == "duration":
             return None
-        at_goal = np.hypot(*(xy - np.asarray(goal.position)).T) <= goal.tolerance
+        gx, gy = goal.position
+        at_goal = np.hypot(xy[:, 0] - gx, xy[:, 1] - gy) <= goal.tolerance
         if self.world.sim.stop == "leader_at_goal" and self._leader is not None:
             return "leader_at_goal" if at_goal[self._leader] else None
         if self.world.sim.stop == "any_at_goal":

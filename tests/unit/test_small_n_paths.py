@@ -14,6 +14,7 @@ from lfbullet.estimation.kalman import EkfEncoderGpsParams
 from lfbullet.sim import raycast
 from lfbullet.sim.faults import FaultLayer
 from lfbullet.sim.interface import TruthState
+from lfbullet.sim.sensors import _RayGroup
 from lfbullet.simulation.recorder import Recorder
 
 
@@ -179,3 +180,15 @@ def test_a_whole_team_batch_is_accounted_as_its_rows_are():
     budget.measure_batch(np.array([1, 3]), lambda: None)
     ticks = [a.ticks for a in budget.per_agent.values()]
     assert ticks == [1, 2, 1, 2]
+
+
+def test_a_ray_group_no_robot_carries_gives_read_only_zero_rows_every_tick():
+    """A sensor no robot has (IR: null) reads as not scanned and zeros each tick, the same
+    kept arrays (read-only, so no reader can change what the next tick hands out)."""
+    group = _RayGroup([], [], [], [], [])
+    empty = np.zeros(0)
+    first = group.rows(3, empty.astype(bool), empty, empty.astype(bool), rays=8)
+    again = group.rows(3, empty.astype(bool), empty, empty.astype(bool), rays=8)
+    for a, b, shape in zip(first, again, [(3,), (3, 8), (3, 8)], strict=True):
+        assert a is b and a.shape == shape and not a.any() and not a.flags.writeable
+    assert first[0].dtype == bool and first[2].dtype == bool
