@@ -5,9 +5,9 @@ The same tuning (the bundled avoidance setup with a smaller budget) runs seriall
 (started before timing): once cold (the workers' first imports of lfbullet, pybullet and scipy
 inside the timing, as a user meets them once per worker), then warm. The warm runs repeat
 interleaved and the fastest counts, and the CPU time the serial and pool runs obtained is
-shown: on a shared machine the kernel's fair share, not the backend, can bound a wall-clock
-speed-up (Linux's autogroup scheduling divides the cores between login sessions, so a
-session's two workers may get no more than its one serial process). Every run must end in
+shown: on a shared machine the CPU other jobs leave, not the backend, bounds a wall-clock
+speed-up, so the share of the speed-up its cores allow (:func:`cpu_efficiency`) is the figure
+that says whether the pool itself parallelises. Every run must end in
 the identical swarm state; the load average before and after is printed because the machine
 may be shared. The simulations keep the setup's 20 s length: a parallel backend pays a fixed
 cost per batch of simulations (starting the pool, about 0.1 s), which simulations of a fraction
