@@ -31,7 +31,7 @@ from lfbullet.system.files import (
     bundled_worlds,
     read_limited_text,
     resolve_world_file,
-    world_summary,
+    world_first_sentence,
 )
 from lfbullet.system.run_lock import RunDirBusy, RunDirLock
 from lfbullet.world import WorldError, load_world
@@ -120,11 +120,25 @@ def resolve_world(name: str) -> Path:
 
 
 def list_worlds() -> int:
-    """``lfbullet --list-worlds``: each bundled world's name and what it shows."""
+    """``lfbullet --list-worlds``: each bundled world's name and the first sentence of what it
+    shows, whole, wrapped to the terminal under a hanging indent (continuation lines start
+    with spaces; a name never does)."""
+    import shutil
+    import textwrap
+
     worlds = bundled_worlds()
     width = max(map(len, worlds), default=0)
+    columns = max(shutil.get_terminal_size((100, 24)).columns, width + 40)
     for name, path in worlds.items():
-        print(f"{name:<{width}}  {world_summary(path)}")
+        lines = textwrap.wrap(
+            world_first_sentence(path),
+            columns - 1,
+            initial_indent=f"{name:<{width}}  ",
+            subsequent_indent=" " * (width + 2),
+            break_on_hyphens=False,
+            break_long_words=False,
+        )
+        print("\n".join(lines) if lines else name)
     return 0
 
 

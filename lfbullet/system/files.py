@@ -165,9 +165,9 @@ _SENTENCE_END = re.compile(
 )
 
 
-def world_summary(path: Path, width: int = 110) -> str:
-    """A world file's comment header (what the world shows) on one line of at most ``width``,
-    cut after a whole word (or sentence) and marked with an ellipsis when shortened."""
+def world_header(path: Path) -> str:
+    """A world file's comment header (what the world shows) as one line of text, its leading
+    ``name:`` dropped ("" for an unreadable file)."""
     try:
         lines = read_limited_text(path, 1 << 20).splitlines()
     except UnreadableFile:
@@ -181,7 +181,21 @@ def world_summary(path: Path, width: int = 110) -> str:
     for part in header:  # a word hyphenated across two comment lines joins without a space
         joiner = "" if text.endswith("-") and text[-2:-1].isalpha() else " "
         text = f"{text}{joiner}{part}" if text else part
-    text = " ".join(text.split()).removeprefix(f"{path.stem}:").strip()
+    return " ".join(text.split()).removeprefix(f"{path.stem}:").strip()
+
+
+def world_first_sentence(path: Path) -> str:
+    """The header's first sentence, whole (the whole header when it has one sentence):
+    what ``lfbullet --list-worlds`` shows, wrapped, for each bundled world."""
+    text = world_header(path)
+    end = _SENTENCE_END.search(text + " ")
+    return text[: end.end()] if end else text
+
+
+def world_summary(path: Path, width: int = 110) -> str:
+    """A world file's comment header on one line of at most ``width``, cut after a whole word
+    (or sentence) and marked with an ellipsis when shortened."""
+    text = world_header(path)
     if len(text) <= width:
         return text
     cut = text[: width - 1]

@@ -11,26 +11,43 @@ import pytest
 
 import lfbullet
 from lfbullet.cli import main
-from lfbullet.system.files import bundled_worlds, world_summary
+from lfbullet.system.files import bundled_worlds, world_first_sentence, world_summary
 
 SHORT = ["--duration", "0.5", "--quiet"]
 
 
 def _listed(capsys) -> dict[str, str]:
+    """--list-worlds as {name: description}, a description's continuation lines (indented)
+    joined to it."""
     assert main(["--list-worlds"]) == 0
-    lines = capsys.readouterr().out.splitlines()
-    return {line.split()[0]: line.split(None, 1)[1] if " " in line else "" for line in lines}
+    listed: dict[str, str] = {}
+    for line in capsys.readouterr().out.splitlines():
+        if line.startswith(" "):
+            name = next(reversed(listed))
+            listed[name] = f"{listed[name]} {line.strip()}"
+        else:
+            listed[line.split()[0]] = line.split(None, 1)[1] if " " in line else ""
+    return listed
 
 
-def test_list_worlds_shows_the_swarm_folder_and_whole_words(capsys):
+def test_list_worlds_shows_the_swarm_folder_and_whole_sentences(capsys):
     listed = _listed(capsys)
     assert "swarm/mataric_n5" in listed and "u_trap" in listed
     assert len(listed) == len(bundled_worlds()) >= 39
     for name, text in listed.items():
         assert "- " not in text.replace(" - ", ""), f"{name}: a hyphen joined badly: {text}"
-        if text.endswith("…"):  # cut after a whole word
-            assert text[-2] != " " and text[:-1].rstrip() == text[:-1], text
+        assert not text.endswith("…"), f"{name}: its description is cut: {text}"
+        assert text == world_first_sentence(bundled_worlds()[name]), name
     assert "potential-field" in listed["default"]
+    # a long first sentence is shown whole, not cut at a line's width
+    assert max(map(len, listed.values())) > 200
+
+
+def test_the_first_sentence_is_whole_and_ends_at_a_sentence_end(tmp_path):
+    world = tmp_path / "w.yaml"
+    first = "w: Tutuko et al. 2019 Fig. 3(a) — " + "a long clause, " * 12 + "its end."
+    world.write_text(f"# {first} The second sentence is left out.\nname: w\n")
+    assert world_first_sentence(world) == first.removeprefix("w: ")
 
 
 @pytest.mark.parametrize(
