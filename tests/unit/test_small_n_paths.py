@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
 from lfbullet.agents.batched import ModeRows
@@ -117,6 +119,21 @@ def test_a_mode_name_first_used_late_gets_its_code_when_it_is_used():
     assert np.array_equal(a.modes._codes, b.modes._codes)  # noqa: SLF001 - the coding
 
 
+def _encoder_gps_readings(
+    rng: np.random.Generator, start: np.ndarray, count: int, all_fix_every: int
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Wheel ticks, ticks per revolution and GPS rows for each robot of ``start``: every
+    ``all_fix_every``-th tick all rows have a fix, otherwise about half (NaN rows)."""
+    n = len(start)
+    ticks = np.zeros((n, 2), dtype=np.int64)
+    per_rev = np.full(n, 1000)
+    for k in range(count):
+        ticks += rng.integers(0, 30, (n, 2))
+        gps = start[:, :2] + rng.normal(0.0, 0.05, (n, 2))
+        gps[rng.random(n) < (0.0 if k % all_fix_every == 0 else 0.5)] = np.nan
+        yield ticks, per_rev, gps
+
+
 def test_batch_ekf_rows_are_single_robot_filters_whatever_rows_have_a_fix():
     """Every row of a batch EKF is its own filter: ticks where all rows, some or none have a
     GPS fix give each row what a one-row filter fed the same readings gives, to the bit."""
@@ -125,12 +142,7 @@ def test_batch_ekf_rows_are_single_robot_filters_whatever_rows_have_a_fix():
     start = rng.normal(size=(3, 3))
     team = BatchEkf(params, EPUCK, start)
     alone = [BatchEkf(params, EPUCK, start[i : i + 1]) for i in range(3)]
-    ticks = np.zeros((3, 2), dtype=np.int64)
-    per_rev = np.full(3, 1000)
-    for k in range(40):
-        ticks += rng.integers(0, 30, (3, 2))
-        gps = start[:, :2] + rng.normal(0.0, 0.05, (3, 2))
-        gps[rng.random(3) < (0.0 if k % 4 == 0 else 0.5)] = np.nan
+    for k, (ticks, per_rev, gps) in enumerate(_encoder_gps_readings(rng, start, 40, 4)):
         if k == 20:
             team.reset_rows(np.array([1]), start[1:2])
             alone[1].reset_rows(np.array([0]), start[1:2])
@@ -162,12 +174,7 @@ def test_batch_ekf_kept_i_kh_buffer_gives_the_textbook_update():
     start = rng.normal(size=(4, 3))
     fast, plain = BatchEkf(params, EPUCK, start), BatchEkf(params, EPUCK, start)
     plain._correct = lambda rows, z: _textbook_correct(plain, rows, z)  # type: ignore[method-assign]
-    ticks = np.zeros((4, 2), dtype=np.int64)
-    per_rev = np.full(4, 1000)
-    for k in range(30):
-        ticks += rng.integers(0, 30, (4, 2))
-        gps = start[:, :2] + rng.normal(0.0, 0.05, (4, 2))
-        gps[rng.random(4) < (0.0 if k % 3 == 0 else 0.5)] = np.nan
+    for ticks, per_rev, gps in _encoder_gps_readings(rng, start, 30, 3):
         assert np.array_equal(fast.update(ticks, per_rev, gps), plain.update(ticks, per_rev, gps))
     assert np.array_equal(fast.P, plain.P)
 
