@@ -76,8 +76,8 @@ class TeamParams:
     hold_s: float = spec_field(
         8.0,
         doc="a mate gone silent (not stalled) holds the formation's reference still this long: "
-        "the virtual leader of a robot hearing nobody stands; a leader missing a follower "
-        "stands (0: the paper's virtual leader carries on at once)",
+        "the virtual leader of a silent leader, or of a robot hearing nobody, stands; a leader "
+        "missing a follower stands (0: the paper's virtual leader carries on at once)",
         unit="s",
         ge=0.0,
     )
@@ -163,6 +163,7 @@ class TeamRadio:
         self._heard_since = -math.inf  # since when it hears at least one mate (after silence)
         self._started = False  # the first election is done
         self._quiet_t: float | None = None  # since when it hears no mate at all
+        self._silent_t: float | None = None  # since when its virtual leader's leader is silent
         self.events: list[tuple[float, str]] = []
 
     # -- radio ---------------------------------------------------------------------------
@@ -399,6 +400,7 @@ class TeamRadio:
                 carried(leader.pose, leader.twist, t - leader.heard_t) if silent else leader.pose
             )
             cruise, slot = leader.cruise, leader.slot
+        self._silent_t = t if leader is not None and silent and not leader.stalled else None
         if self.leader is not None and self.leader != self.name:
             self.failed_leader = self.leader
         self.leader, self._elected = None, None
@@ -417,16 +419,13 @@ class TeamRadio:
         constrained multi-agent control": the virtual leader moves on only while the
         formation error is small; silence is taken for an unknown, large error). A leader
         stands for a silent follower (not for a silent rival claimant: a new leader does not
-        wait for the old one); a virtual leader stands while this robot hears nobody (an
-        outage of everyone: the leader and the followers stop on the same tick and take up the
-        plan where they left it). A virtual leader for a leader gone silent while the mates
-        are heard (removed, or its radio alone out) carries the plan on as in the paper:
-        standing for it too held the team ~30 s longer and into the moving obstacle's lane
-        in the unseen check's leader removal."""
+        wait for the old one); a virtual leader stands while it stands for a silent leader or
+        while this robot hears nobody (an outage of everyone: the leader and the followers
+        stop on the same tick and take up the plan where they left it)."""
         p = self.params
         if self.virtual is not None:
-            quiet = self._quiet_t
-            return quiet is not None and t + 1e-9 < quiet + p.hold_s
+            since = [x for x in (self._silent_t, self._quiet_t) if x is not None]
+            return bool(since) and t + 1e-9 < min(since) + p.hold_s
         return any(
             m.silent and not m.stalled and m.claim != n and t - m.heard_t < p.timeout_s + p.hold_s
             for n, m in self.mates.items()
