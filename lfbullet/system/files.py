@@ -190,19 +190,3 @@ def world_first_sentence(path: Path) -> str:
     text = world_header(path)
     end = _SENTENCE_END.search(text + " ")
     return text[: end.end()] if end else text
-
-
-def world_summary(path: Path, width: int = 110) -> str:
-    """A world file's comment header on one line of at most ``width``, cut after a whole word
-    (or sentence) and marked with an ellipsis when shortened."""
-    text = world_header(path)
-    if len(text) <= width:
-        return text
-    cut = text[: width - 1]
-    # A sentence end of the whole text (a full stop inside "docs/hybrid.md" that the cut leaves
-    # last is none)
-    ends = [m.end() for m in _SENTENCE_END.finditer(text + " ") if width // 3 <= m.end() < width]
-    if ends:  # whole sentences, when they fill a fair part of the line
-        return cut[: ends[-1]].rstrip()
-    space = cut.rfind(" ")
-    return (cut[:space] if space > 0 else cut).rstrip(" ,;:(-—") + "…"

@@ -11,7 +11,7 @@ import pytest
 
 import lfbullet
 from lfbullet.cli import main
-from lfbullet.system.files import bundled_worlds, world_first_sentence, world_summary
+from lfbullet.system.files import bundled_worlds, world_first_sentence
 
 SHORT = ["--duration", "0.5", "--quiet"]
 
@@ -136,23 +136,6 @@ def test_a_second_video_keeps_the_first_ones_record(tmp_path, capsys):
     assert record["path"].endswith("b.webm")
     assert [Path(v["path"]).name for v in record["videos"]] == ["a.webm", "b.webm"]
     assert all(v["renderer"] in ("tiny", "egl") for v in record["videos"])
-
-
-def test_a_summary_is_cut_after_a_word(tmp_path):
-    world = tmp_path / "w.yaml"
-    world.write_text("# w: " + "alpha beta-\n# gamma " * 30 + "\nname: w\n")
-    text = world_summary(world, width=60)
-    assert len(text) <= 60 and text.endswith("…") and "beta-gamma" in text
-    assert text[:-1].split()[-1] in ("alpha", "beta-gamma")
-
-
-def test_a_full_stop_inside_a_path_the_cut_leaves_last_is_no_sentence_end(tmp_path):
-    world = tmp_path / "w.yaml"
-    head = "the test of the hybrid control (docs/hybrid.md): four robots cross a room"
-    world.write_text(f"# w: {head} with obstacles to a goal far away\nname: w\n")
-    cut = head.index("hybrid.") + len("hybrid.") + 1  # the cut ends on "docs/hybrid."
-    text = world_summary(world, width=cut)
-    assert text.endswith("…") and not text.endswith("hybrid.") and "(docs/" not in text[-3:]
 
 
 def test_tune_quick_then_the_full_run_are_not_refused(tmp_path, monkeypatch):
