@@ -73,6 +73,15 @@ def _from_interrupt(error: BaseException) -> bool:
     return _interrupted
 
 
+def _unraisablehook(unraisable) -> None:  # type: ignore[no-untyped-def]
+    """An interrupt raised where Python cannot pass it on (an import lock's weakref callback,
+    a ``__del__``): nothing printed, since ``_interrupted`` is set and the script stops on it
+    as soon as it can; anything else as Python reports it."""
+    if isinstance(unraisable.exc_value, KeyboardInterrupt):
+        return
+    sys.__unraisablehook__(unraisable)
+
+
 def _excepthook(kind, value, tb) -> None:  # type: ignore[no-untyped-def]
     """An interrupt nothing caught (Ctrl-C while modules import, before ``run``): one line and
     exit 130 (nothing was written yet); anything else as Python reports it."""
@@ -92,6 +101,7 @@ def exit_on_interrupt(module_name: str) -> None:
     if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:  # a background job keeps ignoring
         signal.signal(signal.SIGINT, _raise_interrupt)
     sys.excepthook = _excepthook
+    sys.unraisablehook = _unraisablehook
 
 
 def _started_as_a_script() -> bool:
@@ -136,6 +146,8 @@ def run(main: Callable[[], int | None]) -> NoReturn:
     ``main`` did not report itself → one line and exit 2; stdout closed early (``| head``) →
     exit 0."""
     try:
+        if _interrupted:  # arrived where it could not be raised (see _unraisablehook)
+            raise KeyboardInterrupt
         code = main()
         if _interrupted:  # a simulation ended early on it and the study went on to its end
             raise KeyboardInterrupt

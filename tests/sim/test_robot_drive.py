@@ -158,13 +158,13 @@ def test_speed_is_limited_by_the_motor(bare_world: BareWorld) -> None:
 def test_wheel_angles_after_one_revolution(bare_world: BareWorld) -> None:
     client = bare_world.client
     robots = [robot.spawn_robot(client, 0.0, 0.0, 0.0), robot.spawn_robot(client, 0.5, 0.0, 1.0)]
-    start = robot.wheel_angles(client, robots)
+    start = robot.plan_states(client, robots)[:, 6:]
     speed = math.pi  # rad/s: one revolution in 2 s
     robot.set_wheel_speeds(client, robots, np.array([speed, -speed]), np.array([speed, -speed]))
     bare_world.step(2 * PHYSICS_HZ)
     robot.set_wheel_speeds(client, robots, np.zeros(2), np.zeros(2))
     bare_world.step(PHYSICS_HZ // 2)
-    turned = robot.wheel_angles(client, robots) - start
+    turned = robot.plan_states(client, robots)[:, 6:] - start
     assert turned.shape == (2, 2)
     assert turned[0] == pytest.approx([2 * math.pi] * 2, rel=0.01)
     assert turned[1] == pytest.approx([-2 * math.pi] * 2, rel=0.01)
@@ -177,9 +177,9 @@ def test_place_robot_sets_it_down_at_rest(bare_world: BareWorld) -> None:
     h = robot.spawn_robot(client, 0.0, 0.0, 0.0, floor_id=bare_world.floor)
     robot.set_wheel_speeds(client, [h], *_wheels(0.1, 0.5))
     bare_world.step(PHYSICS_HZ)
-    encoders = robot.wheel_angles(client, [h])
+    encoders = robot.plan_states(client, [h])[:, 6:]
     robot.place_robot(client, h, 0.5, 0.4, -2.0)
-    assert robot.wheel_angles(client, [h]) == pytest.approx(encoders)
+    assert robot.plan_states(client, [h])[:, 6:] == pytest.approx(encoders)
     robot.set_wheel_speeds(client, [h], np.zeros(1), np.zeros(1))
     trace = Trace(bare_world, h)
     trace.run(0.5)
