@@ -55,7 +55,8 @@ def _ours(name: str, fn, half: float, d: int, iters: int, seed: int) -> tuple[fl
 class _NumpyWithOwnRandom:
     """numpy as a pyswarms module sees it, except that ``np.random`` is a seeded local
     ``RandomState``: pyswarms draws reproducibly and numpy's global state is never touched.
-    ``RandomState(seed)`` gives the stream ``np.random.seed(seed)`` would."""
+    A local instance, because pyswarms calls the legacy module-level draws (``uniform``,
+    ``random_sample``) that a ``Generator`` does not offer."""
 
     def __init__(self, seed: int) -> None:
         self.random = np.random.RandomState(seed)
