@@ -35,7 +35,8 @@ from lfbullet.agents.hybrid_params import HybridParams
 from lfbullet.agents.online_pso import OnlineTuner, TunedGains
 from lfbullet.agents.reform import Reform
 from lfbullet.agents.route_planner import front_range
-from lfbullet.agents.team_radio import Reference, TeamRadio, carried
+from lfbullet.agents.team_radio import TeamRadio
+from lfbullet.agents.team_state import Reference, carried
 from lfbullet.control.barrier import barrier_rows, closest_feasible, limit_rows
 from lfbullet.control.offset_point import (
     heading,

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from lfbullet.agents.online_pso import OnlinePsoParams
-from lfbullet.agents.team_radio import TeamParams
+from lfbullet.agents.team_state import TeamParams
 from lfbullet.control.barrier import BarrierParams
 from lfbullet.control.offset_point import (
     OffsetPointLaw,

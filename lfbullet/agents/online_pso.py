@@ -28,7 +28,8 @@ from typing import Any
 import numpy as np
 
 from lfbullet.agents.base import AgentContext
-from lfbullet.agents.team_radio import Reference, TeamRadio
+from lfbullet.agents.team_radio import TeamRadio
+from lfbullet.agents.team_state import Reference
 from lfbullet.control.offset_point import offset_point_rates, slot_target
 from lfbullet.core.schema import spec_field
 from lfbullet.core.types import Pose2D, wrap_angles

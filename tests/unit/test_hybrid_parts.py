@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from lfbullet.agents.messages import TeamMessage
-from lfbullet.agents.team_radio import TeamParams, TeamRadio
+from lfbullet.agents.team_radio import TeamRadio
+from lfbullet.agents.team_state import TeamParams
 from lfbullet.control.offset_point import heading, offset_point_rates, slot_target
 from lfbullet.core.types import Message, Pose2D, Twist
 from lfbullet.planning.potential import (
@@ -510,7 +511,7 @@ def test_a_stalled_body_across_the_way_is_gone_round_the_short_way_unless_blocke
 def test_a_new_leader_waits_for_a_follower_off_its_slot():
     """Just after taking over, a leader with a follower 0.4 m off its slot stands (turning
     only); once reform_s is over it drives on (wait_gain alone slows it)."""
-    from lfbullet.agents.team_radio import Mate
+    from lfbullet.agents.team_state import Mate
 
     agent = _follower()
     agent.team.leader = "r3"

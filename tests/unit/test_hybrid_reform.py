@@ -11,7 +11,8 @@ import pytest
 
 from lfbullet.agents.messages import TeamMessage
 from lfbullet.agents.reform import Reform, assign, nearest_slots, reformed_pattern
-from lfbullet.agents.team_radio import TeamParams, TeamRadio
+from lfbullet.agents.team_radio import TeamRadio
+from lfbullet.agents.team_state import TeamParams
 from lfbullet.core.types import Message, Pose2D, Twist
 from tests.hybrid_agent import hybrid_agent
 

@@ -88,7 +88,8 @@ agents: {leader: {stack: dict_leader}, follower: {stack: formation_follower}}
 
 def test_a_hybrid_robot_notes_a_leader_that_speaks_another_kind():
     """Another reader, another kind: the hybrid election hears a route-planner-style leader."""
-    from lfbullet.agents.team_radio import TeamParams, TeamRadio
+    from lfbullet.agents.team_radio import TeamRadio
+    from lfbullet.agents.team_state import TeamParams
 
     team = TeamRadio("b", (2.0, 0.0), TeamParams(), 0.05, 2.0, 2.5, 0.1)
     team.hear((Message("a", 0.1, StateMessage(POSE, TWIST)),), 0.15)
