@@ -59,14 +59,6 @@ class ArrayFrame:
     ir_hits: np.ndarray  # (N, 8) bool
 
 
-def _read_only(*arrays: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``arrays`` (three) marked read-only, so that one kept copy can be handed out again."""
-    for a in arrays:
-        a.flags.writeable = False
-    due, ranges, hits = arrays
-    return due, ranges, hits
-
-
 class _RayGroup:
     """The rays of one kind (ring or IR) of all robots that carry that sensor, flattened."""
 
@@ -111,17 +103,17 @@ class _RayGroup:
             return np.ones(n, dtype=bool), ranges.reshape(n, rays), hits.reshape(n, rays)
         if not self.robots:  # no robot has the sensor: the same zeros every tick (read-only)
             if (n, rays) not in self._unscanned:
-                self._unscanned[n, rays] = _read_only(
-                    np.zeros(n, dtype=bool), np.zeros((n, rays)), np.zeros((n, rays), dtype=bool)
-                )
+                zeros = np.zeros(n, dtype=bool), np.zeros((n, rays)), np.zeros((n, rays), bool)
+                for array in zeros:
+                    array.flags.writeable = False  # one kept copy, handed out every tick
+                self._unscanned[n, rays] = zeros
             return self._unscanned[n, rays]
         all_due = np.zeros(n, dtype=bool)
         all_ranges, all_hits = np.zeros((n, rays)), np.zeros((n, rays), dtype=bool)
-        if self.robots:
-            rows = np.asarray(self.robots)
-            all_due[rows] = due
-            all_ranges[rows] = np.where(due[:, None], ranges.reshape(len(rows), rays), 0.0)
-            all_hits[rows] = hits.reshape(len(rows), rays) & due[:, None]
+        rows = np.asarray(self.robots)
+        all_due[rows] = due
+        all_ranges[rows] = np.where(due[:, None], ranges.reshape(len(rows), rays), 0.0)
+        all_hits[rows] = hits.reshape(len(rows), rays) & due[:, None]
         return all_due, all_ranges, all_hits
 
     def due_robots(self, tick: int) -> np.ndarray:
